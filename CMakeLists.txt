@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(Decimo VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DECIMO_BUILD_TESTS "Build the test suite" ON)
+option(DECIMO_BUILD_BENCH "Build the benchmarks" ON)
+
+# Our own code is -Wall -Wextra clean; third-party headers come in as SYSTEM.
+set(DECIMO_WARNINGS -Wall -Wextra)
+
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(DECIMO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,72 @@
+// Bowyer-Watson Delaunay triangulation of a planar point set.
+//
+// One implementation serves both uses in Decimo: the global triangulation of a point set
+// (thousands to millions of points, located by walking in Hilbert order) and the local
+// tessellation of a vertex's boundary loop (3 to a few hundred points, located by a scan).
+// Ties are broken by incircle_sos on the callers' global ids, so the local tessellation
+// agrees with the global one. The hull is closed by "ghost" triangles on an infinite
+// vertex, which handles collinear hull points without a bounding super-triangle.
+//
+// A Delaunay2D object keeps its buffers between calls: once warm, triangulating a loop
+// of a size seen before allocates nothing.
+#pragma once
+
+#include "predicates.hpp"
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace decimo {
+
+class Delaunay2D {
+public:
+    static constexpr int kInfinite = -1;
+
+    struct Triangle {
+        std::array<int, 3> v;  // counter-clockwise; kInfinite for the ghost vertex
+        std::array<int, 3> nb; // neighbour across the edge opposite v[i]
+        bool alive;
+    };
+
+    enum class Locate { Scan, Walk };
+
+    // Triangulates points[i] (perturbation id ids[i]) for all i. Returns false if the
+    // points are all collinear or two of them coincide; triangles() is then empty.
+    bool build(std::span<const Vec2> points, std::span<const int64_t> ids, Locate locate);
+
+    // Triangulates points in the given insertion order (a permutation of indices); used by
+    // the global build after a spatial sort.
+    bool build_in_order(std::span<const Vec2> points, std::span<const int64_t> ids,
+                        std::span<const int> order, Locate locate);
+
+    // Finite triangles, counter-clockwise, as indices into the input points.
+    void finite_triangles(std::vector<std::array<int, 3>>& out) const;
+
+    const std::vector<Triangle>& raw_triangles() const { return tris_; }
+
+private:
+    bool insert(int p, Locate locate);
+    bool conflicts(int t, int p) const;
+    int locate_scan(int p) const;
+    int locate_walk(int p);
+    int new_triangle(int a, int b, int c);
+
+    std::span<const Vec2> pts_;
+    std::span<const int64_t> ids_;
+    std::vector<Triangle> tris_;
+    std::vector<int> free_;
+    std::vector<int> cavity_, stack_;
+    std::vector<uint32_t> mark_; // per triangle: stamp of the insertion that put it in the cavity
+    uint32_t stamp_ = 0;
+    std::vector<int> start_at_, end_at_; // per vertex+1: new triangle whose edge starts/ends there
+    std::vector<int> touched_;
+    int last_ = 0;
+    uint32_t rng_ = 12345;
+};
+
+// Hilbert-curve order of the points, for cache-friendly insertion and for candidate order.
+void hilbert_order(std::span<const Vec2> points, std::vector<int>& order);
+
+} // namespace decimo

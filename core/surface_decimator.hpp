@@ -1,0 +1,88 @@
+// The stepping decimator for planar and surface meshes: owns the candidate queue, the
+// criteria (global and per region), statistics and undo history. step() processes one
+// candidate; run() steps to the end or the target.
+#pragma once
+
+#include "criteria.hpp"
+#include "decimate_options.hpp"
+#include "decimate_stats.hpp"
+#include "step_record.hpp"
+#include "surface_removal.hpp"
+
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <queue>
+#include <vector>
+
+namespace decimo {
+
+class SurfaceDecimator {
+public:
+    // Throws std::invalid_argument on inconsistent options (unknown criterion...).
+    SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& options);
+
+    // Processes one candidate: Removed, Rejected, or Finished when nothing is left or the
+    // target is reached. record may be null (batch runs).
+    Outcome step(StepRecord* record = nullptr);
+
+    // Plans the removal of v and fills record without changing anything (GUI preview).
+    Reason preview(int v, StepRecord& record);
+
+    // Steps until finished; progress(removed, target_removals) is called now and then.
+    void run(const std::function<void(long long, long long)>& progress = {});
+
+    bool undo(); // the last removal; false if none
+    bool redo();
+    size_t history_size() const { return history_.size(); }
+    size_t redo_size() const { return redo_.size(); }
+
+    bool finished() const { return finished_; }
+    long long vertex_count() const { return alive_; }
+    long long target_vertices() const { return target_; }
+    const DecimateStats& stats();
+    const SurfaceMesh& mesh() const { return m_; }
+
+private:
+    Criterion* criterion_for(int v);
+    bool candidate(int v) const;
+    bool next_candidate(int& v);
+    void requeue_neighbours();
+    void push_priority(int v);
+
+    SurfaceMesh& m_;
+    DecimateOptions opt_;
+    RemovalOptions removal_;
+    std::vector<std::unique_ptr<Criterion>> criteria_; // [0] global, then one per region
+    std::vector<int16_t> region_of_;                    // -1: global; -2: frozen
+    SurfaceRemover remover_;
+    DecimateStats stats_;
+    long long alive_ = 0, target_ = 0;
+    bool finished_ = false;
+    uint64_t step_count_ = 0;
+
+    // Queue and shuffle orders: passes over a deque; rejected vertices wait for a change.
+    std::deque<int> current_;
+    std::vector<int> waiting_;
+    std::vector<char> dirty_, waiting_flag_;
+    long long removed_in_pass_ = 0;
+    // Priority order: lazy min-heap keyed by criterion value, versioned per vertex.
+    struct Entry {
+        double value;
+        int v;
+        uint32_t version;
+        bool operator>(const Entry& o) const {
+            return value > o.value || (value == o.value && v > o.v);
+        }
+    };
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+    std::vector<uint32_t> version_;
+    Star scratch_star_;
+
+    std::vector<RemovalUndo> history_, redo_;
+    std::chrono::steady_clock::time_point started_, block_start_;
+    double busy_seconds_ = 0;
+};
+
+} // namespace decimo

@@ -1,0 +1,228 @@
+#include "surface_removal.hpp"
+
+#include "polygon_fallback.hpp"
+
+#include <cmath>
+
+namespace decimo {
+
+namespace {
+
+double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+} // namespace
+
+Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
+                            const RemovalOptions& opt, Criterion* criterion, StepRecord* record) {
+    path_ = RemovalPath::None;
+    classification_.failure = ClassifyFailure::None;
+    classification_.phase1.clear();
+    classification_.phase2.clear();
+    classification_.valid.clear();
+    local_.clear();
+    planned_.clear();
+    if (record) {
+        record->clear();
+        record->candidate = v.idx();
+        const Vec3& p = m.mesh.point(v);
+        record->candidate_position = {p[0], p[1], p[2]};
+    }
+    auto finish = [&](Reason r) {
+        if (record) {
+            fill_record(m, *record);
+            record->outcome = r == Reason::None ? Outcome::Removed : Outcome::Rejected;
+            record->reason = r;
+        }
+        return r;
+    };
+
+    if (m.mesh.status(v).deleted()) return finish(Reason::Frozen);
+    if (!m.frozen.empty() && m.frozen[v.idx()]) return finish(Reason::Frozen);
+    StarStatus st = gather_star(m, v, star_);
+    if (st == StarStatus::NonManifold) return finish(Reason::NonManifold);
+    if (st == StarStatus::Degenerate) return finish(Reason::ProjectionDegenerate);
+    const int d = static_cast<int>(star_.loop.size());
+
+    if (star_.boundary) {
+        // Boundary decimation: distance to the edge through the two boundary neighbours.
+        if (opt.boundary_tolerance < 0) return finish(Reason::Boundary);
+        const Vec3& p = m.mesh.point(star_.loop.front());
+        const Vec3& q = m.mesh.point(star_.loop.back());
+        double d2 = point_triangle_distance2(m.mesh.point(v), p, q, q);
+        if (std::sqrt(d2) > opt.boundary_tolerance) return finish(Reason::Boundary);
+        // Only convex (or straight) boundary corners: the chord must cut into the star.
+        if (orient2d(star_.loop2d.back(), star_.loop2d.front(), star_.v2d) > 0)
+            return finish(Reason::Boundary);
+    } else if (criterion && !criterion->accepts(m, star_)) {
+        return finish(Reason::Criterion);
+    }
+
+    // Local unconstrained Delaunay tessellation of the projected loop.
+    ids_.resize(d);
+    for (int i = 0; i < d; ++i) ids_[i] = star_.loop[i].idx();
+    loop_keys_.clear();
+    for (int i = 0; i < d; ++i) {
+        int e[2] = {i, (i + 1) % d};
+        loop_keys_.push_back(face_key(e, 2)); // for boundary vertices the last is the chord
+    }
+    bool have_dt = dt_.build(star_.loop2d, ids_, Delaunay2D::Locate::Scan);
+    if (have_dt) {
+        dt_.finite_triangles(local_);
+        flat_.clear();
+        for (auto& t : local_) flat_.insert(flat_.end(), t.begin(), t.end());
+        classifier_.classify(3, flat_, loop_keys_, classification_);
+    } else {
+        classification_.failure = ClassifyFailure::LoopFaceMissing;
+    }
+
+    Reason reason = Reason::None;
+    if (have_dt && classification_.ok()) {
+        chosen_.clear();
+        for (int s : classification_.valid) chosen_.push_back(local_[s]);
+        path_ = RemovalPath::Delaunay;
+        reason = check(m);
+    } else {
+        reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
+    }
+    if (reason != Reason::None && opt.fallback) {
+        // Beyond the thesis: a simple projected loop can always be triangulated.
+        if (triangulate_polygon(star_.loop2d, ids_, chosen_)) {
+            path_ = RemovalPath::Fallback;
+            reason = check(m);
+        }
+    }
+    if (reason != Reason::None) {
+        path_ = RemovalPath::None;
+        planned_.clear();
+        return finish(reason);
+    }
+    if (criterion && !star_.boundary && !criterion->accepts_result(m, star_, planned_)) {
+        planned_.clear();
+        return finish(Reason::OriginalDistance);
+    }
+    return finish(Reason::None);
+}
+
+Reason SurfaceRemover::check(const SurfaceMesh& m) {
+    const int d = static_cast<int>(star_.loop.size());
+    planned_.clear();
+    if (static_cast<int>(chosen_.size()) != d - 2) return Reason::CountMismatch;
+    double new_area = 0;
+    for (const auto& t : chosen_) {
+        const Vec2 &a = star_.loop2d[t[0]], &b = star_.loop2d[t[1]], &c = star_.loop2d[t[2]];
+        if (orient2d(a, b, c) <= 0) return Reason::Flipped;
+        new_area += area2(a, b, c);
+        if (m.kind == MeshKind::Surface) {
+            // The 3D triangle must face the same way as the average plane.
+            const Vec3& pa = m.mesh.point(star_.loop[t[0]]);
+            Vec3 n = OpenMesh::cross(m.mesh.point(star_.loop[t[1]]) - pa,
+                                     m.mesh.point(star_.loop[t[2]]) - pa);
+            if (!(OpenMesh::dot(n, star_.normal) > 0)) return Reason::Flipped;
+        }
+        // A new edge between non-consecutive loop vertices must not exist already,
+        // or OpenMesh would have to make it non-manifold.
+        for (int e = 0; e < 3; ++e) {
+            int i = t[e], j = t[(e + 1) % 3];
+            bool loop_edge = (j == (i + 1) % d) || (i == (j + 1) % d);
+            if (star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1)))
+                loop_edge = false; // the closing chord is new
+            if (!loop_edge && m.mesh.find_halfedge(star_.loop[i], star_.loop[j]).is_valid())
+                return Reason::EdgeExists;
+        }
+    }
+    if (!star_.boundary) {
+        // The hole's area is conserved: the new triangles tile the same polygon.
+        double old_area = 0;
+        for (int i = 0; i < d; ++i)
+            old_area += area2(star_.v2d, star_.loop2d[i], star_.loop2d[(i + 1) % d]);
+        if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area))
+            return Reason::MeasureChanged;
+    }
+    for (const auto& t : chosen_)
+        planned_.push_back({star_.loop[t[0]].idx(), star_.loop[t[1]].idx(),
+                            star_.loop[t[2]].idx()});
+    return Reason::None;
+}
+
+void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* undo) {
+    TriMesh& mesh = m.mesh;
+    if (undo) {
+        undo->vertex = star_.v.idx();
+        undo->old_faces.clear();
+        const int d = static_cast<int>(star_.loop.size());
+        for (int i = 0; i + 1 < d || (!star_.boundary && i < d); ++i)
+            undo->old_faces.push_back(
+                {star_.v.idx(), star_.loop[i].idx(), star_.loop[(i + 1) % d].idx()});
+    }
+    mesh.delete_vertex(star_.v, false);
+    fresh_.clear();
+    for (const auto& t : planned_) {
+        fvh_ = {TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]),
+                TriMesh::VertexHandle(t[2])};
+        fresh_.push_back(mesh.add_face(fvh_));
+    }
+    if (criterion) criterion->removed(m, star_, fresh_);
+    if (undo) undo->new_faces = fresh_;
+}
+
+void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
+    const int d = static_cast<int>(star_.loop.size());
+    r.loop.clear();
+    r.loop_positions.clear();
+    for (auto h : star_.loop) {
+        r.loop.push_back(h.idx());
+        const Vec3& p = m.mesh.point(h);
+        r.loop_positions.push_back({p[0], p[1], p[2]});
+    }
+    r.loop_projected = star_.loop2d;
+    r.candidate_projected = star_.v2d;
+    r.plane_origin = {star_.centroid[0], star_.centroid[1], star_.centroid[2]};
+    r.plane_x = {star_.axis_x[0], star_.axis_x[1], star_.axis_x[2]};
+    r.plane_y = {star_.axis_y[0], star_.axis_y[1], star_.axis_y[2]};
+    r.plane_normal = {star_.normal[0], star_.normal[1], star_.normal[2]};
+    r.vertices_per_simplex = 3;
+    r.local_simplices.clear();
+    r.circles.clear();
+    for (const auto& t : local_) {
+        r.local_simplices.insert(r.local_simplices.end(), t.begin(), t.end());
+        const Vec2 &a = star_.loop2d[t[0]], &b = star_.loop2d[t[1]], &c = star_.loop2d[t[2]];
+        // Circumcentre relative to a, for accuracy.
+        double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+        double den = 2 * (bx * cy - by * cx);
+        Circle circle;
+        if (den != 0) {
+            double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+            double ux = (cy * b2 - by * c2) / den, uy = (bx * c2 - cx * b2) / den;
+            circle.centre = {a.x + ux, a.y + uy};
+            circle.radius = std::sqrt(ux * ux + uy * uy);
+        }
+        for (int i = 0; i < d && !circle.holds_vertex; ++i)
+            if (i != t[0] && i != t[1] && i != t[2] && incircle(a, b, c, star_.loop2d[i]) > 0)
+                circle.holds_vertex = true;
+        r.circles.push_back(circle);
+    }
+    r.loop_faces = loop_keys_;
+    r.classification = classification_;
+    r.classify_failure = classification_.failure;
+    r.inserted.clear();
+    if (!planned_.empty())
+        for (const auto& t : chosen_) r.inserted.insert(r.inserted.end(), t.begin(), t.end());
+    r.path = path_;
+}
+
+void undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
+    TriMesh& mesh = m.mesh;
+    for (auto f : undo.new_faces) mesh.delete_face(f, false);
+    TriMesh::VertexHandle v(undo.vertex);
+    mesh.status(v).set_deleted(false);
+    mesh.set_halfedge_handle(v, TriMesh::HalfedgeHandle());
+    std::vector<TriMesh::VertexHandle> f(3);
+    for (const auto& t : undo.old_faces) {
+        for (int i = 0; i < 3; ++i) f[i] = TriMesh::VertexHandle(t[i]);
+        mesh.add_face(f);
+    }
+}
+
+} // namespace decimo

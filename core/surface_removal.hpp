@@ -1,0 +1,68 @@
+// Removal of one vertex from a planar or surface triangle mesh (chapters 3 and 5): gather
+// the star, project the loop, tessellate it with the local Delaunay, classify, fall back
+// to the constrained hole triangulation if allowed, check, and only then change the mesh.
+#pragma once
+
+#include "classify.hpp"
+#include "criteria.hpp"
+#include "delaunay_2d.hpp"
+#include "star.hpp"
+#include "step_record.hpp"
+
+#include <array>
+#include <vector>
+
+namespace decimo {
+
+struct RemovalOptions {
+    bool fallback = true;            // constrained fallback when the thesis path fails
+    double boundary_tolerance = -1;  // absolute; < 0 keeps every boundary vertex
+};
+
+// Enough to put a removed vertex back exactly.
+struct RemovalUndo {
+    int vertex = -1;
+    std::vector<std::array<int, 3>> old_faces; // global ids, original orientation
+    std::vector<TriMesh::FaceHandle> new_faces;
+};
+
+class SurfaceRemover {
+public:
+    // Plans the removal of v without touching the mesh. Reason::None means it can go;
+    // the plan stays until the next call. record (may be null) receives the drawing data.
+    Reason plan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
+                Criterion* criterion, StepRecord* record);
+
+    // Applies the last successful plan. Fills undo if given.
+    void apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* undo);
+
+    RemovalPath path() const { return path_; }
+    ClassifyFailure classify_failure() const { return classification_.failure; }
+    const Star& star() const { return star_; }
+    size_t local_triangle_count() const { return local_.size(); }
+    const std::vector<std::array<int, 3>>& planned() const { return planned_; }
+
+private:
+    Reason check(const SurfaceMesh& m);
+    void fill_record(const SurfaceMesh& m, StepRecord& r) const;
+
+    Star star_;
+    Delaunay2D dt_;
+    Classifier classifier_;
+    Classification classification_;
+    std::vector<int64_t> ids_;
+    std::vector<std::array<int, 3>> local_;   // local Delaunay triangles, loop-local
+    std::vector<int> flat_;                   // same, flattened for the classifier
+    std::vector<uint64_t> loop_keys_;
+    std::vector<std::array<int, 3>> chosen_;  // loop-local triangles to insert
+    std::vector<std::array<int, 3>> planned_; // global ids
+    std::vector<TriMesh::VertexHandle> fvh_;
+    std::vector<TriMesh::FaceHandle> fresh_;
+    RemovalPath path_ = RemovalPath::None;
+};
+
+// Puts a removed vertex back: deletes the faces the removal created and re-adds the old
+// star. Exact, because positions never change.
+void undo_removal(SurfaceMesh& m, const RemovalUndo& undo);
+
+} // namespace decimo
