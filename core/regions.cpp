@@ -40,7 +40,9 @@ Vec3d vec3(const nlohmann::json& j, const std::string& path, const char* what) {
 
 } // namespace
 
-std::vector<Region> parse_regions(const std::string& text, const std::string& path) {
+namespace {
+
+std::vector<Region> parse_regions_unchecked(const std::string& text, const std::string& path) {
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text);
@@ -94,6 +96,17 @@ std::vector<Region> parse_regions(const std::string& text, const std::string& pa
         out.push_back(std::move(g));
     }
     return out;
+}
+
+} // namespace
+
+std::vector<Region> parse_regions(const std::string& text, const std::string& path) {
+    try {
+        return parse_regions_unchecked(text, path);
+    } catch (const nlohmann::json::exception& e) {
+        // Wrong types inside an otherwise valid document (a number where a box goes).
+        throw InputError(path, std::string("malformed regions: ") + e.what());
+    }
 }
 
 std::vector<Region> load_regions(const std::string& path) {

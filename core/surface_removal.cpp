@@ -130,6 +130,15 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
                 loop_edge = false; // the closing chord is new
             if (!loop_edge && m.mesh.find_halfedge(star_.loop[i], star_.loop[j]).is_valid())
                 return Reason::EdgeExists;
+            if (loop_edge) {
+                // The face across this loop edge must not be the new triangle reversed
+                // (a degree-3 vertex on a tetrahedron-like part of a closed surface).
+                auto h = m.mesh.find_halfedge(star_.loop[j], star_.loop[i]);
+                if (h.is_valid() && !m.mesh.is_boundary(h)) {
+                    auto far = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
+                    if (far == star_.loop[t[(e + 2) % 3]]) return Reason::EdgeExists;
+                }
+            }
         }
     }
     if (!star_.boundary) {
@@ -164,7 +173,7 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* un
         fresh_.push_back(mesh.add_face(fvh_));
     }
     if (criterion) criterion->removed(m, star_, fresh_);
-    if (undo) undo->new_faces = fresh_;
+    if (undo) undo->new_faces = planned_;
 }
 
 void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
@@ -214,7 +223,10 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
 
 void undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
     TriMesh& mesh = m.mesh;
-    for (auto f : undo.new_faces) mesh.delete_face(f, false);
+    for (const auto& t : undo.new_faces) {
+        auto h = mesh.find_halfedge(TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]));
+        if (h.is_valid() && mesh.face_handle(h).is_valid()) mesh.delete_face(mesh.face_handle(h), false);
+    }
     TriMesh::VertexHandle v(undo.vertex);
     mesh.status(v).set_deleted(false);
     mesh.set_halfedge_handle(v, TriMesh::HalfedgeHandle());

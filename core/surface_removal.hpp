@@ -23,7 +23,7 @@ struct RemovalOptions {
 struct RemovalUndo {
     int vertex = -1;
     std::vector<std::array<int, 3>> old_faces; // global ids, original orientation
-    std::vector<TriMesh::FaceHandle> new_faces;
+    std::vector<std::array<int, 3>> new_faces; // by vertices: face handles change on undo
 };
 
 class SurfaceRemover {

@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(decimo_test_meshes STATIC test_meshes.cpp)
+target_link_libraries(decimo_test_meshes PUBLIC decimo_core)
+target_include_directories(decimo_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(decimo_tests
+  test_predicates.cpp
+  test_classify.cpp
+  test_planar_decimation.cpp
+  test_surface_decimation.cpp
+  test_io.cpp
+)
+target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
+target_link_libraries(decimo_tests PRIVATE decimo_test_meshes GTest::gtest_main)
+gtest_discover_tests(decimo_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end: the CLI contract, bad input, exit codes, atomic writes.
+add_test(NAME cli.end_to_end COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_end.sh $<TARGET_FILE:decimo>
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:decimo>
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+
+if(DECIMO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,55 @@
+#!/bin/sh
+# The CLI contract of DESIGN.md section 4, end to end: generate, decimate with --stats,
+# check against the reference, exit codes, the input never overwritten.
+set -eu
+DECIMO=$1
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$DECIMO" generate disk 3000 "$W/disk.off" --seed 3
+"$DECIMO" generate square 500 "$W/square.ply" --seed 4
+"$DECIMO" info "$W/disk.off" | grep -q "kind: planar" || fail "info kind"
+
+"$DECIMO" decimate "$W/disk.off" "$W/out.off" --stats "$W/stats.json" --quiet
+for key in kind vertices_initial vertices_final boundary_vertices interior_vertices_initial removed \
+           removed_pct_initial removed_pct_interior elements_initial elements_final rejected passes \
+           max_incident_initial seconds removals_per_second; do
+  grep -q "\"$key\"" "$W/stats.json" || fail "stats key $key missing"
+done
+grep -q '"removed_pct_interior": 100.0' "$W/stats.json" || fail "pathological did not remove all interior"
+"$DECIMO" check "$W/out.off" --reference "$W/disk.off" --delaunay > /dev/null || fail "check of result"
+
+# check fails (exit 1) on a mesh with a different boundary
+"$DECIMO" decimate "$W/square.ply" "$W/sq.obj" --target-ratio 0.5 --order shuffle --seed 9 --quiet
+set +e
+"$DECIMO" check "$W/sq.obj" --reference "$W/disk.off" > /dev/null; rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "check against a wrong reference exited $rc"
+
+# the input is never overwritten unless asked
+cp "$W/disk.off" "$W/keep.off"
+set +e
+"$DECIMO" decimate "$W/keep.off" "$W/keep.off" --quiet 2> "$W/err"; rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "overwriting the input exited $rc"
+cmp -s "$W/keep.off" "$W/disk.off" || fail "input modified"
+
+# bad usage is exit 2
+set +e
+"$DECIMO" decimate "$W/disk.off" "$W/x.off" --order nonsense 2> /dev/null; rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "bad option exited $rc"
+[ ! -e "$W/x.off" ] || fail "output written on bad usage"
+
+# regions: a frozen sphere keeps its vertices
+cat > "$W/regions.json" <<'JSON'
+{"regions": [{"name": "core", "sphere": {"center": [0, 0, 0], "radius": 0.3}, "frozen": true}]}
+JSON
+"$DECIMO" decimate "$W/disk.off" "$W/reg.off" --regions "$W/regions.json" --stats "$W/rs.json" --quiet
+"$DECIMO" check "$W/reg.off" --reference "$W/disk.off" --delaunay > /dev/null || fail "regions result invalid"
+inside=$(awk 'NR>2 && NF==3 && ($1*$1+$2*$2) <= 0.09 {n++} END {print n+0}' "$W/disk.off")
+kept=$(awk 'NR>2 && NF==3 && ($1*$1+$2*$2) <= 0.09 {n++} END {print n+0}' "$W/reg.off")
+[ "$inside" -gt 0 ] && [ "$inside" -eq "$kept" ] || fail "frozen region lost vertices ($inside -> $kept)"
+for sub in decimate check generate info; do "$DECIMO" $sub --help > /dev/null || fail "--help $sub"; done
+echo "cli end-to-end ok"

@@ -1,0 +1,111 @@
+#include "input_error.hpp"
+#include "regions.hpp"
+#include "surface_io.hpp"
+#include "test_meshes.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace decimo;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string temp_path(const std::string& name) {
+    return (fs::temp_directory_path() / ("decimo_test_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+} // namespace
+
+TEST(IO, RoundTripEveryFormatKeepsVerticesAndFaces) {
+    SurfaceMesh m = build_surface(decimo::testing::make_torus(12, 8), "torus");
+    for (const char* ext : {"off", "obj", "ply", "stl"}) {
+        std::string p = temp_path(std::string("rt.") + ext);
+        save_surface(m, p);
+        SurfaceMesh r = load_surface(p);
+        EXPECT_EQ(r.mesh.n_vertices(), m.mesh.n_vertices()) << ext;
+        EXPECT_EQ(r.mesh.n_faces(), m.mesh.n_faces()) << ext;
+        if (std::string(ext) != "stl") { // STL is float; the rest are exact
+            for (auto v : m.mesh.vertices()) EXPECT_EQ(r.mesh.point(v), m.mesh.point(v));
+        }
+        fs::remove(p);
+    }
+}
+
+TEST(IO, MergesCoincidentVerticesAndDropsRepeatedIndices) {
+    std::string p = temp_path("dup.off");
+    std::ofstream(p) << "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n3 0 1 2\n3 3 4 2\n3 0 0 1\n";
+    SurfaceMesh m = load_surface(p);
+    EXPECT_EQ(m.mesh.n_vertices(), 4u);
+    EXPECT_EQ(m.mesh.n_faces(), 2u);
+    EXPECT_EQ(m.notes.size(), 2u);
+    fs::remove(p);
+}
+
+TEST(IO, PointSetIsTriangulated) {
+    std::string p = temp_path("pts.off");
+    std::ofstream(p) << "OFF\n4 0 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+    SurfaceMesh m = load_surface(p);
+    EXPECT_EQ(m.mesh.n_faces(), 2u);
+    fs::remove(p);
+}
+
+TEST(IO, PlyScalarProperty) {
+    std::string p = temp_path("s.ply");
+    std::ofstream(p) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                        "property float z\nproperty float quality\nelement face 1\n"
+                        "property list uchar int vertex_indices\nend_header\n0 0 0 0.5\n1 0 0 1.5\n0 1 0 2.5\n3 0 1 2\n";
+    SurfaceMesh m = load_surface(p, "quality");
+    ASSERT_EQ(m.scalar.size(), 3u);
+    EXPECT_DOUBLE_EQ(m.scalar[2], 2.5);
+    fs::remove(p);
+}
+
+TEST(IO, BadInputThrowsNamingTheFile) {
+    struct Case {
+        const char* name;
+        const char* text;
+    } cases[] = {
+        {"empty.off", ""},
+        {"trunc.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"},
+        {"counts.off", "OFF\n99999999 1 0\n0 0 0\n"},
+        {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"},
+        {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"},
+        {"inf.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n"},
+        {"garbage.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nend_header\n\x01\x02"},
+        {"unknown.xyz", "1 2 3\n"},
+        {"garbage.stl", "\x7f\x45\x4c\x46 not an stl"},
+    };
+    for (const auto& c : cases) {
+        std::string p = temp_path(c.name);
+        std::ofstream(p, std::ios::binary) << c.text;
+        try {
+            load_surface(p);
+            ADD_FAILURE() << c.name << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), p);
+            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+        }
+        fs::remove(p);
+    }
+}
+
+TEST(IO, RegionsRoundTripThroughJson) {
+    std::string text = R"({"regions": [
+        {"name": "lid", "box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "criterion": "plane", "tolerance": 0.002},
+        {"sphere": {"center": [0, 0, 0], "radius": 0.5}, "frozen": true},
+        {"vertices": [5, 3, 9], "criterion": "original", "tolerance": 0.001}]})";
+    auto r = parse_regions(text, "r.json");
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_TRUE(r[1].frozen);
+    EXPECT_TRUE(r[2].contains(9, {}));
+    EXPECT_FALSE(r[2].contains(4, {}));
+    auto again = parse_regions(regions_to_json(r), "again.json");
+    ASSERT_EQ(again.size(), 3u);
+    EXPECT_EQ(again[0].name, "lid");
+    EXPECT_EQ(*again[0].tolerance, 0.002);
+    EXPECT_THROW(parse_regions("{\"regions\": [{\"box\": 3}]}", "bad.json"), InputError);
+    EXPECT_THROW(parse_regions("not json", "bad.json"), InputError);
+}

@@ -1,0 +1,18 @@
+// Surfaces the tests (and the benchmark) generate: sphere, torus, an open wavy sheet and
+// a bracket-like voxel part with holes and sharp edges.
+#pragma once
+
+#include "raw_mesh.hpp"
+
+#include <array>
+
+namespace decimo::testing {
+
+RawMesh make_sphere(int subdivisions);            // icosphere, genus 0, closed
+RawMesh make_torus(int nu, int nv);               // genus 1, closed
+RawMesh make_sheet(int nx, int ny, double wave);  // one boundary loop
+// A plate of voxels with square through-holes: genus = holes, sharp edges, flat faces.
+// res subdivides every voxel face so flat regions hold removable vertices.
+RawMesh make_bracket(int holes, int res);
+
+} // namespace decimo::testing

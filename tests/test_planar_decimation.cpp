@@ -1,0 +1,172 @@
+// Property tests on random Delaunay disks, a grid and the Figure 3.12 mesh.
+#include "generate.hpp"
+#include "mesh_check.hpp"
+#include "surface_decimator.hpp"
+#include "surface_io.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace decimo;
+
+namespace {
+
+SurfaceMesh from_points(const std::vector<Vec3d>& pts) {
+    RawMesh raw;
+    raw.points = pts;
+    return build_surface(raw, "generated");
+}
+
+double area(const SurfaceMesh& m) { return check_surface(m).area; }
+
+} // namespace
+
+TEST(PlanarDecimation, Disk2kStaysDelaunayAfterEveryRemoval) {
+    SurfaceMesh m = from_points(generate_disk(2000, 11));
+    ASSERT_EQ(count_non_delaunay_edges(m), 0);
+    const double a0 = area(m);
+    const auto boundary0 = boundary_edge_set(m);
+    SurfaceDecimator dec(m, {});
+    const long long interior = dec.stats().interior_vertices_initial;
+    long long removed = 0;
+    StepRecord rec;
+    while (dec.step(&rec) != Outcome::Finished) {
+        if (rec.outcome != Outcome::Removed) continue;
+        ++removed;
+        EXPECT_EQ(rec.path, RemovalPath::Delaunay);
+        if (removed % 7 == 0 || removed < 50) { // every removal is slow in debug; sample densely
+            ASSERT_EQ(count_non_delaunay_edges(m), 0) << "after removal " << removed;
+            ASSERT_NEAR(area(m), a0, 1e-12 * a0);
+        }
+    }
+    EXPECT_EQ(removed, interior);
+    EXPECT_EQ(count_non_delaunay_edges(m), 0);
+    EXPECT_TRUE(check_surface(m).valid);
+    EXPECT_EQ(boundary_edge_set(m), boundary0);
+}
+
+TEST(PlanarDecimation, Disk20kPathologicalRemovesAllInterior) {
+    SurfaceMesh m = from_points(generate_disk(20000, 5));
+    const double a0 = area(m);
+    const auto boundary0 = boundary_edge_set(m);
+    SurfaceDecimator dec(m, {});
+    dec.run();
+    const auto& st = dec.stats();
+    EXPECT_EQ(st.removed, st.interior_vertices_initial);
+    EXPECT_EQ(st.rejected[static_cast<int>(Reason::Classification)], 0);
+    EXPECT_EQ(count_non_delaunay_edges(m), 0);
+    EXPECT_NEAR(area(m), a0, 1e-10 * a0);
+    EXPECT_EQ(boundary_edge_set(m), boundary0);
+    EXPECT_TRUE(check_surface(m).valid);
+}
+
+TEST(PlanarDecimation, IntegerGridCocircularEverywhere) {
+    SurfaceMesh m = from_points(generate_grid(40, 30));
+    ASSERT_EQ(count_non_delaunay_edges(m), 0);
+    const auto boundary0 = boundary_edge_set(m);
+    SurfaceDecimator dec(m, {});
+    dec.run();
+    const auto& st = dec.stats();
+    EXPECT_GE(st.removed, st.interior_vertices_initial * 999 / 1000);
+    EXPECT_TRUE(check_surface(m).valid);
+    EXPECT_EQ(count_non_delaunay_edges(m), 0);
+    EXPECT_EQ(boundary_edge_set(m), boundary0);
+}
+
+TEST(PlanarDecimation, Figure312RobustMesh) {
+    SurfaceMesh m = from_points(generate_disk(2000, 1, 500));
+    SurfaceDecimator dec(m, {});
+    dec.run();
+    const auto& st = dec.stats();
+    EXPECT_GE(st.removed, st.interior_vertices_initial * 999 / 1000);
+    EXPECT_TRUE(check_surface(m).valid);
+    EXPECT_EQ(count_non_delaunay_edges(m), 0);
+}
+
+TEST(PlanarDecimation, ShuffleAndTargetStopExactly) {
+    SurfaceMesh m = from_points(generate_disk(3000, 3));
+    DecimateOptions o;
+    o.order = Order::Shuffle;
+    o.seed = 42;
+    o.target_vertices = 1000;
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    EXPECT_EQ(dec.vertex_count(), 1000);
+    EXPECT_EQ(count_non_delaunay_edges(m), 0);
+}
+
+TEST(PlanarDecimation, NonDelaunayInputNeedsTheFallback) {
+    // Flip edges of a Delaunay mesh to make it non-Delaunay, then decimate with and
+    // without the fallback: the fallback must remove strictly more and stay valid.
+    auto make = [] {
+        SurfaceMesh m = from_points(generate_disk(1500, 9));
+        int flips = 0;
+        for (auto e : m.mesh.edges()) {
+            if (flips > 300) break;
+            if (e.idx() % 3 == 0 && m.mesh.is_flip_ok(e)) {
+                auto h = m.mesh.halfedge_handle(e, 0);
+                auto p = [&](TriMesh::VertexHandle v) {
+                    auto q = m.mesh.point(v);
+                    return Vec2{q[0], q[1]};
+                };
+                auto a = m.mesh.from_vertex_handle(h), b = m.mesh.to_vertex_handle(h);
+                auto c = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
+                auto d = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(m.mesh.opposite_halfedge_handle(h)));
+                // only flip convex quads, so the mesh stays a valid triangulation
+                if (orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0) {
+                    m.mesh.flip(e);
+                    ++flips;
+                }
+            }
+        }
+        return m;
+    };
+    SurfaceMesh a = make(), b = make();
+    ASSERT_GT(count_non_delaunay_edges(a), 0);
+    const double a0 = area(a);
+    DecimateOptions thesis;
+    thesis.fallback = false;
+    SurfaceDecimator da(a, thesis);
+    da.run();
+    SurfaceDecimator db(b, {});
+    db.run();
+    EXPECT_TRUE(check_surface(a).valid);
+    EXPECT_TRUE(check_surface(b).valid);
+    EXPECT_NEAR(area(a), a0, 1e-10 * a0);
+    EXPECT_NEAR(area(b), a0, 1e-10 * a0);
+    EXPECT_EQ(da.stats().paths[static_cast<int>(RemovalPath::Fallback)], 0);
+    EXPECT_GE(db.stats().removed, da.stats().removed);
+    EXPECT_EQ(db.stats().removed, db.stats().interior_vertices_initial);
+}
+
+TEST(PlanarDecimation, UndoRestoresTheMeshExactly) {
+    SurfaceMesh m = from_points(generate_disk(500, 4));
+    std::vector<Vec3d> p0;
+    std::vector<int> f0;
+    compact_surface(m, p0, f0);
+    DecimateOptions o;
+    o.keep_history = true;
+    SurfaceDecimator dec(m, o);
+    for (int i = 0; i < 100; ++i) dec.step();
+    size_t done = dec.history_size();
+    ASSERT_GT(done, 50u);
+    while (dec.undo()) {
+    }
+    std::vector<Vec3d> p1;
+    std::vector<int> f1;
+    compact_surface(m, p1, f1);
+    ASSERT_EQ(p0.size(), p1.size());
+    // Same set of triangles (as sorted vertex triples, orientation-preserving rotation).
+    auto canon = [](std::vector<int> f) {
+        std::vector<std::array<int, 3>> t;
+        for (size_t i = 0; i < f.size(); i += 3) {
+            std::array<int, 3> a{f[i], f[i + 1], f[i + 2]};
+            std::rotate(a.begin(), std::min_element(a.begin(), a.end()), a.end());
+            t.push_back(a);
+        }
+        std::sort(t.begin(), t.end());
+        return t;
+    };
+    EXPECT_EQ(canon(f0), canon(f1));
+    EXPECT_TRUE(dec.redo());
+    EXPECT_EQ(dec.vertex_count(), static_cast<long long>(p0.size()) - 1);
+}

@@ -1,0 +1,183 @@
+// Surfaces: genus, boundary loops and manifoldness survive; `original` keeps the input
+// within tolerance (measured); regions freeze what they cover.
+#include "criteria.hpp"
+#include "mesh_check.hpp"
+#include "surface_decimator.hpp"
+#include "surface_io.hpp"
+#include "test_meshes.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace decimo;
+using namespace decimo::testing;
+
+namespace {
+
+struct Topology {
+    int components, loops, genus;
+    bool operator==(const Topology&) const = default;
+};
+Topology topology(const SurfaceMesh& m) {
+    Topology t{};
+    topology_summary(m, t.components, t.loops, t.genus);
+    return t;
+}
+
+double diagonal(const RawMesh& r) {
+    Vec3d lo = r.points[0], hi = r.points[0];
+    for (auto& p : r.points) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    return std::sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) + (hi.z - lo.z) * (hi.z - lo.z));
+}
+
+// Largest distance from an input vertex to the decimated surface (brute force).
+double max_distance_to(const RawMesh& original, const SurfaceMesh& m) {
+    std::vector<Vec3d> p;
+    std::vector<int> f;
+    compact_surface(m, p, f);
+    double worst = 0;
+    for (const auto& q : original.points) {
+        double best = INFINITY;
+        for (size_t i = 0; i < f.size(); i += 3) {
+            auto v = [&](int k) { return Vec3(p[f[i + k]].x, p[f[i + k]].y, p[f[i + k]].z); };
+            best = std::min(best, point_triangle_distance2(Vec3(q.x, q.y, q.z), v(0), v(1), v(2)));
+        }
+        worst = std::max(worst, std::sqrt(best));
+    }
+    return worst;
+}
+
+void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long* removed = nullptr) {
+    SurfaceMesh m = build_surface(raw, "generated");
+    ASSERT_EQ(m.kind, MeshKind::Surface);
+    Topology t0 = topology(m);
+    auto b0 = boundary_edge_set(m);
+    SurfaceDecimator dec(m, opt);
+    dec.run();
+    CheckReport r = check_surface(m);
+    EXPECT_TRUE(r.valid) << (r.problems.empty() ? "" : r.problems[0]);
+    EXPECT_EQ(topology(m), t0);
+    EXPECT_EQ(boundary_edge_set(m), b0);
+    EXPECT_GT(dec.stats().removed, 0);
+    if (removed) *removed = dec.stats().removed;
+}
+
+} // namespace
+
+TEST(SurfaceDecimation, SpherePlaneCriterion) {
+    DecimateOptions o;
+    o.tolerance = 0.01;
+    expect_preserved(make_sphere(4), o);
+}
+
+TEST(SurfaceDecimation, SpherePathologicalKeepsGenusZero) {
+    DecimateOptions o;
+    o.criterion = "pathological";
+    long long removed = 0;
+    expect_preserved(make_sphere(3), o, &removed);
+    EXPECT_GT(removed, 500); // of 642
+}
+
+TEST(SurfaceDecimation, TorusKeepsGenusOne) {
+    DecimateOptions o;
+    o.criterion = "pathological";
+    expect_preserved(make_torus(48, 24), o);
+}
+
+TEST(SurfaceDecimation, OpenSheetKeepsItsBoundary) {
+    DecimateOptions o;
+    o.tolerance = 0.002;
+    expect_preserved(make_sheet(60, 50, 0.2), o);
+}
+
+TEST(SurfaceDecimation, BracketKeepsHolesAndSharpEdges) {
+    RawMesh raw = make_bracket(2, 4);
+    SurfaceMesh m = build_surface(raw, "bracket");
+    EXPECT_EQ(topology(m).genus, 2);
+    DecimateOptions o;
+    o.tolerance = 1e-9; // flat regions only
+    long long removed = 0;
+    expect_preserved(raw, o, &removed);
+    EXPECT_GT(removed, static_cast<long long>(raw.points.size()) / 2);
+    // Sharp edges survive: the result is exactly as far from the input as before (zero).
+    SurfaceMesh m2 = build_surface(raw, "bracket");
+    SurfaceDecimator dec(m2, o);
+    dec.run();
+    EXPECT_LT(max_distance_to(raw, m2), 1e-9);
+}
+
+TEST(SurfaceDecimation, OriginalCriterionBoundsDistanceToInput) {
+    RawMesh raw = make_sheet(50, 50, 0.3);
+    const double tol = 0.004, diag = diagonal(raw);
+    for (const char* crit : {"original", "plane"}) {
+        SurfaceMesh m = build_surface(raw, "sheet");
+        DecimateOptions o;
+        o.criterion = crit;
+        o.tolerance = tol;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        double d = max_distance_to(raw, m);
+        if (std::string(crit) == "original") {
+            EXPECT_LE(d, tol * diag * (1 + 1e-9)) << "original drifted to " << d / diag;
+            EXPECT_GT(dec.stats().removed, 500);
+        } else {
+            // The thesis's criterion on the current surface drifts past the tolerance.
+            EXPECT_GT(d, tol * diag) << "plane criterion unexpectedly stayed within tolerance";
+        }
+    }
+}
+
+TEST(SurfaceDecimation, PriorityToTargetRatio) {
+    SurfaceMesh m = build_surface(make_sphere(4), "sphere");
+    DecimateOptions o;
+    o.criterion = "original";
+    o.order = Order::Priority;
+    o.target_ratio = 0.15;
+    SurfaceDecimator dec(m, o);
+    const long long n0 = dec.vertex_count();
+    dec.run();
+    EXPECT_EQ(dec.vertex_count(), std::llround(0.15 * n0));
+    EXPECT_TRUE(check_surface(m).valid);
+}
+
+TEST(SurfaceDecimation, FrozenRegionSurvives) {
+    RawMesh raw = make_sheet(40, 40, 0.0 + 0.05);
+    SurfaceMesh m = build_surface(raw, "sheet");
+    Region box;
+    box.shape = Region::Shape::Box;
+    box.lo = {0.2, 0.2, -1};
+    box.hi = {0.6, 0.6, 1};
+    box.frozen = true;
+    DecimateOptions o;
+    o.criterion = "pathological";
+    o.regions = {box};
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    long long inside = 0;
+    for (size_t i = 0; i < raw.points.size(); ++i) {
+        if (!box.contains(static_cast<int>(i), raw.points[i])) continue;
+        ++inside;
+        EXPECT_FALSE(m.mesh.status(TriMesh::VertexHandle(static_cast<int>(i))).deleted());
+    }
+    EXPECT_GT(inside, 50);
+    EXPECT_GT(dec.stats().removed, 500);
+}
+
+TEST(SurfaceDecimation, BoundaryDecimationRemovesStraightBoundaryVertices) {
+    RawMesh raw = make_sheet(30, 30, 0.0);
+    // Planar sheet: straight boundary sides; corners must stay.
+    SurfaceMesh m = build_surface(raw, "sheet");
+    DecimateOptions o;
+    o.boundary_tolerance = 1e-9;
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    EXPECT_TRUE(check_surface(m).valid);
+    long long boundary = 0;
+    for (auto v : m.mesh.vertices())
+        if (!m.mesh.status(v).deleted() && m.mesh.is_boundary(v)) ++boundary;
+    EXPECT_EQ(boundary, 4); // only the corners
+    EXPECT_NEAR(check_surface(m).area, 1.0, 1e-12);
+}
