@@ -130,9 +130,10 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
                 loop_edge = false; // the closing chord is new
             if (!loop_edge && m.mesh.find_halfedge(star_.loop[i], star_.loop[j]).is_valid())
                 return Reason::EdgeExists;
-            if (loop_edge) {
+            if (loop_edge && d == 3) {
                 // The face across this loop edge must not be the new triangle reversed
                 // (a degree-3 vertex on a tetrahedron-like part of a closed surface).
+                // For d > 3 every new triangle has a diagonal, checked above.
                 auto h = m.mesh.find_halfedge(star_.loop[j], star_.loop[i]);
                 if (h.is_valid() && !m.mesh.is_boundary(h)) {
                     auto far = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
@@ -165,15 +166,83 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* un
             undo->old_faces.push_back(
                 {star_.v.idx(), star_.loop[i].idx(), star_.loop[(i + 1) % d].idx()});
     }
-    mesh.delete_vertex(star_.v, false);
     fresh_.clear();
-    for (const auto& t : planned_) {
-        fvh_ = {TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]),
-                TriMesh::VertexHandle(t[2])};
-        fresh_.push_back(mesh.add_face(fvh_));
+    if (star_.boundary) {
+        // Rare (boundary decimation): the simple path through OpenMesh.
+        mesh.delete_vertex(star_.v, false);
+        for (const auto& t : planned_) {
+            fvh_ = {TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]),
+                    TriMesh::VertexHandle(t[2])};
+            fresh_.push_back(mesh.add_face(fvh_));
+        }
+    } else {
+        rewire_interior(mesh);
     }
     if (criterion) criterion->removed(m, star_, fresh_);
     if (undo) undo->new_faces = planned_;
+}
+
+// Replaces the star of an interior vertex in place. A degree-d star has d faces and d
+// spoke edges; the hole needs d-2 faces and d-3 diagonals. So the first d-2 faces and
+// d-3 spokes are reused with new connectivity, and 2 faces, 3 edges and the vertex are
+// marked deleted. The loop halfedges keep their identity. This avoids OpenMesh's
+// delete_vertex + add_face, which dominated the profile (allocation and searches).
+void SurfaceRemover::rewire_interior(TriMesh& mesh) {
+    const int d = static_cast<int>(star_.loop.size());
+    spokes_.resize(d);
+    loop_he_.resize(d);
+    {
+        // Outgoing spokes v -> loop[i], in loop order (gather_star started at halfedge(v)).
+        TriMesh::HalfedgeHandle h = mesh.halfedge_handle(star_.v);
+        for (int i = 0; i < d; ++i) {
+            spokes_[i] = h;
+            loop_he_[i] = mesh.next_halfedge_handle(h);
+            h = mesh.ccw_rotated_halfedge_handle(h);
+        }
+    }
+    // Loop vertices whose outgoing halfedge is a spoke get their loop halfedge instead.
+    // (Such a vertex is interior: a boundary vertex's outgoing halfedge is on the boundary.)
+    for (int i = 0; i < d; ++i) {
+        TriMesh::VertexHandle a = star_.loop[i];
+        if (mesh.halfedge_handle(a) == mesh.opposite_halfedge_handle(spokes_[i]))
+            mesh.set_halfedge_handle(a, loop_he_[i]);
+    }
+    // Diagonals reuse spoke edges 0 .. d-4.
+    diagonals_.clear();
+    auto halfedge_for = [&](int i, int j) {
+        if (j == (i + 1) % d) return loop_he_[i];
+        for (const auto& dg : diagonals_) {
+            if (dg.i == i && dg.j == j) return dg.h;
+            if (dg.i == j && dg.j == i) return mesh.opposite_halfedge_handle(dg.h);
+        }
+        auto e = mesh.edge_handle(spokes_[diagonals_.size()]);
+        TriMesh::HalfedgeHandle h = mesh.halfedge_handle(e, 0);
+        mesh.set_vertex_handle(h, star_.loop[j]);
+        mesh.set_vertex_handle(mesh.opposite_halfedge_handle(h), star_.loop[i]);
+        diagonals_.push_back({i, j, h});
+        return h;
+    };
+    for (size_t k = 0; k < chosen_.size(); ++k) {
+        const auto& t = chosen_[k];
+        TriMesh::FaceHandle f = star_.faces[k];
+        TriMesh::HalfedgeHandle h[3];
+        for (int e = 0; e < 3; ++e) h[e] = halfedge_for(t[e], t[(e + 1) % 3]);
+        for (int e = 0; e < 3; ++e) {
+            mesh.set_next_halfedge_handle(h[e], h[(e + 1) % 3]);
+            mesh.set_face_handle(h[e], f);
+        }
+        mesh.set_halfedge_handle(f, h[0]);
+        fresh_.push_back(f);
+    }
+    for (int k = d - 2; k < d; ++k) mesh.status(star_.faces[k]).set_deleted(true);
+    for (int k = d - 3; k < d; ++k) {
+        auto e = mesh.edge_handle(spokes_[k]);
+        mesh.status(e).set_deleted(true);
+        mesh.status(mesh.halfedge_handle(e, 0)).set_deleted(true);
+        mesh.status(mesh.halfedge_handle(e, 1)).set_deleted(true);
+    }
+    mesh.status(star_.v).set_deleted(true);
+    mesh.set_halfedge_handle(star_.v, TriMesh::HalfedgeHandle());
 }
 
 void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {

@@ -45,6 +45,7 @@ public:
 private:
     Reason check(const SurfaceMesh& m);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
+    void rewire_interior(TriMesh& mesh);
 
     Star star_;
     Delaunay2D dt_;
@@ -58,6 +59,12 @@ private:
     std::vector<std::array<int, 3>> planned_; // global ids
     std::vector<TriMesh::VertexHandle> fvh_;
     std::vector<TriMesh::FaceHandle> fresh_;
+    std::vector<TriMesh::HalfedgeHandle> spokes_, loop_he_;
+    struct Diagonal {
+        int i, j;
+        TriMesh::HalfedgeHandle h; // loop[i] -> loop[j]
+    };
+    std::vector<Diagonal> diagonals_;
     RemovalPath path_ = RemovalPath::None;
 };
 
