@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DECIMO_BUILD_TESTS "Build the test suite" ON)
 option(DECIMO_BUILD_BENCH "Build the benchmarks" ON)
+option(DECIMO_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
 
 # Our own code is -Wall -Wextra clean; third-party headers come in as SYSTEM.
 set(DECIMO_WARNINGS -Wall -Wextra)
@@ -21,8 +22,16 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 
+if(DECIMO_FUZZ)
+  # The core must be instrumented too, or the fuzzer sees no coverage.
+  add_compile_options(-fsanitize=fuzzer-no-link,address)
+  add_link_options(-fsanitize=address)
+endif()
 add_subdirectory(core)
 add_subdirectory(app)
+if(DECIMO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(DECIMO_BUILD_TESTS)
   enable_testing()

@@ -49,8 +49,8 @@ void Classifier::classify(int vps, std::span<const int> simplices,
     const int count = static_cast<int>(simplices.size()) / vps;
     const int fps = vps; // an n-simplex has n+1 faces, one opposite each vertex
     out.failure = ClassifyFailure::None;
-    out.phase1.assign(count, Stack::Interior);
-    out.phase2.assign(count, Stack::Interior);
+    out.phase1.resize(count);
+    out.phase2.resize(count);
     out.valid.clear();
 
     // Step 1: the loop faces, sorted for lookup.

@@ -174,7 +174,9 @@ void SurfaceDecimator::requeue_neighbours() {
 
 Outcome SurfaceDecimator::step(StepRecord* record) {
     if (finished_) return Outcome::Finished;
-    auto t0 = std::chrono::steady_clock::now();
+    // run() times the whole loop; single steps (the GUI) time themselves.
+    const bool timed = !in_run_;
+    auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     int v = -1;
     if (alive_ <= target_ || !next_candidate(v)) {
         finished_ = true;
@@ -223,7 +225,8 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         }
         out = Outcome::Rejected;
     }
-    busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (timed)
+        busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }
 
@@ -235,9 +238,13 @@ Reason SurfaceDecimator::preview(int v, StepRecord& record) {
 void SurfaceDecimator::run(const std::function<void(long long, long long)>& progress) {
     long long goal = std::max<long long>(0, alive_ - target_);
     long long tick = 0;
+    in_run_ = true;
+    auto t0 = std::chrono::steady_clock::now();
     while (step(nullptr) != Outcome::Finished) {
         if (progress && ++tick % 4096 == 0) progress(stats_.removed, goal);
     }
+    busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    in_run_ = false;
     if (progress) progress(stats_.removed, goal);
 }
 

@@ -83,6 +83,7 @@ private:
     std::vector<RemovalUndo> history_, redo_;
     std::chrono::steady_clock::time_point started_, block_start_;
     double busy_seconds_ = 0;
+    bool in_run_ = false;
 };
 
 } // namespace decimo

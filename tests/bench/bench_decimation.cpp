@@ -1,0 +1,122 @@
+// Decimation benchmark: prints tables like the thesis's Figures 7.2/7.3 (removals per
+// second per block of 500) and 7.8-7.10 (local tessellation size), plus peak RSS per
+// input vertex. Each case runs in a forked child so its peak RSS is its own.
+// With CGAL (optional, detected at configure time) it times Delaunay_triangulation_2::remove
+// on the same points in the same run and prints the ratio.
+#include "generate.hpp"
+#include "mesh_check.hpp"
+#include "surface_decimator.hpp"
+#include "surface_io.hpp"
+#include "test_meshes.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifdef DECIMO_HAVE_CGAL
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#endif
+
+using namespace decimo;
+
+namespace {
+
+double peak_rss_mb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024.0;
+}
+
+template <class F> void in_child(F f) {
+    std::fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) {
+        f();
+        std::fflush(stdout);
+        _exit(0);
+    }
+    int st = 0;
+    waitpid(pid, &st, 0);
+}
+
+void planar_case(int n) {
+    in_child([n] {
+        std::vector<Vec3d> pts = generate_disk(n, 2);
+        RawMesh raw;
+        raw.points = pts;
+        SurfaceMesh m = build_surface(raw, "disk");
+        double rss0 = peak_rss_mb();
+        SurfaceDecimator dec(m, {});
+        dec.run();
+        const DecimateStats& s = dec.stats();
+        std::vector<double> b = s.block_rates;
+        std::sort(b.begin(), b.end());
+        auto q = [&](double f) { return b.empty() ? 0.0 : b[static_cast<size_t>(f * (b.size() - 1))]; };
+        std::printf("| disk %7d | %8lld | %7.3f | %9.0f | %9.0f | %9.0f | %9.0f | %5.2f | %6.1f | %6.1f |",
+                    n, s.removed, s.seconds, s.removals_per_second(), q(0.0), q(0.5), q(1.0),
+                    s.attempts ? double(s.local_simplices_total) / s.attempts : 0.0, peak_rss_mb(),
+                    peak_rss_mb() * 1024 * 1024 / n);
+        (void)rss0;
+#ifdef DECIMO_HAVE_CGAL
+        using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+        using DT = CGAL::Delaunay_triangulation_2<K>;
+        DT dt;
+        std::vector<DT::Vertex_handle> vh;
+        vh.reserve(pts.size());
+        for (const auto& p : pts) vh.push_back(dt.insert(K::Point_2(p.x, p.y)));
+        std::vector<DT::Vertex_handle> interior;
+        for (auto v : vh) {
+            bool hull = false;
+            auto c = dt.incident_vertices(v), done = c;
+            do {
+                if (dt.is_infinite(c)) hull = true;
+            } while (++c != done);
+            if (!hull) interior.push_back(v);
+        }
+        auto t0 = std::chrono::steady_clock::now();
+        for (auto v : interior) dt.remove(v);
+        double cg = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf(" CGAL %zu in %.3f s, decimo/CGAL speed %.2fx\n", interior.size(), cg, cg / s.seconds);
+#else
+        std::printf(" (CGAL not installed)\n");
+#endif
+    });
+}
+
+void surface_case() {
+    in_child([] {
+        RawMesh raw = testing::make_torus(250, 200); // 100,000 triangles
+        SurfaceMesh m = build_surface(raw, "torus");
+        DecimateOptions o;
+        o.criterion = "original";
+        o.order = Order::Priority;
+        o.target_ratio = 0.15;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        const DecimateStats& s = dec.stats();
+        std::printf("| torus %zu tris -> 15%% (original, priority) | %lld removed | %.3f s | %.0f /s | peak RSS %.1f MB, %.0f B/vertex |\n",
+                    raw.face_count(), s.removed, s.seconds, s.removals_per_second(), peak_rss_mb(),
+                    peak_rss_mb() * 1024 * 1024 / raw.points.size());
+        std::printf("  vtkDecimatePro reference (DESIGN/issue): 0.38 s for a 97k-triangle mesh; ratio %.2fx\n",
+                    0.38 / s.seconds);
+    });
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+    std::printf("Planar pathological decimation of random disks (thesis Figures 7.2/7.3, 7.8-7.10)\n");
+    std::printf("| case         | removed  | seconds | removals/s | block min | block med | block max | mean local tris | peak MB | B/vertex |\n");
+    std::printf("|--------------|----------|---------|-----------|-----------|-----------|-----------|------|--------|--------|\n");
+    for (int n : quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000}) planar_case(n);
+    std::printf("\nSurface decimation\n");
+    surface_case();
+    return 0;
+}
