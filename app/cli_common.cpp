@@ -6,7 +6,9 @@
 
 namespace decimo::cli {
 
-void error_line(const std::string& message) { std::fprintf(stderr, "decimo: %s\n", message.c_str()); }
+void error_line(const std::string& message) {
+    std::fprintf(stderr, "decimo: %s\n", message.c_str());
+}
 
 Progress::Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
 
@@ -18,7 +20,8 @@ void Progress::update(long long done, long long total) {
     last_ = pct;
     char bar[41];
     int fill = pct * 40 / 100;
-    for (int i = 0; i < 40; ++i) bar[i] = i < fill ? '#' : '.';
+    for (int i = 0; i < 40; ++i)
+        bar[i] = i < fill ? '#' : '.';
     bar[40] = 0;
     std::fprintf(stderr, "\r[%s] %3d%% %lld/%lld", bar, pct, done, total);
     std::fflush(stderr);

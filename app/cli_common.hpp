@@ -12,12 +12,12 @@ void error_line(const std::string& message);
 
 // A progress bar on stderr, drawn only when stderr is a terminal and not --quiet.
 class Progress {
-public:
+  public:
     explicit Progress(bool quiet);
     void update(long long done, long long total);
     void finish();
 
-private:
+  private:
     bool enabled_;
     int last_ = -1;
 };

@@ -25,23 +25,27 @@ int run_check(const CheckArgs& a) {
         if (m.kind == MeshKind::Planar) {
             CheckReport rr = check_surface(ref);
             if (std::fabs(rr.area - r.area) > 1e-9 * std::fabs(rr.area))
-                problems.push_back("area " + std::to_string(r.area) + " differs from the reference's " +
-                                   std::to_string(rr.area));
+                problems.push_back("area " + std::to_string(r.area) +
+                                   " differs from the reference's " + std::to_string(rr.area));
         }
         int c0, b0, g0, c1, b1, g1;
         topology_summary(ref, c0, b0, g0);
         topology_summary(m, c1, b1, g1);
-        if (c0 != c1 || b0 != b1 || g0 != g1) problems.push_back("topology (components, boundary loops, genus) differs");
+        if (c0 != c1 || b0 != b1 || g0 != g1)
+            problems.push_back("topology (components, boundary loops, genus) differs");
     }
     if (a.delaunay) {
-        if (m.kind != MeshKind::Planar) problems.push_back("--delaunay needs a planar mesh");
+        if (m.kind != MeshKind::Planar)
+            problems.push_back("--delaunay needs a planar mesh");
         else if (long long bad = count_non_delaunay_edges(m))
             problems.push_back(std::to_string(bad) + " edges are not locally Delaunay");
     }
     if (!a.quiet) {
-        std::printf("%s: %s, %zu vertices, %zu faces, %d components, %d boundary loops, genus %d\n", a.in.c_str(),
-                    to_string(m.kind), m.mesh.n_vertices(), m.mesh.n_faces(), r.components, r.boundary_loops, r.genus);
-        for (const auto& p : problems) std::printf("  problem: %s\n", p.c_str());
+        std::printf("%s: %s, %zu vertices, %zu faces, %d components, %d boundary loops, genus %d\n",
+                    a.in.c_str(), to_string(m.kind), m.mesh.n_vertices(), m.mesh.n_faces(),
+                    r.components, r.boundary_loops, r.genus);
+        for (const auto& p : problems)
+            std::printf("  problem: %s\n", p.c_str());
         std::printf("%s\n", problems.empty() ? "valid" : "INVALID");
     }
     return problems.empty() ? kOk : kFailed;
@@ -54,7 +58,8 @@ std::function<int()> add_check(CLI::App& app) {
     CLI::App* c = app.add_subcommand("check", "Verify that a mesh is a valid tessellation");
     c->add_option("IN", a->in, "Mesh to check")->required();
     c->add_option("--reference", a->reference, "Original mesh: same boundary, area and topology");
-    c->add_flag("--delaunay", a->delaunay, "Also require every edge to be locally Delaunay (planar)");
+    c->add_flag("--delaunay", a->delaunay,
+                "Also require every edge to be locally Delaunay (planar)");
     c->add_flag("--quiet", a->quiet, "Exit code only");
     return [a] { return run_check(*a); };
 }

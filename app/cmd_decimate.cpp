@@ -28,14 +28,17 @@ int run_decimate(const DecimateArgs& a) {
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
     SurfaceMesh mesh = load_surface(a.in, a.scalar_property);
     if (!a.quiet)
-        for (const auto& n : mesh.notes) std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
+        for (const auto& n : mesh.notes)
+            std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
     DecimateOptions opt;
     opt.criterion = a.criterion;
     opt.tolerance = a.tolerance;
     opt.boundary_tolerance = a.boundary_tolerance;
     opt.target_vertices = a.target_vertices;
     opt.target_ratio = a.target_ratio;
-    opt.order = a.order == "shuffle" ? Order::Shuffle : a.order == "priority" ? Order::Priority : Order::Queue;
+    opt.order = a.order == "shuffle"    ? Order::Shuffle
+                : a.order == "priority" ? Order::Priority
+                                        : Order::Queue;
     opt.seed = a.seed;
     opt.fallback = !a.no_fallback;
     opt.allow_element_increase = a.allow_increase;
@@ -59,9 +62,12 @@ int run_decimate(const DecimateArgs& a) {
     save_surface(mesh, a.out);
     if (!a.stats.empty()) write_atomically(a.stats, st.to_json());
     if (!a.quiet)
-        std::fprintf(stderr, "decimo: %lld -> %lld vertices (%lld removed, %.1f%% of interior) in %.3f s\n",
+        std::fprintf(stderr,
+                     "decimo: %lld -> %lld vertices (%lld removed, %.1f%% of interior) in %.3f s\n",
                      st.vertices_initial, st.vertices_final, st.removed,
-                     st.interior_vertices_initial ? 100.0 * st.removed_interior / st.interior_vertices_initial : 0.0,
+                     st.interior_vertices_initial
+                         ? 100.0 * st.removed_interior / st.interior_vertices_initial
+                         : 0.0,
                      st.seconds);
     return kOk;
 }
@@ -70,29 +76,35 @@ int run_decimate(const DecimateArgs& a) {
 
 std::function<int()> add_decimate(CLI::App& app) {
     auto a = std::make_shared<DecimateArgs>();
-    CLI::App* c = app.add_subcommand("decimate", "Remove vertices from a mesh and write the result");
-    c->add_option("IN", a->in, "Input mesh (off, obj, ply, stl; a point set is triangulated)")->required();
+    CLI::App* c =
+        app.add_subcommand("decimate", "Remove vertices from a mesh and write the result");
+    c->add_option("IN", a->in, "Input mesh (off, obj, ply, stl; a point set is triangulated)")
+        ->required();
     c->add_option("OUT", a->out, "Output mesh (off, obj, ply, stl)")->required();
     c->add_option("--criterion", a->criterion, "pathological | plane | original | scalar")
         ->check(CLI::IsMember({"pathological", "plane", "original", "scalar"}));
     c->add_option("--tolerance", a->tolerance, "Tolerance, fraction of the bounding-box diagonal")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--boundary-tolerance", a->boundary_tolerance,
-                  "Remove boundary vertices within this distance of their boundary edge (fraction of diagonal)")
+                  "Remove boundary vertices within this distance of their boundary edge (fraction "
+                  "of diagonal)")
         ->check(CLI::NonNegativeNumber);
     auto tv = c->add_option("--target-vertices", a->target_vertices, "Stop at this many vertices")
                   ->check(CLI::NonNegativeNumber);
-    c->add_option("--target-ratio", a->target_ratio, "Stop at this fraction of the initial vertices")
+    c->add_option("--target-ratio", a->target_ratio,
+                  "Stop at this fraction of the initial vertices")
         ->check(CLI::Range(0.0, 1.0))
         ->excludes(tv);
     c->add_option("--order", a->order, "queue | shuffle | priority")
         ->check(CLI::IsMember({"queue", "shuffle", "priority"}));
     c->add_option("--seed", a->seed, "Seed for --order shuffle");
     c->add_option("--regions", a->regions, "Regions JSON (see README)");
-    c->add_flag("--allow-element-increase", a->allow_increase, "Volumes: accept removals that add tets");
+    c->add_flag("--allow-element-increase", a->allow_increase,
+                "Volumes: accept removals that add tets");
     c->add_flag("--no-fallback", a->no_fallback, "Reproduce the thesis: no constrained fallback");
     c->add_option("--stats", a->stats, "Write run statistics as JSON");
-    c->add_option("--scalar-property", a->scalar_property, "PLY vertex property for --criterion scalar");
+    c->add_option("--scalar-property", a->scalar_property,
+                  "PLY vertex property for --criterion scalar");
     c->add_option("--scalar-threshold", a->scalar_threshold, "Vertices with field <= this may go");
     c->add_flag("--overwrite-input", a->overwrite, "Allow OUT to be the input file");
     c->add_flag("--quiet", a->quiet, "No progress bar or summary");

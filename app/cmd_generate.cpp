@@ -16,9 +16,12 @@ struct GenerateArgs {
 
 int run_generate(const GenerateArgs& a) {
     std::vector<Vec3d> pts;
-    if (a.shape == "disk") pts = generate_disk(a.n, a.seed, a.dense_circle);
-    else if (a.shape == "square") pts = generate_square(a.n, a.seed);
-    else throw InputError(a.out, "shape '" + a.shape + "' needs volume support, not in this build");
+    if (a.shape == "disk")
+        pts = generate_disk(a.n, a.seed, a.dense_circle);
+    else if (a.shape == "square")
+        pts = generate_square(a.n, a.seed);
+    else
+        throw InputError(a.out, "shape '" + a.shape + "' needs volume support, not in this build");
     RawMesh raw;
     raw.points = pts;
     SurfaceMesh m = build_surface(raw, a.out);
@@ -30,13 +33,16 @@ int run_generate(const GenerateArgs& a) {
 
 std::function<int()> add_generate(CLI::App& app) {
     auto a = std::make_shared<GenerateArgs>();
-    CLI::App* c = app.add_subcommand("generate", "Make the thesis's test meshes (Delaunay triangulated)");
-    c->add_option("SHAPE", a->shape, "disk | square | cube | ball")->required()
+    CLI::App* c =
+        app.add_subcommand("generate", "Make the thesis's test meshes (Delaunay triangulated)");
+    c->add_option("SHAPE", a->shape, "disk | square | cube | ball")
+        ->required()
         ->check(CLI::IsMember({"disk", "square", "cube", "ball"}));
     c->add_option("N", a->n, "Number of points")->required()->check(CLI::Range(3, 100000000));
     c->add_option("OUT", a->out, "Output mesh")->required();
     c->add_option("--seed", a->seed, "Random seed");
-    c->add_option("--dense-circle", a->dense_circle, "Points on an interior circle (Figure 3.12: 500 of 2000)")
+    c->add_option("--dense-circle", a->dense_circle,
+                  "Points on an interior circle (Figure 3.12: 500 of 2000)")
         ->check(CLI::NonNegativeNumber);
     return [a] { return run_generate(*a); };
 }

@@ -16,18 +16,22 @@ int run_info(const std::string& in) {
         if (t.is_boundary(v)) ++boundary;
         if (m.frozen[v.idx()]) ++frozen;
         int k = 0;
-        for (auto f : t.vf_range(v)) (void)f, ++k;
+        for (auto f : t.vf_range(v))
+            (void)f, ++k;
         max_incident = std::max(max_incident, k);
     }
     int comps, loops, genus;
     topology_summary(m, comps, loops, genus);
-    std::printf("file: %s\nkind: %s\nvertices: %zu\nboundary_vertices: %lld\ninterior_vertices: %lld\n"
-                "faces: %zu\nfrozen_vertices: %lld\nmax_incident: %d\ncomponents: %d\nboundary_loops: %d\ngenus: %d\n",
-                in.c_str(), to_string(m.kind), t.n_vertices(), boundary,
-                static_cast<long long>(t.n_vertices()) - boundary, t.n_faces(), frozen, max_incident, comps, loops,
-                genus);
+    std::printf(
+        "file: %s\nkind: %s\nvertices: %zu\nboundary_vertices: %lld\ninterior_vertices: %lld\n"
+        "faces: %zu\nfrozen_vertices: %lld\nmax_incident: %d\ncomponents: %d\nboundary_loops: "
+        "%d\ngenus: %d\n",
+        in.c_str(), to_string(m.kind), t.n_vertices(), boundary,
+        static_cast<long long>(t.n_vertices()) - boundary, t.n_faces(), frozen, max_incident, comps,
+        loops, genus);
     if (!m.scalar_name.empty()) std::printf("scalar: %s\n", m.scalar_name.c_str());
-    for (const auto& n : m.notes) std::printf("note: %s\n", n.c_str());
+    for (const auto& n : m.notes)
+        std::printf("note: %s\n", n.c_str());
     return kOk;
 }
 

@@ -6,12 +6,18 @@ namespace decimo {
 
 const char* to_string(ClassifyFailure f) {
     switch (f) {
-    case ClassifyFailure::None: return "none";
-    case ClassifyFailure::LoopFaceMissing: return "loop_face_missing";
-    case ClassifyFailure::NoSeed: return "no_valid_seed";
-    case ClassifyFailure::LoopFaceUncovered: return "loop_face_uncovered";
-    case ClassifyFailure::LoopFaceCoveredTwice: return "loop_face_covered_twice";
-    case ClassifyFailure::InteriorFacesOpen: return "interior_faces_open";
+    case ClassifyFailure::None:
+        return "none";
+    case ClassifyFailure::LoopFaceMissing:
+        return "loop_face_missing";
+    case ClassifyFailure::NoSeed:
+        return "no_valid_seed";
+    case ClassifyFailure::LoopFaceUncovered:
+        return "loop_face_uncovered";
+    case ClassifyFailure::LoopFaceCoveredTwice:
+        return "loop_face_covered_twice";
+    case ClassifyFailure::InteriorFacesOpen:
+        return "interior_faces_open";
     }
     return "unknown";
 }
@@ -21,11 +27,13 @@ uint64_t face_key(const int* verts, int count) {
     int s[4] = {0, 0, 0, 0};
     for (int i = 0; i < count && i < 4; ++i) {
         int x = verts[i], j = i;
-        for (; j > 0 && s[j - 1] > x; --j) s[j] = s[j - 1];
+        for (; j > 0 && s[j - 1] > x; --j)
+            s[j] = s[j - 1];
         s[j] = x;
     }
     uint64_t key = 0;
-    for (int i = 0; i < count; ++i) key = (key << 21) | static_cast<uint64_t>(s[i]);
+    for (int i = 0; i < count; ++i)
+        key = (key << 21) | static_cast<uint64_t>(s[i]);
     return key;
 }
 

@@ -18,11 +18,11 @@ enum class Stack : uint8_t { Valid, Interior, Exterior };
 
 enum class ClassifyFailure : uint8_t {
     None,
-    LoopFaceMissing,    // step 4: a loop face is not in the local tessellation
-    NoSeed,             // nothing on the Valid stack after Phase 1 (Figure 3.10)
-    LoopFaceUncovered,  // Phase 2 converged without reaching some loop face
+    LoopFaceMissing,   // step 4: a loop face is not in the local tessellation
+    NoSeed,            // nothing on the Valid stack after Phase 1 (Figure 3.10)
+    LoopFaceUncovered, // Phase 2 converged without reaching some loop face
     LoopFaceCoveredTwice,
-    InteriorFacesOpen,  // the valid interior face set is not empty at exit
+    InteriorFacesOpen, // the valid interior face set is not empty at exit
 };
 
 const char* to_string(ClassifyFailure f);
@@ -41,13 +41,13 @@ struct Classification {
 
 // Scratch buffers live in the object, so repeated calls do not allocate once warm.
 class Classifier {
-public:
+  public:
     // simplices: vertices_per_simplex indices each (3 for triangles, 4 for tetrahedra).
     // loop_faces: keys of the loop faces (face_key of vertices_per_simplex - 1 indices).
     void classify(int vertices_per_simplex, std::span<const int> simplices,
                   std::span<const uint64_t> loop_faces, Classification& out);
 
-private:
+  private:
     bool toggle_interior(uint64_t key); // returns true if the key was present (and removed)
     bool in_interior(uint64_t key) const;
 

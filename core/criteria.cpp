@@ -8,14 +8,14 @@ namespace decimo {
 namespace {
 
 class Pathological final : public Criterion {
-public:
+  public:
     std::string name() const override { return "pathological"; }
     double value(const SurfaceMesh&, const Star&) const override { return 0.0; }
     bool accepts(const SurfaceMesh&, const Star&) const override { return true; }
 };
 
 class PlaneDistance final : public Criterion {
-public:
+  public:
     explicit PlaneDistance(double tol) : tol_(tol) {}
     std::string name() const override { return "plane"; }
     double value(const SurfaceMesh&, const Star& s) const override { return s.plane_distance; }
@@ -23,12 +23,12 @@ public:
         return s.plane_distance <= tol_;
     }
 
-private:
+  private:
     double tol_;
 };
 
 class OriginalDistance final : public Criterion {
-public:
+  public:
     OriginalDistance(double tol, const SurfaceMesh& m)
         : tol2_(tol * tol), carried_(m.mesh.n_faces()) {}
     std::string name() const override { return "original"; }
@@ -49,10 +49,10 @@ public:
             const Vec3& p = m.mesh.point(TriMesh::VertexHandle(points_[i]));
             double best = kUnlimited;
             for (size_t t = 0; t < tris.size(); ++t) {
-                double d2 = point_triangle_distance2(
-                    p, m.mesh.point(TriMesh::VertexHandle(tris[t][0])),
-                    m.mesh.point(TriMesh::VertexHandle(tris[t][1])),
-                    m.mesh.point(TriMesh::VertexHandle(tris[t][2])));
+                double d2 =
+                    point_triangle_distance2(p, m.mesh.point(TriMesh::VertexHandle(tris[t][0])),
+                                             m.mesh.point(TriMesh::VertexHandle(tris[t][1])),
+                                             m.mesh.point(TriMesh::VertexHandle(tris[t][2])));
                 if (d2 < best) best = d2, owner_[i] = static_cast<int>(t);
             }
             if (best > tol2_) return false;
@@ -72,14 +72,14 @@ public:
             carried_[fresh[owner_[i]].idx()].push_back(points_[i]);
     }
 
-private:
+  private:
     double tol2_;
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
     std::vector<int> points_, owner_;
 };
 
 class ScalarField final : public Criterion {
-public:
+  public:
     ScalarField(double threshold, std::vector<double> field)
         : threshold_(threshold), field_(std::move(field)) {}
     std::string name() const override { return "scalar"; }
@@ -88,15 +88,19 @@ public:
         return field_[s.v.idx()] <= threshold_;
     }
 
-private:
+  private:
     double threshold_;
     std::vector<double> field_;
 };
 
 } // namespace
 
-std::unique_ptr<Criterion> make_pathological() { return std::make_unique<Pathological>(); }
-std::unique_ptr<Criterion> make_plane(double t) { return std::make_unique<PlaneDistance>(t); }
+std::unique_ptr<Criterion> make_pathological() {
+    return std::make_unique<Pathological>();
+}
+std::unique_ptr<Criterion> make_plane(double t) {
+    return std::make_unique<PlaneDistance>(t);
+}
 std::unique_ptr<Criterion> make_original(double t, const SurfaceMesh& m) {
     return std::make_unique<OriginalDistance>(t, m);
 }

@@ -18,7 +18,7 @@ namespace decimo {
 using NewTriangles = std::span<const std::array<int, 3>>;
 
 class Criterion {
-public:
+  public:
     virtual ~Criterion() = default;
     virtual std::string name() const = 0;
     virtual double value(const SurfaceMesh& m, const Star& s) const = 0;

@@ -13,11 +13,11 @@ namespace decimo {
 enum class Order { Queue, Shuffle, Priority };
 
 struct DecimateOptions {
-    std::string criterion;            // empty: pathological (planar), plane (surface)
-    double tolerance = NAN;           // fraction of the bounding-box diagonal; NaN: default
-    double boundary_tolerance = NAN;  // fraction of the diagonal; NaN: keep boundary
+    std::string criterion;           // empty: pathological (planar), plane (surface)
+    double tolerance = NAN;          // fraction of the bounding-box diagonal; NaN: default
+    double boundary_tolerance = NAN; // fraction of the diagonal; NaN: keep boundary
     long long target_vertices = -1;
-    double target_ratio = -1;         // fraction of the initial vertex count
+    double target_ratio = -1; // fraction of the initial vertex count
     Order order = Order::Queue;
     uint64_t seed = 1;
     std::vector<Region> regions;

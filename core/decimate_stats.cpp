@@ -26,7 +26,8 @@ std::string DecimateStats::to_json() const {
     j["seconds"] = seconds;
     j["removals_per_second"] = removals_per_second();
     nlohmann::json paths_j = nlohmann::json::object();
-    for (int p = 1; p < 4; ++p) paths_j[to_string(static_cast<RemovalPath>(p))] = paths[p];
+    for (int p = 1; p < 4; ++p)
+        paths_j[to_string(static_cast<RemovalPath>(p))] = paths[p];
     j["paths"] = paths_j;
     j["attempts"] = attempts;
     j["mean_local_simplices"] = attempts ? double(local_simplices_total) / attempts : 0.0;
@@ -39,7 +40,8 @@ std::string DecimateStats::to_json() const {
             elements_initial ? 100.0 * (elements_initial - elements_final) / elements_initial : 0.0;
         j["element_increase_rejections_per_pass"] = element_increase_per_pass;
         long long mx = 0;
-        for (long long v : element_increase_per_pass) mx = std::max(mx, v);
+        for (long long v : element_increase_per_pass)
+            mx = std::max(mx, v);
         j["max_element_increase_rejections_per_pass"] = mx;
     }
     return j.dump(2) + "\n";

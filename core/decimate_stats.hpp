@@ -22,7 +22,7 @@ struct DecimateStats {
     int max_incident_initial = 0;
     std::vector<long long> incident_histogram; // initial: count of vertices by incident elements
     double seconds = 0;
-    std::vector<double> block_rates; // removals per second for each block of 500 removals
+    std::vector<double> block_rates;     // removals per second for each block of 500 removals
     long long local_simplices_total = 0; // summed local tessellation sizes (mean = / attempts)
     // Volumes (Tables 6.1-6.3)
     std::vector<long long> element_increase_per_pass;

@@ -7,10 +7,16 @@ namespace decimo {
 
 namespace {
 
-int next3(int i) { return i == 2 ? 0 : i + 1; }
-int prev3(int i) { return i == 0 ? 2 : i - 1; }
+int next3(int i) {
+    return i == 2 ? 0 : i + 1;
+}
+int prev3(int i) {
+    return i == 0 ? 2 : i - 1;
+}
 
-bool same_point(const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }
+bool same_point(const Vec2& a, const Vec2& b) {
+    return a.x == b.x && a.y == b.y;
+}
 
 // Position of p along the segment a-b strictly between its ends (p known collinear).
 bool strictly_between(const Vec2& a, const Vec2& b, const Vec2& p) {
@@ -149,11 +155,11 @@ bool Delaunay2D::insert(int p, Locate locate) {
     return true;
 }
 
-bool Delaunay2D::build(std::span<const Vec2> points, std::span<const int64_t> ids,
-                       Locate locate) {
+bool Delaunay2D::build(std::span<const Vec2> points, std::span<const int64_t> ids, Locate locate) {
     thread_local std::vector<int> identity;
     identity.resize(points.size());
-    for (size_t i = 0; i < points.size(); ++i) identity[i] = static_cast<int>(i);
+    for (size_t i = 0; i < points.size(); ++i)
+        identity[i] = static_cast<int>(i);
     return build_in_order(points, ids, identity, locate);
 }
 
@@ -254,7 +260,8 @@ void hilbert_order(std::span<const Vec2> points, std::vector<int>& order) {
     }
     std::sort(keyed.begin(), keyed.end());
     order.resize(points.size());
-    for (size_t i = 0; i < points.size(); ++i) order[i] = keyed[i].second;
+    for (size_t i = 0; i < points.size(); ++i)
+        order[i] = keyed[i].second;
 }
 
 } // namespace decimo

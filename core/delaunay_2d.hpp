@@ -21,7 +21,7 @@
 namespace decimo {
 
 class Delaunay2D {
-public:
+  public:
     static constexpr int kInfinite = -1;
 
     struct Triangle {
@@ -46,7 +46,7 @@ public:
 
     const std::vector<Triangle>& raw_triangles() const { return tris_; }
 
-private:
+  private:
     bool insert(int p, Locate locate);
     bool conflicts(int t, int p) const;
     int locate_scan(int p) const;

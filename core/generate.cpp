@@ -11,11 +11,13 @@ namespace {
 
 std::vector<Vec3d> hilbert_sorted(const std::vector<Vec3d>& pts) {
     std::vector<Vec2> p2(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) p2[i] = {pts[i].x, pts[i].y};
+    for (size_t i = 0; i < pts.size(); ++i)
+        p2[i] = {pts[i].x, pts[i].y};
     std::vector<int> order;
     hilbert_order(p2, order);
     std::vector<Vec3d> out(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) out[i] = pts[order[i]];
+    for (size_t i = 0; i < pts.size(); ++i)
+        out[i] = pts[order[i]];
     return out;
 }
 
@@ -41,14 +43,16 @@ std::vector<Vec3d> generate_square(int n, uint64_t seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<Vec3d> pts = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-    while (static_cast<int>(pts.size()) < n) pts.push_back({u(rng), u(rng), 0.0});
+    while (static_cast<int>(pts.size()) < n)
+        pts.push_back({u(rng), u(rng), 0.0});
     return hilbert_sorted(pts);
 }
 
 std::vector<Vec3d> generate_grid(int nx, int ny) {
     std::vector<Vec3d> pts;
     for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) pts.push_back({double(i), double(j), 0.0});
+        for (int i = 0; i < nx; ++i)
+            pts.push_back({double(i), double(j), 0.0});
     return pts;
 }
 

@@ -8,13 +8,13 @@
 namespace decimo {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(const std::string& file, const std::string& problem)
         : std::runtime_error(file + ": " + problem), file_(file), problem_(problem) {}
     const std::string& file() const { return file_; }
     const std::string& problem() const { return problem_; }
 
-private:
+  private:
     std::string file_, problem_;
 };
 

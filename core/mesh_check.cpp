@@ -88,11 +88,13 @@ CheckReport check_surface(const SurfaceMesh& m) {
         if (mesh.status(f).deleted()) continue;
         std::array<int, 3> t;
         int k = 0;
-        for (auto v : mesh.fv_range(f)) t[k++] = v.idx();
+        for (auto v : mesh.fv_range(f))
+            t[k++] = v.idx();
         std::array<int, 3> s = t;
         std::sort(s.begin(), s.end());
-        if (!seen.insert(s).second) r.fail("duplicate face " + std::to_string(s[0]) + " " +
-                                           std::to_string(s[1]) + " " + std::to_string(s[2]));
+        if (!seen.insert(s).second)
+            r.fail("duplicate face " + std::to_string(s[0]) + " " + std::to_string(s[1]) + " " +
+                   std::to_string(s[2]));
         if (m.kind == MeshKind::Planar) {
             auto p = [&](int i) {
                 const Vec3& q = mesh.point(TriMesh::VertexHandle(i));

@@ -12,7 +12,7 @@ struct CheckReport {
     bool valid = true;
     std::vector<std::string> problems; // one line each
     long long non_delaunay_edges = 0;
-    double area = 0;            // planar: signed area (in the mesh's orientation)
+    double area = 0; // planar: signed area (in the mesh's orientation)
     long long boundary_edges = 0;
     int genus = 0, boundary_loops = 0, components = 0;
     void fail(std::string p) {

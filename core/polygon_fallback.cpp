@@ -6,7 +6,9 @@ namespace decimo {
 
 namespace {
 
-bool same(const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }
+bool same(const Vec2& a, const Vec2& b) {
+    return a.x == b.x && a.y == b.y;
+}
 
 // Closed segments a-b and c-d share a point.
 bool segments_touch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
@@ -64,7 +66,8 @@ bool triangulate_polygon(std::span<const Vec2> p, std::span<const int64_t> ids,
 
     // Ear clipping: O(n^2) tests per ear, fine for holes of a few dozen vertices.
     std::vector<int> ring(n);
-    for (int i = 0; i < n; ++i) ring[i] = i;
+    for (int i = 0; i < n; ++i)
+        ring[i] = i;
     while (ring.size() > 3) {
         const int m = static_cast<int>(ring.size());
         bool clipped = false;
@@ -91,9 +94,7 @@ bool triangulate_polygon(std::span<const Vec2> p, std::span<const int64_t> ids,
     out.push_back({ring[0], ring[1], ring[2]});
 
     // Lawson flips on interior edges (edges not on the polygon) until locally Delaunay.
-    auto is_polygon_edge = [n](int a, int b) {
-        return (b == (a + 1) % n) || (a == (b + 1) % n);
-    };
+    auto is_polygon_edge = [n](int a, int b) { return (b == (a + 1) % n) || (a == (b + 1) % n); };
     const int t = static_cast<int>(out.size());
     for (int round = 0; round < 4 * n * n; ++round) {
         bool flipped = false;

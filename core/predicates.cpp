@@ -18,8 +18,12 @@ constexpr double kInsphereBound = (16.0 + 224.0 * kEpsilon) * kEpsilon;
 // thread_local so several decimators may run in parallel threads.
 thread_local PredicateCounters counters;
 
-int sign_of(const mpq_class& v) { return sgn(v); }
-int sign_of(double v) { return (v > 0) - (v < 0); }
+int sign_of(const mpq_class& v) {
+    return sgn(v);
+}
+int sign_of(double v) {
+    return (v > 0) - (v < 0);
+}
 
 int orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
     ++counters.exact_orient2d;
@@ -51,8 +55,7 @@ int orient3d_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& 
     return sign_of(det);
 }
 
-int insphere_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d,
-                   const Vec3d& e) {
+int insphere_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e) {
     ++counters.exact_insphere;
     std::array<const Vec3d*, 4> p = {&a, &b, &c, &d};
     std::array<std::array<mpq_class, 4>, 4> m;
@@ -67,15 +70,17 @@ int insphere_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& 
                          m[r0][1] * (m[r1][0] * m[r2][2] - m[r1][2] * m[r2][0]) +
                          m[r0][2] * (m[r1][0] * m[r2][1] - m[r1][1] * m[r2][0]));
     };
-    mpq_class det = -m[0][3] * det3(1, 2, 3) + m[1][3] * det3(0, 2, 3) -
-                    m[2][3] * det3(0, 1, 3) + m[3][3] * det3(0, 1, 2);
+    mpq_class det = -m[0][3] * det3(1, 2, 3) + m[1][3] * det3(0, 2, 3) - m[2][3] * det3(0, 1, 3) +
+                    m[3][3] * det3(0, 1, 2);
     return sign_of(det);
 }
 
 } // namespace
 
 namespace exact {
-int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) { return orient2d_exact(a, b, c); }
+int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return orient2d_exact(a, b, c);
+}
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
     return incircle_exact(a, b, c, d);
 }
@@ -87,7 +92,9 @@ int insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, con
 }
 } // namespace exact
 
-PredicateCounters& predicate_counters() { return counters; }
+PredicateCounters& predicate_counters() {
+    return counters;
+}
 
 int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
     double detleft = (a.x - c.x) * (b.y - c.y);
@@ -155,13 +162,17 @@ int insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, con
     auto fa = [](double v) { return std::fabs(v); };
     double permanent =
         ((fa(cex * dey) + fa(dex * cey)) * fa(bez) + (fa(dex * bey) + fa(bex * dey)) * fa(cez) +
-         (fa(bex * cey) + fa(cex * bey)) * fa(dez)) * alift +
+         (fa(bex * cey) + fa(cex * bey)) * fa(dez)) *
+            alift +
         ((fa(dex * aey) + fa(aex * dey)) * fa(cez) + (fa(aex * cey) + fa(cex * aey)) * fa(dez) +
-         (fa(cex * dey) + fa(dex * cey)) * fa(aez)) * blift +
+         (fa(cex * dey) + fa(dex * cey)) * fa(aez)) *
+            blift +
         ((fa(aex * bey) + fa(bex * aey)) * fa(dez) + (fa(bex * dey) + fa(dex * bey)) * fa(aez) +
-         (fa(dex * aey) + fa(aex * dey)) * fa(bez)) * clift +
+         (fa(dex * aey) + fa(aex * dey)) * fa(bez)) *
+            clift +
         ((fa(bex * cey) + fa(cex * bey)) * fa(aez) + (fa(cex * aey) + fa(aex * cey)) * fa(bez) +
-         (fa(aex * bey) + fa(bex * aey)) * fa(cez)) * dlift;
+         (fa(aex * bey) + fa(bex * aey)) * fa(cez)) *
+            dlift;
     double bound = kInsphereBound * permanent;
     // Shewchuk's insphere is positive for e inside when orient3d (his sign) is positive,
     // i.e. for our negatively oriented order. Flip so that "inside" is positive for our
@@ -170,8 +181,8 @@ int insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, con
     return -insphere_exact(a, b, c, d, e);
 }
 
-int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia,
-                 int64_t ib, int64_t ic, int64_t id) {
+int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
+                 int64_t ic, int64_t id) {
     int s = incircle(a, b, c, d);
     if (s != 0) return s;
     // Lift point i by eps_i, eps growing with the id, so the largest id dominates. The
@@ -186,18 +197,26 @@ int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int
     for (const Term& t : order) {
         int o = 0;
         switch (t.which) {
-        case 0: o = orient2d(b, c, d); break;
-        case 1: o = -orient2d(a, c, d); break;
-        case 2: o = orient2d(a, b, d); break;
-        case 3: o = -orient2d(a, b, c); break;
+        case 0:
+            o = orient2d(b, c, d);
+            break;
+        case 1:
+            o = -orient2d(a, c, d);
+            break;
+        case 2:
+            o = orient2d(a, b, d);
+            break;
+        case 3:
+            o = -orient2d(a, b, c);
+            break;
         }
         if (o != 0) return o;
     }
     return 0;
 }
 
-int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d,
-                 const Vec3d& e, int64_t ia, int64_t ib, int64_t ic, int64_t id, int64_t ie) {
+int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e,
+                 int64_t ia, int64_t ib, int64_t ic, int64_t id, int64_t ie) {
     int s = insphere(a, b, c, d, e);
     if (s != 0) return s;
     struct Term {
@@ -211,11 +230,21 @@ int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d,
     for (const Term& t : order) {
         int o = 0;
         switch (t.which) {
-        case 0: o = -orient3d(b, c, d, e); break;
-        case 1: o = orient3d(a, c, d, e); break;
-        case 2: o = -orient3d(a, b, d, e); break;
-        case 3: o = orient3d(a, b, c, e); break;
-        case 4: o = -orient3d(a, b, c, d); break;
+        case 0:
+            o = -orient3d(b, c, d, e);
+            break;
+        case 1:
+            o = orient3d(a, c, d, e);
+            break;
+        case 2:
+            o = -orient3d(a, b, d, e);
+            break;
+        case 3:
+            o = orient3d(a, b, c, e);
+            break;
+        case 4:
+            o = -orient3d(a, b, c, d);
+            break;
         }
         if (o != 0) return o;
     }

@@ -26,8 +26,8 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
 // incircle with the symbolic perturbation; never returns 0 when orient2d(a, b, c) != 0.
-int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia,
-                 int64_t ib, int64_t ic, int64_t id);
+int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
+                 int64_t ic, int64_t id);
 
 struct Vec3d {
     double x = 0, y = 0, z = 0;
@@ -40,8 +40,8 @@ int orient3d(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d);
 // > 0 if e lies strictly inside the sphere through a, b, c, d (with orient3d(a,b,c,d) > 0).
 int insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e);
 
-int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d,
-                 const Vec3d& e, int64_t ia, int64_t ib, int64_t ic, int64_t id, int64_t ie);
+int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e,
+                 int64_t ia, int64_t ib, int64_t ic, int64_t id, int64_t ie);
 
 // The exact fallbacks alone, for tests that check the filter against them.
 namespace exact {

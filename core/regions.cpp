@@ -19,7 +19,8 @@ bool Region::contains(int id, const Vec3d& p) const {
         double dx = p.x - centre.x, dy = p.y - centre.y, dz = p.z - centre.z;
         return dx * dx + dy * dy + dz * dz <= radius * radius;
     }
-    case Shape::Vertices: return std::binary_search(vertices.begin(), vertices.end(), id);
+    case Shape::Vertices:
+        return std::binary_search(vertices.begin(), vertices.end(), id);
     }
     return false;
 }
@@ -70,7 +71,8 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
             g.radius = r["sphere"]["radius"].get<double>();
         } else if (r.contains("vertices")) {
             g.shape = Region::Shape::Vertices;
-            if (!r["vertices"].is_array()) throw InputError(path, where + ": vertices must be an array");
+            if (!r["vertices"].is_array())
+                throw InputError(path, where + ": vertices must be an array");
             for (const auto& v : r["vertices"]) {
                 if (!v.is_number_integer() || v.get<long long>() < 0)
                     throw InputError(path, where + ": vertex ids must be non-negative integers");
@@ -83,9 +85,11 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
         g.frozen = r.value("frozen", false);
         g.hidden = r.value("hidden", false);
         if (r.contains("criterion")) {
-            if (!r["criterion"].is_string()) throw InputError(path, where + ": criterion must be a string");
+            if (!r["criterion"].is_string())
+                throw InputError(path, where + ": criterion must be a string");
             g.criterion = r["criterion"].get<std::string>();
-            if (g.criterion != "pathological" && g.criterion != "plane" && g.criterion != "original")
+            if (g.criterion != "pathological" && g.criterion != "plane" &&
+                g.criterion != "original")
                 throw InputError(path, where + ": unknown criterion '" + g.criterion + "'");
         }
         if (r.contains("tolerance")) {
@@ -129,7 +133,9 @@ std::string regions_to_json(const std::vector<Region>& regions) {
         case Region::Shape::Sphere:
             r["sphere"] = {{"center", {g.centre.x, g.centre.y, g.centre.z}}, {"radius", g.radius}};
             break;
-        case Region::Shape::Vertices: r["vertices"] = g.vertices; break;
+        case Region::Shape::Vertices:
+            r["vertices"] = g.vertices;
+            break;
         }
         if (g.frozen) r["frozen"] = true;
         if (g.hidden) r["hidden"] = true;

@@ -18,9 +18,9 @@ namespace decimo {
 struct Region {
     enum class Shape { Box, Sphere, Vertices } shape = Shape::Box;
     std::string name;
-    Vec3d lo, hi;        // box
-    Vec3d centre;        // sphere
-    double radius = 0;   // sphere
+    Vec3d lo, hi;      // box
+    Vec3d centre;      // sphere
+    double radius = 0; // sphere
     std::vector<int> vertices;
     bool frozen = false;
     std::string criterion;           // empty: the run's criterion

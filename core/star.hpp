@@ -15,9 +15,9 @@ struct Star {
     bool boundary = false; // a boundary vertex: the loop is open, closed by a new chord
     std::vector<TriMesh::VertexHandle> loop;
     std::vector<TriMesh::FaceHandle> faces;
-    Vec3 normal{0, 0, 0};   // unit normal of the average plane
-    Vec3 centroid{0, 0, 0}; // area-weighted centroid of the star's triangles
-    double area = 0;        // total area of the star's triangles
+    Vec3 normal{0, 0, 0};      // unit normal of the average plane
+    Vec3 centroid{0, 0, 0};    // area-weighted centroid of the star's triangles
+    double area = 0;           // total area of the star's triangles
     double plane_distance = 0; // eq. 5.2: |n . (v - x)|
     // Projection frame (eq. 5.9-5.13): origin at the centroid, x/y in the plane.
     Vec3 axis_x{1, 0, 0}, axis_y{0, 1, 0};

@@ -16,18 +16,18 @@ enum class Outcome : uint8_t { Removed, Rejected, Finished };
 // Why a candidate was not removed. Kept in one enum so stats can count by reason.
 enum class Reason : uint8_t {
     None,
-    Boundary,           // boundary vertex and no --boundary-tolerance (or not within it)
-    Frozen,             // region freeze or a degenerate / non-manifold input element
-    NonManifold,        // the star is not a disk (or half-disk for boundary vertices)
-    Criterion,          // the decimation criterion says keep
+    Boundary,             // boundary vertex and no --boundary-tolerance (or not within it)
+    Frozen,               // region freeze or a degenerate / non-manifold input element
+    NonManifold,          // the star is not a disk (or half-disk for boundary vertices)
+    Criterion,            // the decimation criterion says keep
     ProjectionDegenerate, // loop vertices coincide or are collinear after projection
-    Classification,     // the thesis's classification failed (see ClassifyFailure)
-    CountMismatch,      // valid simplices != degree - 2 (volumes: element increase)
-    EdgeExists,         // a new edge (face) already exists outside the star
-    Flipped,            // a new element is inverted against the projection plane
-    MeasureChanged,     // area (volume) of the hole not conserved
-    OriginalDistance,   // the `original` criterion: a removed point would be too far
-    ElementIncrease,    // volumes: more tets than before, not allowed
+    Classification,       // the thesis's classification failed (see ClassifyFailure)
+    CountMismatch,        // valid simplices != degree - 2 (volumes: element increase)
+    EdgeExists,           // a new edge (face) already exists outside the star
+    Flipped,              // a new element is inverted against the projection plane
+    MeasureChanged,       // area (volume) of the hole not conserved
+    OriginalDistance,     // the `original` criterion: a removed point would be too far
+    ElementIncrease,      // volumes: more tets than before, not allowed
 };
 const char* to_string(Reason r);
 constexpr int kReasonCount = 13;
@@ -51,15 +51,15 @@ struct StepRecord {
     int candidate = -1;
     Vec3d candidate_position;
     Vec2 candidate_projected;
-    std::vector<int> loop;                 // global vertex ids, in loop order
-    std::vector<Vec3d> loop_positions;     // 3D positions of the loop vertices
-    std::vector<Vec2> loop_projected;      // after projection to the average plane (2D)
+    std::vector<int> loop;             // global vertex ids, in loop order
+    std::vector<Vec3d> loop_positions; // 3D positions of the loop vertices
+    std::vector<Vec2> loop_projected;  // after projection to the average plane (2D)
     Vec3d plane_origin, plane_x, plane_y, plane_normal; // the projection frame
     // Local Delaunay tessellation in loop-local indices: triangles (2D) or tets (3D).
     int vertices_per_simplex = 3;
     std::vector<int> local_simplices;
-    std::vector<Circle> circles;  // 2D: per local triangle, in projected coordinates
-    std::vector<Sphere> spheres;  // 3D: per local tet
+    std::vector<Circle> circles;      // 2D: per local triangle, in projected coordinates
+    std::vector<Sphere> spheres;      // 3D: per local tet
     std::vector<uint64_t> loop_faces; // face keys of the loop faces
     Classification classification;    // stacks after Phase 1 and Phase 2
     std::vector<int> inserted;        // loop-local simplices actually inserted

@@ -30,8 +30,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         std::isnan(opt_.boundary_tolerance) ? -1.0 : opt_.boundary_tolerance * diag;
 
     auto make = [&](const std::string& name, std::optional<double> tol) {
-        std::string n = name.empty() ? (m_.kind == MeshKind::Planar ? "pathological" : "plane")
-                                     : name;
+        std::string n =
+            name.empty() ? (m_.kind == MeshKind::Planar ? "pathological" : "plane") : name;
         // With a target and no tolerance, vertices go in criterion order to the target.
         double t = tol ? *tol * diag : (has_target ? kUnlimited : 0.001 * diag);
         if (n == "pathological") return make_pathological();
@@ -70,20 +70,26 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         ++alive_;
         int valence = static_cast<int>(tm.valence(v));
         int incident = 0;
-        for (auto f : tm.vf_range(v)) (void)f, ++incident;
+        for (auto f : tm.vf_range(v))
+            (void)f, ++incident;
         stats_.max_incident_initial = std::max(stats_.max_incident_initial, incident);
         if (static_cast<int>(stats_.incident_histogram.size()) <= incident)
             stats_.incident_histogram.resize(incident + 1, 0);
         ++stats_.incident_histogram[incident];
         if (valence == 0) continue;
-        if (tm.is_boundary(v)) ++stats_.boundary_vertices;
-        else ++stats_.interior_vertices_initial;
+        if (tm.is_boundary(v))
+            ++stats_.boundary_vertices;
+        else
+            ++stats_.interior_vertices_initial;
     }
     stats_.vertices_initial = alive_;
     stats_.elements_initial = static_cast<long long>(tm.n_faces());
-    if (opt_.target_vertices >= 0) target_ = opt_.target_vertices;
-    else if (opt_.target_ratio >= 0) target_ = std::llround(opt_.target_ratio * alive_);
-    else target_ = 0;
+    if (opt_.target_vertices >= 0)
+        target_ = opt_.target_vertices;
+    else if (opt_.target_ratio >= 0)
+        target_ = std::llround(opt_.target_ratio * alive_);
+    else
+        target_ = 0;
 
     dirty_.assign(n, 0);
     waiting_flag_.assign(n, 0);
@@ -96,7 +102,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         std::shuffle(order.begin(), order.end(), rng);
     }
     if (opt_.order == Order::Priority) {
-        for (int v : order) push_priority(v);
+        for (int v : order)
+            push_priority(v);
     } else {
         current_.assign(order.begin(), order.end());
     }
@@ -149,7 +156,8 @@ bool SurfaceDecimator::next_candidate(int& v) {
         // Next pass: only the rejected vertices whose neighbourhood changed since.
         for (int w : waiting_) {
             waiting_flag_[w] = 0;
-            if (dirty_[w] && candidate(w)) current_.push_back(w);
+            if (dirty_[w] && candidate(w))
+                current_.push_back(w);
             else if (candidate(w)) {
                 waiting_flag_[w] = 1; // still waiting for a change
                 continue;
@@ -159,7 +167,8 @@ bool SurfaceDecimator::next_candidate(int& v) {
         for (int w : waiting_)
             if (waiting_flag_[w]) still.push_back(w);
         waiting_.swap(still);
-        for (int w : current_) dirty_[w] = 0;
+        for (int w : current_)
+            dirty_[w] = 0;
         if (current_.empty()) return false;
     }
 }
@@ -226,7 +235,8 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         out = Outcome::Rejected;
     }
     if (timed)
-        busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        busy_seconds_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }
 
@@ -258,8 +268,10 @@ bool SurfaceDecimator::undo() {
     finished_ = false;
     redo_.push_back(std::move(u));
     // The vertex is a candidate again, first in line.
-    if (opt_.order == Order::Priority) push_priority(redo_.back().vertex);
-    else current_.push_front(redo_.back().vertex);
+    if (opt_.order == Order::Priority)
+        push_priority(redo_.back().vertex);
+    else
+        current_.push_front(redo_.back().vertex);
     return true;
 }
 

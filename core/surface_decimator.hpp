@@ -19,7 +19,7 @@
 namespace decimo {
 
 class SurfaceDecimator {
-public:
+  public:
     // Throws std::invalid_argument on inconsistent options (unknown criterion...).
     SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& options);
 
@@ -44,7 +44,7 @@ public:
     const DecimateStats& stats();
     const SurfaceMesh& mesh() const { return m_; }
 
-private:
+  private:
     Criterion* criterion_for(int v);
     bool candidate(int v) const;
     bool next_candidate(int& v);
@@ -55,7 +55,7 @@ private:
     DecimateOptions opt_;
     RemovalOptions removal_;
     std::vector<std::unique_ptr<Criterion>> criteria_; // [0] global, then one per region
-    std::vector<int16_t> region_of_;                    // -1: global; -2: frozen
+    std::vector<int16_t> region_of_;                   // -1: global; -2: frozen
     SurfaceRemover remover_;
     DecimateStats stats_;
     long long alive_ = 0, target_ = 0;

@@ -66,14 +66,16 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
         out.notes.push_back("merged " + std::to_string(raw.points.size() - pts.size()) +
                             " coincident vertices");
     bool planar = true;
-    for (const auto& p : pts) planar = planar && p.z == pts[0].z;
+    for (const auto& p : pts)
+        planar = planar && p.z == pts[0].z;
 
     std::vector<int> faces; // triangles, after remap
     if (raw.face_count() == 0) {
         if (!planar) throw InputError(path, "point set is not planar; cannot triangulate it");
         delaunay_faces(pts, faces);
         if (faces.empty())
-            throw InputError(path, "point set is degenerate (fewer than 3 points or all collinear)");
+            throw InputError(path,
+                             "point set is degenerate (fewer than 3 points or all collinear)");
         out.notes.push_back("triangulated " + std::to_string(pts.size()) + " points (Delaunay)");
     } else {
         size_t dropped = 0;
@@ -84,7 +86,8 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
                 int v = remap[raw.indices[k]];
                 if (poly.empty() || (poly.back() != v)) poly.push_back(v);
             }
-            while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
+            while (poly.size() > 1 && poly.back() == poly.front())
+                poly.pop_back();
             if (poly.size() < 3) {
                 ++dropped;
                 continue;
@@ -98,7 +101,8 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
     }
     if (faces.empty()) throw InputError(path, "no usable faces");
 
-    for (const auto& p : pts) mesh.add_vertex(Vec3(p.x, p.y, p.z));
+    for (const auto& p : pts)
+        mesh.add_vertex(Vec3(p.x, p.y, p.z));
     out.frozen.assign(pts.size(), 0);
     out.kind = planar ? MeshKind::Planar : MeshKind::Surface;
     std::vector<TriMesh::VertexHandle> fv(3);
@@ -107,7 +111,8 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
     for (size_t f = 0; f < faces.size(); f += 3) {
         int a = faces[f], b = faces[f + 1], c = faces[f + 2];
         if (a == b || b == c || a == c) continue;
-        for (int i = 0; i < 3; ++i) fv[i] = TriMesh::VertexHandle(faces[f + i]);
+        for (int i = 0; i < 3; ++i)
+            fv[i] = TriMesh::VertexHandle(faces[f + i]);
         const Vec3d &pa = pts[a], &pb = pts[b], &pc = pts[c];
         bool flat;
         if (planar) {
@@ -166,7 +171,8 @@ void compact_surface(const SurfaceMesh& m, std::vector<Vec3d>& points, std::vect
     }
     for (auto f : mesh.faces()) {
         if (mesh.status(f).deleted()) continue;
-        for (auto v : mesh.fv_range(f)) faces.push_back(remap[v.idx()]);
+        for (auto v : mesh.fv_range(f))
+            faces.push_back(remap[v.idx()]);
     }
 }
 
@@ -218,7 +224,8 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
         o << "ply\nformat binary_little_endian 1.0\nelement vertex " << pts.size()
           << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << nf
           << "\nproperty list uchar int vertex_indices\nend_header\n";
-        for (const auto& p : pts) o.write(reinterpret_cast<const char*>(&p), sizeof(double) * 3);
+        for (const auto& p : pts)
+            o.write(reinterpret_cast<const char*>(&p), sizeof(double) * 3);
         for (size_t f = 0; f < nf; ++f) {
             unsigned char three = 3;
             o.write(reinterpret_cast<const char*>(&three), 1);
@@ -231,14 +238,15 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
         uint32_t n = static_cast<uint32_t>(nf);
         o.write(reinterpret_cast<const char*>(&n), 4);
         for (size_t f = 0; f < nf; ++f) {
-            const Vec3d &a = pts[faces[3 * f]], &b = pts[faces[3 * f + 1]], &c = pts[faces[3 * f + 2]];
+            const Vec3d &a = pts[faces[3 * f]], &b = pts[faces[3 * f + 1]],
+                        &c = pts[faces[3 * f + 2]];
             Vec3 nn = OpenMesh::cross(Vec3(b.x - a.x, b.y - a.y, b.z - a.z),
                                       Vec3(c.x - a.x, c.y - a.y, c.z - a.z));
             double l = nn.norm();
             if (l > 0) nn /= l;
-            float rec[12] = {float(nn[0]), float(nn[1]), float(nn[2]), float(a.x), float(a.y),
-                             float(a.z), float(b.x), float(b.y), float(b.z), float(c.x),
-                             float(c.y), float(c.z)};
+            float rec[12] = {float(nn[0]), float(nn[1]), float(nn[2]), float(a.x),
+                             float(a.y),   float(a.z),   float(b.x),   float(b.y),
+                             float(b.z),   float(c.x),   float(c.y),   float(c.z)};
             o.write(reinterpret_cast<const char*>(rec), 48);
             o.write("\0\0", 2);
         }
@@ -251,7 +259,8 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
 void save_surface(const SurfaceMesh& m, const std::string& path) {
     std::string ext = lower_extension(path);
     if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-        throw InputError(path, "unknown output extension '." + ext + "' (expected off, obj, ply, stl)");
+        throw InputError(path,
+                         "unknown output extension '." + ext + "' (expected off, obj, ply, stl)");
     std::vector<Vec3d> pts;
     std::vector<int> faces;
     compact_surface(m, pts, faces);

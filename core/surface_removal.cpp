@@ -61,7 +61,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
 
     // Local unconstrained Delaunay tessellation of the projected loop.
     ids_.resize(d);
-    for (int i = 0; i < d; ++i) ids_[i] = star_.loop[i].idx();
+    for (int i = 0; i < d; ++i)
+        ids_[i] = star_.loop[i].idx();
     loop_keys_.clear();
     for (int i = 0; i < d; ++i) {
         int e[2] = {i, (i + 1) % d};
@@ -71,7 +72,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     if (have_dt) {
         dt_.finite_triangles(local_);
         flat_.clear();
-        for (auto& t : local_) flat_.insert(flat_.end(), t.begin(), t.end());
+        for (auto& t : local_)
+            flat_.insert(flat_.end(), t.begin(), t.end());
         classifier_.classify(3, flat_, loop_keys_, classification_);
     } else {
         classification_.failure = ClassifyFailure::LoopFaceMissing;
@@ -80,7 +82,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     Reason reason = Reason::None;
     if (have_dt && classification_.ok()) {
         chosen_.clear();
-        for (int s : classification_.valid) chosen_.push_back(local_[s]);
+        for (int s : classification_.valid)
+            chosen_.push_back(local_[s]);
         path_ = RemovalPath::Delaunay;
         reason = check(m);
     } else {
@@ -151,8 +154,8 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
             return Reason::MeasureChanged;
     }
     for (const auto& t : chosen_)
-        planned_.push_back({star_.loop[t[0]].idx(), star_.loop[t[1]].idx(),
-                            star_.loop[t[2]].idx()});
+        planned_.push_back(
+            {star_.loop[t[0]].idx(), star_.loop[t[1]].idx(), star_.loop[t[2]].idx()});
     return Reason::None;
 }
 
@@ -226,7 +229,8 @@ void SurfaceRemover::rewire_interior(TriMesh& mesh) {
         const auto& t = chosen_[k];
         TriMesh::FaceHandle f = star_.faces[k];
         TriMesh::HalfedgeHandle h[3];
-        for (int e = 0; e < 3; ++e) h[e] = halfedge_for(t[e], t[(e + 1) % 3]);
+        for (int e = 0; e < 3; ++e)
+            h[e] = halfedge_for(t[e], t[(e + 1) % 3]);
         for (int e = 0; e < 3; ++e) {
             mesh.set_next_halfedge_handle(h[e], h[(e + 1) % 3]);
             mesh.set_face_handle(h[e], f);
@@ -234,7 +238,8 @@ void SurfaceRemover::rewire_interior(TriMesh& mesh) {
         mesh.set_halfedge_handle(f, h[0]);
         fresh_.push_back(f);
     }
-    for (int k = d - 2; k < d; ++k) mesh.status(star_.faces[k]).set_deleted(true);
+    for (int k = d - 2; k < d; ++k)
+        mesh.status(star_.faces[k]).set_deleted(true);
     for (int k = d - 3; k < d; ++k) {
         auto e = mesh.edge_handle(spokes_[k]);
         mesh.status(e).set_deleted(true);
@@ -286,7 +291,8 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
     r.classify_failure = classification_.failure;
     r.inserted.clear();
     if (!planned_.empty())
-        for (const auto& t : chosen_) r.inserted.insert(r.inserted.end(), t.begin(), t.end());
+        for (const auto& t : chosen_)
+            r.inserted.insert(r.inserted.end(), t.begin(), t.end());
     r.path = path_;
 }
 
@@ -294,14 +300,16 @@ void undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
     TriMesh& mesh = m.mesh;
     for (const auto& t : undo.new_faces) {
         auto h = mesh.find_halfedge(TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]));
-        if (h.is_valid() && mesh.face_handle(h).is_valid()) mesh.delete_face(mesh.face_handle(h), false);
+        if (h.is_valid() && mesh.face_handle(h).is_valid())
+            mesh.delete_face(mesh.face_handle(h), false);
     }
     TriMesh::VertexHandle v(undo.vertex);
     mesh.status(v).set_deleted(false);
     mesh.set_halfedge_handle(v, TriMesh::HalfedgeHandle());
     std::vector<TriMesh::VertexHandle> f(3);
     for (const auto& t : undo.old_faces) {
-        for (int i = 0; i < 3; ++i) f[i] = TriMesh::VertexHandle(t[i]);
+        for (int i = 0; i < 3; ++i)
+            f[i] = TriMesh::VertexHandle(t[i]);
         mesh.add_face(f);
     }
 }

@@ -15,8 +15,8 @@
 namespace decimo {
 
 struct RemovalOptions {
-    bool fallback = true;            // constrained fallback when the thesis path fails
-    double boundary_tolerance = -1;  // absolute; < 0 keeps every boundary vertex
+    bool fallback = true;           // constrained fallback when the thesis path fails
+    double boundary_tolerance = -1; // absolute; < 0 keeps every boundary vertex
 };
 
 // Enough to put a removed vertex back exactly.
@@ -27,7 +27,7 @@ struct RemovalUndo {
 };
 
 class SurfaceRemover {
-public:
+  public:
     // Plans the removal of v without touching the mesh. Reason::None means it can go;
     // the plan stays until the next call. record (may be null) receives the drawing data.
     Reason plan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
@@ -42,7 +42,7 @@ public:
     size_t local_triangle_count() const { return local_.size(); }
     const std::vector<std::array<int, 3>>& planned() const { return planned_; }
 
-private:
+  private:
     Reason check(const SurfaceMesh& m);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void rewire_interior(TriMesh& mesh);
@@ -52,8 +52,8 @@ private:
     Classifier classifier_;
     Classification classification_;
     std::vector<int64_t> ids_;
-    std::vector<std::array<int, 3>> local_;   // local Delaunay triangles, loop-local
-    std::vector<int> flat_;                   // same, flattened for the classifier
+    std::vector<std::array<int, 3>> local_; // local Delaunay triangles, loop-local
+    std::vector<int> flat_;                 // same, flattened for the classifier
     std::vector<uint64_t> loop_keys_;
     std::vector<std::array<int, 3>> chosen_;  // loop-local triangles to insert
     std::vector<std::array<int, 3>> planned_; // global ids

@@ -23,12 +23,14 @@ struct Result {
 Result classify_loop(const std::vector<Vec2>& loop) {
     Result r;
     std::vector<int64_t> ids(loop.size());
-    for (size_t i = 0; i < loop.size(); ++i) ids[i] = static_cast<int64_t>(i);
+    for (size_t i = 0; i < loop.size(); ++i)
+        ids[i] = static_cast<int64_t>(i);
     Delaunay2D dt;
     r.dt_ok = dt.build(loop, ids, Delaunay2D::Locate::Scan);
     dt.finite_triangles(r.tris);
     std::vector<int> flat;
-    for (auto& t : r.tris) flat.insert(flat.end(), t.begin(), t.end());
+    for (auto& t : r.tris)
+        flat.insert(flat.end(), t.begin(), t.end());
     std::vector<uint64_t> keys;
     const int d = static_cast<int>(loop.size());
     for (int i = 0; i < d; ++i) {
@@ -106,7 +108,8 @@ TEST(Classify, ConvexLoopNeedsPhase2) { // Figure 3.7: a central triangle with n
 
 TEST(Classify, NonconvexArcNeedsPhase2AndRejectsInteriorStackMembers) { // Figure 3.8
     // A loop with a concave side: the hull's triangles across the dent are exterior.
-    std::vector<Vec2> ccw = {{0, -1}, {1.2, -1.2}, {1.6, -0.4}, {1.0, 0.0}, {1.6, 0.4}, {1.2, 1.2}, {0, 1}};
+    std::vector<Vec2> ccw = {{0, -1},    {1.2, -1.2}, {1.6, -0.4}, {1.0, 0.0},
+                             {1.6, 0.4}, {1.2, 1.2},  {0, 1}};
     Result r = classify_loop(ccw);
     ASSERT_TRUE(r.c.ok()) << to_string(r.c.failure);
     EXPECT_GE(r.count(r.c.phase1, Stack::Exterior), 1);
@@ -125,14 +128,16 @@ TEST(Classify, StarShapedLoopFailsWithEmptyValidStack) { // Figure 3.10
     EXPECT_EQ(r.count(r.c.phase1, Stack::Valid), 0);
     // Beyond the thesis: the constrained fallback fills the simple polygon.
     std::vector<int64_t> ids(star.size());
-    for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int64_t>(i);
+    for (size_t i = 0; i < ids.size(); ++i)
+        ids[i] = static_cast<int64_t>(i);
     std::vector<std::array<int, 3>> tris;
     ASSERT_TRUE(triangulate_polygon(star, ids, tris));
     EXPECT_EQ(tris.size(), star.size() - 2);
     double a = 0;
     for (auto& t : tris)
         a += ((star[t[1]].x - star[t[0]].x) * (star[t[2]].y - star[t[0]].y) -
-              (star[t[1]].y - star[t[0]].y) * (star[t[2]].x - star[t[0]].x)) / 2;
+              (star[t[1]].y - star[t[0]].y) * (star[t[2]].x - star[t[0]].x)) /
+             2;
     EXPECT_NEAR(a, polygon_area(star), 1e-12);
 }
 
@@ -140,11 +145,13 @@ TEST(Classify, LoopEdgeMissingIsTheFailureCase) {
     // Loop edge A-B at y = 0 with loop vertices just above (C) and just below (D) its
     // midpoint: every circle through A and B holds one of them, so the Delaunay
     // tessellation has C-D instead of the loop edge.
-    std::vector<Vec2> loop = {{0, 0}, {4, 0}, {4, 1}, {2, 0.1}, {0, 1}, {-1, 1}, {-1, -1}, {2, -0.1}};
+    std::vector<Vec2> loop = {{0, 0}, {4, 0},  {4, 1},   {2, 0.1},
+                              {0, 1}, {-1, 1}, {-1, -1}, {2, -0.1}};
     Result r = classify_loop(loop);
     EXPECT_EQ(r.c.failure, ClassifyFailure::LoopFaceMissing);
     std::vector<int64_t> ids(loop.size());
-    for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int64_t>(i);
+    for (size_t i = 0; i < ids.size(); ++i)
+        ids[i] = static_cast<int64_t>(i);
     std::vector<std::array<int, 3>> tris;
     ASSERT_TRUE(triangulate_polygon(loop, ids, tris));
     EXPECT_EQ(tris.size(), loop.size() - 2);

@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string temp_path(const std::string& name) {
-    return (fs::temp_directory_path() / ("decimo_test_" + std::to_string(::getpid()) + "_" + name)).string();
+    return (fs::temp_directory_path() / ("decimo_test_" + std::to_string(::getpid()) + "_" + name))
+        .string();
 }
 
 } // namespace
@@ -28,7 +29,8 @@ TEST(IO, RoundTripEveryFormatKeepsVerticesAndFaces) {
         EXPECT_EQ(r.mesh.n_vertices(), m.mesh.n_vertices()) << ext;
         EXPECT_EQ(r.mesh.n_faces(), m.mesh.n_faces()) << ext;
         if (std::string(ext) != "stl") { // STL is float; the rest are exact
-            for (auto v : m.mesh.vertices()) EXPECT_EQ(r.mesh.point(v), m.mesh.point(v));
+            for (auto v : m.mesh.vertices())
+                EXPECT_EQ(r.mesh.point(v), m.mesh.point(v));
         }
         fs::remove(p);
     }
@@ -36,7 +38,8 @@ TEST(IO, RoundTripEveryFormatKeepsVerticesAndFaces) {
 
 TEST(IO, MergesCoincidentVerticesAndDropsRepeatedIndices) {
     std::string p = temp_path("dup.off");
-    std::ofstream(p) << "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n3 0 1 2\n3 3 4 2\n3 0 0 1\n";
+    std::ofstream(p)
+        << "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n3 0 1 2\n3 3 4 2\n3 0 0 1\n";
     SurfaceMesh m = load_surface(p);
     EXPECT_EQ(m.mesh.n_vertices(), 4u);
     EXPECT_EQ(m.mesh.n_faces(), 2u);
@@ -54,9 +57,11 @@ TEST(IO, PointSetIsTriangulated) {
 
 TEST(IO, PlyScalarProperty) {
     std::string p = temp_path("s.ply");
-    std::ofstream(p) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                        "property float z\nproperty float quality\nelement face 1\n"
-                        "property list uchar int vertex_indices\nend_header\n0 0 0 0.5\n1 0 0 1.5\n0 1 0 2.5\n3 0 1 2\n";
+    std::ofstream(p)
+        << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+           "property float z\nproperty float quality\nelement face 1\n"
+           "property list uchar int vertex_indices\nend_header\n0 0 0 0.5\n1 0 0 1.5\n0 1 0 2.5\n3 "
+           "0 1 2\n";
     SurfaceMesh m = load_surface(p, "quality");
     ASSERT_EQ(m.scalar.size(), 3u);
     EXPECT_DOUBLE_EQ(m.scalar[2], 2.5);
@@ -74,7 +79,8 @@ TEST(IO, BadInputThrowsNamingTheFile) {
         {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"},
         {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"},
         {"inf.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n"},
-        {"garbage.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nend_header\n\x01\x02"},
+        {"garbage.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float "
+                        "x\nend_header\n\x01\x02"},
         {"unknown.xyz", "1 2 3\n"},
         {"garbage.stl", "\x7f\x45\x4c\x46 not an stl"},
     };

@@ -20,17 +20,19 @@ void add_tri(RawMesh& m, int a, int b, int c) {
 RawMesh make_sphere(int subdivisions) {
     RawMesh m;
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<Vec3d> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                         {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                         {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                         {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+    std::vector<Vec3d> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                            {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                            {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<std::array<int, 3>> f = {
+        {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     auto norm = [](Vec3d v) {
         double l = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
         return Vec3d{v.x / l, v.y / l, v.z / l};
     };
-    for (auto& q : p) q = norm(q);
+    for (auto& q : p)
+        q = norm(q);
     for (int s = 0; s < subdivisions; ++s) {
         std::map<std::pair<int, int>, int> mid;
         auto midpoint = [&](int a, int b) {
@@ -43,7 +45,8 @@ RawMesh make_sphere(int subdivisions) {
         };
         std::vector<std::array<int, 3>> g;
         for (auto& tri : f) {
-            int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+            int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]),
+                c = midpoint(tri[2], tri[0]);
             g.push_back({tri[0], a, c});
             g.push_back({tri[1], b, a});
             g.push_back({tri[2], c, b});
@@ -52,7 +55,8 @@ RawMesh make_sphere(int subdivisions) {
         f.swap(g);
     }
     m.points = p;
-    for (auto& tri : f) add_tri(m, tri[0], tri[1], tri[2]);
+    for (auto& tri : f)
+        add_tri(m, tri[0], tri[1], tri[2]);
     return m;
 }
 
@@ -62,8 +66,8 @@ RawMesh make_torus(int nu, int nv) {
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) {
             double u = two_pi * i / nu, v = two_pi * j / nv;
-            m.points.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                                r * std::sin(v)});
+            m.points.push_back({(R + r * std::cos(v)) * std::cos(u),
+                                (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
         }
     auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
     for (int i = 0; i < nu; ++i)
@@ -127,12 +131,15 @@ RawMesh make_bracket(int holes, int res) {
                             for (int b = 0; b < res; ++b) {
                                 int c[4][3];
                                 for (int k = 0; k < 4; ++k) {
-                                    for (int q = 0; q < 3; ++q) c[k][q] = base[q];
+                                    for (int q = 0; q < 3; ++q)
+                                        c[k][q] = base[q];
                                     c[k][u] += a + (k == 1 || k == 2);
                                     c[k][w] += b + (k >= 2);
                                 }
-                                int i0 = vid(c[0][0], c[0][1], c[0][2]), i1 = vid(c[1][0], c[1][1], c[1][2]);
-                                int i2 = vid(c[2][0], c[2][1], c[2][2]), i3 = vid(c[3][0], c[3][1], c[3][2]);
+                                int i0 = vid(c[0][0], c[0][1], c[0][2]),
+                                    i1 = vid(c[1][0], c[1][1], c[1][2]);
+                                int i2 = vid(c[2][0], c[2][1], c[2][2]),
+                                    i3 = vid(c[3][0], c[3][1], c[3][2]);
                                 // u x w points along +axis; flip for the negative side.
                                 if (dir > 0) {
                                     add_tri(m, i0, i1, i2);

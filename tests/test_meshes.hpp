@@ -8,9 +8,9 @@
 
 namespace decimo::testing {
 
-RawMesh make_sphere(int subdivisions);            // icosphere, genus 0, closed
-RawMesh make_torus(int nu, int nv);               // genus 1, closed
-RawMesh make_sheet(int nx, int ny, double wave);  // one boundary loop
+RawMesh make_sphere(int subdivisions);           // icosphere, genus 0, closed
+RawMesh make_torus(int nu, int nv);              // genus 1, closed
+RawMesh make_sheet(int nx, int ny, double wave); // one boundary loop
 // A plate of voxels with square through-holes: genus = holes, sharp edges, flat faces.
 // res subdivides every voxel face so flat regions hold removable vertices.
 RawMesh make_bracket(int holes, int res);

@@ -16,7 +16,9 @@ SurfaceMesh from_points(const std::vector<Vec3d>& pts) {
     return build_surface(raw, "generated");
 }
 
-double area(const SurfaceMesh& m) { return check_surface(m).area; }
+double area(const SurfaceMesh& m) {
+    return check_surface(m).area;
+}
 
 } // namespace
 
@@ -110,7 +112,8 @@ TEST(PlanarDecimation, NonDelaunayInputNeedsTheFallback) {
                 };
                 auto a = m.mesh.from_vertex_handle(h), b = m.mesh.to_vertex_handle(h);
                 auto c = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
-                auto d = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(m.mesh.opposite_halfedge_handle(h)));
+                auto d = m.mesh.to_vertex_handle(
+                    m.mesh.next_halfedge_handle(m.mesh.opposite_halfedge_handle(h)));
                 // only flip convex quads, so the mesh stays a valid triangulation
                 if (orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0) {
                     m.mesh.flip(e);
@@ -146,7 +149,8 @@ TEST(PlanarDecimation, UndoRestoresTheMeshExactly) {
     DecimateOptions o;
     o.keep_history = true;
     SurfaceDecimator dec(m, o);
-    for (int i = 0; i < 100; ++i) dec.step();
+    for (int i = 0; i < 100; ++i)
+        dec.step();
     size_t done = dec.history_size();
     ASSERT_GT(done, 50u);
     while (dec.undo()) {

@@ -43,7 +43,8 @@ TEST(Predicates, IncircleOnComputedCircleMatchesExact) {
     predicate_counters() = {};
     int mismatches = 0;
     for (int i = 0; i + 3 < 40; ++i)
-        if (incircle(p[i], p[i + 1], p[i + 2], p[i + 3]) != exact::incircle(p[i], p[i + 1], p[i + 2], p[i + 3]))
+        if (incircle(p[i], p[i + 1], p[i + 2], p[i + 3]) !=
+            exact::incircle(p[i], p[i + 1], p[i + 2], p[i + 3]))
             ++mismatches;
     EXPECT_EQ(mismatches, 0);
     EXPECT_GT(predicate_counters().exact_incircle, 0u); // the fallback really ran

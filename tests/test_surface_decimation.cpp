@@ -30,7 +30,8 @@ double diagonal(const RawMesh& r) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
-    return std::sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) + (hi.z - lo.z) * (hi.z - lo.z));
+    return std::sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) +
+                     (hi.z - lo.z) * (hi.z - lo.z));
 }
 
 // Largest distance from an input vertex to the decimated surface (brute force).
@@ -50,7 +51,8 @@ double max_distance_to(const RawMesh& original, const SurfaceMesh& m) {
     return worst;
 }
 
-void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long* removed = nullptr) {
+void expect_preserved(const RawMesh& raw, const DecimateOptions& opt,
+                      long long* removed = nullptr) {
     SurfaceMesh m = build_surface(raw, "generated");
     ASSERT_EQ(m.kind, MeshKind::Surface);
     Topology t0 = topology(m);

@@ -57,11 +57,14 @@ void planar_case(int n) {
         const DecimateStats& s = dec.stats();
         std::vector<double> b = s.block_rates;
         std::sort(b.begin(), b.end());
-        auto q = [&](double f) { return b.empty() ? 0.0 : b[static_cast<size_t>(f * (b.size() - 1))]; };
-        std::printf("| disk %7d | %8lld | %7.3f | %9.0f | %9.0f | %9.0f | %9.0f | %5.2f | %6.1f | %6.1f |",
-                    n, s.removed, s.seconds, s.removals_per_second(), q(0.0), q(0.5), q(1.0),
-                    s.attempts ? double(s.local_simplices_total) / s.attempts : 0.0, peak_rss_mb(),
-                    peak_rss_mb() * 1024 * 1024 / n);
+        auto q = [&](double f) {
+            return b.empty() ? 0.0 : b[static_cast<size_t>(f * (b.size() - 1))];
+        };
+        std::printf(
+            "| disk %7d | %8lld | %7.3f | %9.0f | %9.0f | %9.0f | %9.0f | %5.2f | %6.1f | %6.1f |",
+            n, s.removed, s.seconds, s.removals_per_second(), q(0.0), q(0.5), q(1.0),
+            s.attempts ? double(s.local_simplices_total) / s.attempts : 0.0, peak_rss_mb(),
+            peak_rss_mb() * 1024 * 1024 / n);
         (void)rss0;
 #ifdef DECIMO_HAVE_CGAL
         using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -69,7 +72,8 @@ void planar_case(int n) {
         DT dt;
         std::vector<DT::Vertex_handle> vh;
         vh.reserve(pts.size());
-        for (const auto& p : pts) vh.push_back(dt.insert(K::Point_2(p.x, p.y)));
+        for (const auto& p : pts)
+            vh.push_back(dt.insert(K::Point_2(p.x, p.y)));
         std::vector<DT::Vertex_handle> interior;
         for (auto v : vh) {
             bool hull = false;
@@ -80,9 +84,11 @@ void planar_case(int n) {
             if (!hull) interior.push_back(v);
         }
         auto t0 = std::chrono::steady_clock::now();
-        for (auto v : interior) dt.remove(v);
+        for (auto v : interior)
+            dt.remove(v);
         double cg = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf(" CGAL %zu in %.3f s, decimo/CGAL speed %.2fx\n", interior.size(), cg, cg / s.seconds);
+        std::printf(" CGAL %zu in %.3f s, decimo/CGAL speed %.2fx\n", interior.size(), cg,
+                    cg / s.seconds);
 #else
         std::printf(" (CGAL not installed)\n");
 #endif
@@ -100,10 +106,12 @@ void surface_case() {
         SurfaceDecimator dec(m, o);
         dec.run();
         const DecimateStats& s = dec.stats();
-        std::printf("| torus %zu tris -> 15%% (original, priority) | %lld removed | %.3f s | %.0f /s | peak RSS %.1f MB, %.0f B/vertex |\n",
+        std::printf("| torus %zu tris -> 15%% (original, priority) | %lld removed | %.3f s | %.0f "
+                    "/s | peak RSS %.1f MB, %.0f B/vertex |\n",
                     raw.face_count(), s.removed, s.seconds, s.removals_per_second(), peak_rss_mb(),
                     peak_rss_mb() * 1024 * 1024 / raw.points.size());
-        std::printf("  vtkDecimatePro reference (DESIGN/issue): 0.38 s for a 97k-triangle mesh; ratio %.2fx\n",
+        std::printf("  vtkDecimatePro reference (DESIGN/issue): 0.38 s for a 97k-triangle mesh; "
+                    "ratio %.2fx\n",
                     0.38 / s.seconds);
     });
 }
@@ -112,10 +120,14 @@ void surface_case() {
 
 int main(int argc, char** argv) {
     bool quick = argc > 1 && std::string(argv[1]) == "--quick";
-    std::printf("Planar pathological decimation of random disks (thesis Figures 7.2/7.3, 7.8-7.10)\n");
-    std::printf("| case         | removed  | seconds | removals/s | block min | block med | block max | mean local tris | peak MB | B/vertex |\n");
-    std::printf("|--------------|----------|---------|-----------|-----------|-----------|-----------|------|--------|--------|\n");
-    for (int n : quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000}) planar_case(n);
+    std::printf(
+        "Planar pathological decimation of random disks (thesis Figures 7.2/7.3, 7.8-7.10)\n");
+    std::printf("| case         | removed  | seconds | removals/s | block min | block med | block "
+                "max | mean local tris | peak MB | B/vertex |\n");
+    std::printf("|--------------|----------|---------|-----------|-----------|-----------|---------"
+                "--|------|--------|--------|\n");
+    for (int n : quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000})
+        planar_case(n);
     std::printf("\nSurface decimation\n");
     surface_case();
     return 0;
