@@ -181,6 +181,19 @@ int insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, con
     return -insphere_exact(a, b, c, d, e);
 }
 
+namespace {
+
+// Indices 0..N-1 ordered by decreasing perturbation id: the largest id's lift dominates.
+template <size_t N> std::array<int, N> by_decreasing_id(const std::array<int64_t, N>& ids) {
+    std::array<int, N> order;
+    for (size_t i = 0; i < N; ++i)
+        order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int l, int r) { return ids[l] > ids[r]; });
+    return order;
+}
+
+} // namespace
+
 int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
                  int64_t ic, int64_t id) {
     int s = incircle(a, b, c, d);
@@ -188,15 +201,9 @@ int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int
     // Lift point i by eps_i, eps growing with the id, so the largest id dominates. The
     // derivative of the 4x4 lifted determinant with respect to each lift is +-orient2d of
     // the three other points (signs from the cofactor expansion along the lift column).
-    struct Term {
-        int64_t id;
-        int which;
-    };
-    std::array<Term, 4> order = {Term{ia, 0}, Term{ib, 1}, Term{ic, 2}, Term{id, 3}};
-    std::sort(order.begin(), order.end(), [](const Term& l, const Term& r) { return l.id > r.id; });
-    for (const Term& t : order) {
+    for (int which : by_decreasing_id<4>({ia, ib, ic, id})) {
         int o = 0;
-        switch (t.which) {
+        switch (which) {
         case 0:
             o = orient2d(b, c, d);
             break;
@@ -219,17 +226,11 @@ int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d,
                  int64_t ia, int64_t ib, int64_t ic, int64_t id, int64_t ie) {
     int s = insphere(a, b, c, d, e);
     if (s != 0) return s;
-    struct Term {
-        int64_t id;
-        int which;
-    };
-    std::array<Term, 5> order = {Term{ia, 0}, Term{ib, 1}, Term{ic, 2}, Term{id, 3}, Term{ie, 4}};
-    std::sort(order.begin(), order.end(), [](const Term& l, const Term& r) { return l.id > r.id; });
     // Same lifting argument as in 2D: raising e's lift moves it outside, so the derivative
     // is -orient3d(a, b, c, d); the other terms follow by swapping e with that point.
-    for (const Term& t : order) {
+    for (int which : by_decreasing_id<5>({ia, ib, ic, id, ie})) {
         int o = 0;
-        switch (t.which) {
+        switch (which) {
         case 0:
             o = -orient3d(b, c, d, e);
             break;

@@ -61,8 +61,9 @@ TEST(PlanarDecimation, Disk20kPathologicalRemovesAllInterior) {
     EXPECT_TRUE(check_surface(m).valid);
 }
 
-TEST(PlanarDecimation, IntegerGridCocircularEverywhere) {
-    SurfaceMesh m = from_points(generate_grid(40, 30));
+// Pathological decimation must remove >= 99.9% of the interior and keep the mesh a valid,
+// Delaunay triangulation with the same boundary.
+void expect_nearly_all_removed(SurfaceMesh m) {
     ASSERT_EQ(count_non_delaunay_edges(m), 0);
     const auto boundary0 = boundary_edge_set(m);
     SurfaceDecimator dec(m, {});
@@ -74,14 +75,12 @@ TEST(PlanarDecimation, IntegerGridCocircularEverywhere) {
     EXPECT_EQ(boundary_edge_set(m), boundary0);
 }
 
+TEST(PlanarDecimation, IntegerGridCocircularEverywhere) {
+    expect_nearly_all_removed(from_points(generate_grid(40, 30)));
+}
+
 TEST(PlanarDecimation, Figure312RobustMesh) {
-    SurfaceMesh m = from_points(generate_disk(2000, 1, 500));
-    SurfaceDecimator dec(m, {});
-    dec.run();
-    const auto& st = dec.stats();
-    EXPECT_GE(st.removed, st.interior_vertices_initial * 999 / 1000);
-    EXPECT_TRUE(check_surface(m).valid);
-    EXPECT_EQ(count_non_delaunay_edges(m), 0);
+    expect_nearly_all_removed(from_points(generate_disk(2000, 1, 500)));
 }
 
 TEST(PlanarDecimation, ShuffleAndTargetStopExactly) {
