@@ -4,6 +4,7 @@
 #include "surface_decimator.hpp"
 #include "surface_io.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 using namespace decimo;
@@ -172,4 +173,39 @@ TEST(PlanarDecimation, UndoRestoresTheMeshExactly) {
     EXPECT_EQ(canon(f0), canon(f1));
     EXPECT_TRUE(dec.redo());
     EXPECT_EQ(dec.vertex_count(), static_cast<long long>(p0.size()) - 1);
+}
+
+TEST(PlanarDecimation, StepRecordDescribesTheRemoval) {
+    SurfaceMesh m = from_points(generate_disk(400, 8));
+    SurfaceDecimator dec(m, {});
+    StepRecord rec;
+    int checked = 0;
+    while (checked < 50 && dec.step(&rec) != Outcome::Finished) {
+        if (rec.outcome != Outcome::Removed) continue;
+        ++checked;
+        const size_t d = rec.loop.size();
+        ASSERT_GE(d, 3u);
+        ASSERT_EQ(rec.loop_projected.size(), d);
+        const size_t tris = rec.local_simplices.size() / 3;
+        ASSERT_EQ(rec.circles.size(), tris);
+        ASSERT_EQ(rec.classification.phase1.size(), tris);
+        ASSERT_EQ(rec.classification.phase2.size(), tris);
+        EXPECT_EQ(rec.inserted.size() / 3, d - 2);
+        EXPECT_EQ(rec.classification.valid.size(), d - 2);
+        EXPECT_EQ(rec.path, RemovalPath::Delaunay);
+        for (size_t t = 0; t < tris; ++t) {
+            const Circle& c = rec.circles[t];
+            EXPECT_FALSE(c.holds_vertex); // Delaunay: no loop vertex inside any circle
+            for (int k = 0; k < 3; ++k) {
+                const Vec2& p = rec.loop_projected[rec.local_simplices[3 * t + k]];
+                EXPECT_NEAR(std::hypot(p.x - c.centre.x, p.y - c.centre.y), c.radius,
+                            1e-9 * (1 + c.radius));
+            }
+        }
+        // The candidate is gone and its loop vertices are still there.
+        EXPECT_TRUE(m.mesh.status(TriMesh::VertexHandle(rec.candidate)).deleted());
+        for (int v : rec.loop)
+            EXPECT_FALSE(m.mesh.status(TriMesh::VertexHandle(v)).deleted());
+    }
+    EXPECT_EQ(checked, 50);
 }
