@@ -60,7 +60,9 @@ bool Delaunay2D::conflicts(int t, int p) const {
 }
 
 int Delaunay2D::locate_scan(int p) const {
-    for (int t = 0; t < static_cast<int>(tris_.size()); ++t)
+    // Newest first: loop vertices arrive in angular order, so the next one's cavity
+    // usually touches the triangles the previous insertion made.
+    for (int t = static_cast<int>(tris_.size()) - 1; t >= 0; --t)
         if (tris_[t].alive && conflicts(t, p)) return t;
     return -1;
 }
