@@ -153,20 +153,20 @@ bool SurfaceDecimator::next_candidate(int& v) {
         ++stats_.passes;
         if (removed_in_pass_ == 0) return false;
         removed_in_pass_ = 0;
-        // Next pass: only the rejected vertices whose neighbourhood changed since.
+        // Next pass: only the rejected vertices whose neighbourhood changed since; the
+        // others keep waiting.
+        size_t kept = 0;
         for (int w : waiting_) {
-            waiting_flag_[w] = 0;
-            if (dirty_[w] && candidate(w))
+            if (!candidate(w)) {
+                waiting_flag_[w] = 0;
+            } else if (dirty_[w]) {
+                waiting_flag_[w] = 0;
                 current_.push_back(w);
-            else if (candidate(w)) {
-                waiting_flag_[w] = 1; // still waiting for a change
-                continue;
+            } else {
+                waiting_[kept++] = w;
             }
         }
-        std::vector<int> still;
-        for (int w : waiting_)
-            if (waiting_flag_[w]) still.push_back(w);
-        waiting_.swap(still);
+        waiting_.resize(kept);
         for (int w : current_)
             dirty_[w] = 0;
         if (current_.empty()) return false;

@@ -51,7 +51,6 @@ void planar_case(int n) {
         RawMesh raw;
         raw.points = pts;
         SurfaceMesh m = build_surface(raw, "disk");
-        double rss0 = peak_rss_mb();
         SurfaceDecimator dec(m, {});
         dec.run();
         const DecimateStats& s = dec.stats();
@@ -65,7 +64,6 @@ void planar_case(int n) {
             n, s.removed, s.seconds, s.removals_per_second(), q(0.0), q(0.5), q(1.0),
             s.attempts ? double(s.local_simplices_total) / s.attempts : 0.0, peak_rss_mb(),
             peak_rss_mb() * 1024 * 1024 / n);
-        (void)rss0;
 #ifdef DECIMO_HAVE_CGAL
         using K = CGAL::Exact_predicates_inexact_constructions_kernel;
         using DT = CGAL::Delaunay_triangulation_2<K>;
