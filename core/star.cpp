@@ -43,7 +43,7 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     const Vec3& pv = mesh.point(v);
     Vec3 n(0, 0, 0), c(0, 0, 0);
     double area = 0;
-    for (size_t i = 0; i + 1 < d || (!star.boundary && i < d); ++i) {
+    for (size_t i = 0; i < static_cast<size_t>(star.face_count()); ++i) {
         const Vec3& a = mesh.point(star.loop[i]);
         const Vec3& b = mesh.point(star.loop[(i + 1) % d]);
         Vec3 cr = OpenMesh::cross(a - pv, b - pv);

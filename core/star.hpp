@@ -23,6 +23,13 @@ struct Star {
     Vec3 axis_x{1, 0, 0}, axis_y{0, 1, 0};
     std::vector<Vec2> loop2d;
     Vec2 v2d;
+
+    // Triangles (v, loop[i], loop[i+1]) of the star: d round an interior vertex, d - 1 for
+    // a boundary vertex, whose loop is open.
+    int face_count() const {
+        const int d = static_cast<int>(loop.size());
+        return boundary ? d - 1 : d;
+    }
 };
 
 enum class StarStatus { Ok, NonManifold, Degenerate };

@@ -165,7 +165,7 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* un
         undo->vertex = star_.v.idx();
         undo->old_faces.clear();
         const int d = static_cast<int>(star_.loop.size());
-        for (int i = 0; i + 1 < d || (!star_.boundary && i < d); ++i)
+        for (int i = 0; i < star_.face_count(); ++i)
             undo->old_faces.push_back(
                 {star_.v.idx(), star_.loop[i].idx(), star_.loop[(i + 1) % d].idx()});
     }
