@@ -22,19 +22,42 @@ const char* to_string(ClassifyFailure f) {
     return "unknown";
 }
 
-uint64_t face_key(const int* verts, int count) {
-    // Insertion sort: at most 3 indices.
+uint64_t face_key(const int* v, int count) {
+    // Sorted indices concatenated; written out per size because this runs for every face
+    // of every local simplex.
+    auto u = [](int x) { return static_cast<uint64_t>(x); };
+    if (count == 2) return v[0] < v[1] ? (u(v[0]) << 21) | u(v[1]) : (u(v[1]) << 21) | u(v[0]);
+    if (count == 3) {
+        int a = v[0], b = v[1], c = v[2];
+        if (a > b) std::swap(a, b);
+        if (b > c) std::swap(b, c);
+        if (a > b) std::swap(a, b);
+        return (u(a) << 42) | (u(b) << 21) | u(c);
+    }
     int s[4] = {0, 0, 0, 0};
     for (int i = 0; i < count && i < 4; ++i) {
-        int x = verts[i], j = i;
+        int x = v[i], j = i;
         for (; j > 0 && s[j - 1] > x; --j)
             s[j] = s[j - 1];
         s[j] = x;
     }
     uint64_t key = 0;
     for (int i = 0; i < count; ++i)
-        key = (key << 21) | static_cast<uint64_t>(s[i]);
+        key = (key << 21) | u(s[i]);
     return key;
+}
+
+int Classifier::loop_lookup(uint64_t key) const {
+    // A linear scan beats binary search's mispredicted branches on the usual dozen faces.
+    const size_t n = loop_sorted_.size();
+    if (n <= 32) {
+        for (size_t i = 0; i < n; ++i)
+            if (loop_sorted_[i] == key) return static_cast<int>(i);
+        return -1;
+    }
+    auto it = std::lower_bound(loop_sorted_.begin(), loop_sorted_.end(), key);
+    return (it != loop_sorted_.end() && *it == key) ? static_cast<int>(it - loop_sorted_.begin())
+                                                    : -1;
 }
 
 bool Classifier::in_interior(uint64_t key) const {
@@ -80,10 +103,7 @@ void Classifier::classify(int vps, std::span<const int> simplices,
             uint64_t key = face_key(face, vps - 1);
             size_t slot = static_cast<size_t>(s) * fps + f;
             keys_[slot] = key;
-            auto it = std::lower_bound(loop_sorted_.begin(), loop_sorted_.end(), key);
-            int li = (it != loop_sorted_.end() && *it == key)
-                         ? static_cast<int>(it - loop_sorted_.begin())
-                         : -1;
+            int li = loop_lookup(key);
             loop_index_[slot] = li;
             if (li >= 0) ++loop_count_[li];
         }

@@ -50,6 +50,7 @@ class Classifier {
   private:
     bool toggle_interior(uint64_t key); // returns true if the key was present (and removed)
     bool in_interior(uint64_t key) const;
+    int loop_lookup(uint64_t key) const; // index into loop_sorted_, or -1
 
     std::vector<uint64_t> loop_sorted_;
     std::vector<int> loop_count_, loop_covered_;

@@ -8,6 +8,20 @@ namespace decimo {
 
 namespace {
 
+// The halfedge a -> b, or an invalid handle. OpenMesh's find_halfedge does the same, but
+// it lives in the shared library (with its asserts on) and showed up in the profile.
+TriMesh::HalfedgeHandle halfedge_between(const TriMesh& mesh, TriMesh::VertexHandle a,
+                                         TriMesh::VertexHandle b) {
+    const TriMesh::HalfedgeHandle start = mesh.halfedge_handle(a);
+    if (!start.is_valid()) return TriMesh::HalfedgeHandle();
+    TriMesh::HalfedgeHandle h = start;
+    do {
+        if (mesh.to_vertex_handle(h) == b) return h;
+        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h)); // clockwise
+    } while (h != start);
+    return TriMesh::HalfedgeHandle();
+}
+
 double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
@@ -131,13 +145,13 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
             bool loop_edge = (j == (i + 1) % d) || (i == (j + 1) % d);
             if (star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1)))
                 loop_edge = false; // the closing chord is new
-            if (!loop_edge && m.mesh.find_halfedge(star_.loop[i], star_.loop[j]).is_valid())
+            if (!loop_edge && halfedge_between(m.mesh, star_.loop[i], star_.loop[j]).is_valid())
                 return Reason::EdgeExists;
             if (loop_edge && d == 3) {
                 // The face across this loop edge must not be the new triangle reversed
                 // (a degree-3 vertex on a tetrahedron-like part of a closed surface).
                 // For d > 3 every new triangle has a diagonal, checked above.
-                auto h = m.mesh.find_halfedge(star_.loop[j], star_.loop[i]);
+                auto h = halfedge_between(m.mesh, star_.loop[j], star_.loop[i]);
                 if (h.is_valid() && !m.mesh.is_boundary(h)) {
                     auto far = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
                     if (far == star_.loop[t[(e + 2) % 3]]) return Reason::EdgeExists;
