@@ -5,6 +5,7 @@ add_executable(decimo
   cmd_check.cpp
   cmd_generate.cpp
   cmd_info.cpp
+  cmd_snapshot.cpp
 )
 target_compile_options(decimo PRIVATE ${DECIMO_WARNINGS})
-target_link_libraries(decimo PRIVATE decimo_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(decimo PRIVATE decimo_core decimo_render CLI11::CLI11 nlohmann_json::nlohmann_json)

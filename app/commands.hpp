@@ -11,5 +11,6 @@ std::function<int()> add_decimate(CLI::App& app);
 std::function<int()> add_check(CLI::App& app);
 std::function<int()> add_generate(CLI::App& app);
 std::function<int()> add_info(CLI::App& app);
+std::function<int()> add_snapshot(CLI::App& app);
 
 } // namespace decimo::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     add(add_check);
     add(add_generate);
     add(add_info);
+    add(add_snapshot);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

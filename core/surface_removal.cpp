@@ -275,9 +275,16 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
     }
     r.loop_projected = star_.loop2d;
     r.candidate_projected = star_.v2d;
-    r.plane_origin = {star_.centroid[0], star_.centroid[1], star_.centroid[2]};
-    r.plane_x = {star_.axis_x[0], star_.axis_x[1], star_.axis_x[2]};
-    r.plane_y = {star_.axis_y[0], star_.axis_y[1], star_.axis_y[2]};
+    if (m.kind == MeshKind::Planar) {
+        // Planar projection is (x, +-y) itself: origin at z of the plane, no shift.
+        r.plane_origin = {0, 0, m.mesh.point(star_.v)[2]};
+        r.plane_x = {1, 0, 0};
+        r.plane_y = {0, double(m.planar_orientation), 0};
+    } else {
+        r.plane_origin = {star_.centroid[0], star_.centroid[1], star_.centroid[2]};
+        r.plane_x = {star_.axis_x[0], star_.axis_x[1], star_.axis_x[2]};
+        r.plane_y = {star_.axis_y[0], star_.axis_y[1], star_.axis_y[2]};
+    }
     r.plane_normal = {star_.normal[0], star_.normal[1], star_.normal[2]};
     r.vertices_per_simplex = 3;
     r.local_simplices.clear();

@@ -25,3 +25,21 @@ add_test(NAME cli.bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input
 if(DECIMO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Golden snapshots: `decimo snapshot` headless, compared per pixel with a tolerance.
+pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
+add_executable(image_diff image_diff.cpp)
+target_link_libraries(image_diff PRIVATE PkgConfig::STB_TESTS)
+file(STRINGS golden_cases.txt GOLDEN_LINES REGEX "^[a-z]")
+foreach(line ${GOLDEN_LINES})
+  string(REGEX REPLACE " *\\|.*" "" name "${line}")
+  add_test(NAME golden.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh $<TARGET_FILE:decimo> $<TARGET_FILE:image_diff>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-out ${name})
+endforeach()
+
+add_executable(render_tests test_render.cpp)
+target_compile_options(render_tests PRIVATE ${DECIMO_WARNINGS})
+target_link_libraries(render_tests PRIVATE decimo_render decimo_test_meshes GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE DECIMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)

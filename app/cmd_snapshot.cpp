@@ -1,0 +1,120 @@
+#include "camera.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "input_error.hpp"
+#include "offscreen.hpp"
+#include "renderer.hpp"
+#include "scene.hpp"
+#include "surface_decimator.hpp"
+#include "surface_io.hpp"
+
+#include <chrono>
+#include <malloc.h>
+#include <sstream>
+
+namespace decimo::cli {
+
+namespace {
+
+struct SnapshotArgs {
+    std::string in, out, view = "both", overlay, camera, criterion;
+    int width = 800, height = 600, steps = 0, phase = 2;
+    double tolerance = NAN;
+    bool quiet = false;
+};
+
+int run_snapshot(const SnapshotArgs& a) {
+    // llvmpipe allocates large buffers per frame; keeping them off mmap is ~3x faster.
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    auto t0 = std::chrono::steady_clock::now();
+    render::SceneOptions so;
+    so.view = a.view == "shaded"      ? render::View::Shaded
+              : a.view == "wireframe" ? render::View::Wireframe
+                                      : render::View::Both;
+    std::stringstream ss(a.overlay);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        if (item == "loop")
+            so.overlays.loop = true;
+        else if (item == "circles")
+            so.overlays.circles = true;
+        else if (item == "stacks")
+            so.overlays.stacks = true;
+        else if (!item.empty())
+            throw InputError(a.out, "unknown overlay '" + item + "' (loop, circles, stacks)");
+    }
+    so.overlays.phase = a.phase;
+    render::Camera cam;
+    bool have_camera = !a.camera.empty();
+    if (have_camera) cam = render::load_camera(a.camera);
+
+    SurfaceMesh mesh = load_surface(a.in);
+    StepRecord record;
+    bool have_record = false;
+    if (a.steps > 0) {
+        DecimateOptions opt;
+        opt.criterion = a.criterion;
+        opt.tolerance = a.tolerance;
+        SurfaceDecimator dec(mesh, opt);
+        StepRecord r;
+        for (int k = 0; k < a.steps; ++k) {
+            if (dec.step(&r) == Outcome::Finished) break;
+            record = r;
+            have_record = true;
+        }
+    }
+    std::vector<Vec3d> pts;
+    std::vector<int> faces;
+    compact_surface(mesh, pts, faces);
+    render::Scene scene = render::build_scene(pts, faces, mesh.kind == MeshKind::Planar,
+                                              have_record ? &record : nullptr, so);
+    if (!have_camera) cam = render::fit_camera(scene, double(a.width) / a.height);
+
+    render::OffscreenContext ctx;
+    std::string err;
+    if (!ctx.create(a.width, a.height, err)) {
+        error_line(err);
+        return kFailed;
+    }
+    render::Renderer renderer;
+    if (!renderer.init(err)) {
+        error_line(err);
+        return kFailed;
+    }
+    renderer.upload(scene);
+    std::vector<uint8_t> rgba;
+    renderer.draw_to_pixels(cam, a.width, a.height, rgba);
+    render::write_png(a.out, a.width, a.height, rgba);
+    if (!a.quiet)
+        std::fprintf(stderr, "decimo: wrote %s (%dx%d) in %.3f s\n", a.out.c_str(), a.width,
+                     a.height,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return kOk;
+}
+
+} // namespace
+
+std::function<int()> add_snapshot(CLI::App& app) {
+    auto a = std::make_shared<SnapshotArgs>();
+    CLI::App* c =
+        app.add_subcommand("snapshot", "Render a mesh (and a decimation step) to PNG, headless");
+    c->add_option("IN", a->in, "Input mesh")->required();
+    c->add_option("OUT", a->out, "Output PNG")->required();
+    c->add_option("--width", a->width, "Image width")->check(CLI::Range(16, 8192));
+    c->add_option("--height", a->height, "Image height")->check(CLI::Range(16, 8192));
+    c->add_option("--view", a->view, "shaded | wireframe | both")
+        ->check(CLI::IsMember({"shaded", "wireframe", "both"}));
+    c->add_option("--steps", a->steps, "Run this many decimation steps first and draw the last one")
+        ->check(CLI::NonNegativeNumber);
+    c->add_option("--overlay", a->overlay, "Comma list of loop, circles, stacks");
+    c->add_option("--phase", a->phase, "Stack contents after Phase 1 or Phase 2")
+        ->check(CLI::Range(1, 2));
+    c->add_option("--camera", a->camera, "Camera JSON (eye, target, up, fov | ortho, half_height)");
+    c->add_option("--criterion", a->criterion, "Criterion for --steps")
+        ->check(CLI::IsMember({"pathological", "plane", "original"}));
+    c->add_option("--tolerance", a->tolerance, "Tolerance for --steps");
+    c->add_flag("--quiet", a->quiet, "No summary line");
+    return [a] { return run_snapshot(*a); };
+}
+
+} // namespace decimo::cli

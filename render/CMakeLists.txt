@@ -1,0 +1,35 @@
+# The OpenGL 3.3 renderer, shared by the window and the OSMesa snapshot. GL is reached only
+# through a glad loader generated here from Debian's python3-glad; libGL is never linked.
+enable_language(C)
+find_package(glm CONFIG REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+set(GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${SYSTEM_PYTHON3} -m glad --quiet --reproducible --api gl:core=3.3 --extensions=
+          --out-path ${GLAD_DIR} c
+  COMMENT "Generating the glad GL 3.3 core loader")
+add_library(decimo_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(decimo_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
+
+file(GLOB SHADER_FILES ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders")
+
+add_library(decimo_render STATIC
+  scene.cpp
+  camera.cpp
+  renderer.cpp
+  offscreen.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+target_include_directories(decimo_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(decimo_render PRIVATE ${DECIMO_WARNINGS})
+target_link_libraries(decimo_render PUBLIC decimo_core decimo_glad glm::glm
+                      PRIVATE PkgConfig::OSMESA PkgConfig::STB nlohmann_json::nlohmann_json)

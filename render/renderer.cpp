@@ -1,0 +1,382 @@
+#include "renderer.hpp"
+
+#include "shader_sources.hpp"
+#include "surface_io.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
+#include <stb_easy_font.h>
+#include <stb_image_write.h>
+
+namespace decimo::render {
+
+namespace {
+
+struct MeshVertex {
+    float p[3];
+    uint8_t c[4];
+};
+struct LineInstance {
+    float from[3], to[3];
+    uint8_t c[4];
+    float half_width;
+};
+struct PointInstance {
+    float centre[3];
+    uint8_t c[4];
+    float size;
+};
+struct ScreenVertex {
+    float p[2];
+    uint8_t c[4];
+};
+
+void to_bytes(const Color& c, uint8_t* out) {
+    for (int i = 0; i < 4; ++i)
+        out[i] = static_cast<uint8_t>(std::clamp(c[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+unsigned compile(GLenum type, const char* src, std::string& error) {
+    unsigned s = glCreateShader(type);
+    glShaderSource(s, 1, &src, nullptr);
+    glCompileShader(s);
+    int ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        error = std::string("shader compile failed: ") + log;
+        glDeleteShader(s);
+        return 0;
+    }
+    return s;
+}
+
+unsigned link(const char* vs, const char* fs, std::string& error) {
+    unsigned v = compile(GL_VERTEX_SHADER, vs, error);
+    unsigned f = v ? compile(GL_FRAGMENT_SHADER, fs, error) : 0;
+    if (!v || !f) return 0;
+    unsigned p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    int ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetProgramInfoLog(p, sizeof log, nullptr, log);
+        error = std::string("shader link failed: ") + log;
+        return 0;
+    }
+    return p;
+}
+
+void make(unsigned& vao, unsigned& vbo) {
+    if (!vao) glGenVertexArrays(1, &vao);
+    if (!vbo) glGenBuffers(1, &vbo);
+}
+
+void attrib(unsigned index, int size, GLenum type, bool normalized, int stride, size_t offset,
+            int divisor) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, size, type, normalized ? GL_TRUE : GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offset));
+    glVertexAttribDivisor(index, divisor);
+}
+
+void set_vec2(unsigned prog, const char* name, float x, float y) {
+    glUniform2f(glGetUniformLocation(prog, name), x, y);
+}
+
+} // namespace
+
+bool load_gl(void* (*get_proc)(const char*)) {
+    return gladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc)) != 0;
+}
+
+Renderer::~Renderer() {
+    if (!ready_) return;
+    for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &overlay_lines_, &points_, &screen_}) {
+        glDeleteVertexArrays(1, &b->vao);
+        glDeleteBuffers(1, &b->vbo);
+    }
+    glDeleteBuffers(1, &line_corners_);
+    glDeleteBuffers(1, &point_corners_);
+    for (unsigned p : {mesh_program_, line_program_, point_program_, screen_program_})
+        glDeleteProgram(p);
+    if (fbo_) {
+        glDeleteFramebuffers(1, &fbo_);
+        glDeleteRenderbuffers(1, &fbo_color_);
+        glDeleteRenderbuffers(1, &fbo_depth_);
+        glDeleteFramebuffers(1, &resolve_fbo_);
+        glDeleteRenderbuffers(1, &resolve_color_);
+    }
+}
+
+bool Renderer::init(std::string& error) {
+    mesh_program_ = link(shader_mesh_vert, shader_mesh_frag, error);
+    line_program_ = mesh_program_ ? link(shader_line_vert, shader_flat_frag, error) : 0;
+    point_program_ = line_program_ ? link(shader_point_vert, shader_point_frag, error) : 0;
+    screen_program_ = point_program_ ? link(shader_screen_vert, shader_flat_frag, error) : 0;
+    if (!screen_program_) return false;
+    for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &overlay_lines_, &points_, &screen_})
+        make(b->vao, b->vbo);
+    const float line_corners[12] = {0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1};
+    const float point_corners[12] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+    glGenBuffers(1, &line_corners_);
+    glBindBuffer(GL_ARRAY_BUFFER, line_corners_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof line_corners, line_corners, GL_STATIC_DRAW);
+    glGenBuffers(1, &point_corners_);
+    glBindBuffer(GL_ARRAY_BUFFER, point_corners_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof point_corners, point_corners, GL_STATIC_DRAW);
+    ready_ = true;
+    return true;
+}
+
+void Renderer::upload(const Scene& s) {
+    meta_.planar = s.planar;
+    meta_.shade = s.shade;
+    meta_.lo = s.lo;
+    meta_.hi = s.hi;
+    // Positions relative to the box centre, so float precision serves large coordinates.
+    const glm::dvec3 o = scene_origin(s);
+    const Vec3d c{o.x, o.y, o.z};
+    auto rel = [&](const Vec3d& p, float* out) {
+        out[0] = static_cast<float>(p.x - c.x);
+        out[1] = static_cast<float>(p.y - c.y);
+        out[2] = static_cast<float>(p.z - c.z);
+    };
+
+    auto upload_triangles = [&](Buffers& b, size_t first, size_t last) {
+        std::vector<MeshVertex> v((last - first) * 3);
+        for (size_t t = first; t < last; ++t)
+            for (int k = 0; k < 3; ++k) {
+                MeshVertex& mv = v[(t - first) * 3 + k];
+                rel(s.triangles[3 * t + k], mv.p);
+                to_bytes(s.triangle_colors[t], mv.c);
+            }
+        glBindVertexArray(b.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+        glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(MeshVertex), v.data(), GL_STATIC_DRAW);
+        attrib(0, 3, GL_FLOAT, false, sizeof(MeshVertex), offsetof(MeshVertex, p), 0);
+        attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(MeshVertex), offsetof(MeshVertex, c), 0);
+        b.count = static_cast<int>(v.size());
+    };
+    const size_t ntris = s.triangles.size() / 3;
+    upload_triangles(mesh_, 0, std::min(s.overlay_triangles_begin, ntris));
+    upload_triangles(overlay_tris_, std::min(s.overlay_triangles_begin, ntris), ntris);
+
+    auto upload_lines = [&](Buffers& b, size_t first, size_t last) {
+        std::vector<LineInstance> v(last - first);
+        for (size_t i = first; i < last; ++i) {
+            LineInstance& li = v[i - first];
+            rel(s.lines[i].from, li.from);
+            rel(s.lines[i].to, li.to);
+            to_bytes(s.lines[i].color, li.c);
+            li.half_width = s.lines[i].width * 0.5f;
+        }
+        glBindVertexArray(b.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+        glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(LineInstance), v.data(), GL_STATIC_DRAW);
+        attrib(0, 3, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, from), 1);
+        attrib(1, 3, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, to), 1);
+        attrib(3, 4, GL_UNSIGNED_BYTE, true, sizeof(LineInstance), offsetof(LineInstance, c), 1);
+        attrib(4, 1, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, half_width), 1);
+        glBindBuffer(GL_ARRAY_BUFFER, line_corners_);
+        attrib(2, 2, GL_FLOAT, false, 0, 0, 0);
+        b.count = static_cast<int>(v.size());
+    };
+    upload_lines(lines_, 0, std::min(s.overlay_lines_begin, s.lines.size()));
+    double total = 0;
+    const size_t mesh_lines = std::min(s.overlay_lines_begin, s.lines.size());
+    for (size_t i = 0; i < mesh_lines; ++i) {
+        const Vec3d &a = s.lines[i].from, &b = s.lines[i].to;
+        total += std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
+    }
+    mean_edge_length_ = mesh_lines ? total / mesh_lines : 0;
+    upload_lines(overlay_lines_, std::min(s.overlay_lines_begin, s.lines.size()), s.lines.size());
+
+    std::vector<PointInstance> pts(s.points.size());
+    for (size_t i = 0; i < s.points.size(); ++i) {
+        rel(s.points[i].centre, pts[i].centre);
+        to_bytes(s.points[i].color, pts[i].c);
+        pts[i].size = s.points[i].size;
+    }
+    glBindVertexArray(points_.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, points_.vbo);
+    glBufferData(GL_ARRAY_BUFFER, pts.size() * sizeof(PointInstance), pts.data(), GL_STATIC_DRAW);
+    attrib(0, 3, GL_FLOAT, false, sizeof(PointInstance), offsetof(PointInstance, centre), 1);
+    attrib(2, 4, GL_UNSIGNED_BYTE, true, sizeof(PointInstance), offsetof(PointInstance, c), 1);
+    attrib(3, 1, GL_FLOAT, false, sizeof(PointInstance), offsetof(PointInstance, size), 1);
+    glBindBuffer(GL_ARRAY_BUFFER, point_corners_);
+    attrib(1, 2, GL_FLOAT, false, 0, 0, 0);
+    points_.count = static_cast<int>(pts.size());
+
+    // Screen space: legend swatches, then text from stb_easy_font's quads.
+    std::vector<ScreenVertex> sv;
+    auto quad = [&](float x0, float y0, float x1, float y1, const uint8_t* c) {
+        const float q[6][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}};
+        for (const auto& p : q) {
+            ScreenVertex v{{p[0], p[1]}, {c[0], c[1], c[2], c[3]}};
+            sv.push_back(v);
+        }
+    };
+    for (const auto& w : s.swatches) {
+        uint8_t c[4];
+        to_bytes(w.color, c);
+        quad(w.x, w.y, w.x + w.w, w.y + w.h, c);
+    }
+    static char text_buffer[200000];
+    for (const auto& l : s.labels) {
+        // A pale backing so labels read over dense wireframes.
+        const uint8_t backing[4] = {255, 255, 255, 210};
+        float w =
+            static_cast<float>(stb_easy_font_width(const_cast<char*>(l.text.c_str()))) * l.scale;
+        quad(l.x - 3, l.y - 3, l.x + w + 3, l.y + 8 * l.scale + 3, backing);
+        uint8_t c[4];
+        to_bytes(l.color, c);
+        int quads = stb_easy_font_print(0, 0, const_cast<char*>(l.text.c_str()), nullptr,
+                                        text_buffer, sizeof text_buffer);
+        // stb_easy_font vertices: x, y, z floats and 4 colour bytes (16 bytes).
+        for (int q = 0; q < quads; ++q) {
+            const float* v0 = reinterpret_cast<const float*>(text_buffer + (q * 4 + 0) * 16);
+            const float* v2 = reinterpret_cast<const float*>(text_buffer + (q * 4 + 2) * 16);
+            quad(l.x + v0[0] * l.scale, l.y + v0[1] * l.scale, l.x + v2[0] * l.scale,
+                 l.y + v2[1] * l.scale, c);
+        }
+    }
+    glBindVertexArray(screen_.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, screen_.vbo);
+    glBufferData(GL_ARRAY_BUFFER, sv.size() * sizeof(ScreenVertex), sv.data(), GL_STATIC_DRAW);
+    attrib(0, 2, GL_FLOAT, false, sizeof(ScreenVertex), offsetof(ScreenVertex, p), 0);
+    attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(ScreenVertex), offsetof(ScreenVertex, c), 0);
+    screen_.count = static_cast<int>(sv.size());
+    glBindVertexArray(0);
+}
+
+void Renderer::draw(const Camera& camera, int width, int height) {
+    if (!ready_ || width <= 0 || height <= 0) return;
+    const double aspect = double(width) / height;
+    Matrices m = centred_matrices(camera, meta_, aspect);
+
+    glViewport(0, 0, width, height);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDisable(GL_CULL_FACE);
+
+    auto mesh_pass = [&](const Buffers& b, float shading) {
+        if (!b.count) return;
+        glUseProgram(mesh_program_);
+        glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(m.view_projection));
+        glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_view"), 1, GL_FALSE,
+                           glm::value_ptr(m.view));
+        glUniform1f(glGetUniformLocation(mesh_program_, "u_shading"), shading);
+        glBindVertexArray(b.vao);
+        glDrawArrays(GL_TRIANGLES, 0, b.count);
+    };
+    // Pixels per world unit at the target, to fade a wireframe whose edges are a few pixels.
+    const double dist = glm::length(camera.eye - camera.target);
+    const double px_per_unit =
+        camera.ortho ? height / (2 * camera.half_height)
+                     : height / (2 * dist * std::tan(glm::radians(camera.fov_degrees) / 2));
+    const float mesh_alpha =
+        static_cast<float>(std::clamp((mean_edge_length_ * px_per_unit - 1.0) / 6.0, 0.12, 1.0));
+    auto line_pass = [&](const Buffers& b, float alpha) {
+        if (!b.count) return;
+        glUseProgram(line_program_);
+        glUniform1f(glGetUniformLocation(line_program_, "u_alpha"), alpha);
+        glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(m.view_projection));
+        set_vec2(line_program_, "u_viewport", width * 0.5f, height * 0.5f);
+        glBindVertexArray(b.vao);
+        glDrawArraysInstanced(GL_TRIANGLES, 0, 6, b.count);
+    };
+
+    // The mesh: filled with a depth offset so its own edges win the depth test.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    mesh_pass(mesh_, meta_.shade ? 1.0f : 0.0f);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    line_pass(lines_, mesh_alpha);
+    // Overlays on top of everything, in the order the scene gave them.
+    glDisable(GL_DEPTH_TEST);
+    mesh_pass(overlay_tris_, 0.0f);
+    line_pass(overlay_lines_, 1.0f);
+    if (points_.count) {
+        glUseProgram(point_program_);
+        glUniformMatrix4fv(glGetUniformLocation(point_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(m.view_projection));
+        set_vec2(point_program_, "u_viewport", width * 0.5f, height * 0.5f);
+        glBindVertexArray(points_.vao);
+        glDrawArraysInstanced(GL_TRIANGLES, 0, 6, points_.count);
+    }
+    if (screen_.count) {
+        glUseProgram(screen_program_);
+        set_vec2(screen_program_, "u_viewport", float(width), float(height));
+        glBindVertexArray(screen_.vao);
+        glDrawArrays(GL_TRIANGLES, 0, screen_.count);
+    }
+    glBindVertexArray(0);
+}
+
+void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
+                              std::vector<uint8_t>& rgba) {
+    if (fbo_w_ != width || fbo_h_ != height || !fbo_) {
+        if (!fbo_) {
+            glGenFramebuffers(1, &fbo_);
+            glGenRenderbuffers(1, &fbo_color_);
+            glGenRenderbuffers(1, &fbo_depth_);
+            glGenFramebuffers(1, &resolve_fbo_);
+            glGenRenderbuffers(1, &resolve_color_);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, fbo_color_);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, fbo_depth_);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  fbo_color_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fbo_depth_);
+        glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  resolve_color_);
+        fbo_w_ = width;
+        fbo_h_ = height;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    draw(camera, width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    rgba.resize(static_cast<size_t>(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba) {
+    std::string bytes;
+    stbi_flip_vertically_on_write(1); // GL rows are bottom-up
+    stbi_write_png_to_func(
+        [](void* ctx, void* data, int size) {
+            static_cast<std::string*>(ctx)->append(static_cast<char*>(data), size);
+        },
+        &bytes, width, height, 4, rgba.data(), width * 4);
+    write_atomically(path, bytes);
+}
+
+} // namespace decimo::render

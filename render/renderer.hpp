@@ -1,0 +1,53 @@
+// Draws a Scene with OpenGL 3.3 core into whatever context is current. All GL calls go
+// through glad pointers (load_gl), never through libGL, so the same code runs in a GLFW
+// window and in an OSMesa context.
+#pragma once
+
+#include "camera.hpp"
+#include "scene.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace decimo::render {
+
+// Loads the GL entry points for the current context; call after every context switch.
+bool load_gl(void* (*get_proc)(const char*));
+
+class Renderer {
+  public:
+    Renderer() = default;
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+    ~Renderer();
+
+    // Compiles the shaders; false (and a message) if the context cannot.
+    bool init(std::string& error);
+    // Replaces the buffers' contents with the scene's.
+    void upload(const Scene& scene);
+    // Draws into the bound framebuffer.
+    void draw(const Camera& camera, int width, int height);
+    // Draws into an offscreen multisampled target and reads it back: RGBA, bottom row first.
+    void draw_to_pixels(const Camera& camera, int width, int height, std::vector<uint8_t>& rgba);
+
+  private:
+    struct Buffers {
+        unsigned vao = 0, vbo = 0;
+        int count = 0;
+    };
+    unsigned mesh_program_ = 0, line_program_ = 0, point_program_ = 0, screen_program_ = 0;
+    Buffers mesh_, overlay_tris_, lines_, overlay_lines_, points_, screen_;
+    unsigned line_corners_ = 0, point_corners_ = 0;
+    unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+    int fbo_w_ = 0, fbo_h_ = 0;
+    Scene meta_;                  // bounding box, planar, shade (no geometry)
+    double mean_edge_length_ = 0; // of the mesh wireframe, for fading it when dense
+    bool ready_ = false;
+};
+
+// Writes RGBA pixels (bottom row first, as GL reads them) to a PNG, atomically.
+void write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba);
+
+} // namespace decimo::render

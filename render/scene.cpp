@@ -1,0 +1,170 @@
+#include "scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace decimo::render {
+
+namespace {
+
+const Color kBlack = {0, 0, 0, 1};
+const Color kEdge = {0.1f, 0.1f, 0.1f, 1};
+const Color kLoop = {0.05f, 0.2f, 0.85f, 1};
+const Color kCircle = {0.45f, 0.45f, 0.45f, 1};
+const Color kHolds = {0.85f, 0.1f, 0.1f, 1};
+const Color kCandidate = {0.9f, 0.1f, 0.1f, 1};
+const Color kSurface = {0.72f, 0.78f, 0.86f, 1};
+const Color kPlanar = {1, 1, 1, 1};
+
+// A point of the record's projection plane back in 3D.
+Vec3d unproject(const StepRecord& r, const Vec2& p) {
+    return {r.plane_origin.x + p.x * r.plane_x.x + p.y * r.plane_y.x,
+            r.plane_origin.y + p.x * r.plane_x.y + p.y * r.plane_y.y,
+            r.plane_origin.z + p.x * r.plane_x.z + p.y * r.plane_y.z};
+}
+
+void add_record(Scene& s, const StepRecord& r, const SceneOptions& o, double scale) {
+    const int n = static_cast<int>(r.loop.size());
+    if (n == 0) return;
+    auto pos = [&](int i) { return r.loop_positions[i]; };
+    if (o.overlays.stacks && r.vertices_per_simplex == 3) {
+        const auto& stacks =
+            o.overlays.phase == 1 ? r.classification.phase1 : r.classification.phase2;
+        const size_t tris = r.local_simplices.size() / 3;
+        for (size_t t = 0; t < tris; ++t) {
+            Stack st = t < stacks.size() ? stacks[t] : Stack::Interior;
+            for (int k = 0; k < 3; ++k)
+                s.triangles.push_back(pos(r.local_simplices[3 * t + k]));
+            s.triangle_colors.push_back(stack_color(st));
+            for (int k = 0; k < 3; ++k)
+                s.lines.push_back({pos(r.local_simplices[3 * t + k]),
+                                   pos(r.local_simplices[3 * t + (k + 1) % 3]), kEdge, 1.5f});
+        }
+    }
+    if (o.overlays.circles) {
+        for (const Circle& c : r.circles) {
+            if (!(c.radius > 0) || c.radius > 1e3 * scale) continue;
+            const int segments = 96;
+            for (int k = 0; k < segments; ++k) {
+                double a0 = 2 * M_PI * k / segments, a1 = 2 * M_PI * (k + 1) / segments;
+                Vec2 p0{c.centre.x + c.radius * std::cos(a0), c.centre.y + c.radius * std::sin(a0)};
+                Vec2 p1{c.centre.x + c.radius * std::cos(a1), c.centre.y + c.radius * std::sin(a1)};
+                s.lines.push_back({unproject(r, p0), unproject(r, p1),
+                                   c.holds_vertex ? kHolds : kCircle,
+                                   c.holds_vertex ? 2.0f : 1.0f});
+            }
+            s.points.push_back({unproject(r, c.centre), {0.6f, 0.6f, 0.6f, 1}, 3.5f});
+        }
+    }
+    if (o.overlays.loop) {
+        for (int i = 0; i < n; ++i)
+            s.lines.push_back({pos(i), pos((i + 1) % n), kLoop, 4.0f});
+        for (int i = 0; i < n; ++i)
+            s.points.push_back({pos(i), kLoop, 4.5f});
+    }
+    if (o.overlays.loop || o.overlays.stacks || o.overlays.circles) {
+        s.points.push_back({r.candidate_position, kCandidate, 6.0f});
+        if (o.focus) {
+            // The loop, widened so its circumcircles mostly fit, like Figures 3.5-3.9.
+            Vec3d lo = r.candidate_position, hi = lo;
+            for (const auto& p : r.loop_positions) {
+                lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+                hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+            }
+            Vec3d c{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2};
+            double h = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) * 1.4;
+            s.has_focus = true;
+            s.focus_lo = {c.x - h, c.y - h, s.planar ? lo.z : c.z - h};
+            s.focus_hi = {c.x + h, c.y + h, s.planar ? hi.z : c.z + h};
+        }
+    }
+}
+
+} // namespace
+
+Color stack_color(Stack s) {
+    switch (s) {
+    case Stack::Valid:
+        return {1.0f, 1.0f, 1.0f, 1};
+    case Stack::Interior:
+        return {0.78f, 0.78f, 0.78f, 1};
+    case Stack::Exterior:
+        return {0.42f, 0.42f, 0.42f, 1};
+    }
+    return kBlack;
+}
+
+Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& faces, bool planar,
+                  const StepRecord* record, const SceneOptions& o) {
+    Scene s;
+    s.planar = planar;
+    s.shade = !planar;
+    if (!points.empty()) {
+        s.lo = s.hi = points[0];
+        for (const auto& p : points) {
+            s.lo = {std::min(s.lo.x, p.x), std::min(s.lo.y, p.y), std::min(s.lo.z, p.z)};
+            s.hi = {std::max(s.hi.x, p.x), std::max(s.hi.y, p.y), std::max(s.hi.z, p.z)};
+        }
+    }
+    const double scale = std::hypot(s.hi.x - s.lo.x, s.hi.y - s.lo.y, s.hi.z - s.lo.z);
+    const bool fill = o.view != View::Wireframe;
+    const bool edges = o.view != View::Shaded;
+    const size_t nf = faces.size() / 3;
+    if (fill) {
+        s.triangles.reserve(3 * nf);
+        for (size_t f = 0; f < nf; ++f)
+            for (int k = 0; k < 3; ++k)
+                s.triangles.push_back(points[faces[3 * f + k]]);
+        s.triangle_colors.assign(nf, planar ? kPlanar : kSurface);
+    }
+    if (edges) {
+        // Each edge once: interior edges appear in two faces, boundary edges in one.
+        std::vector<std::pair<int, int>> e;
+        e.reserve(3 * nf);
+        for (size_t f = 0; f < nf; ++f)
+            for (int k = 0; k < 3; ++k) {
+                int a = faces[3 * f + k], b = faces[3 * f + (k + 1) % 3];
+                e.emplace_back(std::min(a, b), std::max(a, b));
+            }
+        std::sort(e.begin(), e.end());
+        e.erase(std::unique(e.begin(), e.end()), e.end());
+        s.lines.reserve(e.size());
+        for (auto [a, b] : e)
+            s.lines.push_back({points[a], points[b], kEdge, 1.0f});
+    }
+    s.overlay_triangles_begin = s.triangles.size() / 3;
+    s.overlay_lines_begin = s.lines.size();
+    if (record) add_record(s, *record, o, scale);
+
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s%s%zu vertices  %zu triangles", o.title.c_str(),
+                  o.title.empty() ? "" : "  ", points.size(), nf);
+    s.labels.push_back({buf, 10, 10, kBlack, 2.0f});
+    if (record && record->candidate >= 0) {
+        if (record->outcome == Outcome::Removed)
+            std::snprintf(buf, sizeof buf, "step %llu: vertex %d removed, loop of %zu, %s path",
+                          static_cast<unsigned long long>(record->step), record->candidate,
+                          record->loop.size(), to_string(record->path));
+        else
+            std::snprintf(buf, sizeof buf, "step %llu: vertex %d kept, loop of %zu: %s (%s)",
+                          static_cast<unsigned long long>(record->step), record->candidate,
+                          record->loop.size(), to_string(record->reason),
+                          to_string(record->classify_failure));
+        s.labels.push_back({buf, 10, 34, kBlack, 2.0f});
+    }
+    if (o.legend && record && o.overlays.stacks) {
+        const char* names[3] = {"Valid", "Interior", "Exterior"};
+        for (int i = 0; i < 3; ++i) {
+            float y = 62.0f + 26.0f * i;
+            s.swatches.push_back({10, y - 1, 20, 18, kBlack});
+            s.swatches.push_back({12, y + 1, 16, 14, stack_color(static_cast<Stack>(i))});
+            s.labels.push_back({names[i], 38, y + 2, kBlack, 2.0f});
+        }
+        s.labels.push_back(
+            {o.overlays.phase == 1 ? "after Phase 1" : "after Phase 2", 10, 142, kBlack, 2.0f});
+    }
+    return s;
+}
+
+} // namespace decimo::render

@@ -1,0 +1,83 @@
+// What the renderer draws: flat triangles, thick lines, round points and screen text, all
+// as plain arrays. A Scene is built from a mesh and, optionally, a StepRecord; the
+// renderer knows nothing else about decimation.
+#pragma once
+
+#include "predicates.hpp"
+#include "step_record.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace decimo::render {
+
+using Color = std::array<float, 4>;
+
+struct SceneLine {
+    Vec3d from, to;
+    Color color;
+    float width; // pixels
+};
+
+struct ScenePoint {
+    Vec3d centre;
+    Color color;
+    float size; // radius in pixels
+};
+
+struct SceneLabel {
+    std::string text;
+    float x, y; // pixels from the top left
+    Color color;
+    float scale = 2.0f;
+};
+
+struct SceneSwatch { // a legend box in pixels
+    float x, y, w, h;
+    Color color;
+};
+
+enum class View { Shaded, Wireframe, Both };
+
+struct Overlays {
+    bool loop = false, circles = false, stacks = false;
+    int phase = 2; // which classification state the stacks show: 1 or 2
+};
+
+struct Scene {
+    // Triangles, three vertices each (not indexed: flat shading needs no sharing).
+    std::vector<Vec3d> triangles;
+    std::vector<Color> triangle_colors; // one per triangle
+    std::vector<SceneLine> lines;
+    std::vector<ScenePoint> points;
+    std::vector<SceneLabel> labels;
+    std::vector<SceneSwatch> swatches;
+    // Triangles and lines from these indices on are overlays, drawn over the mesh.
+    size_t overlay_triangles_begin = 0, overlay_lines_begin = 0;
+    bool planar = false;            // orthographic top view
+    bool shade = true;              // light the triangles (3D)
+    Vec3d lo{0, 0, 0}, hi{0, 0, 0}; // bounding box of the mesh
+    // Where a fitted camera looks: the step's neighbourhood when overlays are drawn (like
+    // the thesis's close-ups), else the whole mesh.
+    bool has_focus = false;
+    Vec3d focus_lo{0, 0, 0}, focus_hi{0, 0, 0};
+};
+
+struct SceneOptions {
+    View view = View::Both;
+    Overlays overlays;
+    bool legend = true;
+    bool focus = true; // fit the camera to the step's neighbourhood
+    std::string title; // drawn top left with vertex / element counts
+};
+
+// The thesis's stack colours (Figure 3.4): Valid unshaded, Interior light, Exterior dark.
+Color stack_color(Stack s);
+
+// points / faces as compact arrays (surface_io's compact_surface). The record carries its
+// own positions, so it needs no id mapping.
+Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& faces, bool planar,
+                  const StepRecord* record, const SceneOptions& options);
+
+} // namespace decimo::render

@@ -1,0 +1,111 @@
+// Headless rendering through OSMesa: the overlays change the right pixels.
+#include "camera.hpp"
+#include "offscreen.hpp"
+#include "renderer.hpp"
+#include "scene.hpp"
+#include "surface_decimator.hpp"
+#include "surface_io.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace decimo;
+using namespace decimo::render;
+
+namespace {
+
+constexpr int W = 400, H = 300;
+
+struct Fixture {
+    std::vector<Vec3d> pts;
+    std::vector<int> faces;
+    StepRecord record;
+};
+
+Fixture decimated_disk(int steps) {
+    Fixture f;
+    SurfaceMesh m = load_surface(std::string(DECIMO_SOURCE_DIR) + "/assets/robust-disk-2000.off");
+    SurfaceDecimator dec(m, {});
+    for (int k = 0; k < steps; ++k)
+        dec.step(&f.record);
+    compact_surface(m, f.pts, f.faces);
+    return f;
+}
+
+std::vector<uint8_t> draw(const Scene& s, const Camera& cam) {
+    static OffscreenContext ctx;
+    static bool made = false;
+    std::string err;
+    if (!made) {
+        made = ctx.create(W, H, err);
+        EXPECT_TRUE(made) << err;
+    }
+    Renderer r;
+    EXPECT_TRUE(r.init(err)) << err;
+    r.upload(s);
+    std::vector<uint8_t> px;
+    r.draw_to_pixels(cam, W, H, px);
+    return px;
+}
+
+// RGB at pixel (x, y from the top), from bottom-up GL rows.
+std::array<int, 3> at(const std::vector<uint8_t>& px, int x, int y) {
+    size_t i = (static_cast<size_t>(H - 1 - y) * W + x) * 4;
+    return {px[i], px[i + 1], px[i + 2]};
+}
+
+} // namespace
+
+TEST(Render, CandidateIsDrawnAtItsProjectedPosition) {
+    Fixture f = decimated_disk(25);
+    SceneOptions with;
+    with.overlays.loop = true;
+    with.legend = false;
+    Scene s = build_scene(f.pts, f.faces, true, &f.record, with);
+    Camera cam = fit_camera(s, double(W) / H);
+    glm::dvec2 p = to_pixel(cam, s, W, H, f.record.candidate_position);
+    ASSERT_GT(p.x, 5);
+    ASSERT_LT(p.x, W - 5);
+    ASSERT_GT(p.y, 5);
+    ASSERT_LT(p.y, H - 5);
+    auto c = at(draw(s, cam), int(p.x), int(p.y));
+    EXPECT_GT(c[0], 180); // red candidate
+    EXPECT_LT(c[1], 90);
+    SceneOptions without;
+    without.legend = false;
+    Scene plain = build_scene(f.pts, f.faces, true, &f.record, without);
+    auto d = at(draw(plain, cam), int(p.x), int(p.y));
+    EXPECT_FALSE(d[0] > 180 && d[1] < 90) << "red without the overlay";
+}
+
+TEST(Render, StacksOnlyChangePixelsNearTheLoop) {
+    Fixture f = decimated_disk(25);
+    SceneOptions with;
+    with.overlays.stacks = true;
+    with.overlays.phase = 1;
+    with.legend = false;
+    Scene s = build_scene(f.pts, f.faces, true, &f.record, with);
+    Camera cam = fit_camera(s, double(W) / H);
+    SceneOptions without = with;
+    without.overlays.stacks = false;
+    Scene plain = build_scene(f.pts, f.faces, true, &f.record, without);
+    auto a = draw(s, cam), b = draw(plain, cam);
+    // Pixel box of the loop (stack triangles live on loop vertices), a few pixels wider.
+    double x0 = W, x1 = 0, y0 = H, y1 = 0;
+    for (const auto& q : f.record.loop_positions) {
+        glm::dvec2 p = to_pixel(cam, s, W, H, q);
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+        y1 = std::max(y1, p.y);
+    }
+    long changed = 0, outside = 0, dark = 0;
+    for (int y = 50; y < H; ++y) // below the labels
+        for (int x = 0; x < W; ++x) {
+            auto u = at(a, x, y), v = at(b, x, y);
+            if (u == v) continue;
+            ++changed;
+            if (x < x0 - 4 || x > x1 + 4 || y < y0 - 4 || y > y1 + 4) ++outside;
+            if (u[0] < 140) ++dark;
+        }
+    EXPECT_GT(changed, 100);
+    EXPECT_EQ(outside, 0);
+    EXPECT_GT(dark, 20); // Exterior stack members are dark grey after Phase 1
+}
