@@ -102,7 +102,7 @@ bool load_gl(void* (*get_proc)(const char*)) {
 
 Renderer::~Renderer() {
     if (!ready_) return;
-    for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &overlay_lines_, &points_, &screen_}) {
+    for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &points_, &screen_}) {
         glDeleteVertexArrays(1, &b->vao);
         glDeleteBuffers(1, &b->vbo);
     }
@@ -125,7 +125,7 @@ bool Renderer::init(std::string& error) {
     point_program_ = line_program_ ? link(shader_point_vert, shader_point_frag, error) : 0;
     screen_program_ = point_program_ ? link(shader_screen_vert, shader_flat_frag, error) : 0;
     if (!screen_program_) return false;
-    for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &overlay_lines_, &points_, &screen_})
+    for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &points_, &screen_})
         make(b->vao, b->vbo);
     const float line_corners[12] = {0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1};
     const float point_corners[12] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
@@ -192,15 +192,16 @@ void Renderer::upload(const Scene& s) {
         attrib(2, 2, GL_FLOAT, false, 0, 0, 0);
         b.count = static_cast<int>(v.size());
     };
-    upload_lines(lines_, 0, std::min(s.overlay_lines_begin, s.lines.size()));
+    upload_lines(lines_, 0, s.lines.size());
+    meta_.mesh_edges = s.mesh_edges;
+    // Mean edge length of the mesh, to fade its edges where they are only pixels apart.
     double total = 0;
-    const size_t mesh_lines = std::min(s.overlay_lines_begin, s.lines.size());
-    for (size_t i = 0; i < mesh_lines; ++i) {
-        const Vec3d &a = s.lines[i].from, &b = s.lines[i].to;
+    const size_t mesh_tris = std::min(s.overlay_triangles_begin, ntris);
+    for (size_t t = 0; t < mesh_tris; ++t) {
+        const Vec3d &a = s.triangles[3 * t], &b = s.triangles[3 * t + 1];
         total += std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
     }
-    mean_edge_length_ = mesh_lines ? total / mesh_lines : 0;
-    upload_lines(overlay_lines_, std::min(s.overlay_lines_begin, s.lines.size()), s.lines.size());
+    mean_edge_length_ = mesh_tris ? total / mesh_tris : 0;
 
     std::vector<PointInstance> pts(s.points.size());
     for (size_t i = 0; i < s.points.size(); ++i) {
@@ -272,7 +273,7 @@ void Renderer::draw(const Camera& camera, int width, int height) {
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
 
-    auto mesh_pass = [&](const Buffers& b, float shading) {
+    auto mesh_pass = [&](const Buffers& b, float shading, float edge_alpha, float edge_width) {
         if (!b.count) return;
         glUseProgram(mesh_program_);
         glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_view_projection"), 1, GL_FALSE,
@@ -280,20 +281,21 @@ void Renderer::draw(const Camera& camera, int width, int height) {
         glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_view"), 1, GL_FALSE,
                            glm::value_ptr(m.view));
         glUniform1f(glGetUniformLocation(mesh_program_, "u_shading"), shading);
+        glUniform1f(glGetUniformLocation(mesh_program_, "u_edge_alpha"), edge_alpha);
+        glUniform1f(glGetUniformLocation(mesh_program_, "u_edge_width"), edge_width);
         glBindVertexArray(b.vao);
         glDrawArrays(GL_TRIANGLES, 0, b.count);
     };
-    // Pixels per world unit at the target, to fade a wireframe whose edges are a few pixels.
+    // Pixels per world unit at the target, to fade edges that are only a few pixels apart.
     const double dist = glm::length(camera.eye - camera.target);
     const double px_per_unit =
         camera.ortho ? height / (2 * camera.half_height)
                      : height / (2 * dist * std::tan(glm::radians(camera.fov_degrees) / 2));
     const float mesh_alpha =
         static_cast<float>(std::clamp((mean_edge_length_ * px_per_unit - 1.0) / 6.0, 0.12, 1.0));
-    auto line_pass = [&](const Buffers& b, float alpha) {
+    auto line_pass = [&](const Buffers& b) {
         if (!b.count) return;
         glUseProgram(line_program_);
-        glUniform1f(glGetUniformLocation(line_program_, "u_alpha"), alpha);
         glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_view_projection"), 1, GL_FALSE,
                            glm::value_ptr(m.view_projection));
         set_vec2(line_program_, "u_viewport", width * 0.5f, height * 0.5f);
@@ -301,18 +303,14 @@ void Renderer::draw(const Camera& camera, int width, int height) {
         glDrawArraysInstanced(GL_TRIANGLES, 0, 6, b.count);
     };
 
-    // The mesh: filled with a depth offset so its own edges win the depth test.
+    // The mesh with its edges, depth-tested.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 1.0f);
-    mesh_pass(mesh_, meta_.shade ? 1.0f : 0.0f);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    line_pass(lines_, mesh_alpha);
+    mesh_pass(mesh_, meta_.shade ? 1.0f : 0.0f, meta_.mesh_edges ? mesh_alpha : 0.0f, 1.2f);
     // Overlays on top of everything, in the order the scene gave them.
     glDisable(GL_DEPTH_TEST);
-    mesh_pass(overlay_tris_, 0.0f);
-    line_pass(overlay_lines_, 1.0f);
+    mesh_pass(overlay_tris_, 0.0f, 1.0f, 1.8f);
+    line_pass(lines_);
     if (points_.count) {
         glUseProgram(point_program_);
         glUniformMatrix4fv(glGetUniformLocation(point_program_, "u_view_projection"), 1, GL_FALSE,

@@ -38,7 +38,7 @@ class Renderer {
         int count = 0;
     };
     unsigned mesh_program_ = 0, line_program_ = 0, point_program_ = 0, screen_program_ = 0;
-    Buffers mesh_, overlay_tris_, lines_, overlay_lines_, points_, screen_;
+    Buffers mesh_, overlay_tris_, lines_, points_, screen_; // lines_: overlays only
     unsigned line_corners_ = 0, point_corners_ = 0;
     unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
     int fbo_w_ = 0, fbo_h_ = 0;

@@ -9,7 +9,6 @@ namespace decimo::render {
 namespace {
 
 const Color kBlack = {0, 0, 0, 1};
-const Color kEdge = {0.1f, 0.1f, 0.1f, 1};
 const Color kLoop = {0.05f, 0.2f, 0.85f, 1};
 const Color kCircle = {0.45f, 0.45f, 0.45f, 1};
 const Color kHolds = {0.85f, 0.1f, 0.1f, 1};
@@ -37,9 +36,6 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o, double sca
             for (int k = 0; k < 3; ++k)
                 s.triangles.push_back(pos(r.local_simplices[3 * t + k]));
             s.triangle_colors.push_back(stack_color(st));
-            for (int k = 0; k < 3; ++k)
-                s.lines.push_back({pos(r.local_simplices[3 * t + k]),
-                                   pos(r.local_simplices[3 * t + (k + 1) % 3]), kEdge, 1.5f});
         }
     }
     if (o.overlays.circles) {
@@ -108,33 +104,17 @@ Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& face
         }
     }
     const double scale = std::hypot(s.hi.x - s.lo.x, s.hi.y - s.lo.y, s.hi.z - s.lo.z);
-    const bool fill = o.view != View::Wireframe;
-    const bool edges = o.view != View::Shaded;
+    // Wireframe is the mesh unshaded in the background colour with its edges: hidden
+    // edges stay hidden, as in the thesis's wireframe figures.
     const size_t nf = faces.size() / 3;
-    if (fill) {
-        s.triangles.reserve(3 * nf);
-        for (size_t f = 0; f < nf; ++f)
-            for (int k = 0; k < 3; ++k)
-                s.triangles.push_back(points[faces[3 * f + k]]);
-        s.triangle_colors.assign(nf, planar ? kPlanar : kSurface);
-    }
-    if (edges) {
-        // Each edge once: interior edges appear in two faces, boundary edges in one.
-        std::vector<std::pair<int, int>> e;
-        e.reserve(3 * nf);
-        for (size_t f = 0; f < nf; ++f)
-            for (int k = 0; k < 3; ++k) {
-                int a = faces[3 * f + k], b = faces[3 * f + (k + 1) % 3];
-                e.emplace_back(std::min(a, b), std::max(a, b));
-            }
-        std::sort(e.begin(), e.end());
-        e.erase(std::unique(e.begin(), e.end()), e.end());
-        s.lines.reserve(e.size());
-        for (auto [a, b] : e)
-            s.lines.push_back({points[a], points[b], kEdge, 1.0f});
-    }
+    s.mesh_edges = o.view != View::Shaded;
+    if (o.view == View::Wireframe) s.shade = false;
+    s.triangles.reserve(3 * nf);
+    for (size_t f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k)
+            s.triangles.push_back(points[faces[3 * f + k]]);
+    s.triangle_colors.assign(nf, planar || o.view == View::Wireframe ? kPlanar : kSurface);
     s.overlay_triangles_begin = s.triangles.size() / 3;
-    s.overlay_lines_begin = s.lines.size();
     if (record) add_record(s, *record, o, scale);
 
     char buf[160];

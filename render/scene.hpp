@@ -53,8 +53,9 @@ struct Scene {
     std::vector<ScenePoint> points;
     std::vector<SceneLabel> labels;
     std::vector<SceneSwatch> swatches;
-    // Triangles and lines from these indices on are overlays, drawn over the mesh.
-    size_t overlay_triangles_begin = 0, overlay_lines_begin = 0;
+    // Triangles from this index on are overlays, drawn over the mesh; lines are all overlays.
+    size_t overlay_triangles_begin = 0;
+    bool mesh_edges = false;        // draw the mesh's edges (in the triangle pass)
     bool planar = false;            // orthographic top view
     bool shade = true;              // light the triangles (3D)
     Vec3d lo{0, 0, 0}, hi{0, 0, 0}; // bounding box of the mesh

@@ -8,7 +8,6 @@ layout(location = 3) in vec4 a_color;
 layout(location = 4) in float a_width;
 uniform mat4 u_view_projection;
 uniform vec2 u_viewport;
-uniform float u_alpha; // fades dense wireframes instead of painting them solid
 out vec4 v_color;
 void main() {
     vec4 c0 = u_view_projection * vec4(a_from, 1.0);
@@ -21,5 +20,5 @@ void main() {
     vec4 c = mix(c0, c1, a_corner.x);
     c.xy += normal * a_corner.y * a_width / u_viewport * c.w;
     gl_Position = c;
-    v_color = vec4(a_color.rgb, a_color.a * u_alpha);
+    v_color = a_color;
 }

@@ -9,11 +9,12 @@ trap 'rm -rf "$WORK"' EXIT
 status=0
 for f in "$CORPUS"/*; do
   sum_before=$(md5sum "$f" | cut -d' ' -f1)
-  for cmd in decimate info check; do
+  for cmd in decimate info check snapshot; do
     case $cmd in
       decimate) "$DECIMO" decimate "$f" "$WORK/out.off" --quiet 2> "$WORK/err"; rc=$? ;;
       info) "$DECIMO" info "$f" > /dev/null 2> "$WORK/err"; rc=$? ;;
       check) "$DECIMO" check "$f" > /dev/null 2> "$WORK/err"; rc=$? ;;
+      snapshot) env -u DISPLAY "$DECIMO" snapshot "$f" "$WORK/out.off" --quiet 2> "$WORK/err"; rc=$? ;;
     esac
     lines=$(wc -l < "$WORK/err")
     if [ "$rc" -ne 2 ]; then echo "FAIL $cmd $f: exit $rc, expected 2"; status=1; fi

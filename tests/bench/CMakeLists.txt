@@ -11,3 +11,7 @@ endif()
 # A smoke run so the benchmark cannot rot; it checks nothing about speed.
 add_test(NAME bench.smoke COMMAND bench_decimation --quick)
 set_tests_properties(bench.smoke PROPERTIES LABELS bench)
+
+add_executable(bench_render bench_render.cpp)
+target_compile_options(bench_render PRIVATE ${DECIMO_WARNINGS})
+target_link_libraries(bench_render PRIVATE decimo_render decimo_test_meshes)
