@@ -51,5 +51,16 @@ JSON
 inside=$(awk 'NR>2 && NF==3 && ($1*$1+$2*$2) <= 0.09 {n++} END {print n+0}' "$W/disk.off")
 kept=$(awk 'NR>2 && NF==3 && ($1*$1+$2*$2) <= 0.09 {n++} END {print n+0}' "$W/reg.off")
 [ "$inside" -gt 0 ] && [ "$inside" -eq "$kept" ] || fail "frozen region lost vertices ($inside -> $kept)"
-for sub in decimate check generate info; do "$DECIMO" $sub --help > /dev/null || fail "--help $sub"; done
+# snapshots: headless, a camera file, bad camera refused without writing a PNG
+cat > "$W/cam.json" <<'JSON'
+{"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "ortho": true, "half_height": 0.5}
+JSON
+env -u DISPLAY "$DECIMO" snapshot "$W/disk.off" "$W/a.png" --camera "$W/cam.json" --width 320 --height 240 --quiet
+[ -s "$W/a.png" ] || fail "snapshot with camera wrote nothing"
+echo '{"eye": [0, 0, 1], "target": [0, 0, 1]}' > "$W/badcam.json"
+set +e
+env -u DISPLAY "$DECIMO" snapshot "$W/disk.off" "$W/b.png" --camera "$W/badcam.json" --quiet 2> /dev/null; rc=$?
+set -e
+[ "$rc" -eq 2 ] && [ ! -e "$W/b.png" ] || fail "bad camera: exit $rc"
+for sub in decimate check generate info snapshot; do "$DECIMO" $sub --help > /dev/null || fail "--help $sub"; done
 echo "cli end-to-end ok"
