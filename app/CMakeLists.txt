@@ -9,3 +9,18 @@ add_executable(decimo
 )
 target_compile_options(decimo PRIVATE ${DECIMO_WARNINGS})
 target_link_libraries(decimo PRIVATE decimo_core decimo_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# decimo-view: GLFW + Dear ImGui (Debian's libimgui.a holds the GLFW and OpenGL3 backends).
+find_package(glfw3 3.3 CONFIG REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_executable(decimo-view
+  view/main.cpp
+  view/viewer.cpp
+  view/panels.cpp
+  view/script.cpp
+  view/settings.cpp
+  view/orbit_camera.cpp
+)
+target_compile_options(decimo-view PRIVATE ${DECIMO_WARNINGS})
+target_compile_definitions(decimo-view PRIVATE DECIMO_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/assets/robust-disk-2000.off")
+target_link_libraries(decimo-view PRIVATE decimo_render decimo_core glfw PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})

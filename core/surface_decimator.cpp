@@ -265,6 +265,7 @@ bool SurfaceDecimator::undo() {
     undo_removal(m_, u);
     ++alive_;
     --stats_.removed;
+    if (!u.boundary) --stats_.removed_interior;
     finished_ = false;
     redo_.push_back(std::move(u));
     // The vertex is a candidate again, first in line.
@@ -275,20 +276,33 @@ bool SurfaceDecimator::undo() {
     return true;
 }
 
+Reason SurfaceDecimator::remove(int v, StepRecord* record) {
+    Reason r = remove_now(v, record);
+    if (r == Reason::None) redo_.clear(); // a new edit: what was undone cannot be redone
+    return r;
+}
+
+Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
+    if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v)) return Reason::Frozen;
+    Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
+    if (r != Reason::None) return r;
+    RemovalUndo u;
+    remover_.apply(m_, criterion_for(v), opt_.keep_history ? &u : nullptr);
+    if (opt_.keep_history) history_.push_back(std::move(u));
+    --alive_;
+    ++stats_.removed;
+    if (!remover_.star().boundary) ++stats_.removed_interior;
+    ++stats_.paths[static_cast<int>(remover_.path())];
+    requeue_neighbours();
+    if (record) record->step = ++step_count_;
+    return Reason::None;
+}
+
 bool SurfaceDecimator::redo() {
     if (redo_.empty()) return false;
     int v = redo_.back().vertex;
     redo_.pop_back();
-    if (remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr) !=
-        Reason::None)
-        return false;
-    RemovalUndo u;
-    remover_.apply(m_, criterion_for(v), &u);
-    history_.push_back(std::move(u));
-    --alive_;
-    ++stats_.removed;
-    requeue_neighbours();
-    return true;
+    return remove_now(v, nullptr) == Reason::None;
 }
 
 const DecimateStats& SurfaceDecimator::stats() {

@@ -29,6 +29,8 @@ class SurfaceDecimator {
 
     // Plans the removal of v and fills record without changing anything (GUI preview).
     Reason preview(int v, StepRecord& record);
+    // Removes v now if it can go (the GUI's "commit" after a preview); undoable.
+    Reason remove(int v, StepRecord* record = nullptr);
 
     // Steps until finished; progress(removed, target_removals) is called now and then.
     void run(const std::function<void(long long, long long)>& progress = {});
@@ -50,6 +52,7 @@ class SurfaceDecimator {
     bool next_candidate(int& v);
     void requeue_neighbours();
     void push_priority(int v);
+    Reason remove_now(int v, StepRecord* record);
 
     SurfaceMesh& m_;
     DecimateOptions opt_;

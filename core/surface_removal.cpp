@@ -177,6 +177,7 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* un
     TriMesh& mesh = m.mesh;
     if (undo) {
         undo->vertex = star_.v.idx();
+        undo->boundary = star_.boundary;
         undo->old_faces.clear();
         const int d = static_cast<int>(star_.loop.size());
         for (int i = 0; i < star_.face_count(); ++i)

@@ -22,6 +22,7 @@ struct RemovalOptions {
 // Enough to put a removed vertex back exactly.
 struct RemovalUndo {
     int vertex = -1;
+    bool boundary = false;
     std::vector<std::array<int, 3>> old_faces; // global ids, original orientation
     std::vector<std::array<int, 3>> new_faces; // by vertices: face handles change on undo
 };

@@ -1,0 +1,255 @@
+// decimo-view: the interactive step-through viewer. GLFW window, Dear ImGui panels, the
+// shared renderer, and a Viewer that owns the mesh and the decimator.
+//   decimo-view [IN] [--script FILE] [--screenshot OUT.png] [--frames N]
+#include "panels.hpp"
+#include "script.hpp"
+#include "settings.hpp"
+#include "viewer.hpp"
+
+#include <glad/gl.h>
+
+#include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <fstream>
+#include <malloc.h>
+
+using namespace decimo::view;
+
+namespace {
+
+std::vector<std::string> g_dropped;
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+    for (int i = 0; i < count; ++i)
+        g_dropped.emplace_back(paths[i]);
+}
+
+// Mouse gestures over the scene (not over a panel).
+struct Mouse {
+    bool dragging = false, moved = false;
+    int button = -1;
+    double x0 = 0, y0 = 0, lx = 0, ly = 0;
+    std::vector<glm::dvec2> lasso;
+};
+
+void handle_mouse(GLFWwindow* win, Viewer& v, PanelState& p, Mouse& m, int height) {
+    ImGuiIO& io = ImGui::GetIO();
+    double x, y;
+    glfwGetCursorPos(win, &x, &y);
+    if (!io.WantCaptureMouse && io.MouseWheel != 0) v.orbit.zoom(io.MouseWheel > 0 ? 0.87 : 1.15);
+    for (int b = 0; b < 3; ++b) {
+        if (ImGui::IsMouseClicked(b) && !io.WantCaptureMouse && !m.dragging) {
+            m = Mouse{true, false, b, x, y, x, y, {{x, y}}};
+        }
+    }
+    if (!m.dragging) return;
+    const double dx = x - m.lx, dy = y - m.ly;
+    if (std::abs(x - m.x0) + std::abs(y - m.y0) > 3) m.moved = true;
+    const bool shift = io.KeyShift;
+    if (m.button == 0 && p.tool == SelectTool::None) {
+        if (v.orbit.planar)
+            v.orbit.pan(dx, dy, height);
+        else
+            v.orbit.orbit(dx, dy);
+    } else if (m.button != 0) {
+        v.orbit.pan(dx, dy, height);
+    } else if (p.tool == SelectTool::Lasso) {
+        m.lasso.push_back({x, y});
+    } else if (p.tool == SelectTool::Brush) {
+        v.select_brush(x, y, p.brush_radius);
+    }
+    // Feedback for rectangle and lasso.
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    if (m.button == 0 && p.tool == SelectTool::Rect)
+        dl->AddRect(ImVec2(float(m.x0), float(m.y0)), ImVec2(float(x), float(y)),
+                    IM_COL32(255, 140, 0, 255), 0, 0, 2);
+    if (m.button == 0 && p.tool == SelectTool::Lasso)
+        for (size_t i = 1; i < m.lasso.size(); ++i)
+            dl->AddLine(ImVec2(float(m.lasso[i - 1].x), float(m.lasso[i - 1].y)),
+                        ImVec2(float(m.lasso[i].x), float(m.lasso[i].y)),
+                        IM_COL32(255, 140, 0, 255), 2);
+    if (m.button == 0 && p.tool == SelectTool::Brush)
+        dl->AddCircle(ImVec2(float(x), float(y)), p.brush_radius, IM_COL32(255, 140, 0, 255), 32,
+                      2);
+    m.lx = x, m.ly = y;
+    if (!ImGui::IsMouseDown(m.button)) {
+        if (m.button == 0 && p.tool == SelectTool::Rect && m.moved)
+            v.select_rect(m.x0, m.y0, x, y, shift);
+        if (m.button == 0 && p.tool == SelectTool::Lasso && m.lasso.size() > 2)
+            v.select_polygon(m.lasso, shift);
+        if (m.button == 0 && p.tool == SelectTool::None && !m.moved) {
+            int id = v.pick(x, y, 10);
+            if (id >= 0) v.preview(id);
+        }
+        m.dragging = false;
+    }
+}
+
+// ImGui 1.86 with the GLFW backend indexes keys by GLFW key code.
+void handle_keys(Viewer& v, Settings& s) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_S)) v.step();
+    if (ImGui::IsKeyPressed(GLFW_KEY_P)) v.phase_step();
+    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) v.running() ? v.stop_run() : v.start_run(0);
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) v.undo();
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) v.redo();
+    if (ImGui::IsKeyPressed(GLFW_KEY_F)) v.fit_view(s.width, s.height);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // llvmpipe allocates large buffers per frame; keeping them off mmap is much faster.
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    CLI::App app{"decimo-view: step through vertex-removal decimation"};
+    std::string in = DECIMO_DEFAULT_MESH, script_path, screenshot;
+    int frames = 0;
+    app.add_option("IN", in, "Mesh to open (default: the thesis's 2000-vertex disk)");
+    app.add_option("--script", script_path, "Commands to run, one per frame (see README)");
+    app.add_option("--screenshot", screenshot, "Save a PNG after --frames frames and quit");
+    app.add_option("--frames", frames, "Frames to draw before --screenshot (or before quitting)");
+    CLI11_PARSE(app, argc, argv);
+
+    std::vector<ScriptLine> script;
+    if (!script_path.empty()) {
+        try {
+            script = load_script(script_path);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "decimo-view: %s\n", e.what());
+            return 2;
+        }
+    }
+
+    Settings settings = load_settings();
+    if (!glfwInit()) {
+        std::fprintf(stderr, "decimo-view: cannot initialise GLFW (no display?)\n");
+        return 2;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    GLFWwindow* win =
+        glfwCreateWindow(settings.width, settings.height, "decimo-view", nullptr, nullptr);
+    if (!win) {
+        std::fprintf(stderr, "decimo-view: cannot create an OpenGL 3.3 window\n");
+        glfwTerminate();
+        return 2;
+    }
+    glfwMakeContextCurrent(win);
+    glfwSwapInterval(0);
+    glfwSetDropCallback(win, on_drop);
+    if (!decimo::render::load_gl(reinterpret_cast<void* (*)(const char*)>(glfwGetProcAddress))) {
+        std::fprintf(stderr, "decimo-view: cannot load OpenGL\n");
+        return 2;
+    }
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    static std::string imgui_ini = config_dir() + "/imgui.ini";
+    ImGui::GetIO().IniFilename = imgui_ini.c_str();
+    ImGui::StyleColorsLight();
+    ImGui_ImplGlfw_InitForOpenGL(win, true);
+    ImGui_ImplOpenGL3_Init("#version 330");
+
+    Viewer viewer;
+    viewer.scene_options.view = static_cast<decimo::render::View>(settings.view);
+    viewer.scene_options.overlays = {true, true, true, 2};
+    PanelState panels;
+    std::snprintf(panels.open_path, sizeof panels.open_path, "%s", in.c_str());
+    std::string err;
+    if (viewer.open(in, err)) settings.add_recent(in);
+    std::snprintf(panels.save_path, sizeof panels.save_path, "%s", "decimated.off");
+
+    ScriptContext ctx{viewer, settings.width, settings.height, {}, {}, false, 0};
+    size_t next_line = 0;
+    int exit_code = 0, frame = 0;
+    Mouse mouse;
+    while (!glfwWindowShouldClose(win)) {
+        glfwPollEvents();
+        int w, h;
+        glfwGetFramebufferSize(win, &w, &h);
+        glfwGetWindowSize(win, &settings.width, &settings.height);
+        ctx.width = w, ctx.height = h;
+        for (const auto& path : g_dropped) {
+            if (viewer.open(path, err)) settings.add_recent(path);
+        }
+        g_dropped.clear();
+
+        // One script line per frame, unless a run or a wait is in progress.
+        if (next_line < script.size() && !viewer.running() && ctx.wait_frames == 0 && frame > 1) {
+            const ScriptLine& line = script[next_line++];
+            std::string e = run_script_line(line, ctx);
+            if (!e.empty()) {
+                std::fprintf(stderr, "decimo-view: %s:%d: %s\n", script_path.c_str(), line.number,
+                             e.c_str());
+                exit_code = 1;
+                break;
+            }
+        }
+        if (ctx.wait_frames > 0) --ctx.wait_frames;
+        viewer.run_slice(0.030);
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        draw_panels(viewer, panels, settings, w, h);
+        handle_mouse(win, viewer, panels, mouse, h);
+        handle_keys(viewer, settings);
+        ImGui::Render();
+
+        viewer.draw(w, h);
+        viewer.read_depth(w, h);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        if (!panels.request_screenshot.empty()) {
+            viewer.status = viewer.save_screenshot(panels.request_screenshot, w, h, err)
+                                ? "screenshot " + panels.request_screenshot
+                                : err;
+            panels.request_screenshot.clear();
+        }
+        if (!ctx.pending_screenshot.empty()) {
+            if (!viewer.save_screenshot(ctx.pending_screenshot, w, h, err)) {
+                std::fprintf(stderr, "decimo-view: %s\n", err.c_str());
+                exit_code = 1;
+                break;
+            }
+            ctx.pending_screenshot.clear();
+        }
+        if (!ctx.pending_buttons.empty()) {
+            std::ofstream out(ctx.pending_buttons + ".tmp");
+            for (const auto& [label, r] : panels.buttons)
+                out << label << '\t' << int((r.x0 + r.x1) / 2) << '\t' << int((r.y0 + r.y1) / 2)
+                    << '\n';
+            out.close();
+            std::rename((ctx.pending_buttons + ".tmp").c_str(), ctx.pending_buttons.c_str());
+            ctx.pending_buttons.clear();
+        }
+        ++frame;
+        if (!screenshot.empty() && frame >= std::max(frames, 3) && next_line >= script.size() &&
+            !viewer.running()) {
+            if (!viewer.save_screenshot(screenshot, w, h, err)) {
+                std::fprintf(stderr, "decimo-view: %s\n", err.c_str());
+                exit_code = 1;
+            }
+            break;
+        }
+        glfwSwapBuffers(win);
+        if (ctx.quit) break;
+        if (screenshot.empty() && frames > 0 && frame >= frames && next_line >= script.size())
+            break;
+    }
+    save_settings(settings);
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(win);
+    glfwTerminate();
+    return exit_code;
+}

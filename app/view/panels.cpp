@@ -1,0 +1,295 @@
+#include "panels.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+namespace decimo::view {
+
+namespace {
+
+const char* kCriteria[] = {"pathological", "plane", "original"};
+const char* kOrders[] = {"queue", "shuffle", "priority"};
+
+// A button whose rectangle is remembered, so scripts and tests can find it.
+bool button(PanelState& p, const char* label) {
+    bool pressed = ImGui::Button(label);
+    ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    p.buttons[label] = {a.x, a.y, b.x, b.y};
+    return pressed;
+}
+
+void copy(char* dst, size_t n, const std::string& s) {
+    std::snprintf(dst, n, "%s", s.c_str());
+}
+
+void file_section(Viewer& v, PanelState& p, Settings& settings) {
+    if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::InputText("##open", p.open_path, sizeof p.open_path);
+    ImGui::SameLine();
+    if (button(p, "Open")) {
+        std::string err;
+        if (v.open(p.open_path, err)) settings.add_recent(p.open_path);
+    }
+    if (!settings.recent.empty() && ImGui::BeginCombo("Recent", "choose...")) {
+        for (const auto& r : settings.recent)
+            if (ImGui::Selectable(r.c_str())) {
+                copy(p.open_path, sizeof p.open_path, r);
+                std::string err;
+                if (v.open(r, err)) settings.add_recent(r);
+            }
+        ImGui::EndCombo();
+    }
+    ImGui::InputText("##save", p.save_path, sizeof p.save_path);
+    ImGui::SameLine();
+    if (button(p, "Save")) {
+        std::error_code ec;
+        bool same = std::filesystem::equivalent(p.save_path, v.path(), ec);
+        if (same && !p.allow_overwrite) {
+            v.status = "refusing to overwrite the input; tick 'overwrite input'";
+        } else {
+            std::string err;
+            v.status = v.save(p.save_path, err) ? std::string("saved ") + p.save_path : err;
+        }
+    }
+    ImGui::Checkbox("overwrite input", &p.allow_overwrite);
+    ImGui::InputText("##shot", p.shot_path, sizeof p.shot_path);
+    ImGui::SameLine();
+    if (button(p, "Screenshot")) p.request_screenshot = p.shot_path;
+}
+
+void decimation_section(Viewer& v, PanelState& p) {
+    if (!ImGui::CollapsingHeader("Decimation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    bool changed = ImGui::Combo("criterion", &p.criterion, kCriteria, 3);
+    changed |= ImGui::Checkbox("tolerance", &p.use_tolerance);
+    ImGui::SameLine();
+    changed |= ImGui::InputFloat("##tol", &p.tolerance, 0, 0, "%.5f");
+    changed |= ImGui::Combo("order", &p.order, kOrders, 3);
+    changed |= ImGui::Checkbox("constrained fallback", &v.options.fallback);
+    changed |= ImGui::Checkbox("boundary", &p.boundary);
+    ImGui::SameLine();
+    changed |= ImGui::InputFloat("##btol", &p.boundary_tolerance, 0, 0, "%.5f");
+    if (changed) {
+        v.options.criterion = kCriteria[p.criterion];
+        v.options.tolerance = p.use_tolerance ? p.tolerance : NAN;
+        v.options.order = static_cast<Order>(p.order);
+        v.options.boundary_tolerance = p.boundary ? p.boundary_tolerance : NAN;
+        v.apply_options();
+        v.status = "options applied (undo history starts again)";
+    }
+    ImGui::Separator();
+    if (button(p, "Step")) v.step();
+    ImGui::SameLine();
+    if (button(p, "Phase step")) v.phase_step();
+    ImGui::SameLine();
+    if (button(p, v.running() ? "Pause" : "Run")) {
+        if (v.running())
+            v.stop_run();
+        else
+            v.start_run(0);
+    }
+    ImGui::SliderInt("steps/frame", &v.steps_per_frame, 0, 2000,
+                     v.steps_per_frame == 0 ? "as fast as possible" : "%d");
+    ImGui::SliderFloat("target ratio", &p.target_ratio, 0.0f, 1.0f, "%.2f");
+    ImGui::SameLine();
+    if (button(p, "Run to target"))
+        v.start_run(std::llround(p.target_ratio * v.initial_vertices()));
+    if (auto* d = v.decimator()) {
+        long long n0 = v.initial_vertices(), n = d->vertex_count();
+        float done = n0 > 0 ? float(n0 - n) / float(std::max<long long>(1, n0)) : 0;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%lld of %lld vertices", n, n0);
+        ImGui::ProgressBar(done, ImVec2(-1, 0), buf);
+    }
+    if (v.running() && button(p, "Cancel")) v.stop_run();
+    if (button(p, "Undo")) v.undo();
+    ImGui::SameLine();
+    if (button(p, "Redo")) v.redo();
+    ImGui::SameLine();
+    if (button(p, "Reset")) v.reset();
+}
+
+void view_section(Viewer& v, PanelState& p, Settings& settings) {
+    if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    int view = static_cast<int>(v.scene_options.view);
+    bool changed = ImGui::RadioButton("shaded", &view, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("wireframe", &view, 1);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("both", &view, 2);
+    auto& o = v.scene_options.overlays;
+    changed |= ImGui::Checkbox("loop", &o.loop);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("circles", &o.circles);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("stacks", &o.stacks);
+    if (changed) {
+        v.scene_options.view = static_cast<render::View>(view);
+        settings.view = view;
+        v.mark_dirty();
+    }
+    if (button(p, "Fit view")) v.fit_view(settings.width, settings.height);
+    ImGui::SameLine();
+    if (button(p, "Zoom to step")) v.zoom_to_step();
+    ImGui::SameLine();
+    ImGui::Checkbox("follow phase steps", &v.follow_steps);
+    // The stack legend (Figure 3.4).
+    const char* names[] = {"Valid", "Interior", "Exterior"};
+    for (int i = 0; i < 3; ++i) {
+        render::Color c = render::stack_color(static_cast<Stack>(i));
+        ImGui::ColorButton(names[i], ImVec4(c[0], c[1], c[2], 1), ImGuiColorEditFlags_NoTooltip,
+                           ImVec2(14, 14));
+        ImGui::SameLine();
+        ImGui::TextUnformatted(names[i]);
+        if (i < 2) ImGui::SameLine();
+    }
+}
+
+void selection_section(Viewer& v, PanelState& p) {
+    if (!ImGui::CollapsingHeader("Regions", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    int tool = static_cast<int>(p.tool);
+    ImGui::RadioButton("orbit/pick", &tool, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("rect", &tool, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("lasso", &tool, 2);
+    ImGui::SameLine();
+    ImGui::RadioButton("brush", &tool, 3);
+    p.tool = static_cast<SelectTool>(tool);
+    if (p.tool == SelectTool::Brush)
+        ImGui::SliderFloat("brush radius", &p.brush_radius, 3, 100, "%.0f px");
+    ImGui::Text("%zu selected", v.selection_size());
+    ImGui::SameLine();
+    if (button(p, "Clear")) v.clear_selection();
+    ImGui::InputFloat("region tolerance", &p.region_tolerance, 0, 0, "%.5f");
+    if (button(p, "Freeze")) v.add_region("", 0, true);
+    ImGui::SameLine();
+    if (button(p, "Plane")) v.add_region("plane", p.region_tolerance, false);
+    ImGui::SameLine();
+    if (button(p, "Original")) v.add_region("original", p.region_tolerance, false);
+    int remove = -1;
+    for (size_t i = 0; i < v.regions.size(); ++i) {
+        Region& g = v.regions[i];
+        ImGui::PushID(static_cast<int>(i));
+        char name[128];
+        copy(name, sizeof name, g.name);
+        ImGui::SetNextItemWidth(110);
+        if (ImGui::InputText("##name", name, sizeof name)) g.name = name;
+        ImGui::SameLine();
+        ImGui::Text("%s %s", g.frozen ? "frozen" : g.criterion.c_str(),
+                    g.shape == Region::Shape::Vertices
+                        ? (std::to_string(g.vertices.size()) + " v").c_str()
+                        : "");
+        ImGui::SameLine();
+        bool shown = !g.hidden;
+        if (ImGui::Checkbox("show", &shown)) g.hidden = !shown, v.mark_dirty();
+        ImGui::SameLine();
+        if (ImGui::SmallButton("delete")) remove = static_cast<int>(i);
+        ImGui::PopID();
+    }
+    if (remove >= 0) {
+        v.regions.erase(v.regions.begin() + remove);
+        v.apply_options();
+        v.mark_dirty();
+    }
+    ImGui::InputText("##regions", p.regions_path, sizeof p.regions_path);
+    std::string err;
+    if (button(p, "Save regions"))
+        v.status = v.save_regions(p.regions_path, err) ? "regions saved" : err;
+    ImGui::SameLine();
+    if (button(p, "Load regions"))
+        v.status = v.load_regions(p.regions_path, err) ? "regions loaded" : err;
+}
+
+void inspect_section(Viewer& v, PanelState& p) {
+    if (!ImGui::CollapsingHeader("Inspect", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::TextWrapped("Click a vertex (orbit/pick tool) to preview its removal.");
+    int pv = v.preview_vertex();
+    if (pv >= 0 && v.mesh()) {
+        const TriMesh& m = v.mesh()->mesh;
+        TriMesh::VertexHandle h(pv);
+        ImGui::Text("vertex %d: degree %u, %s", pv, m.valence(h),
+                    m.is_boundary(h) ? "boundary" : "interior");
+        const StepRecord& r = v.record();
+        ImGui::Text("outcome: %s",
+                    r.outcome == Outcome::Removed ? "can be removed" : to_string(r.reason));
+        if (button(p, "Commit")) v.commit_preview();
+        ImGui::SameLine();
+        if (button(p, "Discard")) v.discard_preview();
+    }
+}
+
+void stats_window(Viewer& v) {
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(320, 430), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Statistics");
+    SurfaceDecimator* d = v.decimator();
+    if (d) {
+        const DecimateStats& s = d->stats();
+        ImGui::Text("%s, %lld vertices (%lld at load)", s.kind.c_str(), s.vertices_final,
+                    v.initial_vertices());
+        ImGui::Text("%lld elements, %lld removed, %lld passes", s.elements_final, s.removed,
+                    s.passes);
+        ImGui::Text("paths: delaunay %lld, fallback %lld", s.paths[1], s.paths[2]);
+        for (int r = 1; r < kReasonCount; ++r)
+            if (s.rejected[r])
+                ImGui::Text("  rejected %s: %lld", to_string(static_cast<Reason>(r)),
+                            s.rejected[r]);
+        const auto& rate = v.rate_history();
+        if (!rate.empty()) {
+            float mx = *std::max_element(rate.begin(), rate.end());
+            char over[64];
+            std::snprintf(over, sizeof over, "%.0f removals/s", rate.back());
+            ImGui::PlotLines("##rate", rate.data(), int(rate.size()), 0, over, 0, mx * 1.1f,
+                             ImVec2(-1, 70));
+        }
+        std::vector<float> hist(s.incident_histogram.begin(), s.incident_histogram.end());
+        if (!hist.empty())
+            ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0,
+                                 "incident elements (at load)", 0, FLT_MAX, ImVec2(-1, 70));
+    }
+    if (v.has_record()) {
+        const StepRecord& r = v.record();
+        ImGui::Separator();
+        ImGui::Text("step %llu: vertex %d, loop of %zu", static_cast<unsigned long long>(r.step),
+                    r.candidate, r.loop.size());
+        int counts[2][3] = {};
+        for (auto st : r.classification.phase1)
+            ++counts[0][int(st)];
+        for (auto st : r.classification.phase2)
+            ++counts[1][int(st)];
+        ImGui::Text("local Delaunay: %zu triangles", r.local_simplices.size() / 3);
+        ImGui::Text("Phase 1: %d valid, %d interior, %d exterior", counts[0][0], counts[0][1],
+                    counts[0][2]);
+        ImGui::Text("Phase 2: %d valid, %d rejected", counts[1][0], counts[1][1] + counts[1][2]);
+        ImGui::Text("%s via %s%s%s", r.outcome == Outcome::Removed ? "removed" : "kept",
+                    to_string(r.path), r.reason == Reason::None ? "" : ", reason ",
+                    r.reason == Reason::None ? "" : to_string(r.reason));
+        if (v.phase_view() != PhaseView::Inserted)
+            ImGui::Text("showing %s",
+                        v.phase_view() == PhaseView::Phase1 ? "after Phase 1" : "after Phase 2");
+    }
+    ImGui::End();
+}
+
+} // namespace
+
+void draw_panels(Viewer& v, PanelState& p, Settings& settings, int, int) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 740), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Decimo");
+    file_section(v, p, settings);
+    decimation_section(v, p);
+    view_section(v, p, settings);
+    selection_section(v, p);
+    inspect_section(v, p);
+    ImGui::Separator();
+    ImGui::TextWrapped("%s", v.status.c_str());
+    ImGui::End();
+    stats_window(v);
+}
+
+} // namespace decimo::view

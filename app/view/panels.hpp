@@ -1,0 +1,39 @@
+// The ImGui panels of decimo-view: file, decimation controls, view, selection and
+// regions, inspection, statistics. They only call Viewer actions.
+#pragma once
+
+#include "settings.hpp"
+#include "viewer.hpp"
+
+#include <map>
+#include <string>
+
+namespace decimo::view {
+
+struct ButtonRect {
+    float x0, y0, x1, y1;
+};
+
+struct PanelState {
+    char open_path[1024] = "";
+    char save_path[1024] = "";
+    char shot_path[1024] = "decimo-view.png";
+    char regions_path[1024] = "regions.json";
+    bool allow_overwrite = false;
+    float target_ratio = 0.1f;
+    float region_tolerance = 0.001f;
+    SelectTool tool = SelectTool::None;
+    float brush_radius = 20;
+    int criterion = 0; // index into kCriteria
+    int order = 0;
+    float tolerance = 0.001f;
+    bool use_tolerance = false;
+    bool boundary = false;
+    float boundary_tolerance = 0.0001f;
+    std::map<std::string, ButtonRect> buttons; // for scripts and xdotool tests
+    std::string request_screenshot;
+};
+
+void draw_panels(Viewer& v, PanelState& p, Settings& settings, int width, int height);
+
+} // namespace decimo::view

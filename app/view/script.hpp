@@ -1,0 +1,38 @@
+// decimo-view scripts: one command per line, run one per frame in the real window so a
+// test sees what a user sees. Errors stop the viewer with the line number.
+//   open PATH | step [N] | phase-step | run [--target-ratio R | --target-vertices N]
+//   undo [N] | redo [N] | reset | select-rect X0 Y0 X1 Y1 | select-lasso X Y X Y ...
+//   select-brush X Y R | select-clear | region freeze | region plane TOL | region original TOL
+//   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
+//   view shaded|wireframe|both | overlay LIST|none | camera fit|step|orbit DX DY|pan DX DY|zoom F
+//   save PATH | screenshot PATH | dump-buttons PATH | wait N | quit
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace decimo::view {
+
+class Viewer;
+
+struct ScriptLine {
+    int number;
+    std::vector<std::string> words;
+};
+
+// Throws std::runtime_error("FILE:LINE: message") on unreadable files.
+std::vector<ScriptLine> load_script(const std::string& path);
+
+struct ScriptContext {
+    Viewer& viewer;
+    int width, height;
+    std::string pending_screenshot; // taken by the frame loop after drawing
+    std::string pending_buttons;    // where to write button rectangles
+    bool quit = false;
+    int wait_frames = 0;
+};
+
+// Runs one line. Returns an error message, or empty on success.
+std::string run_script_line(const ScriptLine& line, ScriptContext& ctx);
+
+} // namespace decimo::view

@@ -1,0 +1,426 @@
+#include "viewer.hpp"
+
+#include "input_error.hpp"
+#include "surface_io.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace decimo::view {
+
+namespace {
+
+double now_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+const render::Color kSelected = {1.0f, 0.55f, 0.0f, 1};
+const render::Color kFrozen = {0.0f, 0.65f, 0.75f, 1};
+const render::Color kRegion = {0.55f, 0.2f, 0.75f, 1};
+
+bool inside_polygon(const std::vector<glm::dvec2>& poly, double x, double y) {
+    bool in = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        if ((poly[i].y > y) != (poly[j].y > y) &&
+            x < (poly[j].x - poly[i].x) * (y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+            in = !in;
+    }
+    return in;
+}
+
+} // namespace
+
+bool Viewer::open(const std::string& path, std::string& error) {
+    std::unique_ptr<SurfaceMesh> fresh;
+    try {
+        fresh = std::make_unique<SurfaceMesh>(load_surface(path));
+    } catch (const InputError& e) {
+        error = e.what();
+        status = error;
+        return false;
+    }
+    mesh_ = std::move(fresh);
+    original_ = std::make_unique<SurfaceMesh>(*mesh_);
+    path_ = path;
+    regions.clear();
+    selected_.clear();
+    initial_vertices_ = static_cast<long long>(mesh_->mesh.n_vertices());
+    apply_options();
+    has_record_ = false;
+    freeze_shown_ = false;
+    preview_vertex_ = -1;
+    running_ = false;
+    rate_history_.clear();
+    scene_dirty_ = true;
+    meta_.lo = meta_.hi = {0, 0, 0};
+    orbit.distance = -1; // fit on the next draw
+    status = "opened " + path;
+    return true;
+}
+
+void Viewer::apply_options() {
+    if (!mesh_) return;
+    options.regions = regions;
+    options.keep_history = true;
+    try {
+        decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
+    } catch (const std::exception& e) {
+        status = e.what();
+        options.criterion.clear();
+        options.regions = regions;
+        decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
+    }
+    rate_last_removed_ = 0;
+    rate_last_time_ = now_seconds();
+}
+
+void Viewer::after_change() {
+    freeze_shown_ = false;
+    preview_vertex_ = -1;
+    scene_dirty_ = true;
+}
+
+void Viewer::reset() {
+    if (!original_) return;
+    mesh_ = std::make_unique<SurfaceMesh>(*original_);
+    apply_options();
+    has_record_ = false;
+    running_ = false;
+    rate_history_.clear();
+    after_change();
+    status = "reset to the loaded mesh";
+}
+
+bool Viewer::step() {
+    if (!decimator_) return false;
+    Outcome o = decimator_->step(&record_);
+    has_record_ = o != Outcome::Finished;
+    phase_view_ = PhaseView::Inserted;
+    after_change();
+    if (o == Outcome::Finished) status = "finished: no candidate left or target reached";
+    return o != Outcome::Finished;
+}
+
+void Viewer::phase_step() {
+    if (!decimator_) return;
+    if (has_record_ && freeze_shown_ && phase_view_ == PhaseView::Phase1) {
+        phase_view_ = PhaseView::Phase2;
+    } else if (has_record_ && freeze_shown_ && phase_view_ == PhaseView::Phase2) {
+        phase_view_ = PhaseView::Inserted;
+        freeze_shown_ = false; // now show the mesh with the new triangles
+    } else {
+        // Keep the mesh as it was before this removal on screen for Phase 1 and Phase 2.
+        compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
+        if (!step()) return;
+        freeze_shown_ = true;
+        phase_view_ = PhaseView::Phase1;
+        if (follow_steps) zoom_to_step();
+    }
+    scene_dirty_ = true;
+}
+
+void Viewer::run_slice(double budget) {
+    if (!running_ || !decimator_) return;
+    const double t0 = now_seconds();
+    int done = 0;
+    for (;;) {
+        if (decimator_->vertex_count() <= run_target_ ||
+            decimator_->step(nullptr) == Outcome::Finished) {
+            running_ = false;
+            status = "run finished";
+            break;
+        }
+        ++done;
+        if (steps_per_frame > 0 ? done >= steps_per_frame
+                                : (done % 64 == 0 && now_seconds() - t0 > budget))
+            break;
+    }
+    has_record_ = false;
+    after_change();
+    const double t = now_seconds();
+    if (t - rate_last_time_ > 0.25) {
+        long long removed = decimator_->stats().removed;
+        rate_history_.push_back(
+            static_cast<float>((removed - rate_last_removed_) / (t - rate_last_time_)));
+        if (rate_history_.size() > 400) rate_history_.erase(rate_history_.begin());
+        rate_last_removed_ = removed;
+        rate_last_time_ = t;
+    }
+}
+
+bool Viewer::undo() {
+    if (!decimator_ || !decimator_->undo()) return false;
+    has_record_ = false;
+    after_change();
+    return true;
+}
+
+bool Viewer::redo() {
+    if (!decimator_ || !decimator_->redo()) return false;
+    has_record_ = false;
+    after_change();
+    return true;
+}
+
+void Viewer::project_all(int width, int height) {
+    projected_.resize(shown_points_.size());
+    render::Matrices m = render::centred_matrices(orbit.camera(), meta_, double(width) / height);
+    glm::dvec3 o = render::scene_origin(meta_);
+    glm::dmat4 vp(m.view_projection);
+    for (size_t i = 0; i < shown_points_.size(); ++i) {
+        const Vec3d& p = shown_points_[i];
+        glm::dvec4 c = vp * glm::dvec4(p.x - o.x, p.y - o.y, p.z - o.z, 1.0);
+        projected_[i] = {(c.x / c.w + 1) * 0.5 * width, (1 - c.y / c.w) * 0.5 * height,
+                         (c.z / c.w) * 0.5 + 0.5};
+    }
+}
+
+int Viewer::pick(double x, double y, double radius) const {
+    int best = -1;
+    double best_d = radius * radius;
+    for (size_t i = 0; i < projected_.size(); ++i) {
+        double dx = projected_[i].x - x, dy = projected_[i].y - y;
+        double d = dx * dx + dy * dy;
+        if (d > best_d) continue;
+        if (!depth_.empty()) {
+            int px = int(projected_[i].x), py = height_ - 1 - int(projected_[i].y);
+            if (px < 0 || py < 0 || px >= width_ || py >= height_) continue;
+            if (projected_[i].z > depth_[size_t(py) * width_ + px] + 2e-3) continue; // hidden
+        }
+        best_d = d;
+        best = shown_ids_.empty() ? int(i) : shown_ids_[i];
+    }
+    return best;
+}
+
+void Viewer::preview(int v) {
+    if (!decimator_ || v < 0) return;
+    Reason r = decimator_->preview(v, record_);
+    has_record_ = true;
+    phase_view_ = PhaseView::Phase2;
+    preview_vertex_ = v;
+    status =
+        "preview of vertex " + std::to_string(v) + ": " +
+        (r == Reason::None ? std::string("can be removed (") + to_string(record_.path) + " path)"
+                           : std::string("kept: ") + to_string(r));
+    scene_dirty_ = true;
+}
+
+void Viewer::commit_preview() {
+    if (!decimator_ || preview_vertex_ < 0) return;
+    int v = preview_vertex_;
+    Reason r = decimator_->remove(v, &record_);
+    status = r == Reason::None ? "removed vertex " + std::to_string(v)
+                               : std::string("not removed: ") + to_string(r);
+    has_record_ = r == Reason::None;
+    phase_view_ = PhaseView::Inserted;
+    after_change();
+}
+
+void Viewer::discard_preview() {
+    preview_vertex_ = -1;
+    has_record_ = false;
+    scene_dirty_ = true;
+}
+
+void Viewer::select_polygon(const std::vector<glm::dvec2>& poly, bool add) {
+    if (poly.size() < 3) return;
+    if (!add) selected_.clear();
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (auto& p : poly)
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+        y1 = std::max(y1, p.y);
+    for (size_t i = 0; i < projected_.size(); ++i) {
+        const auto& q = projected_[i];
+        if (q.x < x0 || q.x > x1 || q.y < y0 || q.y > y1 || !inside_polygon(poly, q.x, q.y))
+            continue;
+        if (!depth_.empty()) {
+            int px = int(q.x), py = height_ - 1 - int(q.y);
+            if (px < 0 || py < 0 || px >= width_ || py >= height_) continue;
+            if (q.z > depth_[size_t(py) * width_ + px] + 2e-3) continue; // back-facing or hidden
+        }
+        selected_.push_back(shown_ids_.empty() ? int(i) : shown_ids_[i]);
+    }
+    std::sort(selected_.begin(), selected_.end());
+    selected_.erase(std::unique(selected_.begin(), selected_.end()), selected_.end());
+    status = std::to_string(selected_.size()) + " vertices selected";
+    scene_dirty_ = true;
+}
+
+void Viewer::select_rect(double x0, double y0, double x1, double y1, bool add) {
+    select_polygon({{std::min(x0, x1), std::min(y0, y1)},
+                    {std::max(x0, x1), std::min(y0, y1)},
+                    {std::max(x0, x1), std::max(y0, y1)},
+                    {std::min(x0, x1), std::max(y0, y1)}},
+                   add);
+}
+
+void Viewer::select_brush(double x, double y, double r) {
+    // A brush paints: it always adds to the selection.
+    std::vector<glm::dvec2> circle;
+    for (int k = 0; k < 24; ++k)
+        circle.push_back({x + r * std::cos(k * M_PI / 12), y + r * std::sin(k * M_PI / 12)});
+    select_polygon(circle, true);
+}
+
+bool Viewer::add_region(const std::string& criterion, double tolerance, bool frozen) {
+    if (selected_.empty()) {
+        status = "select vertices first";
+        return false;
+    }
+    Region g;
+    g.shape = Region::Shape::Vertices;
+    g.vertices = selected_;
+    g.name = "region " + std::to_string(regions.size() + 1);
+    g.frozen = frozen;
+    if (!frozen) {
+        g.criterion = criterion;
+        g.tolerance = tolerance;
+    }
+    regions.push_back(g);
+    selected_.clear();
+    apply_options();
+    scene_dirty_ = true;
+    status = g.name + ": " + std::to_string(g.vertices.size()) + " vertices, " +
+             (frozen ? "frozen" : criterion);
+    return true;
+}
+
+bool Viewer::save_regions(const std::string& path, std::string& error) const {
+    try {
+        write_atomically(path, regions_to_json(regions));
+        return true;
+    } catch (const InputError& e) {
+        error = e.what();
+        return false;
+    }
+}
+
+bool Viewer::load_regions(const std::string& path, std::string& error) {
+    try {
+        regions = decimo::load_regions(path);
+    } catch (const InputError& e) {
+        error = e.what();
+        return false;
+    }
+    apply_options();
+    scene_dirty_ = true;
+    return true;
+}
+
+bool Viewer::save(const std::string& path, std::string& error) const {
+    if (!mesh_) return false;
+    try {
+        save_surface(*mesh_, path);
+        return true;
+    } catch (const InputError& e) {
+        error = e.what();
+        return false;
+    }
+}
+
+bool Viewer::save_screenshot(const std::string& path, int width, int height,
+                             std::string& error) const {
+    std::vector<uint8_t> px(static_cast<size_t>(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    for (size_t i = 3; i < px.size(); i += 4)
+        px[i] = 255;
+    try {
+        render::write_png(path, width, height, px);
+        return true;
+    } catch (const InputError& e) {
+        error = e.what();
+        return false;
+    }
+}
+
+void Viewer::fit_view(int width, int height) {
+    orbit.distance = -1;
+    width_ = width, height_ = height;
+    scene_dirty_ = true;
+}
+
+void Viewer::zoom_to_step() {
+    if (!has_record_ || record_.loop_positions.empty()) return;
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const auto& p : record_.loop_positions) {
+        lo = glm::min(lo, glm::dvec3(p.x, p.y, p.z));
+        hi = glm::max(hi, glm::dvec3(p.x, p.y, p.z));
+    }
+    const Vec3d& c = record_.candidate_position;
+    orbit.target = {c.x, c.y, c.z};
+    double size = std::max(glm::length(hi - lo), 1e-12);
+    if (orbit.planar)
+        orbit.half_height = size * 1.5;
+    else
+        orbit.distance = size * 4;
+}
+
+void Viewer::read_depth(int width, int height) {
+    if (meta_.planar) {
+        depth_.clear(); // everything on a plane is visible
+        return;
+    }
+    depth_.resize(static_cast<size_t>(width) * height);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data());
+}
+
+void Viewer::draw(int width, int height) {
+    if (!renderer_ready_) {
+        std::string err;
+        renderer_ready_ = renderer_.init(err);
+        if (!renderer_ready_) status = err;
+    }
+    width_ = width, height_ = height;
+    if (!mesh_ || !renderer_ready_) {
+        glViewport(0, 0, width, height);
+        glClearColor(1, 1, 1, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        return;
+    }
+    const double t = now_seconds();
+    if (scene_dirty_ && (!running_ || t - last_rebuild_ > 0.25)) {
+        if (!freeze_shown_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
+        render::SceneOptions so = scene_options;
+        so.focus = false;
+        so.overlays.phase = phase_view_ == PhaseView::Phase1 ? 1 : 2;
+        render::Scene s =
+            render::build_scene(shown_points_, shown_faces_, mesh_->kind == MeshKind::Planar,
+                                has_record_ ? &record_ : nullptr, so);
+        // Selection and regions as coloured points.
+        auto pos = [&](int id) {
+            const Vec3& p = mesh_->mesh.point(TriMesh::VertexHandle(id));
+            return Vec3d{p[0], p[1], p[2]};
+        };
+        if (show_selection)
+            for (int id : selected_)
+                s.points.push_back({pos(id), kSelected, 3.0f});
+        for (const auto& g : regions) {
+            if (g.hidden || g.shape != Region::Shape::Vertices) continue;
+            for (int id : g.vertices)
+                if (!mesh_->mesh.status(TriMesh::VertexHandle(id)).deleted())
+                    s.points.push_back({pos(id), g.frozen ? kFrozen : kRegion, 2.5f});
+        }
+        s.labels.clear(); // the panels say it
+        s.swatches.clear();
+        renderer_.upload(s);
+        meta_.planar = s.planar;
+        meta_.lo = s.lo;
+        meta_.hi = s.hi;
+        if (orbit.distance < 0) orbit.fit(s, double(width) / height);
+        scene_dirty_ = false;
+        last_rebuild_ = t;
+    }
+    renderer_.draw(orbit.camera(), width, height);
+    project_all(width, height);
+}
+
+} // namespace decimo::view

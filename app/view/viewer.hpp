@@ -1,0 +1,125 @@
+// The viewer's state and everything a user can do to it, independent of ImGui: panels,
+// mouse handling and scripts all call these. It owns one mesh, one decimator, one
+// renderer and the regions; nothing else of substance.
+#pragma once
+
+#include "decimate_options.hpp"
+#include "orbit_camera.hpp"
+#include "regions.hpp"
+#include "renderer.hpp"
+#include "scene.hpp"
+#include "step_record.hpp"
+#include "surface_decimator.hpp"
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace decimo::view {
+
+enum class PhaseView { Phase1, Phase2, Inserted };
+enum class SelectTool { None, Rect, Lasso, Brush };
+
+class Viewer {
+  public:
+    // Opening: a bad file sets error and leaves the current mesh as it was.
+    bool open(const std::string& path, std::string& error);
+    bool has_mesh() const { return mesh_ != nullptr; }
+    const std::string& path() const { return path_; }
+
+    // Decimation
+    void reset();      // back to the loaded mesh
+    bool step();       // one candidate; false when finished
+    void phase_step(); // Phase 1, then Phase 2, then the inserted triangles
+    void start_run(long long target_vertices) { running_ = true, run_target_ = target_vertices; }
+    void stop_run() { running_ = false; }
+    bool running() const { return running_; }
+    void run_slice(double budget_seconds); // called every frame while running
+    bool undo();
+    bool redo();
+    // Rebuilds the decimator on the current mesh after options or regions changed.
+    void apply_options();
+
+    // Inspection: pick the vertex nearest to a pixel, preview its removal.
+    int pick(double x, double y, double radius_pixels) const;
+    void preview(int vertex);
+    void commit_preview();
+    void discard_preview();
+
+    // Selection (screen space, visible vertices only) and regions.
+    void select_rect(double x0, double y0, double x1, double y1, bool add);
+    void select_polygon(const std::vector<glm::dvec2>& polygon, bool add);
+    void select_brush(double x, double y, double radius);
+    void clear_selection() { selected_.clear(), scene_dirty_ = true; }
+    size_t selection_size() const { return selected_.size(); }
+    // A region from the selection: "freeze", or a criterion with its tolerance.
+    bool add_region(const std::string& criterion, double tolerance, bool frozen);
+    bool save_regions(const std::string& path, std::string& error) const;
+    bool load_regions(const std::string& path, std::string& error);
+
+    bool save(const std::string& path, std::string& error) const;
+    bool save_screenshot(const std::string& path, int width, int height, std::string& error) const;
+
+    // Drawing: rebuilds the scene when something changed (at most every `interval` while
+    // running, so decimation keeps most of the frame), then draws.
+    void draw(int width, int height);
+    void fit_view(int width, int height);
+    void zoom_to_step();                    // centre and zoom on the last step's loop
+    void read_depth(int width, int height); // after drawing the mesh, for visibility tests
+
+    // Everything the panels show and change.
+    DecimateOptions options;
+    render::SceneOptions scene_options;
+    OrbitCamera orbit;
+    std::vector<Region> regions;
+    std::string status;      // last message, shown in the window
+    int steps_per_frame = 0; // 0: as many as fit in the frame budget
+    bool show_selection = true;
+    bool follow_steps = true; // phase steps zoom to their loop
+
+    const StepRecord& record() const { return record_; }
+    bool has_record() const { return has_record_; }
+    PhaseView phase_view() const { return phase_view_; }
+    int preview_vertex() const { return preview_vertex_; }
+    SurfaceDecimator* decimator() { return decimator_.get(); }
+    const SurfaceMesh* mesh() const { return mesh_.get(); }
+    long long initial_vertices() const { return initial_vertices_; }
+    const std::vector<float>& rate_history() const { return rate_history_; }
+    void mark_dirty() { scene_dirty_ = true; }
+
+  private:
+    void project_all(int width, int height);
+    void after_change();
+
+    std::unique_ptr<SurfaceMesh> mesh_, original_;
+    std::unique_ptr<SurfaceDecimator> decimator_;
+    std::string path_;
+    long long initial_vertices_ = 0;
+    StepRecord record_;
+    bool has_record_ = false;
+    PhaseView phase_view_ = PhaseView::Inserted;
+    int preview_vertex_ = -1;
+    bool running_ = false;
+    long long run_target_ = 0;
+    std::vector<int> selected_; // original vertex ids, sorted
+    // Display copy of the mesh before the step being shown phase by phase.
+    std::vector<Vec3d> shown_points_;
+    std::vector<int> shown_faces_;
+    std::vector<int> shown_ids_;
+    bool freeze_shown_ = false;
+
+    render::Renderer renderer_;
+    bool renderer_ready_ = false;
+    render::Scene meta_; // bounds etc. of the uploaded scene (no geometry)
+    bool scene_dirty_ = true;
+    double last_rebuild_ = 0;
+    int width_ = 1, height_ = 1;
+    std::vector<float> depth_;
+    std::vector<glm::dvec3> projected_; // per shown vertex: pixel x, y and depth
+    std::vector<float> rate_history_;
+    long long rate_last_removed_ = 0;
+    double rate_last_time_ = 0;
+};
+
+} // namespace decimo::view
