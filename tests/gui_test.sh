@@ -1,0 +1,106 @@
+#!/bin/sh
+# decimo-view under Xvfb, driven by scripts (and one real click with xdotool).
+#   gui_test.sh DECIMO_VIEW DECIMO IMAGE_DIFF REPO CASE
+set -eu
+VIEW=$1 DECIMO=$2 DIFF=$3 REPO=$4 CASE=$5
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+export XDG_CONFIG_HOME="$W/config" # never touch the user's settings
+DISK="$REPO/assets/robust-disk-2000.off"
+fail() { echo "FAIL: $*"; exit 1; }
+xrun() { xvfb-run -a -s '-screen 0 1280x800x24' "$@"; }
+count_vertices() { sed -n 2p "$1" | cut -d' ' -f1; }
+
+case $CASE in
+open_step_undo_save)
+  cat > "$W/s" <<EOS
+open $DISK
+step 30
+undo 10
+redo 2
+save $W/out.off
+quit
+EOS
+  xrun "$VIEW" --script "$W/s"
+  [ "$(count_vertices "$W/out.off")" -eq $((2000 - 22)) ] || fail "expected 1978 vertices, got $(count_vertices "$W/out.off")"
+  "$DECIMO" check "$W/out.off" --reference "$DISK" --delaunay > /dev/null || fail "saved mesh invalid"
+  ;;
+region_freeze)
+  # Freeze a screen rectangle, run to the end, and check every frozen vertex survived.
+  cat > "$W/s" <<EOS
+select-rect 600 250 800 450
+region freeze
+save-regions $W/regions.json
+run
+save $W/out.off
+quit
+EOS
+  xrun "$VIEW" "$DISK" --script "$W/s"
+  ids=$(tr -d ' \n' < "$W/regions.json" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' ' ')
+  n=0
+  for id in $ids; do
+    line=$(sed -n "$((id + 3))p" "$DISK")
+    grep -qxF -e "$line" "$W/out.off" || fail "frozen vertex $id ($line) was removed"
+    n=$((n + 1))
+  done
+  [ "$n" -gt 20 ] || fail "only $n vertices were selected"
+  left=$(count_vertices "$W/out.off")
+  [ "$left" -lt $((n + 200)) ] || fail "the run did not decimate the rest ($left vertices left)"
+  echo "$n frozen vertices survived; $left vertices left"
+  ;;
+phase_step_screenshot)
+  cat > "$W/s" <<EOS
+step 24
+screenshot $W/before.png
+phase-step
+screenshot $W/phase1.png
+phase-step
+screenshot $W/phase2.png
+quit
+EOS
+  xrun "$VIEW" "$DISK" --script "$W/s"
+  # Phase 1 must show something the plain view does not (stacks, zoomed loop), and Phase 2
+  # must differ from Phase 1 (Interior members turned Valid).
+  if "$DIFF" "$W/before.png" "$W/phase1.png" "$W/d1.png" --max-pixels 500 > /dev/null; then fail "phase 1 looks like the plain view"; fi
+  if "$DIFF" "$W/phase1.png" "$W/phase2.png" "$W/d2.png" --max-pixels 50 > /dev/null; then fail "phase 2 looks like phase 1"; fi
+  ;;
+xdotool_step_button)
+  # A real click on the Step button: the mesh must lose exactly one vertex.
+  cat > "$W/s" <<EOS
+dump-buttons $W/buttons.txt
+wait 150
+save $W/out.off
+quit
+EOS
+  xvfb-run -a -s '-screen 0 1280x800x24' sh -c "
+    '$VIEW' '$DISK' --script '$W/s' &
+    pid=\$!
+    for i in \$(seq 100); do [ -s '$W/buttons.txt' ] && break; sleep 0.1; done
+    set -- \$(grep '^Step	' '$W/buttons.txt')
+    win=\$(xdotool search --sync --name 'decimo-view' | head -1)
+    xdotool windowfocus --sync \$win mousemove --window \$win \$2 \$3 sleep 0.2 click 1
+    wait \$pid"
+  [ "$(count_vertices "$W/out.off")" -eq 1999 ] || fail "after one click: $(count_vertices "$W/out.off") vertices"
+  ;;
+script_error)
+  printf 'step 2\nfrobnicate\n' > "$W/s"
+  set +e
+  xrun "$VIEW" "$DISK" --script "$W/s" 2> "$W/err"; rc=$?
+  set -e
+  [ "$rc" -ne 0 ] || fail "bad script exited 0"
+  grep -q ":2: unknown command 'frobnicate'" "$W/err" || fail "no line number in: $(cat "$W/err")"
+  ;;
+bad_file_keeps_mesh)
+  printf 'OFF\n3 1 0\n0 0 0\n' > "$W/bad.off"
+  printf 'open %s\n' "$W/bad.off" > "$W/s"
+  set +e
+  xrun "$VIEW" "$DISK" --script "$W/s" 2> "$W/err"; rc=$?
+  set -e
+  [ "$rc" -ne 0 ] && grep -q "bad.off" "$W/err" || fail "bad file not reported"
+  printf 'step 1\nsave %s\nquit\n' "$W/out.off" > "$W/s2"
+  xrun "$VIEW" "$W/bad.off" --script "$W/s2" 2> /dev/null || true
+  [ ! -e "$W/out.off" ] || fail "a mesh was saved although none could be opened"
+  ;;
+*) fail "unknown case $CASE" ;;
+esac
+echo "gui $CASE ok"
