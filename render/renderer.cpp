@@ -116,6 +116,7 @@ Renderer::~Renderer() {
         glDeleteRenderbuffers(1, &fbo_depth_);
         glDeleteFramebuffers(1, &resolve_fbo_);
         glDeleteRenderbuffers(1, &resolve_color_);
+        glDeleteRenderbuffers(1, &resolve_depth_);
     }
 }
 
@@ -140,6 +141,7 @@ bool Renderer::init(std::string& error) {
 }
 
 void Renderer::upload(const Scene& s) {
+    cache_valid_ = false;
     meta_.planar = s.planar;
     meta_.shade = s.shade;
     meta_.lo = s.lo;
@@ -328,42 +330,76 @@ void Renderer::draw(const Camera& camera, int width, int height) {
     glBindVertexArray(0);
 }
 
-void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
-                              std::vector<uint8_t>& rgba) {
-    if (fbo_w_ != width || fbo_h_ != height || !fbo_) {
-        if (!fbo_) {
-            glGenFramebuffers(1, &fbo_);
-            glGenRenderbuffers(1, &fbo_color_);
-            glGenRenderbuffers(1, &fbo_depth_);
-            glGenFramebuffers(1, &resolve_fbo_);
-            glGenRenderbuffers(1, &resolve_color_);
-        }
-        glBindRenderbuffer(GL_RENDERBUFFER, fbo_color_);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
-        glBindRenderbuffer(GL_RENDERBUFFER, fbo_depth_);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                  fbo_color_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fbo_depth_);
-        glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-        glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                  resolve_color_);
-        fbo_w_ = width;
-        fbo_h_ = height;
+void Renderer::ensure_targets(int width, int height) {
+    if (fbo_ && fbo_w_ == width && fbo_h_ == height) return;
+    if (!fbo_) {
+        glGenFramebuffers(1, &fbo_);
+        glGenRenderbuffers(1, &fbo_color_);
+        glGenRenderbuffers(1, &fbo_depth_);
+        glGenFramebuffers(1, &resolve_fbo_);
+        glGenRenderbuffers(1, &resolve_color_);
+        glGenRenderbuffers(1, &resolve_depth_);
     }
+    glBindRenderbuffer(GL_RENDERBUFFER, fbo_color_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, fbo_depth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fbo_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fbo_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolve_depth_);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    fbo_w_ = width;
+    fbo_h_ = height;
+    cache_valid_ = false;
+}
+
+void Renderer::render_resolved(const Camera& camera, int width, int height) {
+    ensure_targets(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     draw(camera, width, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
+                              std::vector<uint8_t>& rgba) {
+    render_resolved(camera, width, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
     rgba.resize(static_cast<size_t>(width) * height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    cache_valid_ = false; // the resolve target now holds this image, not the window's
+}
+
+bool Renderer::draw_cached(const Camera& camera, int width, int height) {
+    const bool same_camera =
+        cache_valid_ && camera.eye == cached_camera_.eye &&
+        camera.target == cached_camera_.target && camera.up == cached_camera_.up &&
+        camera.ortho == cached_camera_.ortho && camera.half_height == cached_camera_.half_height &&
+        camera.fov_degrees == cached_camera_.fov_degrees && width == fbo_w_ && height == fbo_h_;
+    if (!same_camera) {
+        render_resolved(camera, width, height);
+        cached_camera_ = camera;
+        cache_valid_ = true;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return !same_camera;
 }
 
 void write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba) {

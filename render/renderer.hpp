@@ -31,6 +31,10 @@ class Renderer {
     void draw(const Camera& camera, int width, int height);
     // Draws into an offscreen multisampled target and reads it back: RGBA, bottom row first.
     void draw_to_pixels(const Camera& camera, int width, int height, std::vector<uint8_t>& rgba);
+    // For windows: re-renders only when the scene or camera changed, then copies the
+    // cached image (colour and depth) to the bound window framebuffer, so frames where
+    // nothing moved cost a blit. Returns true if it re-rendered.
+    bool draw_cached(const Camera& camera, int width, int height);
 
   private:
     struct Buffers {
@@ -40,8 +44,14 @@ class Renderer {
     unsigned mesh_program_ = 0, line_program_ = 0, point_program_ = 0, screen_program_ = 0;
     Buffers mesh_, overlay_tris_, lines_, points_, screen_; // lines_: overlays only
     unsigned line_corners_ = 0, point_corners_ = 0;
-    unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+    void ensure_targets(int width, int height);
+    void render_resolved(const Camera& camera, int width, int height);
+
+    unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0,
+             resolve_depth_ = 0;
     int fbo_w_ = 0, fbo_h_ = 0;
+    bool cache_valid_ = false;
+    Camera cached_camera_;
     Scene meta_;                  // bounding box, planar, shade (no geometry)
     double mean_edge_length_ = 0; // of the mesh wireframe, for fading it when dense
     bool ready_ = false;

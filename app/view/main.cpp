@@ -171,6 +171,11 @@ int main(int argc, char** argv) {
     size_t next_line = 0;
     int exit_code = 0, frame = 0;
     Mouse mouse;
+    // A run's figures (printed when it ends): wall time, frames drawn, removals.
+    bool was_running = false;
+    int run_frames = 0;
+    long long run_removed0 = 0;
+    double run_t0 = 0;
     while (!glfwWindowShouldClose(win)) {
         glfwPollEvents();
         int w, h;
@@ -194,7 +199,23 @@ int main(int argc, char** argv) {
             }
         }
         if (ctx.wait_frames > 0) --ctx.wait_frames;
+        if (viewer.running() && !was_running) {
+            was_running = true;
+            run_frames = 0;
+            run_t0 = glfwGetTime();
+            run_removed0 = viewer.decimator() ? viewer.decimator()->stats().removed : 0;
+        }
         viewer.run_slice(0.030);
+        if (was_running) ++run_frames;
+        if (was_running && !viewer.running()) {
+            was_running = false;
+            double t = glfwGetTime() - run_t0;
+            long long removed = viewer.decimator()->stats().removed - run_removed0;
+            std::printf(
+                "decimo-view: run removed %lld vertices in %.3f s (%.0f/s), %d frames, %.1f fps\n",
+                removed, t, t > 0 ? removed / t : 0.0, run_frames, t > 0 ? run_frames / t : 0.0);
+            std::fflush(stdout);
+        }
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();

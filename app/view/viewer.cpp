@@ -365,6 +365,8 @@ void Viewer::zoom_to_step() {
 }
 
 void Viewer::read_depth(int width, int height) {
+    if (!depth_dirty_) return;
+    depth_dirty_ = false;
     if (meta_.planar) {
         depth_.clear(); // everything on a plane is visible
         return;
@@ -387,7 +389,11 @@ void Viewer::draw(int width, int height) {
         return;
     }
     const double t = now_seconds();
-    if (scene_dirty_ && (!running_ || t - last_rebuild_ > 0.25)) {
+    // While running, rebuild at most every 0.25 s and never more than a tenth of the time,
+    // so decimation keeps the frame.
+    bool scene_rebuilt = false;
+    if (scene_dirty_ && (!running_ || t - last_rebuild_ > std::max(0.25, 10 * rebuild_cost_))) {
+        scene_rebuilt = true;
         if (!freeze_shown_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
         render::SceneOptions so = scene_options;
         so.focus = false;
@@ -418,9 +424,15 @@ void Viewer::draw(int width, int height) {
         if (orbit.distance < 0) orbit.fit(s, double(width) / height);
         scene_dirty_ = false;
         last_rebuild_ = t;
+        projection_dirty_ = true;
     }
-    renderer_.draw(orbit.camera(), width, height);
-    project_all(width, height);
+    if (renderer_.draw_cached(orbit.camera(), width, height))
+        projection_dirty_ = depth_dirty_ = true;
+    if (scene_rebuilt) rebuild_cost_ = now_seconds() - t;
+    if (projection_dirty_) {
+        project_all(width, height); // picking and selection read these
+        projection_dirty_ = false;
+    }
 }
 
 } // namespace decimo::view

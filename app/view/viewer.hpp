@@ -113,7 +113,8 @@ class Viewer {
     bool renderer_ready_ = false;
     render::Scene meta_; // bounds etc. of the uploaded scene (no geometry)
     bool scene_dirty_ = true;
-    double last_rebuild_ = 0;
+    double last_rebuild_ = 0, rebuild_cost_ = 0;
+    bool projection_dirty_ = true, depth_dirty_ = true;
     int width_ = 1, height_ = 1;
     std::vector<float> depth_;
     std::vector<glm::dvec3> projected_; // per shown vertex: pixel x, y and depth
