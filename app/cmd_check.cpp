@@ -2,6 +2,8 @@
 #include "commands.hpp"
 #include "mesh_check.hpp"
 #include "surface_io.hpp"
+#include "volume_decimator.hpp"
+#include "volume_io.hpp"
 
 #include <cmath>
 
@@ -14,7 +16,33 @@ struct CheckArgs {
     bool delaunay = false, quiet = false;
 };
 
+int run_check_volume(const CheckArgs& a) {
+    TetMesh m = load_volume(a.in);
+    std::vector<std::string> problems = check_volume(m);
+    if (!a.reference.empty()) {
+        TetMesh ref = load_volume(a.reference);
+        if (boundary_by_position(ref) != boundary_by_position(m))
+            problems.push_back("boundary differs from the reference");
+        double v0 = total_volume(ref), v1 = total_volume(m);
+        if (std::fabs(v0 - v1) > 1e-9 * std::fabs(v0))
+            problems.push_back("volume " + std::to_string(v1) + " differs from the reference's " +
+                               std::to_string(v0));
+    }
+    if (a.delaunay)
+        if (long long bad = count_non_delaunay_faces(m))
+            problems.push_back(std::to_string(bad) + " faces are not locally Delaunay");
+    if (!a.quiet) {
+        std::printf("%s: volume, %zu vertices, %zu tets\n", a.in.c_str(), m.vertex_count(),
+                    m.tet_count());
+        for (const auto& p : problems)
+            std::printf("  problem: %s\n", p.c_str());
+        std::printf("%s\n", problems.empty() ? "valid" : "INVALID");
+    }
+    return problems.empty() ? kOk : kFailed;
+}
+
 int run_check(const CheckArgs& a) {
+    if (is_volume_path(a.in)) return run_check_volume(a);
     SurfaceMesh m = load_surface(a.in);
     CheckReport r = check_surface(m);
     std::vector<std::string> problems = r.problems;

@@ -5,6 +5,8 @@
 #include "regions.hpp"
 #include "surface_decimator.hpp"
 #include "surface_io.hpp"
+#include "volume_decimator.hpp"
+#include "volume_io.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -23,9 +25,59 @@ struct DecimateArgs {
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
 };
 
+int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
+    if (!is_volume_path(a.out))
+        throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
+    TetMesh mesh = load_volume(a.in);
+    if (!a.quiet)
+        for (const auto& n : mesh.notes)
+            std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
+    VolumeDecimator dec(mesh, opt);
+    Progress bar(a.quiet);
+    dec.run([&](long long done, long long total) { bar.update(done, total); });
+    bar.finish();
+    const DecimateStats& st = dec.stats();
+    auto problems = check_volume(mesh);
+    if (!problems.empty()) {
+        error_line(a.in + ": decimation produced an invalid mesh: " + problems.front());
+        return kFailed;
+    }
+    save_volume(mesh, a.out);
+    if (!a.stats.empty()) write_atomically(a.stats, st.to_json());
+    if (!a.quiet)
+        std::fprintf(
+            stderr,
+            "decimo: %lld -> %lld vertices (%.1f%% of interior), %lld -> %lld tets in %.3f s\n",
+            st.vertices_initial, st.vertices_final,
+            st.interior_vertices_initial
+                ? 100.0 * st.removed_interior / st.interior_vertices_initial
+                : 0.0,
+            st.elements_initial, st.elements_final, st.seconds);
+    return kOk;
+}
+
+DecimateOptions options_from(const DecimateArgs& a) {
+    DecimateOptions opt;
+    opt.criterion = a.criterion;
+    opt.tolerance = a.tolerance;
+    opt.boundary_tolerance = a.boundary_tolerance;
+    opt.target_vertices = a.target_vertices;
+    opt.target_ratio = a.target_ratio;
+    opt.order = a.order == "shuffle"    ? Order::Shuffle
+                : a.order == "priority" ? Order::Priority
+                                        : Order::Queue;
+    opt.seed = a.seed;
+    opt.fallback = !a.no_fallback;
+    opt.allow_element_increase = a.allow_increase;
+    opt.scalar_threshold = a.scalar_threshold;
+    if (!a.regions.empty()) opt.regions = load_regions(a.regions);
+    return opt;
+}
+
 int run_decimate(const DecimateArgs& a) {
     if (same_file(a.in, a.out) && !a.overwrite)
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
+    if (is_volume_path(a.in)) return run_volume(a, options_from(a));
     SurfaceMesh mesh = load_surface(a.in, a.scalar_property);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
@@ -78,9 +130,13 @@ std::function<int()> add_decimate(CLI::App& app) {
     auto a = std::make_shared<DecimateArgs>();
     CLI::App* c =
         app.add_subcommand("decimate", "Remove vertices from a mesh and write the result");
-    c->add_option("IN", a->in, "Input mesh (off, obj, ply, stl; a point set is triangulated)")
+    c->add_option(
+         "IN", a->in,
+         "Input mesh (off, obj, ply, stl; node/ele, mesh, vtk, msh; a point set is triangulated)")
         ->required();
-    c->add_option("OUT", a->out, "Output mesh (off, obj, ply, stl)")->required();
+    c->add_option("OUT", a->out,
+                  "Output mesh (off, obj, ply, stl; node/ele, mesh, vtk, msh for volumes)")
+        ->required();
     c->add_option("--criterion", a->criterion, "pathological | plane | original | scalar")
         ->check(CLI::IsMember({"pathological", "plane", "original", "scalar"}));
     c->add_option("--tolerance", a->tolerance, "Tolerance, fraction of the bounding-box diagonal")

@@ -1,8 +1,12 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "delaunay_3d.hpp"
 #include "generate.hpp"
 #include "input_error.hpp"
 #include "surface_io.hpp"
+#include "volume_io.hpp"
+
+#include <random>
 
 namespace decimo::cli {
 
@@ -14,6 +18,37 @@ struct GenerateArgs {
     uint64_t seed = 1;
 };
 
+// Volumes: the unit cube's corners plus uniform interior points, or points uniform in the
+// unit ball (its hull is then a polytope inscribed in the sphere); Delaunay-tetrahedralized.
+int generate_volume(const GenerateArgs& a) {
+    if (!is_volume_path(a.out))
+        throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
+    std::mt19937_64 rng(a.seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Vec3d> pts;
+    if (a.shape == "cube")
+        for (int c = 0; c < 8; ++c)
+            pts.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    while (static_cast<int>(pts.size()) < a.n) {
+        Vec3d p{u(rng), u(rng), u(rng)};
+        if (a.shape == "ball") {
+            p = {2 * p.x - 1, 2 * p.y - 1, 2 * p.z - 1};
+            if (p.x * p.x + p.y * p.y + p.z * p.z > 1) continue;
+        }
+        pts.push_back(p);
+    }
+    std::vector<int> order;
+    morton_order(pts, order); // coherent input order for queue-order decimation
+    std::vector<Vec3d> sorted(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i)
+        sorted[i] = pts[order[i]];
+    TetMesh m = tetrahedralize(sorted, a.out);
+    std::string err = finish_tet_mesh(m);
+    if (!err.empty()) throw InputError(a.out, err);
+    save_volume(m, a.out);
+    return kOk;
+}
+
 int run_generate(const GenerateArgs& a) {
     std::vector<Vec3d> pts;
     if (a.shape == "disk")
@@ -21,7 +56,7 @@ int run_generate(const GenerateArgs& a) {
     else if (a.shape == "square")
         pts = generate_square(a.n, a.seed);
     else
-        throw InputError(a.out, "shape '" + a.shape + "' needs volume support, not in this build");
+        return generate_volume(a);
     RawMesh raw;
     raw.points = pts;
     SurfaceMesh m = build_surface(raw, a.out);

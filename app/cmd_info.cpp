@@ -1,13 +1,49 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "mesh_check.hpp"
+#include "raw_mesh.hpp"
 #include "surface_io.hpp"
+#include "volume_io.hpp"
+#include <algorithm>
 
 namespace decimo::cli {
 
 namespace {
 
-int run_info(const std::string& in) {
+int run_info_volume(const std::string& in, const std::string& boundary_out) {
+    TetMesh m = load_volume(in);
+    long long boundary = 0, frozen = 0;
+    std::vector<int> incident(m.points.size(), 0);
+    for (const auto& t : m.tets)
+        for (int v : t)
+            ++incident[v];
+    for (size_t v = 0; v < m.points.size(); ++v)
+        boundary += m.boundary[v], frozen += m.frozen[v];
+    std::vector<std::array<int, 3>> tri;
+    boundary_triangles(m, tri);
+    std::printf(
+        "file: %s\nkind: volume\nvertices: %zu\nboundary_vertices: %lld\ninterior_vertices: %lld\n"
+        "tets: %zu\nboundary_faces: %zu\nfrozen_vertices: %lld\nmax_incident: %d\n",
+        in.c_str(), m.points.size(), boundary, static_cast<long long>(m.points.size()) - boundary,
+        m.tets.size(), tri.size(), frozen, *std::max_element(incident.begin(), incident.end()));
+    for (const auto& n : m.notes)
+        std::printf("note: %s\n", n.c_str());
+    if (!boundary_out.empty()) {
+        // The boundary surface, outward oriented, as a surface mesh (Volume Boundary Extraction).
+        RawMesh raw;
+        raw.points = m.points;
+        for (const auto& t : tri) {
+            raw.indices.insert(raw.indices.end(), t.begin(), t.end());
+            raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
+        }
+        SurfaceMesh s = build_surface(raw, boundary_out);
+        save_surface(s, boundary_out);
+    }
+    return kOk;
+}
+
+int run_info(const std::string& in, const std::string& boundary_out) {
+    if (is_volume_path(in)) return run_info_volume(in, boundary_out);
     SurfaceMesh m = load_surface(in);
     const TriMesh& t = m.mesh;
     long long boundary = 0, frozen = 0;
@@ -39,9 +75,12 @@ int run_info(const std::string& in) {
 
 std::function<int()> add_info(CLI::App& app) {
     auto in = std::make_shared<std::string>();
+    auto boundary = std::make_shared<std::string>();
     CLI::App* c = app.add_subcommand("info", "Print what a mesh holds");
     c->add_option("IN", *in, "Mesh")->required();
-    return [in] { return run_info(*in); };
+    c->add_option("--boundary", *boundary,
+                  "Volumes: write the outward-oriented boundary surface (off, obj, ply, stl)");
+    return [in, boundary] { return run_info(*in, *boundary); };
 }
 
 } // namespace decimo::cli

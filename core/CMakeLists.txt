@@ -15,6 +15,12 @@ add_library(decimo_core STATIC
   surface_decimator.cpp
   generate.cpp
   mesh_check.cpp
+  text_reader.cpp
+  delaunay_3d.cpp
+  tet_mesh.cpp
+  volume_removal.cpp
+  volume_decimator.cpp
+  volume_io.cpp
 )
 target_include_directories(decimo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_core PRIVATE ${DECIMO_WARNINGS})

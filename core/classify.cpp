@@ -76,7 +76,8 @@ bool Classifier::toggle_interior(uint64_t key) {
 }
 
 void Classifier::classify(int vps, std::span<const int> simplices,
-                          std::span<const uint64_t> loop_faces, Classification& out) {
+                          std::span<const uint64_t> loop_faces, Classification& out,
+                          std::span<const int> seeds) {
     const int count = static_cast<int>(simplices.size()) / vps;
     const int fps = vps; // an n-simplex has n+1 faces, one opposite each vertex
     out.failure = ClassifyFailure::None;
@@ -141,6 +142,8 @@ void Classifier::classify(int vps, std::span<const int> simplices,
             touches_loop = true;
             if (loop_count_[li] == 1) exclusive = true;
         }
+        if (!exclusive && !seeds.empty())
+            exclusive = std::find(seeds.begin(), seeds.end(), s) != seeds.end();
         if (exclusive) {
             out.phase1[s] = Stack::Valid;
             accept(s);

@@ -44,8 +44,11 @@ class Classifier {
   public:
     // simplices: vertices_per_simplex indices each (3 for triangles, 4 for tetrahedra).
     // loop_faces: keys of the loop faces (face_key of vertices_per_simplex - 1 indices).
+    // seeds (beyond the thesis, may be empty): simplices known by geometry to lie inside
+    // the loop; they go on the Valid stack in Phase 1 like those owning an exclusive face.
     void classify(int vertices_per_simplex, std::span<const int> simplices,
-                  std::span<const uint64_t> loop_faces, Classification& out);
+                  std::span<const uint64_t> loop_faces, Classification& out,
+                  std::span<const int> seeds = {});
 
   private:
     bool toggle_interior(uint64_t key); // returns true if the key was present (and removed)

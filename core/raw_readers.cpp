@@ -4,6 +4,7 @@
 // header cannot ask for terabytes.
 #include "input_error.hpp"
 #include "raw_mesh.hpp"
+#include "text_reader.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -17,58 +18,6 @@
 namespace decimo {
 
 namespace {
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "cannot open file");
-    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (data.empty()) throw InputError(path, "file is empty");
-    return data;
-}
-
-// A tokenizer over text that skips whitespace and '#' comments.
-struct Tokens {
-    const std::string& s;
-    size_t pos = 0;
-    bool next(std::string_view& tok) {
-        for (;;) {
-            while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos])))
-                ++pos;
-            if (pos < s.size() && s[pos] == '#') {
-                while (pos < s.size() && s[pos] != '\n')
-                    ++pos;
-                continue;
-            }
-            break;
-        }
-        if (pos >= s.size()) return false;
-        size_t b = pos;
-        while (pos < s.size() && !std::isspace(static_cast<unsigned char>(s[pos])))
-            ++pos;
-        tok = std::string_view(s).substr(b, pos - b);
-        return true;
-    }
-};
-
-double parse_double(const std::string& path, std::string_view tok, const char* what) {
-    std::string t(tok);
-    char* end = nullptr;
-    double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0')
-        throw InputError(path, std::string("bad number '") + t + "' in " + what);
-    if (!std::isfinite(v)) throw InputError(path, std::string("non-finite coordinate in ") + what);
-    return v;
-}
-
-long long parse_int(const std::string& path, std::string_view tok, const char* what) {
-    std::string t(tok);
-    char* end = nullptr;
-    errno = 0;
-    long long v = std::strtoll(t.c_str(), &end, 10);
-    if (end == t.c_str() || *end != '\0' || errno == ERANGE)
-        throw InputError(path, std::string("bad integer '") + t.substr(0, 40) + "' in " + what);
-    return v;
-}
 
 void check_indices(const std::string& path, const RawMesh& m) {
     for (int i : m.indices)

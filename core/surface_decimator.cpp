@@ -283,7 +283,8 @@ Reason SurfaceDecimator::remove(int v, StepRecord* record) {
 }
 
 Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
-    if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v)) return Reason::Frozen;
+    if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v))
+        return Reason::Frozen;
     Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
     if (r != Reason::None) return r;
     RemovalUndo u;

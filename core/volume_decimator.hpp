@@ -1,0 +1,54 @@
+// The stepping decimator for tetrahedral meshes: pathological removal of interior vertices
+// in input order, passes that retry a rejected vertex only after its neighbourhood
+// changed, targets, and the statistics of Tables 6.1-6.3.
+#pragma once
+
+#include "decimate_options.hpp"
+#include "decimate_stats.hpp"
+#include "step_record.hpp"
+#include "volume_removal.hpp"
+
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+class VolumeDecimator {
+  public:
+    VolumeDecimator(TetMesh& mesh, const DecimateOptions& options);
+    Outcome step(StepRecord* record = nullptr);
+    void run(const std::function<void(long long, long long)>& progress = {});
+    const DecimateStats& stats();
+    long long vertex_count() const { return alive_; }
+
+  private:
+    bool candidate(int v) const;
+
+    TetMesh& m_;
+    DecimateOptions opt_;
+    VolumeRemovalOptions removal_;
+    VolumeRemover remover_;
+    DecimateStats stats_;
+    long long alive_ = 0, target_ = 0;
+    bool finished_ = false;
+    std::deque<int> current_;
+    std::vector<int> waiting_;
+    std::vector<char> dirty_, waiting_flag_;
+    long long removed_in_pass_ = 0, increase_in_pass_ = 0;
+    uint64_t step_count_ = 0;
+    double seconds_ = 0;
+};
+
+// Validity of a tet mesh: every tet positively oriented, each interior face shared by two
+// tets with opposite orientation. Returns problems (empty: valid).
+std::vector<std::string> check_volume(const TetMesh& m);
+// Boundary triangles as sorted coordinate triples, to compare two meshes by position.
+std::vector<std::array<double, 9>> boundary_by_position(const TetMesh& m);
+double total_volume(const TetMesh& m);
+// Faces whose opposite vertex lies strictly inside the neighbour's circumsphere
+// (exact insphere with the global perturbation).
+long long count_non_delaunay_faces(const TetMesh& m);
+
+} // namespace decimo
