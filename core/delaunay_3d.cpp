@@ -11,24 +11,7 @@ bool same_point(const Vec3d& a, const Vec3d& b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
-Vec2 drop(const Vec3d& p, int axis) {
-    if (axis == 0) return {p.y, p.z};
-    if (axis == 1) return {p.z, p.x};
-    return {p.x, p.y};
-}
-
 } // namespace
-
-int coplanar_incircle(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& q) {
-    // Dropping a coordinate is exact; any axis where the triangle stays non-degenerate
-    // gives the same answer once its orientation is factored out.
-    for (int axis = 2; axis >= 0; --axis) {
-        Vec2 pa = drop(a, axis), pb = drop(b, axis), pc = drop(c, axis);
-        int o = orient2d(pa, pb, pc);
-        if (o != 0) return o * incircle(pa, pb, pc, drop(q, axis));
-    }
-    return 0;
-}
 
 int Delaunay3D::new_tet(const std::array<int, 4>& v) {
     int t;
@@ -58,12 +41,11 @@ bool Delaunay3D::conflicts(int t, int p) const {
         for (int i = 0; i < 4; ++i)
             w[i] = i == k ? &q : &pts_[T.v[i]];
         int o = orient3d(*w[0], *w[1], *w[2], *w[3]);
-        if (o > 0) return true;
-        if (o < 0) return false;
-        int f[3], n = 0;
-        for (int i = 0; i < 4; ++i)
-            if (i != k) f[n++] = T.v[i];
-        return coplanar_incircle(pts_[f[0]], pts_[f[1]], pts_[f[2]], q) > 0;
+        if (o != 0) return o > 0;
+        // q on the plane of the hull face: it conflicts exactly when it conflicts with the
+        // finite tet behind that face (their spheres meet the plane in the same circle), so
+        // ask that tet, perturbation and all; this keeps the cavity consistent.
+        return conflicts(T.nb[k], p);
     }
     return insphere_sos(pts_[T.v[0]], pts_[T.v[1]], pts_[T.v[2]], pts_[T.v[3]], q, ids_[T.v[0]],
                         ids_[T.v[1]], ids_[T.v[2]], ids_[T.v[3]], ids_[p]) > 0;

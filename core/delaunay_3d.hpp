@@ -56,7 +56,4 @@ class Delaunay3D {
 // Morton (Z-order) of the points, for coherent insertion and candidate order.
 void morton_order(std::span<const Vec3d> points, std::vector<int>& order);
 
-// Sign of the circumcircle test for q coplanar with triangle abc (in that plane).
-int coplanar_incircle(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& q);
-
 } // namespace decimo

@@ -1,0 +1,225 @@
+// Volume decimation (chapter 6): random Delaunay tetrahedrizations, a co-spherical grid,
+// the thesis's unit cube, a non-Delaunay (jittered) mesh that needs the fallback, and the
+// file formats.
+#include "delaunay_3d.hpp"
+#include "input_error.hpp"
+#include "volume_decimator.hpp"
+#include "volume_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace decimo;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<Vec3d> cube_points(int n, uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec3d> p;
+    for (int c = 0; c < 8; ++c)
+        p.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    while (static_cast<int>(p.size()) < n)
+        p.push_back({u(rng), u(rng), u(rng)});
+    return p;
+}
+
+TetMesh mesh_of(const std::vector<Vec3d>& p) {
+    TetMesh m = tetrahedralize(p, "generated");
+    EXPECT_EQ(finish_tet_mesh(m), "");
+    return m;
+}
+
+struct Result {
+    long long interior, removed;
+};
+
+Result decimate_and_check(TetMesh& m, const DecimateOptions& o, bool expect_delaunay,
+                          int check_every = 0) {
+    auto boundary0 = boundary_by_position(m);
+    double v0 = total_volume(m);
+    VolumeDecimator dec(m, o);
+    long long k = 0;
+    StepRecord r;
+    while (dec.step(check_every ? &r : nullptr) != Outcome::Finished) {
+        if (check_every && ++k % check_every == 0) {
+            auto problems = check_volume(m);
+            EXPECT_TRUE(problems.empty()) << "after step " << k << ": " << problems.front();
+            if (!problems.empty()) break;
+            if (expect_delaunay) {
+                EXPECT_EQ(count_non_delaunay_faces(m), 0) << "after step " << k;
+            }
+        }
+    }
+    auto problems = check_volume(m);
+    EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
+    EXPECT_EQ(boundary_by_position(m), boundary0);
+    EXPECT_NEAR(total_volume(m), v0, 1e-9 * v0);
+    if (expect_delaunay) {
+        EXPECT_EQ(count_non_delaunay_faces(m), 0);
+    }
+    return {dec.stats().interior_vertices_initial, dec.stats().removed};
+}
+
+} // namespace
+
+TEST(Volume, DelaunayTetrahedralizationIsDelaunayAndValid) {
+    TetMesh m = mesh_of(cube_points(2000, 1));
+    EXPECT_TRUE(check_volume(m).empty());
+    EXPECT_EQ(count_non_delaunay_faces(m), 0);
+    EXPECT_NEAR(total_volume(m), 1.0, 1e-12);
+}
+
+TEST(Volume, Random1kPathologicalStaysDelaunayAfterEveryRemoval) {
+    TetMesh m = mesh_of(cube_points(1000, 2));
+    Result r = decimate_and_check(m, {}, true, 25);
+    EXPECT_GE(r.removed * 1000, r.interior * 999);
+}
+
+TEST(Volume, Random6kRemovesNearlyAllInterior) {
+    TetMesh m = mesh_of(cube_points(6000, 3));
+    Result r = decimate_and_check(m, {}, true);
+    EXPECT_GE(r.removed * 1000, r.interior * 999);
+}
+
+TEST(Volume, RegularGridCosphericalEverywhere) {
+    std::vector<Vec3d> p;
+    for (int z = 0; z < 8; ++z)
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x)
+                p.push_back({double(x), double(y), double(z)});
+    TetMesh m = mesh_of(p);
+    TetMesh again = m;
+    EXPECT_EQ(count_non_delaunay_faces(m), 0);
+    // The thesis's rule (no tet-count increase) leaves a few vertices whose removal would add
+    // tets; allowing the increase removes all of them. Both stay Delaunay.
+    Result r = decimate_and_check(m, {}, true);
+    EXPECT_GE(r.removed * 100, r.interior * 95);
+    DecimateOptions allow;
+    allow.allow_element_increase = true;
+    Result all = decimate_and_check(again, allow, true);
+    EXPECT_EQ(all.removed, all.interior);
+}
+
+TEST(Volume, ThesisUnitCubeSucceeds) { // Figure 6.4: a unit cube with interior points
+    TetMesh m = mesh_of(cube_points(41, 64));
+    DecimateOptions thesis;
+    thesis.fallback = false;
+    Result r = decimate_and_check(m, thesis, true, 1);
+    EXPECT_EQ(r.removed, r.interior);
+}
+
+TEST(Volume, JitteredNonDelaunayMeshNeedsTheFallback) {
+    // Move interior vertices a little (keeping every tet positive): no longer Delaunay.
+    auto make = [] {
+        TetMesh m = mesh_of(cube_points(1500, 5));
+        std::mt19937_64 rng(9);
+        std::uniform_real_distribution<double> u(-0.06, 0.06);
+        for (size_t v = 0; v < m.points.size(); ++v) {
+            if (m.boundary[v]) continue;
+            Vec3d old = m.points[v];
+            m.points[v] = {old.x + u(rng), old.y + u(rng), old.z + u(rng)};
+            bool ok = true;
+            for (const auto& t : m.tets) // cheap enough at this size
+                if ((t[0] == int(v) || t[1] == int(v) || t[2] == int(v) || t[3] == int(v)) &&
+                    orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) <= 0)
+                    ok = false;
+            if (!ok) m.points[v] = old;
+        }
+        return m;
+    };
+    TetMesh a = make(), b = make();
+    ASSERT_GT(count_non_delaunay_faces(a), 0);
+    DecimateOptions thesis;
+    thesis.fallback = false;
+    Result ra = decimate_and_check(a, thesis, false);
+    Result rb = decimate_and_check(b, {}, false);
+    EXPECT_GT(rb.removed, ra.removed);
+    EXPECT_GE(rb.removed * 100, rb.interior * 99)
+        << "fallback reached " << 100.0 * rb.removed / rb.interior << "%";
+}
+
+TEST(Volume, StepRecordHoldsTetsAndSpheres) {
+    TetMesh m = mesh_of(cube_points(300, 7));
+    VolumeDecimator dec(m, {});
+    StepRecord r;
+    int checked = 0;
+    while (checked < 20 && dec.step(&r) != Outcome::Finished) {
+        if (r.outcome != Outcome::Removed) continue;
+        ++checked;
+        EXPECT_EQ(r.vertices_per_simplex, 4);
+        const size_t tets = r.local_simplices.size() / 4;
+        ASSERT_EQ(r.spheres.size(), tets);
+        ASSERT_EQ(r.classification.phase2.size(), tets);
+        for (size_t t = 0; t < tets; ++t)
+            for (int k = 0; k < 4; ++k) {
+                const Vec3d& p = r.loop_positions[r.local_simplices[4 * t + k]];
+                const Sphere& s = r.spheres[t];
+                double d = std::sqrt((p.x - s.centre.x) * (p.x - s.centre.x) +
+                                     (p.y - s.centre.y) * (p.y - s.centre.y) +
+                                     (p.z - s.centre.z) * (p.z - s.centre.z));
+                EXPECT_NEAR(d, s.radius, 1e-8 * (1 + s.radius));
+            }
+    }
+    EXPECT_EQ(checked, 20);
+}
+
+TEST(VolumeIO, EveryFormatRoundTrips) {
+    TetMesh m = mesh_of(cube_points(200, 11));
+    std::string dir =
+        (fs::temp_directory_path() / ("decimo_vol_" + std::to_string(::getpid()))).string();
+    fs::create_directories(dir);
+    for (const char* name : {"a.ele", "b.mesh", "c.vtk", "d.msh"}) {
+        std::string p = dir + "/" + name;
+        save_volume(m, p);
+        TetMesh r = load_volume(p);
+        EXPECT_EQ(r.points.size(), m.points.size()) << name;
+        EXPECT_EQ(r.tets.size(), m.tet_count()) << name;
+        EXPECT_EQ(boundary_by_position(r), boundary_by_position(m)) << name;
+    }
+    // A .node alone is a point set: tetrahedralized.
+    fs::remove(dir + "/a.ele");
+    TetMesh pts = load_volume(dir + "/a.node");
+    EXPECT_EQ(pts.tet_count(), m.tet_count());
+    // Gmsh 4.1 as Gmsh writes it: entity blocks, separate tags and coordinates.
+    std::ofstream(dir + "/g41.msh")
+        << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 5 1 5\n3 1 0 5\n1\n2\n3\n4\n5\n"
+           "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n$EndNodes\n$Elements\n2 3 1 3\n"
+           "2 1 2 1\n1 1 2 3\n3 1 4 2\n2 1 2 3 4\n3 2 3 4 5\n$EndElements\n";
+    TetMesh g = load_volume(dir + "/g41.msh");
+    EXPECT_EQ(g.tet_count(), 2u);
+    EXPECT_FALSE(g.notes.empty()); // the triangle was ignored with a note
+    fs::remove_all(dir);
+}
+
+TEST(VolumeIO, BadInputNamesTheFile) {
+    std::string dir =
+        (fs::temp_directory_path() / ("decimo_volbad_" + std::to_string(::getpid()))).string();
+    fs::create_directories(dir);
+    struct Case {
+        const char* name;
+        const char* text;
+    } cases[] = {
+        {"t.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 "
+                   "0 1 0\nTetrahedra\n1\n1 2 3 9 0\nEnd\n"},
+        {"t.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\n"},
+        {"t.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n99999999\n"},
+        {"e.node", "4 3 0 0\n0 0 0 0\n1 1 1 1\n"},
+        {"f.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 2 2 0\n"}, // coplanar point set
+    };
+    for (const auto& c : cases) {
+        std::string p = dir + "/" + c.name;
+        std::ofstream(p) << c.text;
+        try {
+            load_volume(p);
+            ADD_FAILURE() << c.name << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(c.name), std::string::npos) << e.what();
+        }
+    }
+    fs::remove_all(dir);
+}
