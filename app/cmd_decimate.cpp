@@ -26,9 +26,9 @@ struct DecimateArgs {
 };
 
 int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
+    TetMesh mesh = load_volume(a.in); // input problems first
     if (!is_volume_path(a.out))
         throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
-    TetMesh mesh = load_volume(a.in);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
             std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
