@@ -31,6 +31,7 @@ std::string DecimateStats::to_json() const {
     j["paths"] = paths_j;
     j["attempts"] = attempts;
     j["mean_local_simplices"] = attempts ? double(local_simplices_total) / attempts : 0.0;
+    j["mean_loop_size"] = attempts ? double(loop_vertices_total) / attempts : 0.0;
     j["incident_histogram"] = incident_histogram;
     j["block_rates"] = block_rates;
     if (kind == "volume") {

@@ -24,6 +24,7 @@ struct DecimateStats {
     double seconds = 0;
     std::vector<double> block_rates;     // removals per second for each block of 500 removals
     long long local_simplices_total = 0; // summed local tessellation sizes (mean = / attempts)
+    long long loop_vertices_total = 0;   // summed loop / link sizes (mean = / attempts)
     // Volumes (Tables 6.1-6.3)
     std::vector<long long> element_increase_per_pass;
 

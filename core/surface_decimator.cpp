@@ -200,6 +200,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     Criterion* crit = criterion_for(v);
     Reason r = remover_.plan(m_, h, removal_, crit, record);
     stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
+    stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
     if (record) record->step = ++step_count_;
     Outcome out;
     if (r == Reason::None) {

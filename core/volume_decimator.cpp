@@ -88,6 +88,7 @@ Outcome VolumeDecimator::step(StepRecord* record) {
     ++stats_.attempts;
     Reason r = remover_.plan(m_, v, removal_, record);
     stats_.local_simplices_total += static_cast<long long>(remover_.local_tet_count());
+    stats_.loop_vertices_total += static_cast<long long>(remover_.star().link.size());
     if (record) record->step = ++step_count_;
     Outcome out;
     if (r == Reason::None) {

@@ -1,0 +1,110 @@
+// Volume decimation benchmark: removals per second per block of 500 for random Delaunay
+// tetrahedrizations of 6k, 20k and 100k points, mean link size (Figure 7.11), memory per
+// tet, and CGAL's Delaunay_triangulation_3::remove on the same points in the same run when
+// CGAL is installed (optional).
+#include "delaunay_3d.hpp"
+#include "volume_decimator.hpp"
+#include "volume_io.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifdef DECIMO_HAVE_CGAL
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#endif
+
+using namespace decimo;
+
+namespace {
+
+double peak_rss_mb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024.0;
+}
+
+void run_case(int n) {
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec3d> pts;
+    for (int c = 0; c < 8; ++c)
+        pts.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    while (static_cast<int>(pts.size()) < n)
+        pts.push_back({u(rng), u(rng), u(rng)});
+    std::vector<int> order;
+    morton_order(pts, order);
+    std::vector<Vec3d> sorted(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i)
+        sorted[i] = pts[order[i]];
+    auto t0 = std::chrono::steady_clock::now();
+    TetMesh m = tetrahedralize(sorted, "bench");
+    finish_tet_mesh(m);
+    double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const size_t tets0 = m.tet_count();
+    double rss_loaded = peak_rss_mb();
+    VolumeDecimator dec(m, {});
+    dec.run();
+    const DecimateStats& s = dec.stats();
+    std::vector<double> b = s.block_rates;
+    std::sort(b.begin(), b.end());
+    auto q = [&](double f) { return b.empty() ? 0.0 : b[static_cast<size_t>(f * (b.size() - 1))]; };
+    std::printf("| %6d | %7zu | %.2f | %6lld | %6.2f%% | %.3f | %7.0f | %7.0f | %7.0f | %7.0f | "
+                "%5.1f | %4.0f |",
+                n, tets0, build, s.removed,
+                100.0 * s.removed / std::max<long long>(1, s.interior_vertices_initial), s.seconds,
+                s.removals_per_second(), q(0), q(0.5), q(1),
+                s.attempts ? double(s.loop_vertices_total) / s.attempts : 0.0,
+                rss_loaded * 1024 * 1024 / tets0);
+#ifdef DECIMO_HAVE_CGAL
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using DT = CGAL::Delaunay_triangulation_3<K>;
+    DT dt;
+    std::vector<DT::Vertex_handle> vh;
+    for (const auto& p : sorted)
+        vh.push_back(dt.insert(K::Point_3(p.x, p.y, p.z)));
+    std::vector<DT::Vertex_handle> interior;
+    for (auto v : vh) {
+        DT::Cell_handle c;
+        int i, j;
+        if (!dt.is_edge(v, dt.infinite_vertex(), c, i, j)) interior.push_back(v);
+    }
+    auto c0 = std::chrono::steady_clock::now();
+    for (auto v : interior)
+        dt.remove(v);
+    double cg = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    std::printf(" CGAL %zu in %.3f s = %.0f/s, decimo speed %.2fx |\n", interior.size(), cg,
+                interior.size() / cg, (s.removed / s.seconds) / (interior.size() / cg));
+#else
+    std::printf(" (CGAL not installed) |\n");
+#endif
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+    std::printf("Volume pathological decimation of random Delaunay tetrahedrizations (Tables "
+                "6.1/6.2, Figure 7.11)\n");
+    std::printf("| points | tets | build s | removed | of interior | seconds | removals/s | block "
+                "min | block med | "
+                "block max | mean link | B/tet | CGAL "
+                "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int n : quick ? std::vector<int>{2000} : std::vector<int>{6000, 20000, 100000}) {
+        std::fflush(stdout);
+        pid_t pid = fork();
+        if (pid == 0) {
+            run_case(n);
+            std::fflush(stdout);
+            _exit(0);
+        }
+        int st;
+        waitpid(pid, &st, 0);
+    }
+    return 0;
+}
