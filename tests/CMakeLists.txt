@@ -52,3 +52,10 @@ foreach(case open_step_undo_save region_freeze phase_step_screenshot xdotool_ste
                    $<TARGET_FILE:image_diff> ${PROJECT_SOURCE_DIR} ${case})
   set_tests_properties(gui.${case} PROPERTIES TIMEOUT 120 LABELS gui)
 endforeach()
+
+# Quality meshes need Debian's tetgen; the test exists only where it is installed.
+find_program(TETGEN_EXECUTABLE tetgen)
+if(TETGEN_EXECUTABLE)
+  add_test(NAME volume.quality_meshes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/quality_meshes.sh $<TARGET_FILE:decimo>
+                                              ${TETGEN_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+endif()
