@@ -7,6 +7,9 @@
 #include "scene.hpp"
 #include "surface_decimator.hpp"
 #include "surface_io.hpp"
+#include "volume_decimator.hpp"
+#include "volume_io.hpp"
+#include "volume_scene.hpp"
 
 #include <chrono>
 #include <malloc.h>
@@ -17,11 +20,37 @@ namespace decimo::cli {
 namespace {
 
 struct SnapshotArgs {
-    std::string in, out, view = "both", overlay, camera, criterion;
+    std::string in, out, view = "both", overlay, camera, criterion, clip = "x";
     int width = 800, height = 600, steps = 0, phase = 2;
     double tolerance = NAN;
     bool quiet = false;
 };
+
+int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::Camera cam,
+                     bool have_camera, std::chrono::steady_clock::time_point t0) {
+    if (!have_camera) cam = render::fit_camera(scene, double(a.width) / a.height);
+
+    render::OffscreenContext ctx;
+    std::string err;
+    if (!ctx.create(a.width, a.height, err)) {
+        error_line(err);
+        return kFailed;
+    }
+    render::Renderer renderer;
+    if (!renderer.init(err)) {
+        error_line(err);
+        return kFailed;
+    }
+    renderer.upload(scene);
+    std::vector<uint8_t> rgba;
+    renderer.draw_to_pixels(cam, a.width, a.height, rgba);
+    render::write_png(a.out, a.width, a.height, rgba);
+    if (!a.quiet)
+        std::fprintf(stderr, "decimo: wrote %s (%dx%d) in %.3f s\n", a.out.c_str(), a.width,
+                     a.height,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return kOk;
+}
 
 int run_snapshot(const SnapshotArgs& a) {
     // llvmpipe allocates large buffers per frame; keeping them off mmap is ~3x faster.
@@ -48,9 +77,24 @@ int run_snapshot(const SnapshotArgs& a) {
     bool have_camera = !a.camera.empty();
     if (have_camera) cam = render::load_camera(a.camera);
 
-    SurfaceMesh mesh = load_surface(a.in);
     StepRecord record;
     bool have_record = false;
+    render::Scene scene;
+    if (is_volume_path(a.in)) {
+        TetMesh vol = load_volume(a.in);
+        if (a.steps > 0) {
+            DecimateOptions opt;
+            VolumeDecimator dec(vol, opt);
+            StepRecord r;
+            for (int k = 0; k < a.steps && dec.step(&r) != Outcome::Finished; ++k)
+                record = r, have_record = true;
+        }
+        render::ClipPlane clip;
+        clip.axis = a.clip == "x" ? 0 : a.clip == "y" ? 1 : a.clip == "z" ? 2 : -1;
+        scene = render::build_volume_scene(vol, have_record ? &record : nullptr, so, clip);
+        return render_and_write(a, scene, cam, have_camera, t0);
+    }
+    SurfaceMesh mesh = load_surface(a.in);
     if (a.steps > 0) {
         DecimateOptions opt;
         opt.criterion = a.criterion;
@@ -66,30 +110,9 @@ int run_snapshot(const SnapshotArgs& a) {
     std::vector<Vec3d> pts;
     std::vector<int> faces;
     compact_surface(mesh, pts, faces);
-    render::Scene scene = render::build_scene(pts, faces, mesh.kind == MeshKind::Planar,
-                                              have_record ? &record : nullptr, so);
-    if (!have_camera) cam = render::fit_camera(scene, double(a.width) / a.height);
-
-    render::OffscreenContext ctx;
-    std::string err;
-    if (!ctx.create(a.width, a.height, err)) {
-        error_line(err);
-        return kFailed;
-    }
-    render::Renderer renderer;
-    if (!renderer.init(err)) {
-        error_line(err);
-        return kFailed;
-    }
-    renderer.upload(scene);
-    std::vector<uint8_t> rgba;
-    renderer.draw_to_pixels(cam, a.width, a.height, rgba);
-    render::write_png(a.out, a.width, a.height, rgba);
-    if (!a.quiet)
-        std::fprintf(stderr, "decimo: wrote %s (%dx%d) in %.3f s\n", a.out.c_str(), a.width,
-                     a.height,
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    return kOk;
+    scene = render::build_scene(pts, faces, mesh.kind == MeshKind::Planar,
+                                have_record ? &record : nullptr, so);
+    return render_and_write(a, scene, cam, have_camera, t0);
 }
 
 } // namespace
@@ -113,6 +136,8 @@ std::function<int()> add_snapshot(CLI::App& app) {
     c->add_option("--criterion", a->criterion, "Criterion for --steps")
         ->check(CLI::IsMember({"pathological", "plane", "original"}));
     c->add_option("--tolerance", a->tolerance, "Tolerance for --steps");
+    c->add_option("--clip", a->clip, "Volumes: cut open across x, y or z at the middle, or none")
+        ->check(CLI::IsMember({"x", "y", "z", "none"}));
     c->add_flag("--quiet", a->quiet, "No summary line");
     return [a] { return run_snapshot(*a); };
 }

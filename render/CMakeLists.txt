@@ -28,6 +28,7 @@ add_library(decimo_render STATIC
   camera.cpp
   renderer.cpp
   offscreen.cpp
+  volume_scene.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 target_include_directories(decimo_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_render PRIVATE ${DECIMO_WARNINGS})

@@ -1,0 +1,151 @@
+#include "volume_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace decimo::render {
+
+namespace {
+
+constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+const Color kBoundary = {0.72f, 0.78f, 0.86f, 1};
+const Color kCut = {0.96f, 0.80f, 0.55f, 1};
+const Color kLoop = {0.05f, 0.2f, 0.85f, 1};
+const Color kCandidate = {0.9f, 0.1f, 0.1f, 1};
+const Color kEdge = {0.15f, 0.15f, 0.15f, 1};
+
+double coord(const Vec3d& p, int axis) {
+    return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+}
+
+} // namespace
+
+Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptions& o,
+                         const ClipPlane& clip) {
+    Scene s;
+    s.planar = false;
+    s.shade = true;
+    s.mesh_edges = o.view != View::Shaded;
+    bool first = true;
+    for (size_t v = 0; v < m.points.size(); ++v) {
+        if (m.vertex_tet[v] < 0) continue;
+        const Vec3d& p = m.points[v];
+        if (first) s.lo = s.hi = p, first = false;
+        s.lo = {std::min(s.lo.x, p.x), std::min(s.lo.y, p.y), std::min(s.lo.z, p.z)};
+        s.hi = {std::max(s.hi.x, p.x), std::max(s.hi.y, p.y), std::max(s.hi.z, p.z)};
+    }
+    // Keep the tets whose centroid lies below the clip plane; draw the faces of the kept
+    // set that face nothing kept: the boundary (blue-grey) and the cut (sand).
+    const double cut = clip.axis < 0
+                           ? -INFINITY
+                           : coord(s.lo, clip.axis) +
+                                 clip.fraction * (coord(s.hi, clip.axis) - coord(s.lo, clip.axis));
+    auto kept = [&](int t) {
+        if (t < 0 || !m.alive[t]) return false;
+        if (clip.axis < 0) return true;
+        double c = 0;
+        for (int v : m.tets[t])
+            c += coord(m.points[v], clip.axis);
+        return c / 4 <= cut; // the camera looks from the +axis side, at the cut
+    };
+    size_t tets = 0;
+    for (size_t t = 0; t < m.tets.size(); ++t) {
+        if (!m.alive[t]) continue;
+        ++tets;
+        if (!kept(static_cast<int>(t))) continue;
+        for (int i = 0; i < 4; ++i) {
+            int n = m.nb[t][i];
+            if (kept(n)) continue;
+            for (int k = 0; k < 3; ++k)
+                s.triangles.push_back(m.points[m.tets[t][kFace[i][k]]]);
+            s.triangle_colors.push_back(n < 0 ? kBoundary : kCut);
+        }
+    }
+    s.overlay_triangles_begin = s.triangles.size() / 3;
+    Vec3d focus_lo = s.lo, focus_hi = s.hi;
+    if (r && r->vertices_per_simplex == 4 && !r->loop.empty()) {
+        auto P = [&](int i) { return r->loop_positions[i]; };
+        const auto& stacks =
+            o.overlays.phase == 1 ? r->classification.phase1 : r->classification.phase2;
+        if (o.overlays.stacks) {
+            const size_t n = r->local_simplices.size() / 4;
+            for (size_t t = 0; t < n; ++t) {
+                Stack st = t < stacks.size() ? stacks[t] : Stack::Interior;
+                const int* q = &r->local_simplices[4 * t];
+                for (int i = 0; i < 4; ++i) {
+                    for (int k = 0; k < 3; ++k)
+                        s.triangles.push_back(P(q[kFace[i][k]]));
+                    Color c = stack_color(st);
+                    c[3] = st == Stack::Valid ? 0.35f : 0.55f; // see the tets behind
+                    s.triangle_colors.push_back(c);
+                }
+                for (int a = 0; a < 4; ++a)
+                    for (int b = a + 1; b < 4; ++b)
+                        s.lines.push_back({P(q[a]), P(q[b]), kEdge, 1.2f});
+            }
+        }
+        if (o.overlays.loop) {
+            // Link faces from their keys: 21 bits per loop-local index.
+            for (uint64_t key : r->loop_faces) {
+                int f[3] = {int((key >> 42) & 0x1fffff), int((key >> 21) & 0x1fffff),
+                            int(key & 0x1fffff)};
+                for (int e = 0; e < 3; ++e)
+                    s.lines.push_back({P(f[e]), P(f[(e + 1) % 3]), kLoop, 2.5f});
+            }
+            for (size_t i = 0; i < r->loop.size(); ++i)
+                s.points.push_back({P(int(i)), kLoop, 4.0f});
+        }
+        if (o.overlays.circles)
+            for (const Sphere& sp : r->spheres) {
+                if (!(sp.radius > 0)) continue;
+                const int seg = 64; // a sphere as its three great circles
+                for (int axis = 0; axis < 3; ++axis)
+                    for (int k = 0; k < seg; ++k) {
+                        double a0 = 2 * M_PI * k / seg, a1 = 2 * M_PI * (k + 1) / seg;
+                        auto at = [&](double a) {
+                            double u = sp.radius * std::cos(a), w = sp.radius * std::sin(a);
+                            return axis == 0 ? Vec3d{sp.centre.x, sp.centre.y + u, sp.centre.z + w}
+                                   : axis == 1
+                                       ? Vec3d{sp.centre.x + u, sp.centre.y, sp.centre.z + w}
+                                       : Vec3d{sp.centre.x + u, sp.centre.y + w, sp.centre.z};
+                        };
+                        s.lines.push_back({at(a0), at(a1), {0.5f, 0.5f, 0.5f, 0.6f}, 1.0f});
+                    }
+            }
+        s.points.push_back({r->candidate_position, kCandidate, 6.0f});
+        if (o.focus) {
+            focus_lo = focus_hi = r->candidate_position;
+            for (const auto& p : r->loop_positions) {
+                focus_lo = {std::min(focus_lo.x, p.x), std::min(focus_lo.y, p.y),
+                            std::min(focus_lo.z, p.z)};
+                focus_hi = {std::max(focus_hi.x, p.x), std::max(focus_hi.y, p.y),
+                            std::max(focus_hi.z, p.z)};
+            }
+            s.has_focus = true;
+            Vec3d c{(focus_lo.x + focus_hi.x) / 2, (focus_lo.y + focus_hi.y) / 2,
+                    (focus_lo.z + focus_hi.z) / 2};
+            double h = std::max({focus_hi.x - focus_lo.x, focus_hi.y - focus_lo.y,
+                                 focus_hi.z - focus_lo.z}) *
+                       0.9;
+            s.focus_lo = {c.x - h, c.y - h, c.z - h};
+            s.focus_hi = {c.x + h, c.y + h, c.z + h};
+        }
+    }
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s%s%zu vertices  %zu tets%s", o.title.c_str(),
+                  o.title.empty() ? "" : "  ", m.vertex_count(), tets,
+                  clip.axis >= 0 ? "  (cut open)" : "");
+    s.labels.push_back({buf, 10, 10, {0, 0, 0, 1}, 2.0f});
+    if (r && r->candidate >= 0) {
+        std::snprintf(buf, sizeof buf, "step %llu: vertex %d %s, link of %zu, %zu local tets, %s",
+                      static_cast<unsigned long long>(r->step), r->candidate,
+                      r->outcome == Outcome::Removed ? "removed" : "kept", r->loop.size(),
+                      r->local_simplices.size() / 4,
+                      r->outcome == Outcome::Removed ? to_string(r->path) : to_string(r->reason));
+        s.labels.push_back({buf, 10, 34, {0, 0, 0, 1}, 2.0f});
+    }
+    return s;
+}
+
+} // namespace decimo::render

@@ -1,0 +1,18 @@
+// Scenes for tetrahedral meshes: the boundary surface shaded, cut open by an axis-aligned
+// clip plane so the tets it cuts show, and a step's local tets and link on top (Figure 6.4).
+#pragma once
+
+#include "scene.hpp"
+#include "tet_mesh.hpp"
+
+namespace decimo::render {
+
+struct ClipPlane {
+    int axis = 0;          // 0 x, 1 y, 2 z; -1: no clip
+    double fraction = 0.5; // position across the bounding box
+};
+
+Scene build_volume_scene(const TetMesh& mesh, const StepRecord* record, const SceneOptions& options,
+                         const ClipPlane& clip);
+
+} // namespace decimo::render
