@@ -101,6 +101,20 @@ bad_file_keeps_mesh)
   xrun "$VIEW" "$W/bad.off" --script "$W/s2" 2> /dev/null || true
   [ ! -e "$W/out.off" ] || fail "a mesh was saved although none could be opened"
   ;;
+volume_run)
+  # A tetrahedral mesh: phase steps in the cut view, a run, and a valid saved volume.
+  cat > "$W/s" <<EOS
+phase-step
+phase-step
+screenshot $W/v.png
+run
+save $W/out.mesh
+quit
+EOS
+  xrun "$VIEW" "$REPO/assets/ball-800.mesh" --script "$W/s"
+  [ -s "$W/v.png" ] || fail "no screenshot"
+  "$DECIMO" check "$W/out.mesh" --reference "$REPO/assets/ball-800.mesh" > /dev/null || fail "saved volume invalid"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"

@@ -203,14 +203,14 @@ int main(int argc, char** argv) {
             was_running = true;
             run_frames = 0;
             run_t0 = glfwGetTime();
-            run_removed0 = viewer.decimator() ? viewer.decimator()->stats().removed : 0;
+            run_removed0 = viewer.stats() ? viewer.stats()->removed : 0;
         }
         viewer.run_slice(0.030);
         if (was_running) ++run_frames;
         if (was_running && !viewer.running()) {
             was_running = false;
             double t = glfwGetTime() - run_t0;
-            long long removed = viewer.decimator()->stats().removed - run_removed0;
+            long long removed = viewer.stats()->removed - run_removed0;
             std::printf(
                 "decimo-view: run removed %lld vertices in %.3f s (%.0f/s), %d frames, %.1f fps\n",
                 removed, t, t > 0 ? removed / t : 0.0, run_frames, t > 0 ? run_frames / t : 0.0);

@@ -97,8 +97,8 @@ void decimation_section(Viewer& v, PanelState& p) {
     ImGui::SameLine();
     if (button(p, "Run to target"))
         v.start_run(std::llround(p.target_ratio * v.initial_vertices()));
-    if (auto* d = v.decimator()) {
-        long long n0 = v.initial_vertices(), n = d->vertex_count();
+    if (v.stats()) {
+        long long n0 = v.initial_vertices(), n = v.vertex_count();
         float done = n0 > 0 ? float(n0 - n) / float(std::max<long long>(1, n0)) : 0;
         char buf[64];
         std::snprintf(buf, sizeof buf, "%lld of %lld vertices", n, n0);
@@ -130,6 +130,20 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
         v.scene_options.view = static_cast<render::View>(view);
         settings.view = view;
         v.mark_dirty();
+    }
+    if (v.is_volume()) {
+        bool cut = v.clip.axis >= 0;
+        bool c = ImGui::Checkbox("cut open", &cut);
+        int axis = std::max(v.clip.axis, 0);
+        ImGui::SameLine();
+        c |= ImGui::Combo("##axis", &axis, "x\0y\0z\0");
+        float f = static_cast<float>(v.clip.fraction);
+        c |= ImGui::SliderFloat("clip", &f, 0.0f, 1.0f, "%.2f");
+        if (c) {
+            v.clip.axis = cut ? axis : -1;
+            v.clip.fraction = f;
+            v.mark_dirty();
+        }
     }
     if (button(p, "Fit view")) v.fit_view(settings.width, settings.height);
     ImGui::SameLine();
@@ -226,14 +240,14 @@ void stats_window(Viewer& v) {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(320, 430), ImGuiCond_FirstUseEver);
     ImGui::Begin("Statistics");
-    SurfaceDecimator* d = v.decimator();
-    if (d) {
-        const DecimateStats& s = d->stats();
+    if (const DecimateStats* st = v.stats()) {
+        const DecimateStats& s = *st;
         ImGui::Text("%s, %lld vertices (%lld at load)", s.kind.c_str(), s.vertices_final,
                     v.initial_vertices());
         ImGui::Text("%lld elements, %lld removed, %lld passes", s.elements_final, s.removed,
                     s.passes);
-        ImGui::Text("paths: delaunay %lld, fallback %lld", s.paths[1], s.paths[2]);
+        ImGui::Text("paths: delaunay %lld, fallback %lld, collapse %lld", s.paths[1], s.paths[2],
+                    s.paths[3]);
         for (int r = 1; r < kReasonCount; ++r)
             if (s.rejected[r])
                 ImGui::Text("  rejected %s: %lld", to_string(static_cast<Reason>(r)),
@@ -261,7 +275,9 @@ void stats_window(Viewer& v) {
             ++counts[0][int(st)];
         for (auto st : r.classification.phase2)
             ++counts[1][int(st)];
-        ImGui::Text("local Delaunay: %zu triangles", r.local_simplices.size() / 3);
+        const bool tets = r.vertices_per_simplex == 4;
+        ImGui::Text("local Delaunay: %zu %s", r.local_simplices.size() / r.vertices_per_simplex,
+                    tets ? "tetrahedra" : "triangles");
         ImGui::Text("Phase 1: %d valid, %d interior, %d exterior", counts[0][0], counts[0][1],
                     counts[0][2]);
         ImGui::Text("Phase 2: %d valid, %d rejected", counts[1][0], counts[1][1] + counts[1][2]);

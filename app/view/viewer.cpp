@@ -2,6 +2,7 @@
 
 #include "input_error.hpp"
 #include "surface_io.hpp"
+#include "volume_io.hpp"
 
 #include <glad/gl.h>
 
@@ -38,19 +39,28 @@ bool inside_polygon(const std::vector<glm::dvec2>& poly, double x, double y) {
 
 bool Viewer::open(const std::string& path, std::string& error) {
     std::unique_ptr<SurfaceMesh> fresh;
+    std::unique_ptr<TetMesh> fresh_volume;
     try {
-        fresh = std::make_unique<SurfaceMesh>(load_surface(path));
+        if (is_volume_path(path))
+            fresh_volume = std::make_unique<TetMesh>(load_volume(path));
+        else
+            fresh = std::make_unique<SurfaceMesh>(load_surface(path));
     } catch (const InputError& e) {
         error = e.what();
         status = error;
         return false;
     }
     mesh_ = std::move(fresh);
-    original_ = std::make_unique<SurfaceMesh>(*mesh_);
+    original_ = mesh_ ? std::make_unique<SurfaceMesh>(*mesh_) : nullptr;
+    volume_ = std::move(fresh_volume);
+    volume_original_ = volume_ ? std::make_unique<TetMesh>(*volume_) : nullptr;
+    decimator_.reset();
+    volume_decimator_.reset();
     path_ = path;
     regions.clear();
     selected_.clear();
-    initial_vertices_ = static_cast<long long>(mesh_->mesh.n_vertices());
+    initial_vertices_ = mesh_ ? static_cast<long long>(mesh_->mesh.n_vertices())
+                              : static_cast<long long>(volume_->vertex_count());
     apply_options();
     has_record_ = false;
     freeze_shown_ = false;
@@ -65,6 +75,11 @@ bool Viewer::open(const std::string& path, std::string& error) {
 }
 
 void Viewer::apply_options() {
+    if (volume_) {
+        options.regions = regions;
+        volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
+        return;
+    }
     if (!mesh_) return;
     options.regions = regions;
     options.keep_history = true;
@@ -86,7 +101,28 @@ void Viewer::after_change() {
     scene_dirty_ = true;
 }
 
+const DecimateStats* Viewer::stats() {
+    if (volume_decimator_) return &volume_decimator_->stats();
+    if (decimator_) return &decimator_->stats();
+    return nullptr;
+}
+
+long long Viewer::vertex_count() const {
+    if (volume_decimator_) return volume_decimator_->vertex_count();
+    if (decimator_) return decimator_->vertex_count();
+    return 0;
+}
+
 void Viewer::reset() {
+    if (volume_original_) {
+        volume_ = std::make_unique<TetMesh>(*volume_original_);
+        apply_options();
+        has_record_ = false;
+        running_ = false;
+        after_change();
+        status = "reset to the loaded mesh";
+        return;
+    }
     if (!original_) return;
     mesh_ = std::make_unique<SurfaceMesh>(*original_);
     apply_options();
@@ -98,8 +134,8 @@ void Viewer::reset() {
 }
 
 bool Viewer::step() {
-    if (!decimator_) return false;
-    Outcome o = decimator_->step(&record_);
+    if (!decimator_ && !volume_decimator_) return false;
+    Outcome o = volume_decimator_ ? volume_decimator_->step(&record_) : decimator_->step(&record_);
     has_record_ = o != Outcome::Finished;
     phase_view_ = PhaseView::Inserted;
     after_change();
@@ -108,7 +144,7 @@ bool Viewer::step() {
 }
 
 void Viewer::phase_step() {
-    if (!decimator_) return;
+    if (!decimator_ && !volume_decimator_) return;
     if (has_record_ && freeze_shown_ && phase_view_ == PhaseView::Phase1) {
         phase_view_ = PhaseView::Phase2;
     } else if (has_record_ && freeze_shown_ && phase_view_ == PhaseView::Phase2) {
@@ -116,9 +152,9 @@ void Viewer::phase_step() {
         freeze_shown_ = false; // now show the mesh with the new triangles
     } else {
         // Keep the mesh as it was before this removal on screen for Phase 1 and Phase 2.
-        compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
+        if (mesh_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
         if (!step()) return;
-        freeze_shown_ = true;
+        freeze_shown_ = true; // surfaces draw the mesh from before the removal; volumes redraw
         phase_view_ = PhaseView::Phase1;
         if (follow_steps) zoom_to_step();
     }
@@ -126,12 +162,14 @@ void Viewer::phase_step() {
 }
 
 void Viewer::run_slice(double budget) {
-    if (!running_ || !decimator_) return;
+    if (!running_ || (!decimator_ && !volume_decimator_)) return;
     const double t0 = now_seconds();
     int done = 0;
+    auto one = [&] {
+        return volume_decimator_ ? volume_decimator_->step(nullptr) : decimator_->step(nullptr);
+    };
     for (;;) {
-        if (decimator_->vertex_count() <= run_target_ ||
-            decimator_->step(nullptr) == Outcome::Finished) {
+        if (vertex_count() <= run_target_ || one() == Outcome::Finished) {
             running_ = false;
             status = "run finished";
             break;
@@ -145,7 +183,7 @@ void Viewer::run_slice(double budget) {
     after_change();
     const double t = now_seconds();
     if (t - rate_last_time_ > 0.25) {
-        long long removed = decimator_->stats().removed;
+        long long removed = stats()->removed;
         rate_history_.push_back(
             static_cast<float>((removed - rate_last_removed_) / (t - rate_last_time_)));
         if (rate_history_.size() > 400) rate_history_.erase(rate_history_.begin());
@@ -155,6 +193,7 @@ void Viewer::run_slice(double budget) {
 }
 
 bool Viewer::undo() {
+    if (volume_) status = "undo is not available for volumes yet";
     if (!decimator_ || !decimator_->undo()) return false;
     has_record_ = false;
     after_change();
@@ -200,7 +239,7 @@ int Viewer::pick(double x, double y, double radius) const {
 }
 
 void Viewer::preview(int v) {
-    if (!decimator_ || v < 0) return;
+    if (!decimator_ || v < 0) return; // surfaces only
     Reason r = decimator_->preview(v, record_);
     has_record_ = true;
     phase_view_ = PhaseView::Phase2;
@@ -315,9 +354,12 @@ bool Viewer::load_regions(const std::string& path, std::string& error) {
 }
 
 bool Viewer::save(const std::string& path, std::string& error) const {
-    if (!mesh_) return false;
+    if (!mesh_ && !volume_) return false;
     try {
-        save_surface(*mesh_, path);
+        if (volume_)
+            save_volume(*volume_, path);
+        else
+            save_surface(*mesh_, path);
         return true;
     } catch (const InputError& e) {
         error = e.what();
@@ -382,7 +424,7 @@ void Viewer::draw(int width, int height) {
         if (!renderer_ready_) status = err;
     }
     width_ = width, height_ = height;
-    if (!mesh_ || !renderer_ready_) {
+    if (!has_mesh() || !renderer_ready_) {
         glViewport(0, 0, width, height);
         glClearColor(1, 1, 1, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -394,23 +436,28 @@ void Viewer::draw(int width, int height) {
     bool scene_rebuilt = false;
     if (scene_dirty_ && (!running_ || t - last_rebuild_ > std::max(0.25, 10 * rebuild_cost_))) {
         scene_rebuilt = true;
-        if (!freeze_shown_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
         render::SceneOptions so = scene_options;
         so.focus = false;
         so.overlays.phase = phase_view_ == PhaseView::Phase1 ? 1 : 2;
-        render::Scene s =
-            render::build_scene(shown_points_, shown_faces_, mesh_->kind == MeshKind::Planar,
-                                has_record_ ? &record_ : nullptr, so);
+        render::Scene s;
+        if (volume_) {
+            shown_points_.clear(); // no picking on volumes yet
+            s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so, clip);
+        } else {
+            if (!freeze_shown_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
+            s = render::build_scene(shown_points_, shown_faces_, mesh_->kind == MeshKind::Planar,
+                                    has_record_ ? &record_ : nullptr, so);
+        }
         // Selection and regions as coloured points.
         auto pos = [&](int id) {
             const Vec3& p = mesh_->mesh.point(TriMesh::VertexHandle(id));
             return Vec3d{p[0], p[1], p[2]};
         };
-        if (show_selection)
+        if (show_selection && mesh_)
             for (int id : selected_)
                 s.points.push_back({pos(id), kSelected, 3.0f});
         for (const auto& g : regions) {
-            if (g.hidden || g.shape != Region::Shape::Vertices) continue;
+            if (!mesh_ || g.hidden || g.shape != Region::Shape::Vertices) continue;
             for (int id : g.vertices)
                 if (!mesh_->mesh.status(TriMesh::VertexHandle(id)).deleted())
                     s.points.push_back({pos(id), g.frozen ? kFrozen : kRegion, 2.5f});

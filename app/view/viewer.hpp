@@ -10,6 +10,8 @@
 #include "scene.hpp"
 #include "step_record.hpp"
 #include "surface_decimator.hpp"
+#include "volume_decimator.hpp"
+#include "volume_scene.hpp"
 
 #include <deque>
 #include <memory>
@@ -25,7 +27,8 @@ class Viewer {
   public:
     // Opening: a bad file sets error and leaves the current mesh as it was.
     bool open(const std::string& path, std::string& error);
-    bool has_mesh() const { return mesh_ != nullptr; }
+    bool has_mesh() const { return mesh_ != nullptr || volume_ != nullptr; }
+    bool is_volume() const { return volume_ != nullptr; }
     const std::string& path() const { return path_; }
 
     // Decimation
@@ -77,12 +80,16 @@ class Viewer {
     int steps_per_frame = 0; // 0: as many as fit in the frame budget
     bool show_selection = true;
     bool follow_steps = true; // phase steps zoom to their loop
+    render::ClipPlane clip;   // volumes: where the cut view opens the mesh
 
     const StepRecord& record() const { return record_; }
     bool has_record() const { return has_record_; }
     PhaseView phase_view() const { return phase_view_; }
     int preview_vertex() const { return preview_vertex_; }
     SurfaceDecimator* decimator() { return decimator_.get(); }
+    // Whichever decimator is active (surface or volume); null before a mesh is open.
+    const DecimateStats* stats();
+    long long vertex_count() const;
     const SurfaceMesh* mesh() const { return mesh_.get(); }
     long long initial_vertices() const { return initial_vertices_; }
     const std::vector<float>& rate_history() const { return rate_history_; }
@@ -94,6 +101,9 @@ class Viewer {
 
     std::unique_ptr<SurfaceMesh> mesh_, original_;
     std::unique_ptr<SurfaceDecimator> decimator_;
+    // Volumes: stepping, runs and saving; no undo, picking or regions yet.
+    std::unique_ptr<TetMesh> volume_, volume_original_;
+    std::unique_ptr<VolumeDecimator> volume_decimator_;
     std::string path_;
     long long initial_vertices_ = 0;
     StepRecord record_;
