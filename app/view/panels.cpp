@@ -268,8 +268,8 @@ void stats_window(Viewer& v) {
     if (v.has_record()) {
         const StepRecord& r = v.record();
         ImGui::Separator();
-        ImGui::Text("step %llu: vertex %d, loop of %zu", static_cast<unsigned long long>(r.step),
-                    r.candidate, r.loop.size());
+        ImGui::Text("step %llu: vertex %d, %s of %zu", static_cast<unsigned long long>(r.step),
+                    r.candidate, r.vertices_per_simplex == 4 ? "link" : "loop", r.loop.size());
         int counts[2][3] = {};
         for (auto st : r.classification.phase1)
             ++counts[0][int(st)];
