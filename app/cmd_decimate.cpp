@@ -82,20 +82,7 @@ int run_decimate(const DecimateArgs& a) {
     if (!a.quiet)
         for (const auto& n : mesh.notes)
             std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
-    DecimateOptions opt;
-    opt.criterion = a.criterion;
-    opt.tolerance = a.tolerance;
-    opt.boundary_tolerance = a.boundary_tolerance;
-    opt.target_vertices = a.target_vertices;
-    opt.target_ratio = a.target_ratio;
-    opt.order = a.order == "shuffle"    ? Order::Shuffle
-                : a.order == "priority" ? Order::Priority
-                                        : Order::Queue;
-    opt.seed = a.seed;
-    opt.fallback = !a.no_fallback;
-    opt.allow_element_increase = a.allow_increase;
-    opt.scalar_threshold = a.scalar_threshold;
-    if (!a.regions.empty()) opt.regions = load_regions(a.regions);
+    DecimateOptions opt = options_from(a);
     std::unique_ptr<SurfaceDecimator> dec;
     try {
         dec = std::make_unique<SurfaceDecimator>(mesh, opt);

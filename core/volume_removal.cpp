@@ -21,7 +21,8 @@ double quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
 
 } // namespace
 
-bool VolumeRemover::adjacent(const TetMesh& m, int a, int b) {
+template <class Visit> bool VolumeRemover::any_tet_around(const TetMesh& m, int a, Visit visit) {
+    // Breadth-first over the tets that contain a, through the faces that contain a.
     int t0 = m.vertex_tet[a];
     if (t0 < 0) return false;
     if (marks_.size() < m.tets.size()) marks_.resize(m.tets.size(), 0);
@@ -30,8 +31,8 @@ bool VolumeRemover::adjacent(const TetMesh& m, int a, int b) {
     marks_[t0] = stamp_;
     for (size_t k = 0; k < around_.size(); ++k) {
         const auto& tv = m.tets[around_[k]];
+        if (visit(tv)) return true;
         for (int i = 0; i < 4; ++i) {
-            if (tv[i] == b) return true;
             if (tv[i] == a) continue;
             int n = m.nb[around_[k]][i];
             if (n >= 0 && marks_[n] != stamp_) {
@@ -43,29 +44,19 @@ bool VolumeRemover::adjacent(const TetMesh& m, int a, int b) {
     return false;
 }
 
+bool VolumeRemover::adjacent(const TetMesh& m, int a, int b) {
+    return any_tet_around(m, a, [b](const std::array<int, 4>& t) {
+        return t[0] == b || t[1] == b || t[2] == b || t[3] == b;
+    });
+}
+
 bool VolumeRemover::face_exists(const TetMesh& m, int a, int b, int c) {
-    int t0 = m.vertex_tet[a];
-    if (t0 < 0) return false;
-    if (marks_.size() < m.tets.size()) marks_.resize(m.tets.size(), 0);
-    ++stamp_;
-    around_.assign(1, t0);
-    marks_[t0] = stamp_;
-    for (size_t k = 0; k < around_.size(); ++k) {
-        const auto& tv = m.tets[around_[k]];
+    return any_tet_around(m, a, [b, c](const std::array<int, 4>& t) {
         bool hb = false, hc = false;
-        for (int x : tv)
+        for (int x : t)
             hb |= x == b, hc |= x == c;
-        if (hb && hc) return true;
-        for (int i = 0; i < 4; ++i) {
-            if (tv[i] == a) continue;
-            int n = m.nb[around_[k]][i];
-            if (n >= 0 && marks_[n] != stamp_) {
-                marks_[n] = stamp_;
-                around_.push_back(n);
-            }
-        }
-    }
-    return false;
+        return hb && hc;
+    });
 }
 
 Reason VolumeRemover::check(const TetMesh& m) {

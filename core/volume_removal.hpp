@@ -31,6 +31,7 @@ class VolumeRemover {
   private:
     Reason check(const TetMesh& m);
     bool try_collapse(const TetMesh& m);
+    template <class Visit> bool any_tet_around(const TetMesh& m, int a, Visit visit);
     bool adjacent(const TetMesh& m, int a, int b); // a and b share an edge in the mesh
     bool face_exists(const TetMesh& m, int a, int b, int c);
     void fill_record(const TetMesh& m, StepRecord& r) const;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <random>
 #include <tuple>
 
 namespace decimo::testing {
@@ -152,6 +153,17 @@ RawMesh make_bracket(int holes, int res) {
                     }
             }
     return m;
+}
+
+std::vector<Vec3d> make_cube_points(int n, uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec3d> p;
+    for (int c = 0; c < 8; ++c)
+        p.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    while (static_cast<int>(p.size()) < n)
+        p.push_back({u(rng), u(rng), u(rng)});
+    return p;
 }
 
 } // namespace decimo::testing

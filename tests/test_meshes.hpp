@@ -5,6 +5,8 @@
 #include "raw_mesh.hpp"
 
 #include <array>
+#include <cstdint>
+#include <vector>
 
 namespace decimo::testing {
 
@@ -14,5 +16,8 @@ RawMesh make_sheet(int nx, int ny, double wave); // one boundary loop
 // A plate of voxels with square through-holes: genus = holes, sharp edges, flat faces.
 // res subdivides every voxel face so flat regions hold removable vertices.
 RawMesh make_bracket(int holes, int res);
+
+// The unit cube's 8 corners plus uniform random points inside (volume tests and benchmark).
+std::vector<Vec3d> make_cube_points(int n, uint64_t seed);
 
 } // namespace decimo::testing

@@ -3,6 +3,7 @@
 // file formats.
 #include "delaunay_3d.hpp"
 #include "input_error.hpp"
+#include "test_meshes.hpp"
 #include "volume_decimator.hpp"
 #include "volume_io.hpp"
 
@@ -18,14 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<Vec3d> cube_points(int n, uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Vec3d> p;
-    for (int c = 0; c < 8; ++c)
-        p.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
-    while (static_cast<int>(p.size()) < n)
-        p.push_back({u(rng), u(rng), u(rng)});
-    return p;
+    return decimo::testing::make_cube_points(n, seed);
 }
 
 TetMesh mesh_of(const std::vector<Vec3d>& p) {

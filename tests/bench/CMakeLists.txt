@@ -18,7 +18,7 @@ target_link_libraries(bench_render PRIVATE decimo_render decimo_test_meshes)
 
 add_executable(bench_volume bench_volume.cpp)
 target_compile_options(bench_volume PRIVATE ${DECIMO_WARNINGS})
-target_link_libraries(bench_volume PRIVATE decimo_core)
+target_link_libraries(bench_volume PRIVATE decimo_test_meshes)
 if(CGAL_FOUND)
   target_compile_definitions(bench_volume PRIVATE DECIMO_HAVE_CGAL)
   target_link_libraries(bench_volume PRIVATE CGAL::CGAL)

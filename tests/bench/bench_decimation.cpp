@@ -3,6 +3,7 @@
 // input vertex. Each case runs in a forked child so its peak RSS is its own.
 // With CGAL (optional, detected at configure time) it times Delaunay_triangulation_2::remove
 // on the same points in the same run and prints the ratio.
+#include "bench_util.hpp"
 #include "generate.hpp"
 #include "mesh_check.hpp"
 #include "surface_decimator.hpp"
@@ -14,9 +15,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #ifdef DECIMO_HAVE_CGAL
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -24,26 +22,10 @@
 #endif
 
 using namespace decimo;
+using decimo::bench::in_child;
+using decimo::bench::peak_rss_mb;
 
 namespace {
-
-double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_maxrss / 1024.0;
-}
-
-template <class F> void in_child(F f) {
-    std::fflush(stdout);
-    pid_t pid = fork();
-    if (pid == 0) {
-        f();
-        std::fflush(stdout);
-        _exit(0);
-    }
-    int st = 0;
-    waitpid(pid, &st, 0);
-}
 
 void planar_case(int n) {
     in_child([n] {

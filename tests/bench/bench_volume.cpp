@@ -2,17 +2,15 @@
 // tetrahedrizations of 6k, 20k and 100k points, mean link size (Figure 7.11), memory per
 // tet, and CGAL's Delaunay_triangulation_3::remove on the same points in the same run when
 // CGAL is installed (optional).
+#include "bench_util.hpp"
 #include "delaunay_3d.hpp"
+#include "test_meshes.hpp"
 #include "volume_decimator.hpp"
 #include "volume_io.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <random>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #ifdef DECIMO_HAVE_CGAL
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -20,14 +18,10 @@
 #endif
 
 using namespace decimo;
+using decimo::bench::in_child;
+using decimo::bench::peak_rss_mb;
 
 namespace {
-
-double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_maxrss / 1024.0;
-}
 
 void run_case(int n) {
     std::mt19937_64 rng(42);
@@ -95,16 +89,7 @@ int main(int argc, char** argv) {
                 "min | block med | "
                 "block max | mean link | B/tet | CGAL "
                 "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (int n : quick ? std::vector<int>{2000} : std::vector<int>{6000, 20000, 100000}) {
-        std::fflush(stdout);
-        pid_t pid = fork();
-        if (pid == 0) {
-            run_case(n);
-            std::fflush(stdout);
-            _exit(0);
-        }
-        int st;
-        waitpid(pid, &st, 0);
-    }
+    for (int n : quick ? std::vector<int>{2000} : std::vector<int>{6000, 20000, 100000})
+        in_child([n] { run_case(n); });
     return 0;
 }
