@@ -24,13 +24,7 @@ using decimo::bench::peak_rss_mb;
 namespace {
 
 void run_case(int n) {
-    std::mt19937_64 rng(42);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Vec3d> pts;
-    for (int c = 0; c < 8; ++c)
-        pts.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
-    while (static_cast<int>(pts.size()) < n)
-        pts.push_back({u(rng), u(rng), u(rng)});
+    std::vector<Vec3d> pts = testing::make_cube_points(n, 42);
     std::vector<int> order;
     morton_order(pts, order);
     std::vector<Vec3d> sorted(pts.size());
