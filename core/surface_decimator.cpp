@@ -207,6 +207,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         bool was_boundary = remover_.star().boundary;
         RemovalUndo undo;
         remover_.apply(m_, crit, opt_.keep_history ? &undo : nullptr);
+        note_changed_faces();
         if (opt_.keep_history) {
             history_.push_back(std::move(undo));
             redo_.clear();
@@ -259,8 +260,26 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     if (progress) progress(stats_.removed, goal);
 }
 
+void SurfaceDecimator::note_changed_faces() {
+    if (!opt_.keep_history) return; // batch runs: nobody redraws
+    for (auto f : remover_.star().faces)
+        changed_faces_.push_back(f.idx());
+    for (auto f : remover_.fresh_faces())
+        changed_faces_.push_back(f.idx());
+    if (remover_.star().boundary) structural_change_ = true; // faces were appended
+}
+
+std::vector<int> SurfaceDecimator::take_changed_faces(bool& structural) {
+    structural = structural_change_;
+    structural_change_ = false;
+    std::vector<int> out;
+    out.swap(changed_faces_);
+    return out;
+}
+
 bool SurfaceDecimator::undo() {
     if (history_.empty()) return false;
+    structural_change_ = true; // undo re-creates the old faces under new indices
     RemovalUndo u = std::move(history_.back());
     history_.pop_back();
     undo_removal(m_, u);
@@ -290,6 +309,7 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
     if (r != Reason::None) return r;
     RemovalUndo u;
     remover_.apply(m_, criterion_for(v), opt_.keep_history ? &u : nullptr);
+    note_changed_faces();
     if (opt_.keep_history) history_.push_back(std::move(u));
     --alive_;
     ++stats_.removed;

@@ -35,6 +35,11 @@ class SurfaceDecimator {
     // Steps until finished; progress(removed, target_removals) is called now and then.
     void run(const std::function<void(long long, long long)>& progress = {});
 
+    // Face indices changed since the last call (removed, reused or added), so a viewer can
+    // update only those; `structural` is set when faces were appended or re-created
+    // (undo, boundary removals) and a full refresh is simpler.
+    std::vector<int> take_changed_faces(bool& structural);
+
     bool undo(); // the last removal; false if none
     bool redo();
     size_t history_size() const { return history_.size(); }
@@ -53,6 +58,7 @@ class SurfaceDecimator {
     void requeue_neighbours();
     void push_priority(int v);
     Reason remove_now(int v, StepRecord* record);
+    void note_changed_faces();
 
     SurfaceMesh& m_;
     DecimateOptions opt_;
@@ -84,6 +90,8 @@ class SurfaceDecimator {
     Star scratch_star_;
 
     std::vector<RemovalUndo> history_, redo_;
+    std::vector<int> changed_faces_;
+    bool structural_change_ = false;
     std::chrono::steady_clock::time_point started_, block_start_;
     double busy_seconds_ = 0;
     bool in_run_ = false;

@@ -41,6 +41,8 @@ class SurfaceRemover {
     ClassifyFailure classify_failure() const { return classification_.failure; }
     const Star& star() const { return star_; }
     size_t local_triangle_count() const { return local_.size(); }
+    // Faces the last apply() created or reused (the star's faces are the others it touched).
+    const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
     const std::vector<std::array<int, 3>>& planned() const { return planned_; }
 
   private:

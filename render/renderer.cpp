@@ -140,71 +140,101 @@ bool Renderer::init(std::string& error) {
     return true;
 }
 
+void Renderer::fill_mesh_vertices(const Scene& s, size_t first, size_t last,
+                                  std::vector<uint8_t>& bytes) const {
+    // Positions relative to the box centre, so float precision serves large coordinates.
+    const glm::dvec3 o = scene_origin(meta_);
+    bytes.resize((last - first) * 3 * sizeof(MeshVertex));
+    auto* v = reinterpret_cast<MeshVertex*>(bytes.data());
+    for (size_t t = first; t < last; ++t)
+        for (int k = 0; k < 3; ++k) {
+            MeshVertex& mv = v[(t - first) * 3 + k];
+            const Vec3d& p = s.triangles[3 * t + k];
+            mv.p[0] = static_cast<float>(p.x - o.x);
+            mv.p[1] = static_cast<float>(p.y - o.y);
+            mv.p[2] = static_cast<float>(p.z - o.z);
+            to_bytes(s.triangle_colors[t], mv.c);
+        }
+}
+
 void Renderer::upload(const Scene& s) {
+    upload_mesh(s);
+    upload_overlays(s);
+}
+
+void Renderer::upload_mesh(const Scene& s) {
     cache_valid_ = false;
     meta_.planar = s.planar;
     meta_.shade = s.shade;
     meta_.lo = s.lo;
     meta_.hi = s.hi;
-    // Positions relative to the box centre, so float precision serves large coordinates.
-    const glm::dvec3 o = scene_origin(s);
-    const Vec3d c{o.x, o.y, o.z};
-    auto rel = [&](const Vec3d& p, float* out) {
-        out[0] = static_cast<float>(p.x - c.x);
-        out[1] = static_cast<float>(p.y - c.y);
-        out[2] = static_cast<float>(p.z - c.z);
-    };
-
-    auto upload_triangles = [&](Buffers& b, size_t first, size_t last) {
-        std::vector<MeshVertex> v((last - first) * 3);
-        for (size_t t = first; t < last; ++t)
-            for (int k = 0; k < 3; ++k) {
-                MeshVertex& mv = v[(t - first) * 3 + k];
-                rel(s.triangles[3 * t + k], mv.p);
-                to_bytes(s.triangle_colors[t], mv.c);
-            }
-        glBindVertexArray(b.vao);
-        glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-        glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(MeshVertex), v.data(), GL_STATIC_DRAW);
-        attrib(0, 3, GL_FLOAT, false, sizeof(MeshVertex), offsetof(MeshVertex, p), 0);
-        attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(MeshVertex), offsetof(MeshVertex, c), 0);
-        b.count = static_cast<int>(v.size());
-    };
-    const size_t ntris = s.triangles.size() / 3;
-    upload_triangles(mesh_, 0, std::min(s.overlay_triangles_begin, ntris));
-    upload_triangles(overlay_tris_, std::min(s.overlay_triangles_begin, ntris), ntris);
-
-    auto upload_lines = [&](Buffers& b, size_t first, size_t last) {
-        std::vector<LineInstance> v(last - first);
-        for (size_t i = first; i < last; ++i) {
-            LineInstance& li = v[i - first];
-            rel(s.lines[i].from, li.from);
-            rel(s.lines[i].to, li.to);
-            to_bytes(s.lines[i].color, li.c);
-            li.half_width = s.lines[i].width * 0.5f;
-        }
-        glBindVertexArray(b.vao);
-        glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-        glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(LineInstance), v.data(), GL_STATIC_DRAW);
-        attrib(0, 3, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, from), 1);
-        attrib(1, 3, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, to), 1);
-        attrib(3, 4, GL_UNSIGNED_BYTE, true, sizeof(LineInstance), offsetof(LineInstance, c), 1);
-        attrib(4, 1, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, half_width), 1);
-        glBindBuffer(GL_ARRAY_BUFFER, line_corners_);
-        attrib(2, 2, GL_FLOAT, false, 0, 0, 0);
-        b.count = static_cast<int>(v.size());
-    };
-    upload_lines(lines_, 0, s.lines.size());
     meta_.mesh_edges = s.mesh_edges;
+    const size_t mesh_tris = std::min(s.overlay_triangles_begin, s.triangles.size() / 3);
+    fill_mesh_vertices(s, 0, mesh_tris, scratch_);
+    glBindVertexArray(mesh_.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_.vbo);
+    glBufferData(GL_ARRAY_BUFFER, scratch_.size(), scratch_.data(), GL_DYNAMIC_DRAW);
+    attrib(0, 3, GL_FLOAT, false, sizeof(MeshVertex), offsetof(MeshVertex, p), 0);
+    attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(MeshVertex), offsetof(MeshVertex, c), 0);
+    mesh_.count = static_cast<int>(mesh_tris * 3);
+    glBindVertexArray(0);
     // Mean edge length of the mesh, to fade its edges where they are only pixels apart.
     double total = 0;
-    const size_t mesh_tris = std::min(s.overlay_triangles_begin, ntris);
+    size_t counted = 0;
     for (size_t t = 0; t < mesh_tris; ++t) {
         const Vec3d &a = s.triangles[3 * t], &b = s.triangles[3 * t + 1];
-        total += std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
+        double l = std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
+        if (l > 0) total += l, ++counted; // degenerate slots stand for deleted faces
     }
-    mean_edge_length_ = mesh_tris ? total / mesh_tris : 0;
+    mean_edge_length_ = counted ? total / counted : 0;
+}
 
+void Renderer::update_mesh_triangles(const Scene& slots, size_t first, size_t count) {
+    // slots holds the replacement triangles [first, first + count) of the mesh buffer.
+    if (first + count > static_cast<size_t>(mesh_.count / 3) || count == 0) return;
+    fill_mesh_vertices(slots, 0, count, scratch_);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_.vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 3 * sizeof(MeshVertex)),
+                    static_cast<GLsizeiptr>(scratch_.size()), scratch_.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    cache_valid_ = false;
+}
+
+void Renderer::upload_overlays(const Scene& s) {
+    cache_valid_ = false;
+    const glm::dvec3 o = scene_origin(meta_);
+    auto rel = [&](const Vec3d& p, float* out) {
+        out[0] = static_cast<float>(p.x - o.x);
+        out[1] = static_cast<float>(p.y - o.y);
+        out[2] = static_cast<float>(p.z - o.z);
+    };
+    const size_t ntris = s.triangles.size() / 3;
+    fill_mesh_vertices(s, std::min(s.overlay_triangles_begin, ntris), ntris, scratch_);
+    glBindVertexArray(overlay_tris_.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, overlay_tris_.vbo);
+    glBufferData(GL_ARRAY_BUFFER, scratch_.size(), scratch_.data(), GL_DYNAMIC_DRAW);
+    attrib(0, 3, GL_FLOAT, false, sizeof(MeshVertex), offsetof(MeshVertex, p), 0);
+    attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(MeshVertex), offsetof(MeshVertex, c), 0);
+    overlay_tris_.count = static_cast<int>(scratch_.size() / sizeof(MeshVertex));
+
+    std::vector<LineInstance> lines(s.lines.size());
+    for (size_t i = 0; i < s.lines.size(); ++i) {
+        rel(s.lines[i].from, lines[i].from);
+        rel(s.lines[i].to, lines[i].to);
+        to_bytes(s.lines[i].color, lines[i].c);
+        lines[i].half_width = s.lines[i].width * 0.5f;
+    }
+    glBindVertexArray(lines_.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, lines_.vbo);
+    glBufferData(GL_ARRAY_BUFFER, lines.size() * sizeof(LineInstance), lines.data(),
+                 GL_DYNAMIC_DRAW);
+    attrib(0, 3, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, from), 1);
+    attrib(1, 3, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, to), 1);
+    attrib(3, 4, GL_UNSIGNED_BYTE, true, sizeof(LineInstance), offsetof(LineInstance, c), 1);
+    attrib(4, 1, GL_FLOAT, false, sizeof(LineInstance), offsetof(LineInstance, half_width), 1);
+    glBindBuffer(GL_ARRAY_BUFFER, line_corners_);
+    attrib(2, 2, GL_FLOAT, false, 0, 0, 0);
+    lines_.count = static_cast<int>(lines.size());
     std::vector<PointInstance> pts(s.points.size());
     for (size_t i = 0; i < s.points.size(); ++i) {
         rel(s.points[i].centre, pts[i].centre);

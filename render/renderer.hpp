@@ -27,6 +27,12 @@ class Renderer {
     bool init(std::string& error);
     // Replaces the buffers' contents with the scene's.
     void upload(const Scene& scene);
+    // The same in two parts: the mesh triangles, and everything drawn over them. Stepping
+    // re-uploads the overlays and replaces only the changed mesh triangles.
+    void upload_mesh(const Scene& scene);
+    void upload_overlays(const Scene& scene);
+    // Replaces mesh triangles [first, first + count) with slots' triangles [0, count).
+    void update_mesh_triangles(const Scene& slots, size_t first, size_t count);
     // Draws into the bound framebuffer.
     void draw(const Camera& camera, int width, int height);
     // Draws into an offscreen multisampled target and reads it back: RGBA, bottom row first.
@@ -45,6 +51,8 @@ class Renderer {
     Buffers mesh_, overlay_tris_, lines_, points_, screen_; // lines_: overlays only
     unsigned line_corners_ = 0, point_corners_ = 0;
     void ensure_targets(int width, int height);
+    void fill_mesh_vertices(const Scene& s, size_t first, size_t last,
+                            std::vector<uint8_t>& bytes) const;
     void render_resolved(const Camera& camera, int width, int height);
 
     unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0,
@@ -52,8 +60,9 @@ class Renderer {
     int fbo_w_ = 0, fbo_h_ = 0;
     bool cache_valid_ = false;
     Camera cached_camera_;
-    Scene meta_;                  // bounding box, planar, shade (no geometry)
-    double mean_edge_length_ = 0; // of the mesh wireframe, for fading it when dense
+    Scene meta_;                   // bounding box, planar, shade (no geometry)
+    std::vector<uint8_t> scratch_; // vertex data on its way to a buffer, reused
+    double mean_edge_length_ = 0;  // of the mesh wireframe, for fading it when dense
     bool ready_ = false;
 };
 

@@ -67,7 +67,7 @@ bool Viewer::open(const std::string& path, std::string& error) {
     preview_vertex_ = -1;
     running_ = false;
     rate_history_.clear();
-    scene_dirty_ = true;
+    scene_dirty_ = mesh_full_dirty_ = true;
     meta_.lo = meta_.hi = {0, 0, 0};
     orbit.distance = -1; // fit on the next draw
     status = "opened " + path;
@@ -75,6 +75,7 @@ bool Viewer::open(const std::string& path, std::string& error) {
 }
 
 void Viewer::apply_options() {
+    mesh_full_dirty_ = true; // a new decimator does not know what the old one changed
     if (volume_) {
         options.regions = regions;
         volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
@@ -151,10 +152,10 @@ void Viewer::phase_step() {
         phase_view_ = PhaseView::Inserted;
         freeze_shown_ = false; // now show the mesh with the new triangles
     } else {
-        // Keep the mesh as it was before this removal on screen for Phase 1 and Phase 2.
-        if (mesh_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
         if (!step()) return;
-        freeze_shown_ = true; // surfaces draw the mesh from before the removal; volumes redraw
+        // Surfaces keep the mesh from before the removal on screen for Phase 1 and Phase 2
+        // (its changed faces wait in pending_faces_); volumes redraw.
+        freeze_shown_ = true;
         phase_view_ = PhaseView::Phase1;
         if (follow_steps) zoom_to_step();
     }
@@ -232,8 +233,9 @@ int Viewer::pick(double x, double y, double radius) const {
             if (px < 0 || py < 0 || px >= width_ || py >= height_) continue;
             if (projected_[i].z > depth_[size_t(py) * width_ + px] + 2e-3) continue; // hidden
         }
+        if (mesh_ && mesh_->mesh.status(TriMesh::VertexHandle(int(i))).deleted()) continue;
         best_d = d;
-        best = shown_ids_.empty() ? int(i) : shown_ids_[i];
+        best = int(i);
     }
     return best;
 }
@@ -284,7 +286,8 @@ void Viewer::select_polygon(const std::vector<glm::dvec2>& poly, bool add) {
             if (px < 0 || py < 0 || px >= width_ || py >= height_) continue;
             if (q.z > depth_[size_t(py) * width_ + px] + 2e-3) continue; // back-facing or hidden
         }
-        selected_.push_back(shown_ids_.empty() ? int(i) : shown_ids_[i]);
+        if (mesh_ && mesh_->mesh.status(TriMesh::VertexHandle(int(i))).deleted()) continue;
+        selected_.push_back(int(i));
     }
     std::sort(selected_.begin(), selected_.end());
     selected_.erase(std::unique(selected_.begin(), selected_.end()), selected_.end());
@@ -417,6 +420,77 @@ void Viewer::read_depth(int width, int height) {
     glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data());
 }
 
+bool Viewer::refresh_surface(const render::SceneOptions& so, render::Scene& s) {
+    // The mesh buffer holds one triangle per OpenMesh face index (deleted faces collapse to
+    // a point), so a removal changes a handful of slots: only those are re-sent. Appended or
+    // re-created faces (undo, boundary removals) and view changes rebuild everything.
+    const TriMesh& tm = mesh_->mesh;
+    bool structural = false;
+    if (decimator_) {
+        std::vector<int> changed = decimator_->take_changed_faces(structural);
+        pending_faces_.insert(pending_faces_.end(), changed.begin(), changed.end());
+    }
+    const bool planar = mesh_->kind == MeshKind::Planar;
+    const StepRecord* rec = has_record_ ? &record_ : nullptr;
+    auto slot = [&](int f, int* out) {
+        TriMesh::FaceHandle fh(f);
+        if (tm.status(fh).deleted()) {
+            out[0] = out[1] = out[2] = 0;
+            return;
+        }
+        int k = 0;
+        for (auto v : tm.fv_range(fh))
+            out[k++] = v.idx();
+    };
+    if (mesh_full_dirty_ || structural || tm.n_faces() != uploaded_faces_) {
+        shown_points_.resize(tm.n_vertices());
+        for (size_t v = 0; v < tm.n_vertices(); ++v) {
+            const Vec3& p = tm.point(TriMesh::VertexHandle(static_cast<int>(v)));
+            shown_points_[v] = {p[0], p[1], p[2]};
+        }
+        shown_faces_.resize(3 * tm.n_faces());
+        for (size_t f = 0; f < tm.n_faces(); ++f)
+            slot(static_cast<int>(f), &shown_faces_[3 * f]);
+        s = render::build_scene(shown_points_, shown_faces_, planar, rec, so);
+        mesh_color_ =
+            s.triangle_colors.empty() ? render::Color{1, 1, 1, 1} : s.triangle_colors.front();
+        uploaded_faces_ = tm.n_faces();
+        pending_faces_.clear();
+        mesh_full_dirty_ = false;
+        return true;
+    }
+    if (!freeze_shown_ && !pending_faces_.empty()) {
+        std::sort(pending_faces_.begin(), pending_faces_.end());
+        pending_faces_.erase(std::unique(pending_faces_.begin(), pending_faces_.end()),
+                             pending_faces_.end());
+        // Consecutive slots go in one call.
+        render::Scene run;
+        for (size_t i = 0; i < pending_faces_.size();) {
+            size_t j = i;
+            run.triangles.clear();
+            run.triangle_colors.clear();
+            while (j < pending_faces_.size() &&
+                   pending_faces_[j] == pending_faces_[i] + int(j - i)) {
+                int ids[3];
+                slot(pending_faces_[j], ids);
+                for (int id : ids)
+                    run.triangles.push_back(shown_points_[id]);
+                run.triangle_colors.push_back(mesh_color_);
+                ++j;
+            }
+            run.overlay_triangles_begin = j - i;
+            renderer_.update_mesh_triangles(run, static_cast<size_t>(pending_faces_[i]), j - i);
+            i = j;
+        }
+        pending_faces_.clear();
+    }
+    // Overlays only; the mesh part of this scene is empty.
+    static const std::vector<Vec3d> no_points;
+    static const std::vector<int> no_faces;
+    s = render::build_scene(no_points, no_faces, planar, rec, so);
+    return false;
+}
+
 void Viewer::draw(int width, int height) {
     if (!renderer_ready_) {
         std::string err;
@@ -440,13 +514,12 @@ void Viewer::draw(int width, int height) {
         so.focus = false;
         so.overlays.phase = phase_view_ == PhaseView::Phase1 ? 1 : 2;
         render::Scene s;
+        bool full = true;
         if (volume_) {
             shown_points_.clear(); // no picking on volumes yet
             s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so, clip);
         } else {
-            if (!freeze_shown_) compact_surface(*mesh_, shown_points_, shown_faces_, &shown_ids_);
-            s = render::build_scene(shown_points_, shown_faces_, mesh_->kind == MeshKind::Planar,
-                                    has_record_ ? &record_ : nullptr, so);
+            full = refresh_surface(so, s);
         }
         // Selection and regions as coloured points.
         auto pos = [&](int id) {
@@ -464,10 +537,14 @@ void Viewer::draw(int width, int height) {
         }
         s.labels.clear(); // the panels say it
         s.swatches.clear();
-        renderer_.upload(s);
-        meta_.planar = s.planar;
-        meta_.lo = s.lo;
-        meta_.hi = s.hi;
+        if (full) {
+            renderer_.upload(s);
+            meta_.planar = s.planar;
+            meta_.lo = s.lo;
+            meta_.hi = s.hi;
+        } else {
+            renderer_.upload_overlays(s);
+        }
         if (orbit.distance < 0) orbit.fit(s, double(width) / height);
         scene_dirty_ = false;
         last_rebuild_ = t;

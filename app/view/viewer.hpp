@@ -93,7 +93,7 @@ class Viewer {
     const SurfaceMesh* mesh() const { return mesh_.get(); }
     long long initial_vertices() const { return initial_vertices_; }
     const std::vector<float>& rate_history() const { return rate_history_; }
-    void mark_dirty() { scene_dirty_ = true; }
+    void mark_dirty() { scene_dirty_ = mesh_full_dirty_ = true; }
 
   private:
     void project_all(int width, int height);
@@ -113,11 +113,15 @@ class Viewer {
     bool running_ = false;
     long long run_target_ = 0;
     std::vector<int> selected_; // original vertex ids, sorted
-    // Display copy of the mesh before the step being shown phase by phase.
+    bool refresh_surface(const render::SceneOptions& so, render::Scene& s); // true: full upload
+    // The surface as uploaded: every vertex position by id, one triangle slot per face id.
     std::vector<Vec3d> shown_points_;
     std::vector<int> shown_faces_;
-    std::vector<int> shown_ids_;
-    bool freeze_shown_ = false;
+    std::vector<int> pending_faces_; // face slots changed but not yet re-sent
+    size_t uploaded_faces_ = 0;
+    bool mesh_full_dirty_ = true;
+    render::Color mesh_color_{1, 1, 1, 1};
+    bool freeze_shown_ = false; // showing Phase 1/2: keep the pre-removal mesh on screen
 
     render::Renderer renderer_;
     bool renderer_ready_ = false;
