@@ -68,7 +68,9 @@ void decimation_section(Viewer& v, PanelState& p) {
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##tol", &p.tolerance, 0, 0, "%.5f");
     changed |= ImGui::Combo("order", &p.order, kOrders, 3);
-    changed |= ImGui::Checkbox("constrained fallback", &v.options.fallback);
+    changed |= ImGui::Checkbox("fallback", &v.options.fallback);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("allow more tets (volumes)", &v.options.allow_element_increase);
     changed |= ImGui::Checkbox("boundary", &p.boundary);
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##btol", &p.boundary_tolerance, 0, 0, "%.5f");
