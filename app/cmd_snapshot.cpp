@@ -12,7 +12,6 @@
 #include "volume_scene.hpp"
 
 #include <chrono>
-#include <malloc.h>
 #include <sstream>
 
 namespace decimo::cli {
@@ -54,7 +53,7 @@ int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::
 
 int run_snapshot(const SnapshotArgs& a) {
     // llvmpipe allocates large buffers per frame; keeping them off mmap is ~3x faster.
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    decimo::render::tune_malloc_for_llvmpipe();
     auto t0 = std::chrono::steady_clock::now();
     render::SceneOptions so;
     so.view = a.view == "shaded"      ? render::View::Shaded

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
+#include <malloc.h>
 #include <stb_easy_font.h>
 #include <stb_image_write.h>
 
@@ -430,6 +431,11 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
                       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return !same_camera;
+}
+
+void tune_malloc_for_llvmpipe() {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
 }
 
 void write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba) {

@@ -66,6 +66,11 @@ class Renderer {
     bool ready_ = false;
 };
 
+// llvmpipe allocates large buffers every frame; glibc would hand them out with mmap and
+// take them back each time (page faults dominated the profile). Keeping them in the heap
+// (mmap threshold at its 32 MB maximum, no trimming) makes frames much cheaper.
+void tune_malloc_for_llvmpipe();
+
 // Writes RGBA pixels (bottom row first, as GL reads them) to a PNG, atomically.
 void write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba);
 

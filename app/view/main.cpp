@@ -16,7 +16,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <malloc.h>
 
 using namespace decimo::view;
 
@@ -106,7 +105,7 @@ void handle_keys(Viewer& v, Settings& s) {
 
 int main(int argc, char** argv) {
     // llvmpipe allocates large buffers per frame; keeping them off mmap is much faster.
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    decimo::render::tune_malloc_for_llvmpipe();
     CLI::App app{"decimo-view: step through vertex-removal decimation"};
     std::string in = DECIMO_DEFAULT_MESH, script_path, screenshot;
     int frames = 0;

@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <malloc.h>
 #include <string>
 
 using namespace decimo;
@@ -27,7 +26,7 @@ double ms_since(clock_type::time_point t) {
 } // namespace
 
 int main(int argc, char** argv) {
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    decimo::render::tune_malloc_for_llvmpipe();
     const int w = 800, h = 600;
     RawMesh raw = testing::make_torus(250, 200);
     SurfaceMesh m = build_surface(raw, "torus");
