@@ -47,10 +47,14 @@ uint64_t face_key(const int* v, int count) {
     return key;
 }
 
+namespace {
+constexpr size_t kLinearLookup = 32;
+} // namespace
+
 int Classifier::loop_lookup(uint64_t key) const {
     // A linear scan beats binary search's mispredicted branches on the usual dozen faces.
     const size_t n = loop_sorted_.size();
-    if (n <= 32) {
+    if (n <= kLinearLookup) { // unsorted: see classify()
         for (size_t i = 0; i < n; ++i)
             if (loop_sorted_[i] == key) return static_cast<int>(i);
         return -1;
@@ -85,9 +89,9 @@ void Classifier::classify(int vps, std::span<const int> simplices,
     out.phase2.resize(count);
     out.valid.clear();
 
-    // Step 1: the loop faces, sorted for lookup.
+    // Step 1: the loop faces; sorted for binary search only when there are many.
     loop_sorted_.assign(loop_faces.begin(), loop_faces.end());
-    std::sort(loop_sorted_.begin(), loop_sorted_.end());
+    if (loop_sorted_.size() > kLinearLookup) std::sort(loop_sorted_.begin(), loop_sorted_.end());
     loop_count_.assign(loop_sorted_.size(), 0);
     loop_covered_.assign(loop_sorted_.size(), 0);
 
@@ -114,6 +118,7 @@ void Classifier::classify(int vps, std::span<const int> simplices,
     for (int c : loop_count_) {
         if (c == 0) {
             out.failure = ClassifyFailure::LoopFaceMissing;
+            std::fill(out.phase1.begin(), out.phase1.end(), Stack::Interior); // not classified
             out.phase2 = out.phase1;
             return;
         }

@@ -39,8 +39,29 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
         for (size_t j = i + 1; j < d; ++j)
             if (star.loop[i] == star.loop[j]) return StarStatus::NonManifold;
 
-    // Eq. 5.1: area-weighted normal and centroid of the star's triangles.
     const Vec3& pv = mesh.point(v);
+    star.loop2d.resize(d);
+    if (m.kind == MeshKind::Planar) {
+        // The mesh's own plane: nothing to fit, the distance to it is zero, and the
+        // projection is exact. Only the star's area must be positive.
+        for (size_t i = 0; i < d; ++i)
+            star.loop2d[i] = project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation);
+        star.v2d = project(star, pv, m.kind, m.planar_orientation);
+        double area2 = 0;
+        for (int i = 0; i < star.face_count(); ++i) {
+            const Vec2 &a = star.loop2d[i], &b = star.loop2d[(i + 1) % d];
+            area2 +=
+                (a.x - star.v2d.x) * (b.y - star.v2d.y) - (a.y - star.v2d.y) * (b.x - star.v2d.x);
+        }
+        if (!(area2 > 0)) return StarStatus::Degenerate;
+        star.normal = Vec3(0, 0, m.planar_orientation);
+        star.centroid = pv;
+        star.area = 0.5 * area2;
+        star.plane_distance = 0;
+        return StarStatus::Ok;
+    }
+
+    // Eq. 5.1: area-weighted normal and centroid of the star's triangles.
     Vec3 n(0, 0, 0), c(0, 0, 0);
     double area = 0;
     for (size_t i = 0; i < static_cast<size_t>(star.face_count()); ++i) {
@@ -59,16 +80,13 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     star.area = area;
     star.plane_distance = std::fabs(OpenMesh::dot(star.normal, pv - star.centroid));
 
-    if (m.kind == MeshKind::Surface) {
-        // R_x from the candidate to its first neighbour, flattened into the plane.
-        Vec3 rx = mesh.point(star.loop[0]) - pv;
-        rx -= OpenMesh::dot(rx, star.normal) * star.normal;
-        double l = rx.norm();
-        if (!(l > 0)) return StarStatus::Degenerate;
-        star.axis_x = rx / l;
-        star.axis_y = OpenMesh::cross(star.normal, star.axis_x);
-    }
-    star.loop2d.resize(d);
+    // R_x from the candidate to its first neighbour, flattened into the plane.
+    Vec3 rx = mesh.point(star.loop[0]) - pv;
+    rx -= OpenMesh::dot(rx, star.normal) * star.normal;
+    double l = rx.norm();
+    if (!(l > 0)) return StarStatus::Degenerate;
+    star.axis_x = rx / l;
+    star.axis_y = OpenMesh::cross(star.normal, star.axis_x);
     for (size_t i = 0; i < d; ++i)
         star.loop2d[i] = project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation);
     star.v2d = project(star, pv, m.kind, m.planar_orientation);
