@@ -115,6 +115,23 @@ EOS
   [ -s "$W/v.png" ] || fail "no screenshot"
   "$DECIMO" check "$W/out.mesh" --reference "$REPO/assets/ball-800.mesh" > /dev/null || fail "saved volume invalid"
   ;;
+box_region)
+  # A selection turned into a frozen box: every input vertex inside the box survives.
+  cat > "$W/s" <<EOS
+select-rect 600 250 800 450
+region-shape box
+region freeze
+save-regions $W/regions.json
+run
+save $W/out.off
+quit
+EOS
+  xrun "$VIEW" "$DISK" --script "$W/s"
+  grep -q '"box"' "$W/regions.json" || fail "no box region saved"
+  "$DECIMO" decimate "$DISK" "$W/cli.off" --regions "$W/regions.json" --quiet
+  [ "$(count_vertices "$W/out.off")" -eq "$(count_vertices "$W/cli.off")" ] ||
+    fail "viewer and CLI disagree on the same regions ($(count_vertices "$W/out.off") vs $(count_vertices "$W/cli.off"))"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"

@@ -181,6 +181,15 @@ void selection_section(Viewer& v, PanelState& p) {
     ImGui::SameLine();
     if (button(p, "Clear")) v.clear_selection();
     ImGui::InputFloat("region tolerance", &p.region_tolerance, 0, 0, "%.5f");
+    int shape = static_cast<int>(v.region_shape);
+    ImGui::TextUnformatted("as");
+    ImGui::SameLine();
+    ImGui::RadioButton("vertices", &shape, static_cast<int>(Region::Shape::Vertices));
+    ImGui::SameLine();
+    ImGui::RadioButton("box", &shape, static_cast<int>(Region::Shape::Box));
+    ImGui::SameLine();
+    ImGui::RadioButton("sphere", &shape, static_cast<int>(Region::Shape::Sphere));
+    v.region_shape = static_cast<Region::Shape>(shape);
     if (button(p, "Freeze")) v.add_region("", 0, true);
     ImGui::SameLine();
     if (button(p, "Plane")) v.add_region("plane", p.region_tolerance, false);
@@ -195,10 +204,11 @@ void selection_section(Viewer& v, PanelState& p) {
         ImGui::SetNextItemWidth(110);
         if (ImGui::InputText("##name", name, sizeof name)) g.name = name;
         ImGui::SameLine();
-        ImGui::Text("%s %s", g.frozen ? "frozen" : g.criterion.c_str(),
-                    g.shape == Region::Shape::Vertices
-                        ? (std::to_string(g.vertices.size()) + " v").c_str()
-                        : "");
+        std::string what = g.shape == Region::Shape::Box ? "box"
+                           : g.shape == Region::Shape::Sphere
+                               ? "sphere"
+                               : std::to_string(g.vertices.size()) + " v";
+        ImGui::Text("%s %s", g.frozen ? "frozen" : g.criterion.c_str(), what.c_str());
         ImGui::SameLine();
         bool shown = !g.hidden;
         if (ImGui::Checkbox("show", &shown)) g.hidden = !shown, v.mark_dirty();

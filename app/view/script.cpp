@@ -86,6 +86,11 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
             v.select_brush(number(w, 1), number(w, 2), number(w, 3));
         } else if (cmd == "select-clear") {
             v.clear_selection();
+        } else if (cmd == "region-shape") {
+            if (w.size() < 2) return "region-shape vertices|box|sphere";
+            v.region_shape = w[1] == "box"      ? Region::Shape::Box
+                             : w[1] == "sphere" ? Region::Shape::Sphere
+                                                : Region::Shape::Vertices;
         } else if (cmd == "region") {
             if (w.size() < 2) return "region freeze|plane TOL|original TOL";
             bool ok = w[1] == "freeze" ? v.add_region("", 0, true)

@@ -2,7 +2,8 @@
 // test sees what a user sees. Errors stop the viewer with the line number.
 //   open PATH | step [N] | phase-step | run [--target-ratio R | --target-vertices N]
 //   undo [N] | redo [N] | reset | select-rect X0 Y0 X1 Y1 | select-lasso X Y X Y ...
-//   select-brush X Y R | select-clear | region freeze | region plane TOL | region original TOL
+//   select-brush X Y R | select-clear | region-shape vertices|box|sphere
+//   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
 //   view shaded|wireframe|both | overlay LIST|none | camera fit|step|orbit DX DY|pan DX DY|zoom F
 //   save PATH | screenshot PATH | dump-buttons PATH | wait N | quit

@@ -317,19 +317,43 @@ bool Viewer::add_region(const std::string& criterion, double tolerance, bool fro
         return false;
     }
     Region g;
-    g.shape = Region::Shape::Vertices;
-    g.vertices = selected_;
     g.name = "region " + std::to_string(regions.size() + 1);
     g.frozen = frozen;
     if (!frozen) {
         g.criterion = criterion;
         g.tolerance = tolerance;
     }
+    // The selection as picked, or the box / sphere around it (which then also catches
+    // vertices hidden behind, and is what a CAD user expects to hand to the CLI).
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (int id : selected_) {
+        const Vec3& p = mesh_->mesh.point(TriMesh::VertexHandle(id));
+        lo = glm::min(lo, glm::dvec3(p[0], p[1], p[2]));
+        hi = glm::max(hi, glm::dvec3(p[0], p[1], p[2]));
+    }
+    switch (region_shape) {
+    case Region::Shape::Vertices:
+        g.shape = Region::Shape::Vertices, g.vertices = selected_;
+        break;
+    case Region::Shape::Box:
+        g.shape = Region::Shape::Box;
+        g.lo = {lo.x, lo.y, lo.z};
+        g.hi = {hi.x, hi.y, hi.z};
+        break;
+    case Region::Shape::Sphere: {
+        g.shape = Region::Shape::Sphere;
+        glm::dvec3 c = (lo + hi) * 0.5;
+        g.centre = {c.x, c.y, c.z};
+        g.radius = 0.5 * glm::length(hi - lo);
+        break;
+    }
+    }
     regions.push_back(g);
+    const size_t n = selected_.size();
     selected_.clear();
     apply_options();
     scene_dirty_ = true;
-    status = g.name + ": " + std::to_string(g.vertices.size()) + " vertices, " +
+    status = g.name + ": " + std::to_string(n) + " selected vertices, " +
              (frozen ? "frozen" : criterion);
     return true;
 }
@@ -530,10 +554,18 @@ void Viewer::draw(int width, int height) {
             for (int id : selected_)
                 s.points.push_back({pos(id), kSelected, 3.0f});
         for (const auto& g : regions) {
-            if (!mesh_ || g.hidden || g.shape != Region::Shape::Vertices) continue;
-            for (int id : g.vertices)
-                if (!mesh_->mesh.status(TriMesh::VertexHandle(id)).deleted())
-                    s.points.push_back({pos(id), g.frozen ? kFrozen : kRegion, 2.5f});
+            if (!mesh_ || g.hidden) continue;
+            if (g.shape == Region::Shape::Vertices) {
+                for (int id : g.vertices)
+                    if (!mesh_->mesh.status(TriMesh::VertexHandle(id)).deleted())
+                        s.points.push_back({pos(id), g.frozen ? kFrozen : kRegion, 2.5f});
+                continue;
+            }
+            for (auto vh : mesh_->mesh.vertices()) { // the surviving vertices a box or sphere holds
+                Vec3d p = pos(vh.idx());
+                if (g.contains(vh.idx(), p))
+                    s.points.push_back({p, g.frozen ? kFrozen : kRegion, 2.5f});
+            }
         }
         s.labels.clear(); // the panels say it
         s.swatches.clear();

@@ -79,8 +79,9 @@ class Viewer {
     std::string status;      // last message, shown in the window
     int steps_per_frame = 0; // 0: as many as fit in the frame budget
     bool show_selection = true;
-    bool follow_steps = true; // phase steps zoom to their loop
-    render::ClipPlane clip;   // volumes: where the cut view opens the mesh
+    Region::Shape region_shape = Region::Shape::Vertices; // what add_region makes of a selection
+    bool follow_steps = true;                             // phase steps zoom to their loop
+    render::ClipPlane clip; // volumes: where the cut view opens the mesh
 
     const StepRecord& record() const { return record_; }
     bool has_record() const { return has_record_; }
