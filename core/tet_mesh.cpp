@@ -60,6 +60,18 @@ int TetMesh::add_tet(const std::array<int, 4>& v) {
     return t;
 }
 
+void TetMesh::add_tet_at(int slot, const std::array<int, 4>& v) {
+    // Recently freed slots sit at the back of the free list.
+    for (size_t i = free_slots.size(); i-- > 0;)
+        if (free_slots[i] == slot) {
+            free_slots.erase(free_slots.begin() + static_cast<long>(i));
+            break;
+        }
+    tets[slot] = v;
+    nb[slot] = {-1, -1, -1, -1};
+    alive[slot] = 1;
+}
+
 void TetMesh::remove_tet(int t) {
     alive[t] = 0;
     free_slots.push_back(t);
@@ -166,6 +178,56 @@ bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>&
         s.link_outside.push_back({out, j});
     }
     return true;
+}
+
+std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
+                              const std::vector<std::array<int, 4>>& insert,
+                              const std::vector<OutsideFace>& outside,
+                              const std::vector<int>* slots) {
+    for (int t : remove)
+        m.remove_tet(t);
+    std::vector<int> fresh;
+    fresh.reserve(insert.size());
+    for (size_t i = 0; i < insert.size(); ++i) {
+        if (slots) {
+            m.add_tet_at((*slots)[i], insert[i]);
+            fresh.push_back((*slots)[i]);
+        } else {
+            fresh.push_back(m.add_tet(insert[i]));
+        }
+    }
+    struct Open {
+        std::array<int, 3> face;
+        int tet, index;
+    };
+    std::vector<Open> open;
+    for (size_t n = 0; n < insert.size(); ++n) {
+        const auto& t = insert[n];
+        for (int f = 0; f < 4; ++f) {
+            std::array<int, 3> k = {t[kFace[f][0]], t[kFace[f][1]], t[kFace[f][2]]};
+            std::sort(k.begin(), k.end());
+            auto out = std::find_if(outside.begin(), outside.end(),
+                                    [&](const OutsideFace& o) { return o.face == k; });
+            if (out != outside.end()) {
+                m.nb[fresh[n]][f] = out->tet;
+                if (out->tet >= 0) m.nb[out->tet][out->index] = fresh[n];
+                continue;
+            }
+            auto it =
+                std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.face == k; });
+            if (it != open.end()) {
+                m.nb[fresh[n]][f] = it->tet;
+                m.nb[it->tet][it->index] = fresh[n];
+                *it = open.back();
+                open.pop_back();
+            } else {
+                open.push_back({k, fresh[n], f});
+            }
+        }
+        for (int v : t)
+            m.vertex_tet[v] = fresh[n];
+    }
+    return fresh;
 }
 
 void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out) {

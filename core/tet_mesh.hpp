@@ -26,6 +26,8 @@ struct TetMesh {
     size_t tet_count() const { return tets.size() - free_slots.size(); }
     size_t vertex_count() const;
     int add_tet(const std::array<int, 4>& v);
+    // Puts a tet back into a free slot it had before (undo keeps ids stable this way).
+    void add_tet_at(int slot, const std::array<int, 4>& v);
     void remove_tet(int t);
 };
 
@@ -46,6 +48,22 @@ struct TetStar {
 };
 bool gather_tet_star(const TetMesh& m, int v, TetStar& star, std::vector<uint32_t>& marks,
                      uint32_t& stamp);
+
+// A face of a hole's boundary and the tet beyond it (-1 on the mesh boundary).
+struct OutsideFace {
+    std::array<int, 3> face; // global vertex ids, sorted
+    int tet, index;          // the outside tet and the index of its face
+};
+
+// Replaces the tets `remove` by `insert` (global vertex ids, positively oriented): links
+// their faces on the hole's boundary to the tets outside and inner faces to each other,
+// and points every inserted vertex at a new tet. Returns the new tets' ids. Removal and
+// its undo are both this, with the roles of old and new swapped.
+// `slots`, if given, are the ids the inserted tets must get (undo restores old ids).
+std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
+                              const std::vector<std::array<int, 4>>& insert,
+                              const std::vector<OutsideFace>& outside,
+                              const std::vector<int>* slots = nullptr);
 
 // The boundary surface as triangles oriented outward (consistently, Figures 6.2-6.3).
 void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out);

@@ -95,7 +95,13 @@ Outcome VolumeDecimator::step(StepRecord* record) {
         for (int w : remover_.star().link)
             dirty_[w] = 1;
         ++stats_.paths[static_cast<int>(remover_.path())];
-        remover_.apply(m_);
+        if (opt_.keep_history) {
+            history_.emplace_back();
+            remover_.apply(m_, &history_.back());
+            redo_.clear();
+        } else {
+            remover_.apply(m_);
+        }
         --alive_;
         ++stats_.removed;
         ++stats_.removed_interior;
@@ -122,6 +128,35 @@ void VolumeDecimator::run(const std::function<void(long long, long long)>& progr
     while (step(nullptr) != Outcome::Finished)
         if (progress && ++tick % 1024 == 0) progress(stats_.removed, goal);
     if (progress) progress(stats_.removed, goal);
+}
+
+bool VolumeDecimator::undo() {
+    if (history_.empty()) return false;
+    undo_volume_removal(m_, history_.back());
+    int v = history_.back().vertex;
+    history_.pop_back();
+    ++alive_;
+    --stats_.removed;
+    --stats_.removed_interior;
+    finished_ = false;
+    current_.push_front(v);
+    redo_.push_back(v);
+    return true;
+}
+
+bool VolumeDecimator::redo() {
+    if (redo_.empty()) return false;
+    int v = redo_.back();
+    redo_.pop_back();
+    if (remover_.plan(m_, v, removal_, nullptr) != Reason::None) return false;
+    history_.emplace_back();
+    remover_.apply(m_, &history_.back());
+    for (int w : remover_.star().link)
+        dirty_[w] = 1;
+    --alive_;
+    ++stats_.removed;
+    ++stats_.removed_interior;
+    return true;
 }
 
 const DecimateStats& VolumeDecimator::stats() {

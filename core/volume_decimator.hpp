@@ -22,6 +22,9 @@ class VolumeDecimator {
     void run(const std::function<void(long long, long long)>& progress = {});
     const DecimateStats& stats();
     long long vertex_count() const { return alive_; }
+    // With options.keep_history (the GUI): undo the last removal exactly, redo it.
+    bool undo();
+    bool redo();
 
   private:
     bool candidate(int v) const;
@@ -39,6 +42,8 @@ class VolumeDecimator {
     long long removed_in_pass_ = 0, increase_in_pass_ = 0;
     uint64_t step_count_ = 0;
     double seconds_ = 0;
+    std::vector<VolumeUndo> history_;
+    std::vector<int> redo_;
 };
 
 // Validity of a tet mesh: every tet positively oriented, each interior face shared by two

@@ -7,8 +7,6 @@ namespace decimo {
 
 namespace {
 
-constexpr int kFaceOf[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
 // Shape quality in (0, 1]: 1 for the regular tet (volume over the cube of the RMS edge).
 double quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
     auto l2 = [](const Vec3d& p, const Vec3d& q) {
@@ -234,48 +232,36 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
     return finish(reason);
 }
 
-void VolumeRemover::apply(TetMesh& m) {
+void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
     const int v = star_.v;
-    for (int t : star_.tets)
-        m.remove_tet(t);
-    std::vector<int> fresh;
-    fresh.reserve(chosen_.size());
-    for (const auto& t : chosen_)
-        fresh.push_back(
-            m.add_tet({star_.link[t[0]], star_.link[t[1]], star_.link[t[2]], star_.link[t[3]]}));
-    // Faces: loop faces meet the tets outside the star, inner faces meet each other.
-    struct Open {
-        uint64_t key;
-        int tet, face;
-    };
-    std::vector<Open> open;
-    for (size_t n = 0; n < chosen_.size(); ++n) {
-        const auto& t = chosen_[n];
-        for (int f = 0; f < 4; ++f) {
-            int fv[3] = {t[kFaceOf[f][0]], t[kFaceOf[f][1]], t[kFaceOf[f][2]]};
-            uint64_t key = face_key(fv, 3);
-            auto lf = std::find(loop_keys_.begin(), loop_keys_.end(), key);
-            if (lf != loop_keys_.end()) {
-                const auto& out = star_.link_outside[lf - loop_keys_.begin()];
-                m.nb[fresh[n]][f] = out[0];
-                if (out[0] >= 0) m.nb[out[0]][out[1]] = fresh[n];
-                continue;
-            }
-            auto it =
-                std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.key == key; });
-            if (it != open.end()) {
-                m.nb[fresh[n]][f] = it->tet;
-                m.nb[it->tet][it->face] = fresh[n];
-                *it = open.back();
-                open.pop_back();
-            } else {
-                open.push_back({key, fresh[n], f});
-            }
-        }
-        for (int i = 0; i < 4; ++i)
-            m.vertex_tet[star_.link[t[i]]] = fresh[n];
+    outside_.clear();
+    for (size_t i = 0; i < star_.link_faces.size(); ++i) {
+        const auto& f = star_.link_faces[i];
+        std::array<int, 3> k = {star_.link[f[0]], star_.link[f[1]], star_.link[f[2]]};
+        std::sort(k.begin(), k.end());
+        outside_.push_back({k, star_.link_outside[i][0], star_.link_outside[i][1]});
     }
+    inserted_.clear();
+    for (const auto& t : chosen_)
+        inserted_.push_back(
+            {star_.link[t[0]], star_.link[t[1]], star_.link[t[2]], star_.link[t[3]]});
+    if (undo) {
+        undo->vertex = v;
+        undo->old_tets.clear();
+        for (int t : star_.tets)
+            undo->old_tets.push_back(m.tets[t]);
+        undo->old_ids = star_.tets;
+        undo->outside = outside_;
+    }
+    std::vector<int> fresh = replace_tets(m, star_.tets, inserted_, outside_);
+    if (undo) undo->new_tets = fresh;
     m.vertex_tet[v] = -1;
+}
+
+void undo_volume_removal(TetMesh& m, const VolumeUndo& u) {
+    // The old tets go back into their old slots, so ids recorded by earlier removals (their
+    // new tets, their outside neighbours) stay valid as the history unwinds.
+    replace_tets(m, u.new_tets, u.old_tets, u.outside, &u.old_ids); // also points v at a tet
 }
 
 void VolumeRemover::fill_record(const TetMesh& m, StepRecord& r) const {

@@ -19,10 +19,19 @@ struct VolumeRemovalOptions {
     bool allow_element_increase = false;
 };
 
+// Enough to put a removed vertex back exactly (LIFO: the outside tets are as they were).
+struct VolumeUndo {
+    int vertex = -1;
+    std::vector<std::array<int, 4>> old_tets;
+    std::vector<int> old_ids, new_tets;
+    std::vector<OutsideFace> outside;
+};
+void undo_volume_removal(TetMesh& m, const VolumeUndo& undo);
+
 class VolumeRemover {
   public:
     Reason plan(const TetMesh& m, int v, const VolumeRemovalOptions& opt, StepRecord* record);
-    void apply(TetMesh& m);
+    void apply(TetMesh& m, VolumeUndo* undo = nullptr);
     RemovalPath path() const { return path_; }
     const TetStar& star() const { return star_; }
     size_t local_tet_count() const { return local_.size(); }
@@ -50,6 +59,8 @@ class VolumeRemover {
     Classification classification_;
     RemovalPath path_ = RemovalPath::None;
     std::vector<int> around_; // scratch for adjacency walks
+    std::vector<OutsideFace> outside_;
+    std::vector<std::array<int, 4>> inserted_;
 };
 
 } // namespace decimo

@@ -103,16 +103,7 @@ bad_file_keeps_mesh)
   ;;
 volume_run)
   # A tetrahedral mesh: phase steps in the cut view, a run, and a valid saved volume.
-  cat > "$W/s" <<EOS
-phase-step
-phase-step
-screenshot $W/v.png
-run
-save $W/out.mesh
-quit
-EOS
-  xrun "$VIEW" "$REPO/assets/ball-800.mesh" --script "$W/s"
-  [ -s "$W/v.png" ] || fail "no screenshot"
+X
   "$DECIMO" check "$W/out.mesh" --reference "$REPO/assets/ball-800.mesh" > /dev/null || fail "saved volume invalid"
   ;;
 box_region)

@@ -217,3 +217,32 @@ TEST(VolumeIO, BadInputNamesTheFile) {
     }
     fs::remove_all(dir);
 }
+
+TEST(Volume, UndoRestoresTheTetsExactly) {
+    TetMesh m = mesh_of(cube_points(400, 13));
+    auto canon = [](const TetMesh& mesh) {
+        std::vector<std::array<int, 4>> t;
+        for (size_t i = 0; i < mesh.tets.size(); ++i)
+            if (mesh.alive[i]) {
+                auto q = mesh.tets[i];
+                std::sort(q.begin(), q.end());
+                t.push_back(q);
+            }
+        std::sort(t.begin(), t.end());
+        return t;
+    };
+    auto before = canon(m);
+    DecimateOptions o;
+    o.keep_history = true;
+    VolumeDecimator dec(m, o);
+    for (int i = 0; i < 60; ++i)
+        dec.step();
+    while (dec.undo()) {
+        ASSERT_TRUE(check_volume(m).empty());
+    }
+    EXPECT_EQ(canon(m), before);
+    EXPECT_EQ(count_non_delaunay_faces(m), 0);
+    ASSERT_TRUE(dec.redo());
+    EXPECT_TRUE(check_volume(m).empty());
+    EXPECT_EQ(dec.vertex_count(), 399);
+}

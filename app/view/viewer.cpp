@@ -78,6 +78,7 @@ void Viewer::apply_options() {
     mesh_full_dirty_ = true; // a new decimator does not know what the old one changed
     if (volume_) {
         options.regions = regions;
+        options.keep_history = true;
         volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
         return;
     }
@@ -194,7 +195,12 @@ void Viewer::run_slice(double budget) {
 }
 
 bool Viewer::undo() {
-    if (volume_) status = "undo is not available for volumes yet";
+    if (volume_decimator_) {
+        if (!volume_decimator_->undo()) return false;
+        has_record_ = false;
+        after_change();
+        return true;
+    }
     if (!decimator_ || !decimator_->undo()) return false;
     has_record_ = false;
     after_change();
@@ -202,6 +208,12 @@ bool Viewer::undo() {
 }
 
 bool Viewer::redo() {
+    if (volume_decimator_) {
+        if (!volume_decimator_->redo()) return false;
+        has_record_ = false;
+        after_change();
+        return true;
+    }
     if (!decimator_ || !decimator_->redo()) return false;
     has_record_ = false;
     after_change();
