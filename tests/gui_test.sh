@@ -102,8 +102,22 @@ bad_file_keeps_mesh)
   [ ! -e "$W/out.off" ] || fail "a mesh was saved although none could be opened"
   ;;
 volume_run)
-  # A tetrahedral mesh: phase steps in the cut view, a run, and a valid saved volume.
-X
+  # A tetrahedral mesh: phase steps in the cut view, exact undo, a run, a valid saved volume.
+  cat > "$W/s" <<EOS
+phase-step
+phase-step
+screenshot $W/v.png
+step 20
+undo 21
+save $W/undone.mesh
+run
+save $W/out.mesh
+quit
+EOS
+  xrun "$VIEW" "$REPO/assets/ball-800.mesh" --script "$W/s"
+  [ -s "$W/v.png" ] || fail "no screenshot"
+  [ "$(sed -n 4p "$W/undone.mesh")" -eq 800 ] || fail "undo did not restore all 800 vertices"
+  "$DECIMO" check "$W/undone.mesh" --reference "$REPO/assets/ball-800.mesh" > /dev/null || fail "undone volume invalid"
   "$DECIMO" check "$W/out.mesh" --reference "$REPO/assets/ball-800.mesh" > /dev/null || fail "saved volume invalid"
   ;;
 box_region)
