@@ -72,6 +72,34 @@ Reason VolumeRemover::check(const TetMesh& m) {
     // new tets tile the star exactly. The floating-point volume is a sanity check of that.
     if (std::fabs(new_volume - old_volume) > 1e-9 * std::fabs(old_volume))
         return Reason::MeasureChanged;
+    // Euler-Schlaefli: a tetrahedralized ball has V - E + F - T = 1 [6, Topology Consistency].
+    {
+        auto& edges = euler_edges_;
+        auto& faces = euler_faces_;
+        auto& verts = euler_verts_;
+        edges.clear(), faces.clear(), verts.clear();
+        for (const auto& t : chosen_) {
+            verts.insert(verts.end(), t.begin(), t.end());
+            for (int i = 0; i < 4; ++i)
+                for (int j = i + 1; j < 4; ++j) {
+                    int e[2] = {t[i], t[j]};
+                    edges.push_back(face_key(e, 2));
+                }
+            for (int f = 0; f < 4; ++f) {
+                int fv[3], n = 0;
+                for (int i = 0; i < 4; ++i)
+                    if (i != f) fv[n++] = t[i];
+                faces.push_back(face_key(fv, 3));
+            }
+        }
+        auto unique_count = [](auto& v) {
+            std::sort(v.begin(), v.end());
+            return static_cast<long long>(std::unique(v.begin(), v.end()) - v.begin());
+        };
+        long long chi = unique_count(verts) - unique_count(edges) + unique_count(faces) -
+                        static_cast<long long>(chosen_.size());
+        if (chi != 1) return Reason::CountMismatch;
+    }
     // Link edges (edges of link faces): everything else the new tets use must be new.
     auto is_link_edge = [&](int a, int b) {
         for (const auto& f : star_.link_faces)
