@@ -108,7 +108,8 @@ Reason VolumeRemover::check(const TetMesh& m) {
                     return true;
         return false;
     };
-    std::vector<std::pair<int, int>> checked;
+    auto& checked = checked_edges_;
+    checked.clear();
     for (const auto& t : chosen_) {
         for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j) {

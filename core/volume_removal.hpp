@@ -62,6 +62,7 @@ class VolumeRemover {
     std::vector<OutsideFace> outside_;
     std::vector<uint64_t> euler_edges_, euler_faces_; // scratch for the Euler check
     std::vector<int> euler_verts_;
+    std::vector<std::pair<int, int>> checked_edges_;
     std::vector<std::array<int, 4>> inserted_;
 };
 
