@@ -73,32 +73,27 @@ Reason VolumeRemover::check(const TetMesh& m) {
     if (std::fabs(new_volume - old_volume) > 1e-9 * std::fabs(old_volume))
         return Reason::MeasureChanged;
     // Euler-Schlaefli: a tetrahedralized ball has V - E + F - T = 1 [6, Topology Consistency].
+    // With every loop face used once and every inner face twice, F = (4T + L) / 2; V and E
+    // are counted.
     {
         auto& edges = euler_edges_;
-        auto& faces = euler_faces_;
-        auto& verts = euler_verts_;
-        edges.clear(), faces.clear(), verts.clear();
-        for (const auto& t : chosen_) {
-            verts.insert(verts.end(), t.begin(), t.end());
-            for (int i = 0; i < 4; ++i)
+        auto& used = euler_verts_;
+        edges.clear();
+        used.assign(star_.link.size(), 0);
+        for (const auto& t : chosen_)
+            for (int i = 0; i < 4; ++i) {
+                used[t[i]] = 1;
                 for (int j = i + 1; j < 4; ++j) {
                     int e[2] = {t[i], t[j]};
                     edges.push_back(face_key(e, 2));
                 }
-            for (int f = 0; f < 4; ++f) {
-                int fv[3], n = 0;
-                for (int i = 0; i < 4; ++i)
-                    if (i != f) fv[n++] = t[i];
-                faces.push_back(face_key(fv, 3));
             }
-        }
-        auto unique_count = [](auto& v) {
-            std::sort(v.begin(), v.end());
-            return static_cast<long long>(std::unique(v.begin(), v.end()) - v.begin());
-        };
-        long long chi = unique_count(verts) - unique_count(edges) + unique_count(faces) -
-                        static_cast<long long>(chosen_.size());
-        if (chi != 1) return Reason::CountMismatch;
+        std::sort(edges.begin(), edges.end());
+        const long long E = std::unique(edges.begin(), edges.end()) - edges.begin();
+        const long long V = std::count(used.begin(), used.end(), 1);
+        const long long T = static_cast<long long>(chosen_.size());
+        const long long F = (4 * T + static_cast<long long>(star_.link_faces.size())) / 2;
+        if (V - E + F - T != 1) return Reason::CountMismatch;
     }
     // Link edges (edges of link faces): everything else the new tets use must be new.
     auto is_link_edge = [&](int a, int b) {

@@ -60,7 +60,7 @@ class VolumeRemover {
     RemovalPath path_ = RemovalPath::None;
     std::vector<int> around_; // scratch for adjacency walks
     std::vector<OutsideFace> outside_;
-    std::vector<uint64_t> euler_edges_, euler_faces_; // scratch for the Euler check
+    std::vector<uint64_t> euler_edges_; // scratch for the Euler check
     std::vector<int> euler_verts_;
     std::vector<std::pair<int, int>> checked_edges_;
     std::vector<std::array<int, 4>> inserted_;
