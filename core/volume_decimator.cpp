@@ -14,10 +14,12 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     stats_.kind = "volume";
     const int n = static_cast<int>(m_.points.size());
     // Regions: frozen ones keep their vertices (other criteria are planar/surface only).
+    // Kept here, not in the mesh, so a later decimator with other regions starts clean.
+    region_frozen_.assign(n, 0);
     for (const Region& g : opt_.regions)
         if (g.frozen)
             for (int v = 0; v < n; ++v)
-                if (g.contains(v, m_.points[v])) m_.frozen[v] = 1;
+                if (g.contains(v, m_.points[v])) region_frozen_[v] = 1;
     std::vector<int> incident(n, 0);
     for (size_t t = 0; t < m_.tets.size(); ++t)
         if (m_.alive[t])
@@ -47,7 +49,7 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
 }
 
 bool VolumeDecimator::candidate(int v) const {
-    return m_.vertex_tet[v] >= 0 && !m_.boundary[v] && !m_.frozen[v];
+    return m_.vertex_tet[v] >= 0 && !m_.boundary[v] && !m_.frozen[v] && !region_frozen_[v];
 }
 
 Outcome VolumeDecimator::step(StepRecord* record) {

@@ -38,7 +38,7 @@ class VolumeDecimator {
     bool finished_ = false;
     std::deque<int> current_;
     std::vector<int> waiting_;
-    std::vector<char> dirty_, waiting_flag_;
+    std::vector<char> dirty_, waiting_flag_, region_frozen_;
     long long removed_in_pass_ = 0, increase_in_pass_ = 0;
     uint64_t step_count_ = 0;
     double seconds_ = 0;

@@ -76,6 +76,9 @@ Matrices camera_matrices(const Camera& c, const Scene& s, double aspect) {
         c.ortho ? glm::ortho(-c.half_height * aspect, c.half_height * aspect, -c.half_height,
                              c.half_height, near_plane, far_plane)
                 : glm::perspective(glm::radians(c.fov_degrees), aspect, near_plane, far_plane);
+    m.near_plane = near_plane;
+    m.far_plane = far_plane;
+    m.ortho = c.ortho;
     m.view = glm::mat4(view);
     m.projection = glm::mat4(proj);
     m.view_projection = glm::mat4(proj * view);

@@ -24,6 +24,13 @@ Camera load_camera(const std::string& path);
 
 struct Matrices {
     glm::mat4 view, projection, view_projection;
+    double near_plane = 0, far_plane = 1;
+    bool ortho = false;
+    // Distance along the view direction for a window depth in [0, 1] read back from GL.
+    double distance_at_depth(double depth) const {
+        return ortho ? near_plane + depth * (far_plane - near_plane)
+                     : near_plane * far_plane / (far_plane - depth * (far_plane - near_plane));
+    }
 };
 Matrices camera_matrices(const Camera& c, const Scene& scene, double aspect);
 

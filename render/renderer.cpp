@@ -433,6 +433,18 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
     return !same_camera;
 }
 
+void Renderer::read_depth(int width, int height, std::vector<float>& depth) {
+    depth.resize(static_cast<size_t>(width) * height);
+    if (!resolve_fbo_ || width != fbo_w_ || height != fbo_h_) {
+        std::fill(depth.begin(), depth.end(), 1.0f);
+        return;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
 void tune_malloc_for_llvmpipe() {
     mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
     mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);

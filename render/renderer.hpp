@@ -41,6 +41,9 @@ class Renderer {
     // cached image (colour and depth) to the bound window framebuffer, so frames where
     // nothing moved cost a blit. Returns true if it re-rendered.
     bool draw_cached(const Camera& camera, int width, int height);
+    // Depth of the last cached or offscreen image (window-depth formats may not match ours,
+    // so a window reads visibility here rather than from its own depth buffer).
+    void read_depth(int width, int height, std::vector<float>& depth);
 
   private:
     struct Buffers {

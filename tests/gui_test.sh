@@ -137,6 +137,29 @@ EOS
   [ "$(count_vertices "$W/out.off")" -eq "$(count_vertices "$W/cli.off")" ] ||
     fail "viewer and CLI disagree on the same regions ($(count_vertices "$W/out.off") vs $(count_vertices "$W/cli.off"))"
   ;;
+volume_freeze)
+  # Freeze what a rectangle selects on the cut view of a volume; all of it survives a run.
+  cat > "$W/s" <<EOS
+select-rect 500 250 800 550
+region freeze
+save-regions $W/regions.json
+run
+save $W/out.mesh
+quit
+EOS
+  VOL="$REPO/assets/ball-800.mesh"
+  xrun "$VIEW" "$VOL" --script "$W/s"
+  ids=$(tr -d ' \n' < "$W/regions.json" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' ' ')
+  n=0
+  for id in $ids; do
+    line=$(sed -n "$((id + 5))p" "$VOL")
+    grep -qxF -e "$line" "$W/out.mesh" || fail "frozen vertex $id was removed"
+    n=$((n + 1))
+  done
+  [ "$n" -gt 10 ] || fail "only $n vertices were selected"
+  "$DECIMO" check "$W/out.mesh" --reference "$VOL" > /dev/null || fail "result invalid"
+  echo "$n frozen volume vertices survived"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"

@@ -221,16 +221,31 @@ bool Viewer::redo() {
 }
 
 void Viewer::project_all(int width, int height) {
+    // Pixel position and distance along the view direction of every vertex, for picking
+    // and selection; the distance is compared with the depth buffer's, linearized.
     projected_.resize(shown_points_.size());
-    render::Matrices m = render::centred_matrices(orbit.camera(), meta_, double(width) / height);
+    matrices_ = render::centred_matrices(orbit.camera(), meta_, double(width) / height);
     glm::dvec3 o = render::scene_origin(meta_);
-    glm::dmat4 vp(m.view_projection);
+    glm::dmat4 vp(matrices_.view_projection), view(matrices_.view);
     for (size_t i = 0; i < shown_points_.size(); ++i) {
         const Vec3d& p = shown_points_[i];
-        glm::dvec4 c = vp * glm::dvec4(p.x - o.x, p.y - o.y, p.z - o.z, 1.0);
-        projected_[i] = {(c.x / c.w + 1) * 0.5 * width, (1 - c.y / c.w) * 0.5 * height,
-                         (c.z / c.w) * 0.5 + 0.5};
+        glm::dvec4 q(p.x - o.x, p.y - o.y, p.z - o.z, 1.0);
+        glm::dvec4 c = vp * q;
+        double distance = -(view * q).z; // the camera looks down -z
+        projected_[i] = {(c.x / c.w + 1) * 0.5 * width, (1 - c.y / c.w) * 0.5 * height, distance};
     }
+}
+
+bool Viewer::visible_at(const glm::dvec3& projected) const {
+    if (depth_.empty()) return true; // planar: everything is visible
+    int px = int(projected.x), py = height_ - 1 - int(projected.y);
+    if (px < 0 || py < 0 || px >= width_ || py >= height_) return false;
+    // On the drawn surface at its pixel: not behind it (hidden, back-facing) and not in front
+    // of it (cut away in a volume's cut view). Tolerance: 1% of the scene's size.
+    double drawn = matrices_.distance_at_depth(depth_[size_t(py) * width_ + px]);
+    double size =
+        std::hypot(meta_.hi.x - meta_.lo.x, meta_.hi.y - meta_.lo.y, meta_.hi.z - meta_.lo.z);
+    return std::fabs(projected.z - drawn) <= 0.01 * size;
 }
 
 int Viewer::pick(double x, double y, double radius) const {
@@ -240,12 +255,8 @@ int Viewer::pick(double x, double y, double radius) const {
         double dx = projected_[i].x - x, dy = projected_[i].y - y;
         double d = dx * dx + dy * dy;
         if (d > best_d) continue;
-        if (!depth_.empty()) {
-            int px = int(projected_[i].x), py = height_ - 1 - int(projected_[i].y);
-            if (px < 0 || py < 0 || px >= width_ || py >= height_) continue;
-            if (projected_[i].z > depth_[size_t(py) * width_ + px] + 2e-3) continue; // hidden
-        }
-        if (mesh_ && mesh_->mesh.status(TriMesh::VertexHandle(int(i))).deleted()) continue;
+        if (!visible_at(projected_[i])) continue;
+        if (!vertex_alive(int(i))) continue;
         best_d = d;
         best = int(i);
     }
@@ -293,12 +304,8 @@ void Viewer::select_polygon(const std::vector<glm::dvec2>& poly, bool add) {
         const auto& q = projected_[i];
         if (q.x < x0 || q.x > x1 || q.y < y0 || q.y > y1 || !inside_polygon(poly, q.x, q.y))
             continue;
-        if (!depth_.empty()) {
-            int px = int(q.x), py = height_ - 1 - int(q.y);
-            if (px < 0 || py < 0 || px >= width_ || py >= height_) continue;
-            if (q.z > depth_[size_t(py) * width_ + px] + 2e-3) continue; // back-facing or hidden
-        }
-        if (mesh_ && mesh_->mesh.status(TriMesh::VertexHandle(int(i))).deleted()) continue;
+        if (!visible_at(q)) continue;
+        if (!vertex_alive(int(i))) continue;
         selected_.push_back(int(i));
     }
     std::sort(selected_.begin(), selected_.end());
@@ -339,9 +346,9 @@ bool Viewer::add_region(const std::string& criterion, double tolerance, bool fro
     // vertices hidden behind, and is what a CAD user expects to hand to the CLI).
     glm::dvec3 lo(1e300), hi(-1e300);
     for (int id : selected_) {
-        const Vec3& p = mesh_->mesh.point(TriMesh::VertexHandle(id));
-        lo = glm::min(lo, glm::dvec3(p[0], p[1], p[2]));
-        hi = glm::max(hi, glm::dvec3(p[0], p[1], p[2]));
+        const Vec3d p = point_of(id);
+        lo = glm::min(lo, glm::dvec3(p.x, p.y, p.z));
+        hi = glm::max(hi, glm::dvec3(p.x, p.y, p.z));
     }
     switch (region_shape) {
     case Region::Shape::Vertices:
@@ -452,8 +459,21 @@ void Viewer::read_depth(int width, int height) {
         depth_.clear(); // everything on a plane is visible
         return;
     }
-    depth_.resize(static_cast<size_t>(width) * height);
-    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data());
+    renderer_.read_depth(width, height, depth_);
+}
+
+bool Viewer::vertex_alive(int id) const {
+    if (volume_)
+        return id >= 0 && id < static_cast<int>(volume_->vertex_tet.size()) &&
+               volume_->vertex_tet[id] >= 0;
+    if (!mesh_ || id < 0 || id >= static_cast<int>(mesh_->mesh.n_vertices())) return false;
+    return !mesh_->mesh.status(TriMesh::VertexHandle(id)).deleted();
+}
+
+Vec3d Viewer::point_of(int id) const {
+    if (volume_) return volume_->points[id];
+    const Vec3& p = mesh_->mesh.point(TriMesh::VertexHandle(id));
+    return {p[0], p[1], p[2]};
 }
 
 bool Viewer::refresh_surface(const render::SceneOptions& so, render::Scene& s) {
@@ -552,32 +572,28 @@ void Viewer::draw(int width, int height) {
         render::Scene s;
         bool full = true;
         if (volume_) {
-            shown_points_.clear(); // no picking on volumes yet
+            shown_points_ =
+                volume_->points; // picking and selection (hidden ones fail the depth test)
             s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so, clip);
         } else {
             full = refresh_surface(so, s);
         }
         // Selection and regions as coloured points.
-        auto pos = [&](int id) {
-            const Vec3& p = mesh_->mesh.point(TriMesh::VertexHandle(id));
-            return Vec3d{p[0], p[1], p[2]};
-        };
-        if (show_selection && mesh_)
+        if (show_selection)
             for (int id : selected_)
-                s.points.push_back({pos(id), kSelected, 3.0f});
+                s.points.push_back({point_of(id), kSelected, 3.0f});
         for (const auto& g : regions) {
-            if (!mesh_ || g.hidden) continue;
+            if (g.hidden) continue;
+            const render::Color c = g.frozen ? kFrozen : kRegion;
             if (g.shape == Region::Shape::Vertices) {
                 for (int id : g.vertices)
-                    if (!mesh_->mesh.status(TriMesh::VertexHandle(id)).deleted())
-                        s.points.push_back({pos(id), g.frozen ? kFrozen : kRegion, 2.5f});
+                    if (vertex_alive(id)) s.points.push_back({point_of(id), c, 2.5f});
                 continue;
             }
-            for (auto vh : mesh_->mesh.vertices()) { // the surviving vertices a box or sphere holds
-                Vec3d p = pos(vh.idx());
-                if (g.contains(vh.idx(), p))
-                    s.points.push_back({p, g.frozen ? kFrozen : kRegion, 2.5f});
-            }
+            for (int id = 0; id < static_cast<int>(shown_points_.size());
+                 ++id) // what a box or sphere holds
+                if (vertex_alive(id) && g.contains(id, point_of(id)))
+                    s.points.push_back({point_of(id), c, 2.5f});
         }
         s.labels.clear(); // the panels say it
         s.swatches.clear();

@@ -98,6 +98,7 @@ class Viewer {
 
   private:
     void project_all(int width, int height);
+    bool visible_at(const glm::dvec3& projected) const;
     void after_change();
 
     std::unique_ptr<SurfaceMesh> mesh_, original_;
@@ -115,6 +116,8 @@ class Viewer {
     long long run_target_ = 0;
     std::vector<int> selected_; // original vertex ids, sorted
     bool refresh_surface(const render::SceneOptions& so, render::Scene& s); // true: full upload
+    bool vertex_alive(int id) const;
+    Vec3d point_of(int id) const;
     // The surface as uploaded: every vertex position by id, one triangle slot per face id.
     std::vector<Vec3d> shown_points_;
     std::vector<int> shown_faces_;
@@ -132,7 +135,8 @@ class Viewer {
     bool projection_dirty_ = true, depth_dirty_ = true;
     int width_ = 1, height_ = 1;
     std::vector<float> depth_;
-    std::vector<glm::dvec3> projected_; // per shown vertex: pixel x, y and depth
+    std::vector<glm::dvec3> projected_; // per shown vertex: pixel x, y and view distance
+    render::Matrices matrices_;
     std::vector<float> rate_history_;
     long long rate_last_removed_ = 0;
     double rate_last_time_ = 0;
