@@ -160,6 +160,19 @@ EOS
   "$DECIMO" check "$W/out.mesh" --reference "$VOL" > /dev/null || fail "result invalid"
   echo "$n frozen volume vertices survived"
   ;;
+front_only)
+  # Selecting the whole window on a closed surface takes only what faces the camera.
+  cat > "$W/s" <<EOS
+select-rect 0 0 1280 800
+region freeze
+save-regions $W/regions.json
+quit
+EOS
+  xrun "$VIEW" "$REPO/assets/torus-1600.off" --script "$W/s"
+  n=$(tr -d ' \n' < "$W/regions.json" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' '\n' | grep -c .)
+  [ "$n" -gt 100 ] && [ "$n" -lt 700 ] || fail "selected $n of 800 torus vertices (expected only the visible side)"
+  echo "selected $n of 800 torus vertices"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"
