@@ -10,6 +10,18 @@ DISK="$REPO/assets/robust-disk-2000.off"
 fail() { echo "FAIL: $*"; exit 1; }
 xrun() { xvfb-run -a -s '-screen 0 1280x800x24' "$@"; }
 count_vertices() { sed -n 2p "$1" | cut -d' ' -f1; }
+region_ids() { tr -d ' \n' < "$1" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' ' '; }
+# Every vertex of the frozen region in REGIONS is still in OUT, found by its coordinate line
+# in IN (vertex id + FIRST is its line number); prints how many there were.
+check_survivors() {
+  regions=$1 in=$2 out=$3 first=$4 k=0
+  for id in $(region_ids "$regions"); do
+    line=$(sed -n "$((id + first))p" "$in")
+    grep -qxF -e "$line" "$out" || fail "frozen vertex $id ($line) was removed"
+    k=$((k + 1))
+  done
+  echo "$k"
+}
 
 case $CASE in
 open_step_undo_save)
@@ -36,13 +48,7 @@ save $W/out.off
 quit
 EOS
   xrun "$VIEW" "$DISK" --script "$W/s"
-  ids=$(tr -d ' \n' < "$W/regions.json" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' ' ')
-  n=0
-  for id in $ids; do
-    line=$(sed -n "$((id + 3))p" "$DISK")
-    grep -qxF -e "$line" "$W/out.off" || fail "frozen vertex $id ($line) was removed"
-    n=$((n + 1))
-  done
+  n=$(check_survivors "$W/regions.json" "$DISK" "$W/out.off" 3)
   [ "$n" -gt 20 ] || fail "only $n vertices were selected"
   left=$(count_vertices "$W/out.off")
   [ "$left" -lt $((n + 200)) ] || fail "the run did not decimate the rest ($left vertices left)"
@@ -149,13 +155,7 @@ quit
 EOS
   VOL="$REPO/assets/ball-800.mesh"
   xrun "$VIEW" "$VOL" --script "$W/s"
-  ids=$(tr -d ' \n' < "$W/regions.json" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' ' ')
-  n=0
-  for id in $ids; do
-    line=$(sed -n "$((id + 5))p" "$VOL")
-    grep -qxF -e "$line" "$W/out.mesh" || fail "frozen vertex $id was removed"
-    n=$((n + 1))
-  done
+  n=$(check_survivors "$W/regions.json" "$VOL" "$W/out.mesh" 5)
   [ "$n" -gt 10 ] || fail "only $n vertices were selected"
   "$DECIMO" check "$W/out.mesh" --reference "$VOL" > /dev/null || fail "result invalid"
   echo "$n frozen volume vertices survived"
@@ -169,7 +169,7 @@ save-regions $W/regions.json
 quit
 EOS
   xrun "$VIEW" "$REPO/assets/torus-1600.off" --script "$W/s"
-  n=$(tr -d ' \n' < "$W/regions.json" | sed 's/.*"vertices":\[\([0-9,]*\)\].*/\1/' | tr ',' '\n' | grep -c .)
+  n=$(region_ids "$W/regions.json" | wc -w)
   [ "$n" -gt 100 ] && [ "$n" -lt 700 ] || fail "selected $n of 800 torus vertices (expected only the visible side)"
   echo "selected $n of 800 torus vertices"
   ;;
