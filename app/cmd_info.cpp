@@ -51,10 +51,7 @@ int run_info(const std::string& in, const std::string& boundary_out) {
     for (auto v : t.vertices()) {
         if (t.is_boundary(v)) ++boundary;
         if (m.frozen[v.idx()]) ++frozen;
-        int k = 0;
-        for (auto f : t.vf_range(v))
-            (void)f, ++k;
-        max_incident = std::max(max_incident, k);
+        max_incident = std::max(max_incident, incident_faces(t, v));
     }
     int comps, loops, genus;
     topology_summary(m, comps, loops, genus);

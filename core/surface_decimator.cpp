@@ -69,9 +69,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         if (tm.status(v).deleted()) continue;
         ++alive_;
         int valence = static_cast<int>(tm.valence(v));
-        int incident = 0;
-        for (auto f : tm.vf_range(v))
-            (void)f, ++incident;
+        const int incident = incident_faces(tm, v);
         stats_.max_incident_initial = std::max(stats_.max_incident_initial, incident);
         if (static_cast<int>(stats_.incident_histogram.size()) <= incident)
             stats_.incident_histogram.resize(incident + 1, 0);

@@ -22,6 +22,14 @@ struct MeshTraits : OpenMesh::DefaultTraits {
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 using Vec3 = OpenMesh::Vec3d;
 
+// Triangles around a vertex (valence - 1 on the boundary; counted, so non-manifold fans
+// come out right too).
+inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
+    int n = 0;
+    for (auto it = m.cvf_begin(v); it != m.cvf_end(v); ++it) ++n;
+    return n;
+}
+
 enum class MeshKind { Planar, Surface, Volume };
 const char* to_string(MeshKind k);
 

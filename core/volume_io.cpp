@@ -248,7 +248,6 @@ TetMesh read_gmsh(const std::string& path) {
                         parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
                     long long n = parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
                     check_count(path, n, data.size(), 8, "node");
-                    size_t first = tags.size();
                     for (long long i = 0; i < n; ++i)
                         tags.push_back(parse_int(path, next_token(tk, path, "$Nodes"), "node tag"));
                     for (long long i = 0; i < n; ++i) {
@@ -259,7 +258,6 @@ TetMesh read_gmsh(const std::string& path) {
                             next_token(tk, path, "$Nodes");
                         m.points.push_back({c[0], c[1], c[2]});
                     }
-                    (void)first;
                 }
             } else {
                 long long n = parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
