@@ -39,6 +39,12 @@ foreach(line ${GOLDEN_LINES})
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-out ${name})
 endforeach()
 
+# Its own binary: it replaces operator new to count allocations.
+add_executable(allocation_tests test_no_allocation.cpp)
+target_compile_options(allocation_tests PRIVATE ${DECIMO_WARNINGS})
+target_link_libraries(allocation_tests PRIVATE decimo_core GTest::gtest_main)
+gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(render_tests test_render.cpp)
 target_compile_options(render_tests PRIVATE ${DECIMO_WARNINGS})
 target_link_libraries(render_tests PRIVATE decimo_render decimo_test_meshes GTest::gtest_main)

@@ -1,0 +1,62 @@
+// The local tessellation and classification allocate nothing per call once warm (the
+// brief's "scratch buffers reused across removals"). Counted by replacing operator new.
+#include "classify.hpp"
+#include "delaunay_2d.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <new>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+    ++g_allocations;
+    if (void* p = std::malloc(n ? n : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+using namespace decimo;
+
+TEST(NoAllocation, LocalDelaunayAndClassificationOnceWarm) {
+    Delaunay2D dt;
+    Classifier cl;
+    Classification c;
+    std::vector<Vec2> loop;
+    std::vector<int64_t> ids;
+    std::vector<std::array<int, 3>> tris;
+    std::vector<int> flat;
+    std::vector<uint64_t> keys;
+    auto run = [&](int d, double phase) {
+        loop.clear(), ids.clear(), keys.clear(), flat.clear();
+        for (int i = 0; i < d; ++i) {
+            double t = phase + 2 * std::acos(-1.0) * i / d, r = 1 + 0.3 * std::sin(3.0 * i + phase);
+            loop.push_back({r * std::cos(t), r * std::sin(t)});
+            ids.push_back(100 + i);
+            int e[2] = {i, (i + 1) % d};
+            keys.push_back(face_key(e, 2));
+        }
+        ASSERT_TRUE(dt.build(loop, ids, Delaunay2D::Locate::Scan));
+        dt.finite_triangles(tris);
+        for (const auto& t : tris)
+            flat.insert(flat.end(), t.begin(), t.end());
+        cl.classify(3, flat, keys, c);
+    };
+    loop.reserve(64), ids.reserve(64), keys.reserve(64), flat.reserve(512), tris.reserve(128);
+    // Warm: one pass over loops of these sizes and shapes grows every buffer it needs.
+    for (int k = 0; k < 200; ++k)
+        run(5 + k % 8, 0.37 * k);
+    const long before = g_allocations.load();
+    for (int k = 0; k < 200; ++k)
+        run(5 + k % 8, 0.37 * k + 0.001);
+    EXPECT_EQ(g_allocations.load() - before, 0);
+}
