@@ -14,8 +14,8 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
 cmake --build build-fuzz --target fuzz_readers
 mkdir -p fuzz-out fuzz-corpus
 # Seed the corpus with the bad-input files and a few good meshes, prefixed by a format byte.
-for f in tests/data/bad/* assets/*.off; do
-  case "$f" in *.off) b=0;; *.obj) b=1;; *.ply) b=2;; *.stl) b=3;; *) b=0;; esac
+for f in tests/data/bad/* assets/*.off assets/*.mesh; do
+  case "$f" in *.off) b=0;; *.obj) b=1;; *.ply) b=2;; *.stl) b=3;; *.mesh) b=4;; *.vtk) b=5;; *.msh) b=6;; *.node) b=7;; *) b=0;; esac
   { printf "\\$(printf '%03o' "$b")"; head -c 4096 "$f"; } > "fuzz-corpus/$(basename "$f")"
 done
 build-fuzz/tests/fuzz/fuzz_readers -max_total_time="$SECONDS_TO_RUN" -artifact_prefix=fuzz-out/ fuzz-corpus

@@ -1,8 +1,9 @@
-// libFuzzer target for the surface readers. The input's first byte picks the format;
+// libFuzzer target for every reader. The input's first byte picks the format;
 // the rest is written to a temporary file with that extension and loaded. Any exception
 // other than InputError, any crash or hang is a bug.
 #include "input_error.hpp"
 #include "surface_io.hpp"
+#include "volume_io.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -11,15 +12,18 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size < 1) return 0;
-    static const char* ext[] = {"off", "obj", "ply", "stl"};
-    std::string path = "/tmp/decimo_fuzz_" + std::to_string(::getpid()) + "." + ext[data[0] % 4];
+    static const char* ext[] = {"off", "obj", "ply", "stl", "mesh", "vtk", "msh", "node"};
+    const char* e = ext[data[0] % 8];
+    std::string path = "/tmp/decimo_fuzz_" + std::to_string(::getpid()) + "." + e;
     FILE* f = std::fopen(path.c_str(), "wb");
     if (!f) return 0;
     std::fwrite(data + 1, 1, size - 1, f);
     std::fclose(f);
     try {
-        decimo::SurfaceMesh m = decimo::load_surface(path);
-        (void)m;
+        if (decimo::is_volume_path(path))
+            decimo::load_volume(path);
+        else
+            decimo::load_surface(path);
     } catch (const decimo::InputError&) {
     }
     std::remove(path.c_str());
