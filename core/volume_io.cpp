@@ -299,6 +299,21 @@ TetMesh read_gmsh(const std::string& path) {
                     return -1;
                 }
             };
+            // An element's node list (the same in 2.2 and 4.1): keep tets, count the rest.
+            auto element_nodes = [&](long long type) {
+                int k = nodes_of(type);
+                if (k < 0)
+                    throw InputError(path, "unsupported Gmsh element type " + std::to_string(type));
+                std::array<long long, 4> q{};
+                for (int j = 0; j < k; ++j) {
+                    long long v = parse_int(path, next_token(tk, path, "$Elements"), "element");
+                    if (j < 4) q[j] = v;
+                }
+                if (type == 4 || type == 11)
+                    raw_tets.push_back(q);
+                else
+                    ++other;
+            };
             if (version >= 4) {
                 long long blocks = parse_int(path, next_token(tk, path, "$Elements"), "$Elements");
                 next_token(tk, path, "$Elements");
@@ -310,23 +325,10 @@ TetMesh read_gmsh(const std::string& path) {
                     long long type =
                         parse_int(path, next_token(tk, path, "$Elements"), "element type");
                     long long n = parse_int(path, next_token(tk, path, "$Elements"), "$Elements");
-                    int k = nodes_of(type);
-                    if (k < 0)
-                        throw InputError(path,
-                                         "unsupported Gmsh element type " + std::to_string(type));
-                    check_count(path, n, data.size(), 2 * (k + 1), "element");
+                    check_count(path, n, data.size(), 4, "element");
                     for (long long i = 0; i < n; ++i) {
                         next_token(tk, path, "$Elements");
-                        std::array<long long, 4> q{};
-                        for (int j = 0; j < k; ++j) {
-                            long long v =
-                                parse_int(path, next_token(tk, path, "$Elements"), "element");
-                            if (j < 4) q[j] = v;
-                        }
-                        if (type == 4 || type == 11)
-                            raw_tets.push_back(q);
-                        else
-                            ++other;
+                        element_nodes(type);
                     }
                 }
             } else {
@@ -341,19 +343,7 @@ TetMesh read_gmsh(const std::string& path) {
                     if (ntags < 0 || ntags > 64) throw InputError(path, "bad tag count");
                     for (long long j = 0; j < ntags; ++j)
                         next_token(tk, path, "$Elements");
-                    int k = nodes_of(type);
-                    if (k < 0)
-                        throw InputError(path,
-                                         "unsupported Gmsh element type " + std::to_string(type));
-                    std::array<long long, 4> q{};
-                    for (int j = 0; j < k; ++j) {
-                        long long v = parse_int(path, next_token(tk, path, "$Elements"), "element");
-                        if (j < 4) q[j] = v;
-                    }
-                    if (type == 4 || type == 11)
-                        raw_tets.push_back(q);
-                    else
-                        ++other;
+                    element_nodes(type);
                 }
             }
         }
