@@ -1,6 +1,7 @@
 #include "classify.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace decimo {
 
@@ -22,130 +23,119 @@ const char* to_string(ClassifyFailure f) {
     return "unknown";
 }
 
-uint64_t face_key(const int* v, int count) {
-    // Sorted indices concatenated; written out per size because this runs for every face
-    // of every local simplex.
-    auto u = [](int x) { return static_cast<uint64_t>(x); };
-    if (count == 2) return v[0] < v[1] ? (u(v[0]) << 21) | u(v[1]) : (u(v[1]) << 21) | u(v[0]);
-    if (count == 3) {
-        int a = v[0], b = v[1], c = v[2];
-        if (a > b) std::swap(a, b);
-        if (b > c) std::swap(b, c);
-        if (a > b) std::swap(a, b);
-        return (u(a) << 42) | (u(b) << 21) | u(c);
+int Classifier::face_id(uint64_t key) {
+    uint32_t i = static_cast<uint32_t>((key * 0x9E3779B97F4A7C15ull) >> shift_) & mask_;
+    for (;; i = (i + 1) & mask_) {
+        if (table_stamp_[i] != stamp_) {
+            table_stamp_[i] = stamp_;
+            table_keys_[i] = key;
+            table_ids_[i] = next_id_;
+            return next_id_++;
+        }
+        if (table_keys_[i] == key) return table_ids_[i];
     }
-    int s[4] = {0, 0, 0, 0};
-    for (int i = 0; i < count && i < 4; ++i) {
-        int x = v[i], j = i;
-        for (; j > 0 && s[j - 1] > x; --j)
-            s[j] = s[j - 1];
-        s[j] = x;
-    }
-    uint64_t key = 0;
-    for (int i = 0; i < count; ++i)
-        key = (key << 21) | u(s[i]);
-    return key;
-}
-
-namespace {
-constexpr size_t kLinearLookup = 32;
-} // namespace
-
-int Classifier::loop_lookup(uint64_t key) const {
-    // A linear scan beats binary search's mispredicted branches on the usual dozen faces.
-    const size_t n = loop_sorted_.size();
-    if (n <= kLinearLookup) { // unsorted: see classify()
-        for (size_t i = 0; i < n; ++i)
-            if (loop_sorted_[i] == key) return static_cast<int>(i);
-        return -1;
-    }
-    auto it = std::lower_bound(loop_sorted_.begin(), loop_sorted_.end(), key);
-    return (it != loop_sorted_.end() && *it == key) ? static_cast<int>(it - loop_sorted_.begin())
-                                                    : -1;
-}
-
-bool Classifier::in_interior(uint64_t key) const {
-    return std::find(interior_.begin(), interior_.end(), key) != interior_.end();
-}
-
-bool Classifier::toggle_interior(uint64_t key) {
-    auto it = std::find(interior_.begin(), interior_.end(), key);
-    if (it == interior_.end()) {
-        interior_.push_back(key);
-        return false;
-    }
-    *it = interior_.back();
-    interior_.pop_back();
-    return true;
 }
 
 void Classifier::classify(int vps, std::span<const int> simplices,
                           std::span<const uint64_t> loop_faces, Classification& out,
                           std::span<const int> seeds) {
+    // The dimension is a template parameter below so the per-face loops unroll.
+    if (vps == 3)
+        classify_simplices<3>(simplices, loop_faces, out, seeds);
+    else if (vps == 4)
+        classify_simplices<4>(simplices, loop_faces, out, seeds);
+    else
+        throw std::invalid_argument("classify: simplices of 3 or 4 vertices only");
+}
+
+template <int vps>
+void Classifier::classify_simplices(std::span<const int> simplices,
+                                    std::span<const uint64_t> loop_faces, Classification& out,
+                                    std::span<const int> seeds) {
     const int count = static_cast<int>(simplices.size()) / vps;
-    const int fps = vps; // an n-simplex has n+1 faces, one opposite each vertex
+    constexpr int fps = vps; // an n-simplex has n+1 faces, one opposite each vertex
+    const size_t slots = static_cast<size_t>(count) * fps;
     out.failure = ClassifyFailure::None;
     out.phase1.resize(count);
     out.phase2.resize(count);
     out.valid.clear();
 
-    // Step 1: the loop faces; sorted for binary search only when there are many.
-    loop_sorted_.assign(loop_faces.begin(), loop_faces.end());
-    if (loop_sorted_.size() > kLinearLookup) std::sort(loop_sorted_.begin(), loop_sorted_.end());
-    loop_count_.assign(loop_sorted_.size(), 0);
-    loop_covered_.assign(loop_sorted_.size(), 0);
+    // A table at least twice the number of keys, emptied by bumping the stamp.
+    int bits = 4;
+    while ((size_t(1) << bits) < 2 * (loop_faces.size() + slots))
+        ++bits;
+    if (table_keys_.size() < (size_t(1) << bits)) {
+        table_keys_.resize(size_t(1) << bits);
+        table_ids_.resize(size_t(1) << bits);
+        table_stamp_.assign(size_t(1) << bits, 0);
+        stamp_ = 0;
+    }
+    if (++stamp_ == 0) { // wrapped: no stale stamp may match
+        std::fill(table_stamp_.begin(), table_stamp_.end(), 0);
+        stamp_ = 1;
+    }
+    mask_ = (1u << bits) - 1;
+    shift_ = 64 - bits;
+    next_id_ = 0;
+
+    // Step 1: the loop faces take ids 0 .. loops-1.
+    const int loops = static_cast<int>(loop_faces.size());
+    bool repeated_loop_face = false;
+    for (uint64_t key : loop_faces)
+        if (face_id(key) != next_id_ - 1) repeated_loop_face = true;
+    loop_count_.assign(loops, 0);
+    loop_covered_.assign(loops, 0);
 
     // Steps 2-3: a key for every face of every new simplex; count loop-face sharing.
-    keys_.resize(static_cast<size_t>(count) * fps);
-    loop_index_.resize(keys_.size());
+    face_of_.resize(slots);
     int face[4];
     for (int s = 0; s < count; ++s) {
         const int* v = &simplices[static_cast<size_t>(s) * vps];
         for (int f = 0; f < fps; ++f) {
-            int k = 0;
-            for (int i = 0; i < vps; ++i)
-                if (i != f) face[k++] = v[i];
-            uint64_t key = face_key(face, vps - 1);
-            size_t slot = static_cast<size_t>(s) * fps + f;
-            keys_[slot] = key;
-            int li = loop_lookup(key);
-            loop_index_[slot] = li;
-            if (li >= 0) ++loop_count_[li];
+            for (int i = 0; i < vps - 1; ++i)
+                face[i] = v[i < f ? i : i + 1];
+            int id = face_id(face_key(face, vps - 1));
+            face_of_[static_cast<size_t>(s) * fps + f] = id;
+            if (id < loops) ++loop_count_[id];
         }
     }
 
     // Step 4: the failure case, a loop face missing from the local tessellation.
-    for (int c : loop_count_) {
-        if (c == 0) {
-            out.failure = ClassifyFailure::LoopFaceMissing;
-            std::fill(out.phase1.begin(), out.phase1.end(), Stack::Interior); // not classified
-            out.phase2 = out.phase1;
-            return;
-        }
+    bool missing = repeated_loop_face;
+    for (int c : loop_count_)
+        if (c == 0) missing = true;
+    if (missing) {
+        out.failure = ClassifyFailure::LoopFaceMissing;
+        std::fill(out.phase1.begin(), out.phase1.end(), Stack::Interior); // not classified
+        out.phase2 = out.phase1;
+        return;
     }
 
     // Steps 5-7, Phase 1. A simplex that owns a loop face no other new simplex shares must
     // lie inside the loop (the other side of that face is outside the convex tessellation).
-    interior_.clear();
+    open_.assign(next_id_, 0);
+    open_count_ = 0;
     interior_stack_.clear();
     exterior_stack_.clear();
     auto accept = [&](int s) {
         out.valid.push_back(s);
         for (int f = 0; f < fps; ++f) {
-            size_t slot = static_cast<size_t>(s) * fps + f;
-            if (loop_index_[slot] >= 0)
-                ++loop_covered_[loop_index_[slot]];
-            else
-                toggle_interior(keys_[slot]);
+            int id = face_of_[static_cast<size_t>(s) * fps + f];
+            if (id < loops) {
+                ++loop_covered_[id];
+            } else {
+                open_[id] ^= 1;
+                open_count_ += open_[id] ? 1 : -1;
+            }
         }
     };
     for (int s = 0; s < count; ++s) {
         bool exclusive = false, touches_loop = false;
         for (int f = 0; f < fps; ++f) {
-            int li = loop_index_[static_cast<size_t>(s) * fps + f];
-            if (li < 0) continue;
+            int id = face_of_[static_cast<size_t>(s) * fps + f];
+            if (id >= loops) continue;
             touches_loop = true;
-            if (loop_count_[li] == 1) exclusive = true;
+            if (loop_count_[id] == 1) exclusive = true;
         }
         if (!exclusive && !seeds.empty())
             exclusive = std::find(seeds.begin(), seeds.end(), s) != seeds.end();
@@ -175,8 +165,8 @@ void Classifier::classify(int vps, std::span<const int> simplices,
         for (int s : stack) {
             bool joins = false;
             for (int f = 0; f < fps && !joins; ++f) {
-                size_t slot = static_cast<size_t>(s) * fps + f;
-                if (loop_index_[slot] < 0 && in_interior(keys_[slot])) joins = true;
+                int id = face_of_[static_cast<size_t>(s) * fps + f];
+                joins = id >= loops && open_[id];
             }
             if (joins) {
                 out.phase2[s] = Stack::Valid;
@@ -206,7 +196,7 @@ void Classifier::classify(int vps, std::span<const int> simplices,
             return;
         }
     }
-    if (!interior_.empty()) out.failure = ClassifyFailure::InteriorFacesOpen;
+    if (open_count_ != 0) out.failure = ClassifyFailure::InteriorFacesOpen;
 }
 
 } // namespace decimo

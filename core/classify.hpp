@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace decimo {
@@ -29,7 +30,30 @@ const char* to_string(ClassifyFailure f);
 
 // A face key: the face's loop-local vertex indices, sorted, concatenated 21 bits each
 // (the bit-concatenation hashing of chapter 3; loops up to 2^21 vertices).
-uint64_t face_key(const int* verts, int count);
+inline uint64_t face_key(const int* v, int count) {
+    // Written out per size and inline because this runs for every face of every local
+    // simplex; with a constant count the other branches fold away.
+    auto u = [](int x) { return static_cast<uint64_t>(x); };
+    if (count == 2) return v[0] < v[1] ? (u(v[0]) << 21) | u(v[1]) : (u(v[1]) << 21) | u(v[0]);
+    if (count == 3) {
+        int a = v[0], b = v[1], c = v[2];
+        if (a > b) std::swap(a, b);
+        if (b > c) std::swap(b, c);
+        if (a > b) std::swap(a, b);
+        return (u(a) << 42) | (u(b) << 21) | u(c);
+    }
+    int s[4] = {0, 0, 0, 0};
+    for (int i = 0; i < count && i < 4; ++i) {
+        int x = v[i], j = i;
+        for (; j > 0 && s[j - 1] > x; --j)
+            s[j] = s[j - 1];
+        s[j] = x;
+    }
+    uint64_t key = 0;
+    for (int i = 0; i < count; ++i)
+        key = (key << 21) | u(s[i]);
+    return key;
+}
 
 struct Classification {
     ClassifyFailure failure = ClassifyFailure::None;
@@ -51,15 +75,25 @@ class Classifier {
                   std::span<const int> seeds = {});
 
   private:
-    bool toggle_interior(uint64_t key); // returns true if the key was present (and removed)
-    bool in_interior(uint64_t key) const;
-    int loop_lookup(uint64_t key) const; // index into loop_sorted_, or -1
+    // Dense ids for face keys through a small open-addressing table; the thesis's integer
+    // keys make each lookup one multiply and, almost always, one probe.
+    int face_id(uint64_t key);
+    template <int vertices_per_simplex>
+    void classify_simplices(std::span<const int> simplices, std::span<const uint64_t> loop_faces,
+                            Classification& out, std::span<const int> seeds);
 
-    std::vector<uint64_t> loop_sorted_;
-    std::vector<int> loop_count_, loop_covered_;
-    std::vector<uint64_t> keys_;  // per simplex face keys
-    std::vector<int> loop_index_; // per simplex face: index into loop_sorted_ or -1
-    std::vector<uint64_t> interior_;
+    std::vector<uint64_t> table_keys_;
+    std::vector<int> table_ids_;
+    std::vector<uint32_t> table_stamp_; // a slot is empty unless its stamp is the current one
+    uint32_t stamp_ = 0;
+    uint32_t mask_ = 0;
+    int shift_ = 0;
+    int next_id_ = 0;
+
+    std::vector<int> face_of_;                   // per simplex face: its dense id
+    std::vector<int> loop_count_, loop_covered_; // per loop face (ids 0 .. loop faces - 1)
+    std::vector<uint8_t> open_; // per face id: an interior face with one valid simplex on it
+    int open_count_ = 0;
     std::vector<int> interior_stack_, exterior_stack_, keep_;
 };
 

@@ -37,9 +37,7 @@ int Delaunay2D::new_triangle(int a, int b, int c) {
         tris_.push_back({});
         mark_.push_back(0);
     }
-    tris_[t].v = {a, b, c};
-    tris_[t].nb = {-1, -1, -1};
-    tris_[t].alive = true;
+    tris_[t] = {{a, b, c}, {-1, -1, -1}, true};
     mark_[t] = 0;
     return t;
 }
@@ -60,8 +58,10 @@ bool Delaunay2D::conflicts(int t, int p) const {
 }
 
 int Delaunay2D::locate_scan(int p) const {
-    // Newest first: loop vertices arrive in angular order, so the next one's cavity
-    // usually touches the triangles the previous insertion made.
+    // Loop vertices arrive in angular order, so the next one's cavity usually touches the
+    // fan the previous insertion made; try that first.
+    for (const Edge& e : fan_)
+        if (conflicts(e.fresh, p)) return e.fresh;
     for (int t = static_cast<int>(tris_.size()) - 1; t >= 0; --t)
         if (tris_[t].alive && conflicts(t, p)) return t;
     return -1;
@@ -100,59 +100,64 @@ bool Delaunay2D::insert(int p, Locate locate) {
         int v = tris_[seed].v[k];
         if (v != kInfinite && same_point(pts_[v], pts_[p])) return false;
     }
-    // Grow the cavity: every triangle in conflict with p, connected to the seed.
+    // Grow the cavity breadth first: every triangle in conflict with p, connected to the
+    // seed. cavity_ is both the queue and the result.
     ++stamp_;
     cavity_.clear();
-    stack_.clear();
-    stack_.push_back(seed);
+    cavity_.push_back(seed);
     mark_[seed] = stamp_;
-    while (!stack_.empty()) {
-        int t = stack_.back();
-        stack_.pop_back();
-        cavity_.push_back(t);
-        for (int i = 0; i < 3; ++i) {
-            int n = tris_[t].nb[i];
+    for (size_t i = 0; i < cavity_.size(); ++i) {
+        const Triangle& tr = tris_[cavity_[i]];
+        for (int k = 0; k < 3; ++k) {
+            int n = tr.nb[k];
             if (mark_[n] == stamp_) continue;
             if (conflicts(n, p)) {
                 mark_[n] = stamp_;
-                stack_.push_back(n);
+                cavity_.push_back(n);
             }
         }
     }
-    // Fan from p to every boundary edge of the cavity.
-    touched_.clear();
+    // The cavity's boundary edges, read before any cavity slot is overwritten.
+    fan_.clear();
     for (int t : cavity_) {
+        const Triangle& tr = tris_[t];
         for (int i = 0; i < 3; ++i) {
-            int n = tris_[t].nb[i];
+            int n = tr.nb[i];
             if (mark_[n] == stamp_) continue;
-            int a = tris_[t].v[next3(i)], b = tris_[t].v[prev3(i)];
-            if (a != kInfinite && b != kInfinite && same_point(pts_[a], pts_[p])) return false;
-            int nt = new_triangle(a, b, p);
-            Triangle& nn = tris_[n];
-            for (int j = 0; j < 3; ++j)
-                if (nn.nb[j] == t) nn.nb[j] = nt;
-            tris_[nt].nb[2] = n;
-            start_at_[a + 1] = nt;
-            end_at_[b + 1] = nt;
-            touched_.push_back(a + 1);
+            int a = tr.v[next3(i)], b = tr.v[prev3(i)];
+            if (a != kInfinite && same_point(pts_[a], pts_[p])) return false;
+            const Triangle& nn = tris_[n];
+            int back = nn.nb[0] == t ? 0 : nn.nb[1] == t ? 1 : 2;
+            fan_.push_back({a, b, n, back, -1});
         }
     }
-    for (int slot : touched_) {
-        int nt = start_at_[slot];
-        int a = tris_[nt].v[0], b = tris_[nt].v[1];
-        tris_[nt].nb[0] = start_at_[b + 1]; // across b-p
-        tris_[nt].nb[1] = end_at_[a + 1];   // across p-a
-        last_ = nt;
-    }
-    for (int t : cavity_) {
-        tris_[t].alive = false;
-        free_.push_back(t);
-    }
-    if (tris_[last_].v[0] == kInfinite || tris_[last_].v[1] == kInfinite) {
-        for (int slot : touched_) {
-            const Triangle& tr = tris_[start_at_[slot]];
-            if (tr.v[0] != kInfinite && tr.v[1] != kInfinite) last_ = start_at_[slot];
+    // A disk of c triangles has c + 2 boundary edges: the fan reuses the cavity's slots
+    // and takes two more.
+    for (size_t k = 0; k < fan_.size(); ++k) {
+        Edge& e = fan_[k];
+        int nt;
+        if (k < cavity_.size()) {
+            nt = cavity_[k];
+            tris_[nt] = {{e.a, e.b, p}, {-1, -1, e.outside}, true};
+        } else {
+            nt = new_triangle(e.a, e.b, p);
+            tris_[nt].nb[2] = e.outside;
         }
+        tris_[e.outside].nb[e.back] = nt;
+        e.fresh = nt;
+        start_at_[e.a + 1] = nt;
+    }
+    for (size_t k = fan_.size(); k < cavity_.size(); ++k) {
+        tris_[cavity_[k]].alive = false;
+        free_.push_back(cavity_[k]);
+    }
+    // Around p: the fan triangle (a, b, p) meets (b, c, p) across b-p.
+    last_ = -1;
+    for (const Edge& e : fan_) {
+        int next = start_at_[e.b + 1];
+        tris_[e.fresh].nb[0] = next;
+        tris_[next].nb[1] = e.fresh;
+        if (e.a != kInfinite && e.b != kInfinite) last_ = e.fresh;
     }
     return true;
 }
@@ -172,10 +177,10 @@ bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const in
     tris_.clear();
     free_.clear();
     mark_.clear();
+    fan_.clear();
     stamp_ = 0;
     const int n = static_cast<int>(order.size());
-    start_at_.assign(points.size() + 1, -1);
-    end_at_.assign(points.size() + 1, -1);
+    start_at_.resize(points.size() + 1);
     if (n < 3) return false;
     if (locate == Locate::Scan) {
         // Small inputs: rule out coincident points up front (the walk checks as it goes).

@@ -57,11 +57,16 @@ class Delaunay2D {
     std::span<const int64_t> ids_;
     std::vector<Triangle> tris_;
     std::vector<int> free_;
-    std::vector<int> cavity_, stack_;
+    std::vector<int> cavity_;
     std::vector<uint32_t> mark_; // per triangle: stamp of the insertion that put it in the cavity
     uint32_t stamp_ = 0;
-    std::vector<int> start_at_, end_at_; // per vertex+1: new triangle whose edge starts/ends there
-    std::vector<int> touched_;
+    struct Edge {          // a cavity boundary edge a -> b and the fan triangle (a, b, p) on it
+        int a, b;          // counter-clockwise around the cavity
+        int outside, back; // the triangle beyond the edge and its slot pointing back
+        int fresh;
+    };
+    std::vector<Edge> fan_;     // of the latest insertion
+    std::vector<int> start_at_; // per vertex+1: the fan triangle whose edge starts there
     int last_ = 0;
     uint32_t rng_ = 12345;
 };

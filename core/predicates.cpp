@@ -9,9 +9,8 @@ namespace decimo {
 
 namespace {
 
-constexpr double kEpsilon = 1.1102230246251565e-16; // 2^-53
-constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kIncircleBound = (10.0 + 96.0 * kEpsilon) * kEpsilon;
+using detail::kEpsilon;
+using detail::sign_of;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
 constexpr double kInsphereBound = (16.0 + 224.0 * kEpsilon) * kEpsilon;
 
@@ -20,9 +19,6 @@ thread_local PredicateCounters counters;
 
 int sign_of(const mpq_class& v) {
     return sgn(v);
-}
-int sign_of(double v) {
-    return (v > 0) - (v < 0);
 }
 
 int orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
@@ -96,33 +92,19 @@ PredicateCounters& predicate_counters() {
     return counters;
 }
 
-int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
-    double detleft = (a.x - c.x) * (b.y - c.y);
-    double detright = (a.y - c.y) * (b.x - c.x);
-    double det = detleft - detright;
-    double bound = kOrient2dBound * (std::fabs(detleft) + std::fabs(detright));
-    if (det > bound || -det > bound) return sign_of(det);
-    if (detleft == 0 && detright == 0) return 0; // exact: both products are exactly zero
+namespace detail {
+
+int orient2d_uncertain(const Vec2& a, const Vec2& b, const Vec2& c) {
+    // Both products exactly zero means the determinant is exactly zero.
+    if ((a.x - c.x) * (b.y - c.y) == 0 && (a.y - c.y) * (b.x - c.x) == 0) return 0;
     return orient2d_exact(a, b, c);
 }
 
-int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-    double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
-    double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
-    double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-    double alift = adx * adx + ady * ady;
-    double cdxady = cdx * ady, adxcdy = adx * cdy;
-    double blift = bdx * bdx + bdy * bdy;
-    double adxbdy = adx * bdy, bdxady = bdx * ady;
-    double clift = cdx * cdx + cdy * cdy;
-    double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-    double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                       (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                       (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-    double bound = kIncircleBound * permanent;
-    if (det > bound || -det > bound) return sign_of(det);
+int incircle_uncertain(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
     return incircle_exact(a, b, c, d);
 }
+
+} // namespace detail
 
 int orient3d(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
     double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
@@ -194,10 +176,10 @@ template <size_t N> std::array<int, N> by_decreasing_id(const std::array<int64_t
 
 } // namespace
 
-int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
+namespace detail {
+
+int incircle_tie(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
                  int64_t ic, int64_t id) {
-    int s = incircle(a, b, c, d);
-    if (s != 0) return s;
     // Lift point i by eps_i, eps growing with the id, so the largest id dominates. The
     // derivative of the 4x4 lifted determinant with respect to each lift is +-orient2d of
     // the three other points (signs from the cofactor expansion along the lift column).
@@ -221,6 +203,8 @@ int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int
     }
     return 0;
 }
+
+} // namespace detail
 
 int insphere_sos(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e,
                  int64_t ia, int64_t ib, int64_t ic, int64_t id, int64_t ie) {

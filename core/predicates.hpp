@@ -11,6 +11,7 @@
 // global Delaunay triangulation and every local re-tessellation agree on how ties break.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace decimo {
@@ -20,14 +21,14 @@ struct Vec2 {
 };
 
 // > 0 if a, b, c turn counter-clockwise, < 0 clockwise, 0 collinear. Returns -1, 0 or +1.
-int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
+inline int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
 
 // > 0 if d lies strictly inside the circle through a, b, c (given counter-clockwise).
-int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
 // incircle with the symbolic perturbation; never returns 0 when orient2d(a, b, c) != 0.
-int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
-                 int64_t ic, int64_t id);
+inline int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia,
+                        int64_t ib, int64_t ic, int64_t id);
 
 struct Vec3d {
     double x = 0, y = 0, z = 0;
@@ -56,5 +57,53 @@ struct PredicateCounters {
     uint64_t exact_orient2d = 0, exact_incircle = 0, exact_orient3d = 0, exact_insphere = 0;
 };
 PredicateCounters& predicate_counters();
+
+// The planar predicates run tens of times per removal, so their floating-point filters are
+// inline here; only the rare uncertain cases call out to the exact code.
+namespace detail {
+constexpr double kEpsilon = 1.1102230246251565e-16; // 2^-53
+constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
+constexpr double kIncircleBound = (10.0 + 96.0 * kEpsilon) * kEpsilon;
+int orient2d_uncertain(const Vec2& a, const Vec2& b, const Vec2& c);
+int incircle_uncertain(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+int incircle_tie(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia, int64_t ib,
+                 int64_t ic, int64_t id);
+inline int sign_of(double v) {
+    return (v > 0) - (v < 0);
+}
+} // namespace detail
+
+inline int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+    double detleft = (a.x - c.x) * (b.y - c.y);
+    double detright = (a.y - c.y) * (b.x - c.x);
+    double det = detleft - detright;
+    double bound = detail::kOrient2dBound * (std::fabs(detleft) + std::fabs(detright));
+    if (det > bound || -det > bound) return detail::sign_of(det);
+    return detail::orient2d_uncertain(a, b, c);
+}
+
+inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+    double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+    double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+    double alift = adx * adx + ady * ady;
+    double cdxady = cdx * ady, adxcdy = adx * cdy;
+    double blift = bdx * bdx + bdy * bdy;
+    double adxbdy = adx * bdy, bdxady = bdx * ady;
+    double clift = cdx * cdx + cdy * cdy;
+    double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                       (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                       (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+    double bound = detail::kIncircleBound * permanent;
+    if (det > bound || -det > bound) return detail::sign_of(det);
+    return detail::incircle_uncertain(a, b, c, d);
+}
+
+inline int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia,
+                        int64_t ib, int64_t ic, int64_t id) {
+    int s = incircle(a, b, c, d);
+    return s != 0 ? s : detail::incircle_tie(a, b, c, d, ia, ib, ic, id);
+}
 
 } // namespace decimo

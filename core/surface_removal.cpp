@@ -143,9 +143,12 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
         for (int e = 0; e < 3; ++e) {
             int i = t[e], j = t[(e + 1) % 3];
             bool loop_edge = (j == (i + 1) % d) || (i == (j + 1) % d);
-            if (star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1)))
-                loop_edge = false; // the closing chord is new
-            if (!loop_edge && halfedge_between(m.mesh, star_.loop[i], star_.loop[j]).is_valid())
+            bool chord = star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1));
+            if (chord) loop_edge = false; // the closing chord is new
+            // A diagonal is shared by two new triangles, once in each direction; the chord
+            // has one.
+            if (!loop_edge && (i < j || chord) &&
+                halfedge_between(m.mesh, star_.loop[i], star_.loop[j]).is_valid())
                 return Reason::EdgeExists;
             if (loop_edge && d == 3) {
                 // The face across this loop edge must not be the new triangle reversed
