@@ -24,15 +24,19 @@ const char* to_string(ClassifyFailure f) {
 }
 
 int Classifier::face_id(uint64_t key) {
+    // Half the lookups find the key and half do not, so the common cases are written
+    // without branches: an empty slot or the key's own slot is (re)written either way.
     uint32_t i = static_cast<uint32_t>((key * 0x9E3779B97F4A7C15ull) >> shift_) & mask_;
-    for (;; i = (i + 1) & mask_) {
-        if (table_stamp_[i] != stamp_) {
-            table_stamp_[i] = stamp_;
-            table_keys_[i] = key;
-            table_ids_[i] = next_id_;
-            return next_id_++;
+    for (;;) {
+        Slot& s = table_[i];
+        const bool empty = s.stamp != stamp_;
+        if (empty || s.key == key) {
+            const int id = empty ? next_id_ : s.id;
+            next_id_ += empty;
+            s = {key, stamp_, id};
+            return id;
         }
-        if (table_keys_[i] == key) return table_ids_[i];
+        i = (i + 1) & mask_;
     }
 }
 
@@ -64,14 +68,12 @@ void Classifier::classify_simplices(std::span<const int> simplices,
     int bits = 4;
     while ((size_t(1) << bits) < 2 * (loop_faces.size() + slots))
         ++bits;
-    if (table_keys_.size() < (size_t(1) << bits)) {
-        table_keys_.resize(size_t(1) << bits);
-        table_ids_.resize(size_t(1) << bits);
-        table_stamp_.assign(size_t(1) << bits, 0);
+    if (table_.size() < (size_t(1) << bits)) {
+        table_.assign(size_t(1) << bits, Slot{});
         stamp_ = 0;
     }
     if (++stamp_ == 0) { // wrapped: no stale stamp may match
-        std::fill(table_stamp_.begin(), table_stamp_.end(), 0);
+        std::fill(table_.begin(), table_.end(), Slot{});
         stamp_ = 1;
     }
     mask_ = (1u << bits) - 1;

@@ -82,9 +82,12 @@ class Classifier {
     void classify_simplices(std::span<const int> simplices, std::span<const uint64_t> loop_faces,
                             Classification& out, std::span<const int> seeds);
 
-    std::vector<uint64_t> table_keys_;
-    std::vector<int> table_ids_;
-    std::vector<uint32_t> table_stamp_; // a slot is empty unless its stamp is the current one
+    struct Slot {
+        uint64_t key = 0;
+        uint32_t stamp = 0; // a slot is empty unless its stamp is the current one
+        int id = 0;
+    };
+    std::vector<Slot> table_;
     uint32_t stamp_ = 0;
     uint32_t mask_ = 0;
     int shift_ = 0;

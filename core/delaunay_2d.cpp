@@ -27,55 +27,63 @@ bool strictly_between(const Vec2& a, const Vec2& b, const Vec2& p) {
 
 } // namespace
 
-int Delaunay2D::new_triangle(int a, int b, int c) {
-    int t;
-    if (!free_.empty()) {
-        t = free_.back();
-        free_.pop_back();
-    } else {
-        t = static_cast<int>(tris_.size());
-        tris_.push_back({});
-        mark_.push_back(0);
+void Delaunay2D::reserve(size_t points) {
+    // Each insertion replaces a cavity of c triangles by a fan of c + 2, so a build needs
+    // 2n - 2 slots; the rest is headroom for cavities that are not disks (never expected).
+    const size_t slots = 2 * points + 8;
+    if (tris_.size() < slots) {
+        tris_.resize(slots);
+        free_.resize(slots);
+        cavity_.resize(slots);
+        fan_.resize(slots + 2);
     }
-    tris_[t] = {{a, b, c}, {-1, -1, -1}, true};
-    mark_[t] = 0;
-    return t;
+    if (start_at_.size() < points + 1) start_at_.resize(points + 1);
 }
 
-bool Delaunay2D::conflicts(int t, int p) const {
-    const Triangle& tr = tris_[t];
-    const Vec2& q = pts_[p];
-    for (int k = 0; k < 3; ++k) {
-        if (tr.v[k] != kInfinite) continue;
-        // Ghost (inf, a, b): the outside of hull edge a->b is on its left.
-        int a = tr.v[next3(k)], b = tr.v[prev3(k)];
-        int o = orient2d(pts_[a], pts_[b], q);
-        if (o > 0) return true;
-        return o == 0 && strictly_between(pts_[a], pts_[b], q);
+int Delaunay2D::new_triangle() {
+    if (free_count_ > 0) return free_[--free_count_];
+    if (used_ == tris_.size()) {
+        tris_.resize(2 * used_);
+        free_.resize(2 * used_);
+        cavity_.resize(2 * used_);
+        fan_.resize(2 * used_ + 2);
     }
-    int a = tr.v[0], b = tr.v[1], c = tr.v[2];
+    tris_[used_].mark = 0;
+    return static_cast<int>(used_++);
+}
+
+bool Delaunay2D::conflicts(const Triangle& tr, int p) const {
+    const Vec2& q = pts_[p];
+    const int a = tr.v[0], b = tr.v[1], c = tr.v[2];
+    if ((a | b | c) < 0) {
+        // Ghost (inf, x, y) in some rotation: the outside of hull edge x -> y is its left.
+        int x = a < 0 ? b : b < 0 ? c : a;
+        int y = a < 0 ? c : b < 0 ? a : b;
+        int o = orient2d(pts_[x], pts_[y], q);
+        if (o > 0) return true;
+        return o == 0 && strictly_between(pts_[x], pts_[y], q);
+    }
     return incircle_sos(pts_[a], pts_[b], pts_[c], q, ids_[a], ids_[b], ids_[c], ids_[p]) > 0;
 }
 
 int Delaunay2D::locate_scan(int p) const {
     // Loop vertices arrive in angular order, so the next one's cavity usually touches the
     // fan the previous insertion made; try that first.
-    for (const Edge& e : fan_)
-        if (conflicts(e.fresh, p)) return e.fresh;
-    for (int t = static_cast<int>(tris_.size()) - 1; t >= 0; --t)
-        if (tris_[t].alive && conflicts(t, p)) return t;
+    for (size_t k = 0; k < fan_count_; ++k)
+        if (conflicts(tris_[fan_[k].fresh], p)) return fan_[k].fresh;
+    for (int t = static_cast<int>(used_) - 1; t >= 0; --t)
+        if (tris_[t].alive && conflicts(tris_[t], p)) return t;
     return -1;
 }
 
 int Delaunay2D::locate_walk(int p) {
     int t = last_;
-    if (t < 0 || t >= static_cast<int>(tris_.size()) || !tris_[t].alive) t = locate_scan(p);
+    if (t < 0 || t >= static_cast<int>(used_) || !tris_[t].alive) t = locate_scan(p);
     const Vec2& q = pts_[p];
     // Visibility walk with a random first edge, which rules out cycling.
-    for (size_t guard = 0; guard < 4 * tris_.size() + 16; ++guard) {
+    for (size_t guard = 0; guard < 4 * used_ + 16; ++guard) {
         const Triangle& tr = tris_[t];
-        if (tr.v[0] == kInfinite || tr.v[1] == kInfinite || tr.v[2] == kInfinite)
-            return conflicts(t, p) ? t : locate_scan(p);
+        if ((tr.v[0] | tr.v[1] | tr.v[2]) < 0) return conflicts(tr, p) ? t : locate_scan(p);
         rng_ = rng_ * 1664525u + 1013904223u;
         int start = static_cast<int>((rng_ >> 16) % 3);
         int moved = -1;
@@ -96,69 +104,82 @@ int Delaunay2D::locate_walk(int p) {
 bool Delaunay2D::insert(int p, Locate locate) {
     int seed = locate == Locate::Walk ? locate_walk(p) : locate_scan(p);
     if (seed < 0) return false;
-    for (int k = 0; k < 3; ++k) {
-        int v = tris_[seed].v[k];
-        if (v != kInfinite && same_point(pts_[v], pts_[p])) return false;
+    Triangle* T = tris_.data();
+    if (locate == Locate::Walk) { // Scan builds ruled out coincident points up front
+        for (int k = 0; k < 3; ++k) {
+            int v = T[seed].v[k];
+            if (v != kInfinite && same_point(pts_[v], pts_[p])) return false;
+        }
+    }
+    if (++stamp_ == 0) { // wrapped: no stale mark may match
+        for (size_t t = 0; t < tris_.size(); ++t)
+            tris_[t].mark = 0;
+        stamp_ = 1;
     }
     // Grow the cavity breadth first: every triangle in conflict with p, connected to the
-    // seed. cavity_ is both the queue and the result.
-    ++stamp_;
-    cavity_.clear();
-    cavity_.push_back(seed);
-    mark_[seed] = stamp_;
-    for (size_t i = 0; i < cavity_.size(); ++i) {
-        const Triangle& tr = tris_[cavity_[i]];
+    // seed. cavity_ is both the queue and the result; it cannot outgrow the live slots.
+    int* cav = cavity_.data();
+    size_t nc = 0;
+    cav[nc++] = seed;
+    T[seed].mark = stamp_;
+    for (size_t i = 0; i < nc; ++i) {
+        const Triangle& tr = T[cav[i]];
         for (int k = 0; k < 3; ++k) {
             int n = tr.nb[k];
-            if (mark_[n] == stamp_) continue;
-            if (conflicts(n, p)) {
-                mark_[n] = stamp_;
-                cavity_.push_back(n);
+            if (T[n].mark == stamp_) continue;
+            if (conflicts(T[n], p)) {
+                T[n].mark = stamp_;
+                cav[nc++] = n;
             }
         }
     }
     // The cavity's boundary edges, read before any cavity slot is overwritten.
-    fan_.clear();
-    for (int t : cavity_) {
-        const Triangle& tr = tris_[t];
-        for (int i = 0; i < 3; ++i) {
-            int n = tr.nb[i];
-            if (mark_[n] == stamp_) continue;
-            int a = tr.v[next3(i)], b = tr.v[prev3(i)];
-            if (a != kInfinite && same_point(pts_[a], pts_[p])) return false;
-            const Triangle& nn = tris_[n];
+    Edge* fan = fan_.data();
+    size_t nf = 0;
+    for (size_t i = 0; i < nc; ++i) {
+        const int t = cav[i];
+        const Triangle& tr = T[t];
+        for (int k = 0; k < 3; ++k) {
+            int n = tr.nb[k];
+            if (T[n].mark == stamp_) continue;
+            int a = tr.v[next3(k)], b = tr.v[prev3(k)];
+            if (locate == Locate::Walk && a != kInfinite && same_point(pts_[a], pts_[p]))
+                return false;
+            const Triangle& nn = T[n];
             int back = nn.nb[0] == t ? 0 : nn.nb[1] == t ? 1 : 2;
-            fan_.push_back({a, b, n, back, -1});
+            fan[nf++] = {a, b, n, back, -1};
         }
     }
     // A disk of c triangles has c + 2 boundary edges: the fan reuses the cavity's slots
-    // and takes two more.
-    for (size_t k = 0; k < fan_.size(); ++k) {
-        Edge& e = fan_[k];
-        int nt;
-        if (k < cavity_.size()) {
-            nt = cavity_[k];
-            tris_[nt] = {{e.a, e.b, p}, {-1, -1, e.outside}, true};
-        } else {
-            nt = new_triangle(e.a, e.b, p);
-            tris_[nt].nb[2] = e.outside;
-        }
-        tris_[e.outside].nb[e.back] = nt;
-        e.fresh = nt;
-        start_at_[e.a + 1] = nt;
+    // and takes two more (new_triangle may grow the pool, so T is refreshed after).
+    for (size_t k = nc; k < nf; ++k)
+        fan[k].fresh = new_triangle();
+    for (size_t k = nf; k < nc; ++k) {
+        tris_[cav[k]].alive = false;
+        free_[free_count_++] = cav[k];
     }
-    for (size_t k = fan_.size(); k < cavity_.size(); ++k) {
-        tris_[cavity_[k]].alive = false;
-        free_.push_back(cavity_[k]);
+    T = tris_.data();
+    fan = fan_.data();
+    for (size_t k = 0; k < nf; ++k) {
+        Edge& e = fan[k];
+        if (k < nc) e.fresh = cavity_[k];
+        Triangle& nt = T[e.fresh];
+        nt.v = {e.a, e.b, p};
+        nt.nb[2] = e.outside;
+        nt.alive = true;
+        T[e.outside].nb[e.back] = e.fresh;
+        start_at_[e.a + 1] = e.fresh;
     }
     // Around p: the fan triangle (a, b, p) meets (b, c, p) across b-p.
     last_ = -1;
-    for (const Edge& e : fan_) {
+    for (size_t k = 0; k < nf; ++k) {
+        const Edge& e = fan[k];
         int next = start_at_[e.b + 1];
-        tris_[e.fresh].nb[0] = next;
-        tris_[next].nb[1] = e.fresh;
+        T[e.fresh].nb[0] = next;
+        T[next].nb[1] = e.fresh;
         if (e.a != kInfinite && e.b != kInfinite) last_ = e.fresh;
     }
+    fan_count_ = nf;
     return true;
 }
 
@@ -172,15 +193,13 @@ bool Delaunay2D::build(std::span<const Vec2> points, std::span<const int64_t> id
 
 bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const int64_t> ids,
                                 std::span<const int> order, Locate locate) {
-    pts_ = points;
-    ids_ = ids;
-    tris_.clear();
-    free_.clear();
-    mark_.clear();
-    fan_.clear();
-    stamp_ = 0;
+    pts_ = points.data();
+    ids_ = ids.data();
+    used_ = 0;
+    free_count_ = 0;
+    fan_count_ = 0;
     const int n = static_cast<int>(order.size());
-    start_at_.resize(points.size() + 1);
+    reserve(points.size());
     if (n < 3) return false;
     if (locate == Locate::Scan) {
         // Small inputs: rule out coincident points up front (the walk checks as it goes).
@@ -202,10 +221,13 @@ bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const in
     if (k2 < 0) return false;
     int a = i0, b = order[k1], c = order[k2];
     if (o < 0) std::swap(b, c);
-    int t0 = new_triangle(a, b, c);
-    int g0 = new_triangle(c, b, kInfinite); // across b-c
-    int g1 = new_triangle(a, c, kInfinite); // across c-a
-    int g2 = new_triangle(b, a, kInfinite); // across a-b
+    int t0 = new_triangle(), g0 = new_triangle(), g1 = new_triangle(), g2 = new_triangle();
+    tris_[t0].v = {a, b, c};
+    tris_[g0].v = {c, b, kInfinite}; // across b-c
+    tris_[g1].v = {a, c, kInfinite}; // across c-a
+    tris_[g2].v = {b, a, kInfinite}; // across a-b
+    for (int t : {t0, g0, g1, g2})
+        tris_[t].alive = true;
     tris_[t0].nb = {g0, g1, g2};
     // Ghost (x, y, inf): nb[2] is the finite side; nb[0] across y-inf, nb[1] across inf-x.
     tris_[g0].nb = {g2, g1, t0};
@@ -216,7 +238,7 @@ bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const in
     for (int k = 1; k < n; ++k) {
         if (k == k1 || k == k2) continue;
         if (!insert(order[k], locate)) {
-            tris_.clear();
+            used_ = 0;
             return false;
         }
     }
@@ -225,7 +247,7 @@ bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const in
 
 void Delaunay2D::finite_triangles(std::vector<std::array<int, 3>>& out) const {
     out.clear();
-    for (const Triangle& t : tris_)
+    for (const Triangle& t : raw_triangles())
         if (t.alive && t.v[0] != kInfinite && t.v[1] != kInfinite && t.v[2] != kInfinite)
             out.push_back(t.v);
 }

@@ -27,6 +27,7 @@ class Delaunay2D {
     struct Triangle {
         std::array<int, 3> v;  // counter-clockwise; kInfinite for the ghost vertex
         std::array<int, 3> nb; // neighbour across the edge opposite v[i]
+        uint32_t mark;         // stamp of the insertion whose cavity holds it
         bool alive;
     };
 
@@ -44,28 +45,34 @@ class Delaunay2D {
     // Finite triangles, counter-clockwise, as indices into the input points.
     void finite_triangles(std::vector<std::array<int, 3>>& out) const;
 
-    const std::vector<Triangle>& raw_triangles() const { return tris_; }
+    // Every slot in use, dead ones included (alive == false).
+    std::span<const Triangle> raw_triangles() const { return {tris_.data(), used_}; }
 
   private:
     bool insert(int p, Locate locate);
-    bool conflicts(int t, int p) const;
+    bool conflicts(const Triangle& t, int p) const;
     int locate_scan(int p) const;
     int locate_walk(int p);
-    int new_triangle(int a, int b, int c);
+    int new_triangle();
+    void reserve(size_t points);
 
-    std::span<const Vec2> pts_;
-    std::span<const int64_t> ids_;
+    const Vec2* pts_ = nullptr;
+    const int64_t* ids_ = nullptr;
+    // A pool: slots 0 .. used_-1 are this build's; the vectors keep their size between
+    // builds so that a warm object never allocates.
     std::vector<Triangle> tris_;
+    size_t used_ = 0;
     std::vector<int> free_;
-    std::vector<int> cavity_;
-    std::vector<uint32_t> mark_; // per triangle: stamp of the insertion that put it in the cavity
+    size_t free_count_ = 0;
     uint32_t stamp_ = 0;
+    std::vector<int> cavity_;
     struct Edge {          // a cavity boundary edge a -> b and the fan triangle (a, b, p) on it
         int a, b;          // counter-clockwise around the cavity
         int outside, back; // the triangle beyond the edge and its slot pointing back
         int fresh;
     };
-    std::vector<Edge> fan_;     // of the latest insertion
+    std::vector<Edge> fan_; // of the latest insertion
+    size_t fan_count_ = 0;
     std::vector<int> start_at_; // per vertex+1: the fan triangle whose edge starts there
     int last_ = 0;
     uint32_t rng_ = 12345;

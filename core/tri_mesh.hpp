@@ -26,7 +26,8 @@ using Vec3 = OpenMesh::Vec3d;
 // come out right too).
 inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
     int n = 0;
-    for (auto it = m.cvf_begin(v); it != m.cvf_end(v); ++it) ++n;
+    for (auto it = m.cvf_begin(v); it != m.cvf_end(v); ++it)
+        ++n;
     return n;
 }
 
