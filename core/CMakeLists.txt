@@ -10,6 +10,7 @@ add_library(decimo_core STATIC
   surface_removal.cpp
   raw_readers.cpp
   surface_io.cpp
+  planar_embedding.cpp
   regions.cpp
   decimate_stats.cpp
   surface_decimator.cpp

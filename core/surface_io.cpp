@@ -2,6 +2,7 @@
 
 #include "delaunay_2d.hpp"
 #include "input_error.hpp"
+#include "planar_embedding.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -144,6 +145,7 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
     for (auto v : mesh.vertices())
         if (mesh.is_isolated(v)) out.frozen[v.idx()] = 1;
     out.planar_orientation = signed_area < 0 ? -1 : 1;
+    out.planar_embedding = is_planar_embedding(out);
     out.scalar = std::move(scalar);
     out.scalar_name = raw.scalar_name;
     return out;

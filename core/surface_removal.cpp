@@ -127,6 +127,9 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
     planned_.clear();
     if (static_cast<int>(chosen_.size()) != d - 2) return Reason::CountMismatch;
     double new_area = 0;
+    // In a verified planar embedding the new triangles tile the old star, so a diagonal
+    // cannot be an edge outside it; the searches below would only touch memory.
+    const bool search_edges = !(m.planar_embedding && !star_.boundary);
     for (const auto& t : chosen_) {
         const Vec2 &a = star_.loop2d[t[0]], &b = star_.loop2d[t[1]], &c = star_.loop2d[t[2]];
         if (orient2d(a, b, c) <= 0) return Reason::Flipped;
@@ -140,7 +143,7 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
         }
         // A new edge between non-consecutive loop vertices must not exist already,
         // or OpenMesh would have to make it non-manifold.
-        for (int e = 0; e < 3; ++e) {
+        for (int e = 0; e < 3 && search_edges; ++e) {
             int i = t[e], j = t[(e + 1) % 3];
             bool loop_edge = (j == (i + 1) % d) || (i == (j + 1) % d);
             bool chord = star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1));

@@ -40,6 +40,9 @@ struct SurfaceMesh {
     MeshKind kind = MeshKind::Surface;
     // Planar meshes only: +1 if faces are counter-clockwise seen from +z, -1 otherwise.
     int planar_orientation = 1;
+    // Planar meshes only: verified at load to cover the plane at most once (see
+    // planar_embedding.hpp); removals keep it so.
+    bool planar_embedding = false;
     // Vertices that must stay: members of degenerate or non-manifold input elements.
     std::vector<char> frozen;
     // Optional per-vertex scalar field (PLY property or side file), empty if none.

@@ -12,6 +12,7 @@ add_executable(decimo_tests
   test_surface_decimation.cpp
   test_io.cpp
   test_volume.cpp
+  test_planar_embedding.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
 target_link_libraries(decimo_tests PRIVATE decimo_test_meshes GTest::gtest_main)
