@@ -49,7 +49,7 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
         star.v2d = project(star, pv, m.kind, m.planar_orientation);
         double area2 = 0;
         for (int i = 0; i < star.face_count(); ++i) {
-            const Vec2 &a = star.loop2d[i], &b = star.loop2d[(i + 1) % d];
+            const Vec2 &a = star.loop2d[i], &b = star.loop2d[next_in_loop(i, static_cast<int>(d))];
             area2 +=
                 (a.x - star.v2d.x) * (b.y - star.v2d.y) - (a.y - star.v2d.y) * (b.x - star.v2d.x);
         }

@@ -32,6 +32,12 @@ struct Star {
     }
 };
 
+// The loop index after i: (i + 1) % d without the division, which the per-removal loops
+// would otherwise pay several times per triangle.
+inline int next_in_loop(int i, int d) {
+    return i + 1 == d ? 0 : i + 1;
+}
+
 enum class StarStatus { Ok, NonManifold, Degenerate };
 
 // Fills star for v. Planar meshes project exactly (x, +-y) so that Delaunay predicates see

@@ -79,7 +79,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         ids_[i] = star_.loop[i].idx();
     loop_keys_.clear();
     for (int i = 0; i < d; ++i) {
-        int e[2] = {i, (i + 1) % d};
+        int e[2] = {i, next_in_loop(i, d)};
         loop_keys_.push_back(face_key(e, 2)); // for boundary vertices the last is the chord
     }
     bool have_dt = dt_.build(star_.loop2d, ids_, Delaunay2D::Locate::Scan);
@@ -145,7 +145,7 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
         // or OpenMesh would have to make it non-manifold.
         for (int e = 0; e < 3 && search_edges; ++e) {
             int i = t[e], j = t[(e + 1) % 3];
-            bool loop_edge = (j == (i + 1) % d) || (i == (j + 1) % d);
+            bool loop_edge = j == next_in_loop(i, d) || i == next_in_loop(j, d);
             bool chord = star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1));
             if (chord) loop_edge = false; // the closing chord is new
             // A diagonal is shared by two new triangles, once in each direction; the chord
@@ -169,7 +169,7 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
         // The hole's area is conserved: the new triangles tile the same polygon.
         double old_area = 0;
         for (int i = 0; i < d; ++i)
-            old_area += area2(star_.v2d, star_.loop2d[i], star_.loop2d[(i + 1) % d]);
+            old_area += area2(star_.v2d, star_.loop2d[i], star_.loop2d[next_in_loop(i, d)]);
         if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area))
             return Reason::MeasureChanged;
     }
@@ -188,7 +188,7 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* un
         const int d = static_cast<int>(star_.loop.size());
         for (int i = 0; i < star_.face_count(); ++i)
             undo->old_faces.push_back(
-                {star_.v.idx(), star_.loop[i].idx(), star_.loop[(i + 1) % d].idx()});
+                {star_.v.idx(), star_.loop[i].idx(), star_.loop[next_in_loop(i, d)].idx()});
     }
     fresh_.clear();
     if (star_.boundary) {
@@ -234,7 +234,7 @@ void SurfaceRemover::rewire_interior(TriMesh& mesh) {
     // Diagonals reuse spoke edges 0 .. d-4.
     diagonals_.clear();
     auto halfedge_for = [&](int i, int j) {
-        if (j == (i + 1) % d) return loop_he_[i];
+        if (j == next_in_loop(i, d)) return loop_he_[i];
         for (const auto& dg : diagonals_) {
             if (dg.i == i && dg.j == j) return dg.h;
             if (dg.i == j && dg.j == i) return mesh.opposite_halfedge_handle(dg.h);
