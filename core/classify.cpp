@@ -85,8 +85,11 @@ void Classifier::classify_simplices(std::span<const int> simplices,
     bool repeated_loop_face = false;
     for (uint64_t key : loop_faces)
         if (face_id(key) != next_id_ - 1) repeated_loop_face = true;
-    loop_count_.assign(loops, 0);
-    loop_covered_.assign(loops, 0);
+    // Per face id: how many new simplices have the face, and how many Valid ones. Ids are
+    // dense, so plain arrays; the counting below is branch-free because whether a face is
+    // a loop face is as good as random to the branch predictor.
+    sharing_.assign(loops + slots, 0);
+    valid_uses_.assign(loops + slots, 0);
 
     // Steps 2-3: a key for every face of every new simplex; count loop-face sharing.
     face_of_.resize(slots);
@@ -98,14 +101,14 @@ void Classifier::classify_simplices(std::span<const int> simplices,
                 face[i] = v[i < f ? i : i + 1];
             int id = face_id(face_key(face, vps - 1));
             face_of_[static_cast<size_t>(s) * fps + f] = id;
-            if (id < loops) ++loop_count_[id];
+            ++sharing_[id];
         }
     }
 
     // Step 4: the failure case, a loop face missing from the local tessellation.
     bool missing = repeated_loop_face;
-    for (int c : loop_count_)
-        if (c == 0) missing = true;
+    for (int id = 0; id < loops; ++id)
+        missing |= sharing_[id] == 0;
     if (missing) {
         out.failure = ClassifyFailure::LoopFaceMissing;
         std::fill(out.phase1.begin(), out.phase1.end(), Stack::Interior); // not classified
@@ -115,29 +118,20 @@ void Classifier::classify_simplices(std::span<const int> simplices,
 
     // Steps 5-7, Phase 1. A simplex that owns a loop face no other new simplex shares must
     // lie inside the loop (the other side of that face is outside the convex tessellation).
-    open_.assign(next_id_, 0);
-    open_count_ = 0;
     interior_stack_.clear();
     exterior_stack_.clear();
     auto accept = [&](int s) {
         out.valid.push_back(s);
-        for (int f = 0; f < fps; ++f) {
-            int id = face_of_[static_cast<size_t>(s) * fps + f];
-            if (id < loops) {
-                ++loop_covered_[id];
-            } else {
-                open_[id] ^= 1;
-                open_count_ += open_[id] ? 1 : -1;
-            }
-        }
+        for (int f = 0; f < fps; ++f)
+            ++valid_uses_[face_of_[static_cast<size_t>(s) * fps + f]];
     };
     for (int s = 0; s < count; ++s) {
         bool exclusive = false, touches_loop = false;
         for (int f = 0; f < fps; ++f) {
             int id = face_of_[static_cast<size_t>(s) * fps + f];
-            if (id >= loops) continue;
-            touches_loop = true;
-            if (loop_count_[id] == 1) exclusive = true;
+            bool on_loop = id < loops;
+            touches_loop |= on_loop;
+            exclusive |= on_loop & (sharing_[id] == 1);
         }
         if (!exclusive && !seeds.empty())
             exclusive = std::find(seeds.begin(), seeds.end(), s) != seeds.end();
@@ -160,15 +154,17 @@ void Classifier::classify_simplices(std::span<const int> simplices,
 
     // Step 8, Phase 2: Interior stack first (its members are probably inside), then
     // Exterior, until neither changes. A simplex joins Valid when it shares a face with the
-    // valid interior face set, i.e. it is reached from inside without crossing the loop.
+    // valid interior face set (non-loop faces with an odd number of Valid simplices: one,
+    // in a tessellation), i.e. it is
+    // reached from inside without crossing the loop.
     auto sweep = [&](std::vector<int>& stack) {
         bool changed = false;
         keep_.clear();
         for (int s : stack) {
             bool joins = false;
-            for (int f = 0; f < fps && !joins; ++f) {
+            for (int f = 0; f < fps; ++f) {
                 int id = face_of_[static_cast<size_t>(s) * fps + f];
-                joins = id >= loops && open_[id];
+                joins |= (id >= loops) & ((valid_uses_[id] & 1) != 0);
             }
             if (joins) {
                 out.phase2[s] = Stack::Valid;
@@ -188,17 +184,22 @@ void Classifier::classify_simplices(std::span<const int> simplices,
     }
 
     // Topology consistency: every loop face covered exactly once, no open interior face.
-    for (int c : loop_covered_) {
-        if (c == 0) {
+    for (int id = 0; id < loops; ++id) {
+        if (valid_uses_[id] == 0) {
             out.failure = ClassifyFailure::LoopFaceUncovered;
             return;
         }
-        if (c > 1) {
+        if (valid_uses_[id] > 1) {
             out.failure = ClassifyFailure::LoopFaceCoveredTwice;
             return;
         }
     }
-    if (open_count_ != 0) out.failure = ClassifyFailure::InteriorFacesOpen;
+    for (int id = loops; id < next_id_; ++id) {
+        if (valid_uses_[id] & 1) { // an odd count leaves the face open
+            out.failure = ClassifyFailure::InteriorFacesOpen;
+            return;
+        }
+    }
 }
 
 } // namespace decimo

@@ -93,10 +93,9 @@ class Classifier {
     int shift_ = 0;
     int next_id_ = 0;
 
-    std::vector<int> face_of_;                   // per simplex face: its dense id
-    std::vector<int> loop_count_, loop_covered_; // per loop face (ids 0 .. loop faces - 1)
-    std::vector<uint8_t> open_; // per face id: an interior face with one valid simplex on it
-    int open_count_ = 0;
+    std::vector<int> face_of_;    // per simplex face: its dense id
+    std::vector<int> sharing_;    // per face id: new simplices with that face
+    std::vector<int> valid_uses_; // per face id: Valid simplices with that face
     std::vector<int> interior_stack_, exterior_stack_, keep_;
 };
 
