@@ -109,15 +109,16 @@ Renderer::~Renderer() {
     }
     glDeleteBuffers(1, &line_corners_);
     glDeleteBuffers(1, &point_corners_);
-    for (unsigned p : {mesh_program_, line_program_, point_program_, screen_program_})
+    for (unsigned p :
+         {mesh_program_, line_program_, point_program_, screen_program_, smooth_program_})
         glDeleteProgram(p);
-    if (fbo_) {
-        glDeleteFramebuffers(1, &fbo_);
-        glDeleteRenderbuffers(1, &fbo_color_);
-        glDeleteRenderbuffers(1, &fbo_depth_);
-        glDeleteFramebuffers(1, &resolve_fbo_);
-        glDeleteRenderbuffers(1, &resolve_color_);
-        glDeleteRenderbuffers(1, &resolve_depth_);
+    glDeleteVertexArrays(1, &empty_vao_);
+    if (scene_fbo_) {
+        glDeleteFramebuffers(1, &scene_fbo_);
+        glDeleteTextures(1, &scene_color_);
+        glDeleteRenderbuffers(1, &scene_depth_);
+        glDeleteFramebuffers(1, &image_fbo_);
+        glDeleteRenderbuffers(1, &image_color_);
     }
 }
 
@@ -126,7 +127,10 @@ bool Renderer::init(std::string& error) {
     line_program_ = mesh_program_ ? link(shader_line_vert, shader_flat_frag, error) : 0;
     point_program_ = line_program_ ? link(shader_point_vert, shader_point_frag, error) : 0;
     screen_program_ = point_program_ ? link(shader_screen_vert, shader_flat_frag, error) : 0;
-    if (!screen_program_) return false;
+    smooth_program_ =
+        screen_program_ ? link(shader_fullscreen_vert, shader_smooth_edges_frag, error) : 0;
+    if (!smooth_program_) return false;
+    glGenVertexArrays(1, &empty_vao_);
     for (Buffers* b : {&mesh_, &overlay_tris_, &lines_, &points_, &screen_})
         make(b->vao, b->vbo);
     const float line_corners[12] = {0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1};
@@ -295,6 +299,11 @@ void Renderer::upload_overlays(const Scene& s) {
 }
 
 void Renderer::draw(const Camera& camera, int width, int height) {
+    draw_scene(camera, width, height);
+    draw_screen(width, height);
+}
+
+void Renderer::draw_scene(const Camera& camera, int width, int height) {
     if (!ready_ || width <= 0 || height <= 0) return;
     const double aspect = double(width) / height;
     Matrices m = centred_matrices(camera, meta_, aspect);
@@ -302,7 +311,6 @@ void Renderer::draw(const Camera& camera, int width, int height) {
     glViewport(0, 0, width, height);
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
 
@@ -336,10 +344,13 @@ void Renderer::draw(const Camera& camera, int width, int height) {
         glDrawArraysInstanced(GL_TRIANGLES, 0, 6, b.count);
     };
 
-    // The mesh with its edges, depth-tested.
+    // The mesh with its edges, depth-tested. It is opaque, and blending would make
+    // llvmpipe read back every covered sample.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
+    glDisable(GL_BLEND);
     mesh_pass(mesh_, meta_.shade ? 1.0f : 0.0f, meta_.mesh_edges ? mesh_alpha : 0.0f, 1.2f);
+    glEnable(GL_BLEND);
     // Overlays on top of everything, in the order the scene gave them.
     glDisable(GL_DEPTH_TEST);
     mesh_pass(overlay_tris_, 0.0f, 1.0f, 1.8f);
@@ -352,40 +363,48 @@ void Renderer::draw(const Camera& camera, int width, int height) {
         glBindVertexArray(points_.vao);
         glDrawArraysInstanced(GL_TRIANGLES, 0, 6, points_.count);
     }
-    if (screen_.count) {
-        glUseProgram(screen_program_);
-        set_vec2(screen_program_, "u_viewport", float(width), float(height));
-        glBindVertexArray(screen_.vao);
-        glDrawArrays(GL_TRIANGLES, 0, screen_.count);
-    }
+    glBindVertexArray(0);
+}
+
+// Text and legend, in pixels, over the finished image (after smoothing, so text stays sharp).
+void Renderer::draw_screen(int width, int height) {
+    if (!ready_ || !screen_.count) return;
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(screen_program_);
+    set_vec2(screen_program_, "u_viewport", float(width), float(height));
+    glBindVertexArray(screen_.vao);
+    glDrawArrays(GL_TRIANGLES, 0, screen_.count);
     glBindVertexArray(0);
 }
 
 void Renderer::ensure_targets(int width, int height) {
-    if (fbo_ && fbo_w_ == width && fbo_h_ == height) return;
-    if (!fbo_) {
-        glGenFramebuffers(1, &fbo_);
-        glGenRenderbuffers(1, &fbo_color_);
-        glGenRenderbuffers(1, &fbo_depth_);
-        glGenFramebuffers(1, &resolve_fbo_);
-        glGenRenderbuffers(1, &resolve_color_);
-        glGenRenderbuffers(1, &resolve_depth_);
+    if (scene_fbo_ && fbo_w_ == width && fbo_h_ == height) return;
+    if (!scene_fbo_) {
+        glGenFramebuffers(1, &scene_fbo_);
+        glGenTextures(1, &scene_color_);
+        glGenRenderbuffers(1, &scene_depth_);
+        glGenFramebuffers(1, &image_fbo_);
+        glGenRenderbuffers(1, &image_color_);
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, fbo_color_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, fbo_depth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fbo_color_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fbo_depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_depth_);
+    glBindTexture(GL_TEXTURE_2D, scene_color_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              resolve_color_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolve_depth_);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_color_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, image_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, image_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, image_color_);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     fbo_w_ = width;
     fbo_h_ = height;
@@ -394,24 +413,33 @@ void Renderer::ensure_targets(int width, int height) {
 
 void Renderer::render_resolved(const Camera& camera, int width, int height) {
     ensure_targets(width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    draw(camera, width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+    draw_scene(camera, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, image_fbo_);
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glUseProgram(smooth_program_);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, scene_color_);
+    glUniform1i(glGetUniformLocation(smooth_program_, "u_image"), 0);
+    set_vec2(smooth_program_, "u_texel", 1.0f / width, 1.0f / height);
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    draw_screen(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
                               std::vector<uint8_t>& rgba) {
     render_resolved(camera, width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
     rgba.resize(static_cast<size_t>(width) * height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    cache_valid_ = false; // the resolve target now holds this image, not the window's
+    cache_valid_ = false; // the image target now holds this image, not the window's
 }
 
 bool Renderer::draw_cached(const Camera& camera, int width, int height) {
@@ -425,21 +453,20 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
         cached_camera_ = camera;
         cache_valid_ = true;
     }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return !same_camera;
 }
 
 void Renderer::read_depth(int width, int height, std::vector<float>& depth) {
     depth.resize(static_cast<size_t>(width) * height);
-    if (!resolve_fbo_ || width != fbo_w_ || height != fbo_h_) {
+    if (!scene_fbo_ || width != fbo_w_ || height != fbo_h_) {
         std::fill(depth.begin(), depth.end(), 1.0f);
         return;
     }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

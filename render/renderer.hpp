@@ -33,13 +33,13 @@ class Renderer {
     void upload_overlays(const Scene& scene);
     // Replaces mesh triangles [first, first + count) with slots' triangles [0, count).
     void update_mesh_triangles(const Scene& slots, size_t first, size_t count);
-    // Draws into the bound framebuffer.
+    // Draws into the bound framebuffer, without anti-aliasing.
     void draw(const Camera& camera, int width, int height);
-    // Draws into an offscreen multisampled target and reads it back: RGBA, bottom row first.
+    // Draws offscreen, smooths the edges and reads the image back: RGBA, bottom row first.
     void draw_to_pixels(const Camera& camera, int width, int height, std::vector<uint8_t>& rgba);
     // For windows: re-renders only when the scene or camera changed, then copies the
-    // cached image (colour and depth) to the bound window framebuffer, so frames where
-    // nothing moved cost a blit. Returns true if it re-rendered.
+    // cached image to the bound window framebuffer, so frames where nothing moved cost a
+    // blit. Returns true if it re-rendered.
     bool draw_cached(const Camera& camera, int width, int height);
     // Depth of the last cached or offscreen image (window-depth formats may not match ours,
     // so a window reads visibility here rather than from its own depth buffer).
@@ -50,16 +50,22 @@ class Renderer {
         unsigned vao = 0, vbo = 0;
         int count = 0;
     };
-    unsigned mesh_program_ = 0, line_program_ = 0, point_program_ = 0, screen_program_ = 0;
+    unsigned mesh_program_ = 0, line_program_ = 0, point_program_ = 0, screen_program_ = 0,
+             smooth_program_ = 0;
+    unsigned empty_vao_ = 0; // the full-screen pass has no vertex data, but core GL wants a VAO
     Buffers mesh_, overlay_tris_, lines_, points_, screen_; // lines_: overlays only
     unsigned line_corners_ = 0, point_corners_ = 0;
     void ensure_targets(int width, int height);
     void fill_mesh_vertices(const Scene& s, size_t first, size_t last,
                             std::vector<uint8_t>& bytes) const;
+    void draw_scene(const Camera& camera, int width, int height);
+    void draw_screen(int width, int height);
     void render_resolved(const Camera& camera, int width, int height);
 
-    unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0,
-             resolve_depth_ = 0;
+    // The scene is drawn into scene_fbo_ (a colour texture, and the depth that picking
+    // reads), then smoothed into image_fbo_, which the window blits and snapshots read.
+    // Why not 4x multisampling: on llvmpipe it tripled the frame time of a large mesh.
+    unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0, image_fbo_ = 0, image_color_ = 0;
     int fbo_w_ = 0, fbo_h_ = 0;
     bool cache_valid_ = false;
     Camera cached_camera_;
