@@ -82,6 +82,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     }
     stats_.vertices_initial = alive_;
     stats_.elements_initial = static_cast<long long>(tm.n_faces());
+    faces_alive_ = 0;
+    for (auto f : tm.faces())
+        if (!tm.status(f).deleted()) ++faces_alive_;
     if (opt_.target_vertices >= 0)
         target_ = opt_.target_vertices;
     else if (opt_.target_ratio >= 0)
@@ -203,11 +206,11 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     Outcome out;
     if (r == Reason::None) {
         bool was_boundary = remover_.star().boundary;
-        RemovalUndo undo;
-        remover_.apply(m_, crit, opt_.keep_history ? &undo : nullptr);
+        remover_.apply(m_, crit, opt_.keep_history ? &undo_scratch_ : nullptr);
         note_changed_faces();
+        count_faces_changed();
         if (opt_.keep_history) {
-            history_.push_back(std::move(undo));
+            record_history(undo_scratch_);
             redo_.clear();
         }
         --alive_;
@@ -275,22 +278,42 @@ std::vector<int> SurfaceDecimator::take_changed_faces(bool& structural) {
     return out;
 }
 
+void SurfaceDecimator::record_history(const RemovalUndo& u) {
+    history_.push_back({u.vertex, u.boundary, static_cast<uint32_t>(u.old_faces.size()),
+                        static_cast<uint32_t>(u.new_faces.size()), history_faces_.size()});
+    history_faces_.insert(history_faces_.end(), u.old_faces.begin(), u.old_faces.end());
+    history_faces_.insert(history_faces_.end(), u.new_faces.begin(), u.new_faces.end());
+}
+
+void SurfaceDecimator::count_faces_changed() {
+    faces_alive_ += static_cast<long long>(remover_.fresh_faces().size()) -
+                    static_cast<long long>(remover_.star().face_count());
+}
+
 bool SurfaceDecimator::undo() {
     if (history_.empty()) return false;
     structural_change_ = true; // undo re-creates the old faces under new indices
-    RemovalUndo u = std::move(history_.back());
+    const HistoryEntry e = history_.back();
     history_.pop_back();
+    RemovalUndo& u = undo_scratch_;
+    u.vertex = e.vertex;
+    u.boundary = e.boundary;
+    auto first = history_faces_.begin() + static_cast<std::ptrdiff_t>(e.faces_begin);
+    u.old_faces.assign(first, first + e.old_count);
+    u.new_faces.assign(first + e.old_count, first + e.old_count + e.new_count);
+    history_faces_.resize(e.faces_begin);
     undo_removal(m_, u);
+    faces_alive_ += static_cast<long long>(e.old_count) - static_cast<long long>(e.new_count);
     ++alive_;
     --stats_.removed;
     if (!u.boundary) --stats_.removed_interior;
     finished_ = false;
-    redo_.push_back(std::move(u));
+    redo_.push_back(e.vertex);
     // The vertex is a candidate again, first in line.
     if (opt_.order == Order::Priority)
-        push_priority(redo_.back().vertex);
+        push_priority(e.vertex);
     else
-        current_.push_front(redo_.back().vertex);
+        current_.push_front(e.vertex);
     return true;
 }
 
@@ -305,10 +328,10 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
         return Reason::Frozen;
     Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
     if (r != Reason::None) return r;
-    RemovalUndo u;
-    remover_.apply(m_, criterion_for(v), opt_.keep_history ? &u : nullptr);
+    remover_.apply(m_, criterion_for(v), opt_.keep_history ? &undo_scratch_ : nullptr);
     note_changed_faces();
-    if (opt_.keep_history) history_.push_back(std::move(u));
+    count_faces_changed();
+    if (opt_.keep_history) record_history(undo_scratch_);
     --alive_;
     ++stats_.removed;
     if (!remover_.star().boundary) ++stats_.removed_interior;
@@ -320,17 +343,14 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
 
 bool SurfaceDecimator::redo() {
     if (redo_.empty()) return false;
-    int v = redo_.back().vertex;
+    int v = redo_.back();
     redo_.pop_back();
     return remove_now(v, nullptr) == Reason::None;
 }
 
 const DecimateStats& SurfaceDecimator::stats() {
     stats_.vertices_final = alive_;
-    long long faces = 0;
-    for (auto f : m_.mesh.faces())
-        if (!m_.mesh.status(f).deleted()) ++faces;
-    stats_.elements_final = faces;
+    stats_.elements_final = faces_alive_;
     stats_.seconds = busy_seconds_;
     return stats_;
 }

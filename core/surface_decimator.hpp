@@ -89,7 +89,22 @@ class SurfaceDecimator {
     std::vector<uint32_t> version_;
     Star scratch_star_;
 
-    std::vector<RemovalUndo> history_, redo_;
+    // Undo history in flat arrays (a removal's old faces, then its new ones), so that
+    // recording it costs no allocation per removal; deques, because a vector's doubling
+    // copies and page-faults tens of megabytes on a long run. Redo needs only the vertex.
+    struct HistoryEntry {
+        int vertex;
+        bool boundary;
+        uint32_t old_count, new_count;
+        size_t faces_begin;
+    };
+    void record_history(const RemovalUndo& u);
+    std::deque<HistoryEntry> history_;
+    std::deque<std::array<int, 3>> history_faces_;
+    std::vector<int> redo_;
+    RemovalUndo undo_scratch_;
+    long long faces_alive_ = 0;
+    void count_faces_changed();
     std::vector<int> changed_faces_;
     bool structural_change_ = false;
     std::chrono::steady_clock::time_point started_, block_start_;

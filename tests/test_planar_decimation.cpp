@@ -149,12 +149,23 @@ TEST(PlanarDecimation, UndoRestoresTheMeshExactly) {
     DecimateOptions o;
     o.keep_history = true;
     SurfaceDecimator dec(m, o);
+    auto alive_faces = [&] {
+        long long n = 0;
+        for (auto f : m.mesh.faces())
+            n += !m.mesh.status(f).deleted();
+        return n;
+    };
     for (int i = 0; i < 100; ++i)
         dec.step();
     size_t done = dec.history_size();
     ASSERT_GT(done, 50u);
+    EXPECT_EQ(dec.stats().elements_final, alive_faces()); // counted as it goes
+    for (int i = 0; i < 10; ++i)
+        ASSERT_TRUE(dec.undo());
+    EXPECT_EQ(dec.stats().elements_final, alive_faces());
     while (dec.undo()) {
     }
+    EXPECT_EQ(dec.stats().elements_final, static_cast<long long>(f0.size() / 3));
     std::vector<Vec3d> p1;
     std::vector<int> f1;
     compact_surface(m, p1, f1);

@@ -82,6 +82,7 @@ void handle_mouse(GLFWwindow* win, Viewer& v, PanelState& p, Mouse& m, int heigh
         if (m.button == 0 && p.tool == SelectTool::Lasso && m.lasso.size() > 2)
             v.select_polygon(m.lasso, shift);
         if (m.button == 0 && p.tool == SelectTool::None && !m.moved) {
+            v.stop_run(); // picking reads the mesh the worker is changing
             int id = v.pick(x, y, 10);
             if (id >= 0) v.preview(id);
         }

@@ -52,6 +52,7 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
             v.status = "refusing to overwrite the input; tick 'overwrite input'";
         } else {
             std::string err;
+            v.stop_run(); // saving reads the mesh the worker is changing
             v.status = v.save(p.save_path, err) ? std::string("saved ") + p.save_path : err;
         }
     }

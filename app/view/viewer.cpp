@@ -50,6 +50,7 @@ bool Viewer::open(const std::string& path, std::string& error) {
         status = error;
         return false;
     }
+    stop_run();
     mesh_ = std::move(fresh);
     original_ = mesh_ ? std::make_unique<SurfaceMesh>(*mesh_) : nullptr;
     volume_ = std::move(fresh_volume);
@@ -75,6 +76,7 @@ bool Viewer::open(const std::string& path, std::string& error) {
 }
 
 void Viewer::apply_options() {
+    stop_run();
     mesh_full_dirty_ = true; // a new decimator does not know what the old one changed
     if (volume_) {
         options.regions = regions;
@@ -103,19 +105,77 @@ void Viewer::after_change() {
     scene_dirty_ = true;
 }
 
-const DecimateStats* Viewer::stats() {
+const DecimateStats* Viewer::live_stats() {
     if (volume_decimator_) return &volume_decimator_->stats();
     if (decimator_) return &decimator_->stats();
     return nullptr;
 }
 
-long long Viewer::vertex_count() const {
+const DecimateStats* Viewer::stats() {
+    return worker_.joinable() ? &stats_copy_ : live_stats();
+}
+
+long long Viewer::live_vertex_count() const {
     if (volume_decimator_) return volume_decimator_->vertex_count();
     if (decimator_) return decimator_->vertex_count();
     return 0;
 }
 
+long long Viewer::vertex_count() const {
+    return worker_.joinable() ? vertex_count_copy_ : live_vertex_count();
+}
+
+void Viewer::lock_for_main(std::unique_lock<std::mutex>& lock) {
+    // The worker re-locks at once after each batch; this flag makes it step aside.
+    main_waiting_ = true;
+    lock.lock();
+    main_waiting_ = false;
+}
+
+void Viewer::start_run(long long target_vertices) {
+    if (running_ || !has_mesh()) return;
+    if (preview_vertex_ >= 0) discard_preview();
+    running_ = true;
+    run_target_ = target_vertices;
+    if (steps_per_frame > 0 || !live_stats()) return; // stepped by run_slice
+    stats_copy_ = *live_stats();
+    vertex_count_copy_ = live_vertex_count();
+    stop_request_ = false;
+    worker_done_ = false;
+    worker_ = std::thread(&Viewer::run_worker, this);
+}
+
+void Viewer::run_worker() {
+    // Batches of about a millisecond, so the main thread waits at most that long.
+    bool finished = false;
+    while (!finished && !stop_request_) {
+        while (main_waiting_)
+            std::this_thread::yield();
+        std::lock_guard<std::mutex> lock(mutex_);
+        const double t0 = now_seconds();
+        for (int done = 1; !finished; ++done) {
+            finished = live_vertex_count() <= run_target_ ||
+                       (volume_decimator_ ? volume_decimator_->step(nullptr)
+                                          : decimator_->step(nullptr)) == Outcome::Finished;
+            if (done % 32 == 0 && now_seconds() - t0 > 0.001) break;
+        }
+    }
+    worker_done_ = true;
+}
+
+void Viewer::stop_run() {
+    if (worker_.joinable()) {
+        stop_request_ = true;
+        worker_.join();
+    }
+    if (!running_) return;
+    running_ = false;
+    has_record_ = false;
+    after_change();
+}
+
 void Viewer::reset() {
+    stop_run();
     if (volume_original_) {
         volume_ = std::make_unique<TetMesh>(*volume_original_);
         apply_options();
@@ -136,6 +196,7 @@ void Viewer::reset() {
 }
 
 bool Viewer::step() {
+    stop_run();
     if (!decimator_ && !volume_decimator_) return false;
     Outcome o = volume_decimator_ ? volume_decimator_->step(&record_) : decimator_->step(&record_);
     has_record_ = o != Outcome::Finished;
@@ -146,6 +207,7 @@ bool Viewer::step() {
 }
 
 void Viewer::phase_step() {
+    stop_run();
     if (!decimator_ && !volume_decimator_) return;
     if (has_record_ && freeze_shown_ && phase_view_ == PhaseView::Phase1) {
         phase_view_ = PhaseView::Phase2;
@@ -164,22 +226,29 @@ void Viewer::phase_step() {
 }
 
 void Viewer::run_slice(double budget) {
-    if (!running_ || (!decimator_ && !volume_decimator_)) return;
-    const double t0 = now_seconds();
-    int done = 0;
-    auto one = [&] {
-        return volume_decimator_ ? volume_decimator_->step(nullptr) : decimator_->step(nullptr);
-    };
-    for (;;) {
-        if (vertex_count() <= run_target_ || one() == Outcome::Finished) {
-            running_ = false;
-            status = "run finished";
-            break;
+    if (!running_ || !live_stats()) return;
+    bool finished = false;
+    if (worker_.joinable()) {
+        finished = worker_done_;
+        std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+        lock_for_main(lock);
+        stats_copy_ = *live_stats();
+        vertex_count_copy_ = live_vertex_count();
+    } else {
+        const double t0 = now_seconds();
+        for (int done = 1;; ++done) {
+            finished = live_vertex_count() <= run_target_ ||
+                       (volume_decimator_ ? volume_decimator_->step(nullptr)
+                                          : decimator_->step(nullptr)) == Outcome::Finished;
+            if (finished || (steps_per_frame > 0 ? done >= steps_per_frame
+                                                 : (done % 64 == 0 && now_seconds() - t0 > budget)))
+                break;
         }
-        ++done;
-        if (steps_per_frame > 0 ? done >= steps_per_frame
-                                : (done % 64 == 0 && now_seconds() - t0 > budget))
-            break;
+    }
+    if (finished) {
+        if (worker_.joinable()) worker_.join();
+        running_ = false;
+        status = "run finished";
     }
     has_record_ = false;
     after_change();
@@ -195,6 +264,7 @@ void Viewer::run_slice(double budget) {
 }
 
 bool Viewer::undo() {
+    stop_run();
     if (volume_decimator_) {
         if (!volume_decimator_->undo()) return false;
         has_record_ = false;
@@ -208,6 +278,7 @@ bool Viewer::undo() {
 }
 
 bool Viewer::redo() {
+    stop_run();
     if (volume_decimator_) {
         if (!volume_decimator_->redo()) return false;
         has_record_ = false;
@@ -264,6 +335,7 @@ int Viewer::pick(double x, double y, double radius) const {
 }
 
 void Viewer::preview(int v) {
+    stop_run();
     if (!decimator_ || v < 0) return; // surfaces only
     Reason r = decimator_->preview(v, record_);
     has_record_ = true;
@@ -277,6 +349,7 @@ void Viewer::preview(int v) {
 }
 
 void Viewer::commit_preview() {
+    stop_run();
     if (!decimator_ || preview_vertex_ < 0) return;
     int v = preview_vertex_;
     Reason r = decimator_->remove(v, &record_);
@@ -294,6 +367,7 @@ void Viewer::discard_preview() {
 }
 
 void Viewer::select_polygon(const std::vector<glm::dvec2>& poly, bool add) {
+    stop_run();
     if (poly.size() < 3) return;
     if (!add) selected_.clear();
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -315,6 +389,7 @@ void Viewer::select_polygon(const std::vector<glm::dvec2>& poly, bool add) {
 }
 
 void Viewer::select_rect(double x0, double y0, double x1, double y1, bool add) {
+    stop_run();
     select_polygon({{std::min(x0, x1), std::min(y0, y1)},
                     {std::max(x0, x1), std::min(y0, y1)},
                     {std::max(x0, x1), std::max(y0, y1)},
@@ -323,6 +398,7 @@ void Viewer::select_rect(double x0, double y0, double x1, double y1, bool add) {
 }
 
 void Viewer::select_brush(double x, double y, double r) {
+    stop_run();
     // A brush paints: it always adds to the selection.
     std::vector<glm::dvec2> circle;
     for (int k = 0; k < 24; ++k)
@@ -331,6 +407,7 @@ void Viewer::select_brush(double x, double y, double r) {
 }
 
 bool Viewer::add_region(const std::string& criterion, double tolerance, bool frozen) {
+    stop_run();
     if (selected_.empty()) {
         status = "select vertices first";
         return false;
@@ -388,6 +465,7 @@ bool Viewer::save_regions(const std::string& path, std::string& error) const {
 }
 
 bool Viewer::load_regions(const std::string& path, std::string& error) {
+    stop_run();
     try {
         regions = decimo::load_regions(path);
     } catch (const InputError& e) {
@@ -566,6 +644,8 @@ void Viewer::draw(int width, int height) {
     bool scene_rebuilt = false;
     if (scene_dirty_ && (!running_ || t - last_rebuild_ > std::max(0.25, 10 * rebuild_cost_))) {
         scene_rebuilt = true;
+        std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+        if (worker_.joinable()) lock_for_main(lock); // the scene reads the mesh
         render::SceneOptions so = scene_options;
         so.focus = false;
         so.overlays.phase = phase_view_ == PhaseView::Phase1 ? 1 : 2;

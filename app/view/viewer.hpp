@@ -13,9 +13,12 @@
 #include "volume_decimator.hpp"
 #include "volume_scene.hpp"
 
+#include <atomic>
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace decimo::view {
@@ -25,6 +28,11 @@ enum class SelectTool { None, Rect, Lasso, Brush };
 
 class Viewer {
   public:
+    Viewer() = default;
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+    ~Viewer() { stop_run(); }
+
     // Opening: a bad file sets error and leaves the current mesh as it was.
     bool open(const std::string& path, std::string& error);
     bool has_mesh() const { return mesh_ != nullptr || volume_ != nullptr; }
@@ -35,10 +43,13 @@ class Viewer {
     void reset();      // back to the loaded mesh
     bool step();       // one candidate; false when finished
     void phase_step(); // Phase 1, then Phase 2, then the inserted triangles
-    void start_run(long long target_vertices) { running_ = true, run_target_ = target_vertices; }
-    void stop_run() { running_ = false; }
+    // A run decimates on a worker thread, so the window keeps its frame rate and the run
+    // its speed (2 cores: one decimates, one draws). With steps_per_frame > 0 it steps on
+    // the main thread instead, that many per frame, for watching it slowly.
+    void start_run(long long target_vertices);
+    void stop_run(); // waits for the worker; every editing action calls it first
     bool running() const { return running_; }
-    void run_slice(double budget_seconds); // called every frame while running
+    void run_slice(double budget_seconds); // every frame: take the worker's progress
     bool undo();
     bool redo();
     // Rebuilds the decimator on the current mesh after options or regions changed.
@@ -88,7 +99,8 @@ class Viewer {
     PhaseView phase_view() const { return phase_view_; }
     int preview_vertex() const { return preview_vertex_; }
     SurfaceDecimator* decimator() { return decimator_.get(); }
-    // Whichever decimator is active (surface or volume); null before a mesh is open.
+    // Whichever decimator is active (surface or volume); null before a mesh is open. While
+    // a worker runs, a copy taken at the start of the frame.
     const DecimateStats* stats();
     long long vertex_count() const;
     const SurfaceMesh* mesh() const { return mesh_.get(); }
@@ -97,6 +109,10 @@ class Viewer {
     void mark_dirty() { scene_dirty_ = mesh_full_dirty_ = true; }
 
   private:
+    void run_worker();
+    const DecimateStats* live_stats();
+    long long live_vertex_count() const;
+    void lock_for_main(std::unique_lock<std::mutex>& lock);
     void project_all(int width, int height);
     bool visible_at(const glm::dvec3& projected) const;
     void after_change();
@@ -114,6 +130,13 @@ class Viewer {
     int preview_vertex_ = -1;
     bool running_ = false;
     long long run_target_ = 0;
+    // The worker owns the mesh and decimator while it runs; the main thread takes mutex_
+    // to read them (once per frame, and to rebuild the scene).
+    std::thread worker_;
+    std::mutex mutex_;
+    std::atomic<bool> stop_request_{false}, worker_done_{false}, main_waiting_{false};
+    DecimateStats stats_copy_;
+    long long vertex_count_copy_ = 0;
     std::vector<int> selected_; // original vertex ids, sorted
     bool refresh_surface(const render::SceneOptions& so, render::Scene& s); // true: full upload
     bool vertex_alive(int id) const;
