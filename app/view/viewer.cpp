@@ -234,6 +234,7 @@ void Viewer::run_slice(double budget) {
         lock_for_main(lock);
         stats_copy_ = *live_stats();
         vertex_count_copy_ = live_vertex_count();
+        take_changed_faces(); // keeps the decimator's list short between scene rebuilds
     } else {
         const double t0 = now_seconds();
         for (int done = 1;; ++done) {
@@ -554,18 +555,25 @@ Vec3d Viewer::point_of(int id) const {
     return {p[0], p[1], p[2]};
 }
 
-bool Viewer::refresh_surface(const render::SceneOptions& so, render::Scene& s) {
+void Viewer::take_changed_faces() {
+    if (!decimator_ || !mesh_) return;
+    bool structural = false;
+    std::vector<int> changed = decimator_->take_changed_faces(structural);
+    structural_pending_ = structural_pending_ || structural;
+    face_dirty_.resize(mesh_->mesh.n_faces(), 0);
+    for (int f : changed)
+        if (f < static_cast<int>(face_dirty_.size())) face_dirty_[f] = 1;
+}
+
+bool Viewer::capture_surface() {
     // The mesh buffer holds one triangle per OpenMesh face index (deleted faces collapse to
     // a point), so a removal changes a handful of slots: only those are re-sent. Appended or
     // re-created faces (undo, boundary removals) and view changes rebuild everything.
+    // This part reads the mesh (under the run's lock); build_surface_scene does the rest.
     const TriMesh& tm = mesh_->mesh;
-    bool structural = false;
-    if (decimator_) {
-        std::vector<int> changed = decimator_->take_changed_faces(structural);
-        pending_faces_.insert(pending_faces_.end(), changed.begin(), changed.end());
-    }
-    const bool planar = mesh_->kind == MeshKind::Planar;
-    const StepRecord* rec = has_record_ ? &record_ : nullptr;
+    take_changed_faces();
+    const bool structural = structural_pending_;
+    structural_pending_ = false;
     auto slot = [&](int f, int* out) {
         TriMesh::FaceHandle fh(f);
         if (tm.status(fh).deleted()) {
@@ -576,6 +584,8 @@ bool Viewer::refresh_surface(const render::SceneOptions& so, render::Scene& s) {
         for (auto v : tm.fv_range(fh))
             out[k++] = v.idx();
     };
+    pending_faces_.clear();
+    pending_ids_.clear();
     if (mesh_full_dirty_ || structural || tm.n_faces() != uploaded_faces_) {
         shown_points_.resize(tm.n_vertices());
         for (size_t v = 0; v < tm.n_vertices(); ++v) {
@@ -585,44 +595,55 @@ bool Viewer::refresh_surface(const render::SceneOptions& so, render::Scene& s) {
         shown_faces_.resize(3 * tm.n_faces());
         for (size_t f = 0; f < tm.n_faces(); ++f)
             slot(static_cast<int>(f), &shown_faces_[3 * f]);
-        s = render::build_scene(shown_points_, shown_faces_, planar, rec, so);
-        mesh_color_ =
-            s.triangle_colors.empty() ? render::Color{1, 1, 1, 1} : s.triangle_colors.front();
         uploaded_faces_ = tm.n_faces();
-        pending_faces_.clear();
+        std::fill(face_dirty_.begin(), face_dirty_.end(), 0);
         mesh_full_dirty_ = false;
         return true;
     }
-    if (!freeze_shown_ && !pending_faces_.empty()) {
-        std::sort(pending_faces_.begin(), pending_faces_.end());
-        pending_faces_.erase(std::unique(pending_faces_.begin(), pending_faces_.end()),
-                             pending_faces_.end());
-        // Consecutive slots go in one call.
-        render::Scene run;
-        for (size_t i = 0; i < pending_faces_.size();) {
-            size_t j = i;
-            run.triangles.clear();
-            run.triangle_colors.clear();
-            while (j < pending_faces_.size() &&
-                   pending_faces_[j] == pending_faces_[i] + int(j - i)) {
-                int ids[3];
-                slot(pending_faces_[j], ids);
-                for (int id : ids)
-                    run.triangles.push_back(shown_points_[id]);
-                run.triangle_colors.push_back(mesh_color_);
-                ++j;
-            }
-            run.overlay_triangles_begin = j - i;
-            renderer_.update_mesh_triangles(run, static_cast<size_t>(pending_faces_[i]), j - i);
-            i = j;
+    if (!freeze_shown_) { // a frozen view keeps the marks for later
+        // The marks, scanned in order: sorted and without repeats for free.
+        for (size_t f = 0; f < face_dirty_.size(); ++f) {
+            if (!face_dirty_[f]) continue;
+            face_dirty_[f] = 0;
+            pending_faces_.push_back(static_cast<int>(f));
+            int ids[3];
+            slot(static_cast<int>(f), ids);
+            pending_ids_.insert(pending_ids_.end(), ids, ids + 3);
         }
-        pending_faces_.clear();
     }
+    return false;
+}
+
+void Viewer::build_surface_scene(bool full, const render::SceneOptions& so, render::Scene& s) {
+    const bool planar = mesh_->kind == MeshKind::Planar;
+    const StepRecord* rec = has_record_ ? &record_ : nullptr;
+    if (full) {
+        s = render::build_scene(shown_points_, shown_faces_, planar, rec, so);
+        mesh_color_ =
+            s.triangle_colors.empty() ? render::Color{1, 1, 1, 1} : s.triangle_colors.front();
+        return;
+    }
+    // Consecutive slots go in one call.
+    render::Scene run;
+    for (size_t i = 0; i < pending_faces_.size();) {
+        size_t j = i;
+        run.triangles.clear();
+        run.triangle_colors.clear();
+        while (j < pending_faces_.size() && pending_faces_[j] == pending_faces_[i] + int(j - i)) {
+            for (int k = 0; k < 3; ++k)
+                run.triangles.push_back(shown_points_[pending_ids_[3 * j + k]]);
+            run.triangle_colors.push_back(mesh_color_);
+            ++j;
+        }
+        run.overlay_triangles_begin = j - i;
+        renderer_.update_mesh_triangles(run, static_cast<size_t>(pending_faces_[i]), j - i);
+        i = j;
+    }
+    pending_faces_.clear();
     // Overlays only; the mesh part of this scene is empty.
     static const std::vector<Vec3d> no_points;
     static const std::vector<int> no_faces;
     s = render::build_scene(no_points, no_faces, planar, rec, so);
-    return false;
 }
 
 void Viewer::draw(int width, int height) {
@@ -644,37 +665,43 @@ void Viewer::draw(int width, int height) {
     bool scene_rebuilt = false;
     if (scene_dirty_ && (!running_ || t - last_rebuild_ > std::max(0.25, 10 * rebuild_cost_))) {
         scene_rebuilt = true;
-        std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
-        if (worker_.joinable()) lock_for_main(lock); // the scene reads the mesh
         render::SceneOptions so = scene_options;
         so.focus = false;
         so.overlays.phase = phase_view_ == PhaseView::Phase1 ? 1 : 2;
         render::Scene s;
         bool full = true;
-        if (volume_) {
-            shown_points_ =
-                volume_->points; // picking and selection (hidden ones fail the depth test)
-            s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so, clip);
-        } else {
-            full = refresh_surface(so, s);
-        }
-        // Selection and regions as coloured points.
-        if (show_selection)
-            for (int id : selected_)
-                s.points.push_back({point_of(id), kSelected, 3.0f});
-        for (const auto& g : regions) {
-            if (g.hidden) continue;
-            const render::Color c = g.frozen ? kFrozen : kRegion;
-            if (g.shape == Region::Shape::Vertices) {
-                for (int id : g.vertices)
-                    if (vertex_alive(id)) s.points.push_back({point_of(id), c, 2.5f});
-                continue;
+        std::vector<render::ScenePoint> marks; // selection and regions as coloured points
+        {
+            // What reads the mesh holds the run's lock; building and uploading do not.
+            std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+            if (worker_.joinable()) lock_for_main(lock);
+            if (volume_) {
+                shown_points_ =
+                    volume_->points; // picking and selection (hidden ones fail the depth test)
+                s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so,
+                                               clip);
+            } else {
+                full = capture_surface();
             }
-            for (int id = 0; id < static_cast<int>(shown_points_.size());
-                 ++id) // what a box or sphere holds
-                if (vertex_alive(id) && g.contains(id, point_of(id)))
-                    s.points.push_back({point_of(id), c, 2.5f});
+            if (show_selection)
+                for (int id : selected_)
+                    marks.push_back({point_of(id), kSelected, 3.0f});
+            for (const auto& g : regions) {
+                if (g.hidden) continue;
+                const render::Color c = g.frozen ? kFrozen : kRegion;
+                if (g.shape == Region::Shape::Vertices) {
+                    for (int id : g.vertices)
+                        if (vertex_alive(id)) marks.push_back({point_of(id), c, 2.5f});
+                    continue;
+                }
+                for (int id = 0; id < static_cast<int>(shown_points_.size());
+                     ++id) // what a box or sphere holds
+                    if (vertex_alive(id) && g.contains(id, point_of(id)))
+                        marks.push_back({point_of(id), c, 2.5f});
+            }
         }
+        if (!volume_) build_surface_scene(full, so, s);
+        s.points.insert(s.points.end(), marks.begin(), marks.end());
         s.labels.clear(); // the panels say it
         s.swatches.clear();
         if (full) {

@@ -138,13 +138,18 @@ class Viewer {
     DecimateStats stats_copy_;
     long long vertex_count_copy_ = 0;
     std::vector<int> selected_; // original vertex ids, sorted
-    bool refresh_surface(const render::SceneOptions& so, render::Scene& s); // true: full upload
+    void take_changed_faces();  // the decimator's changed faces, into face_dirty_
+    bool capture_surface();     // reads the mesh; true: everything must be re-sent
+    void build_surface_scene(bool full, const render::SceneOptions& so, render::Scene& s);
     bool vertex_alive(int id) const;
     Vec3d point_of(int id) const;
     // The surface as uploaded: every vertex position by id, one triangle slot per face id.
     std::vector<Vec3d> shown_points_;
     std::vector<int> shown_faces_;
-    std::vector<int> pending_faces_; // face slots changed but not yet re-sent
+    std::vector<uint8_t> face_dirty_; // per face slot: changed since it was last sent
+    bool structural_pending_ = false; // faces appended or re-created: send everything
+    std::vector<int> pending_faces_;  // changed slots in order, and their vertex ids
+    std::vector<int> pending_ids_;
     size_t uploaded_faces_ = 0;
     bool mesh_full_dirty_ = true;
     render::Color mesh_color_{1, 1, 1, 1};
