@@ -23,7 +23,7 @@ Vec3d unproject(const StepRecord& r, const Vec2& p) {
             r.plane_origin.z + p.x * r.plane_x.z + p.y * r.plane_y.z};
 }
 
-void add_record(Scene& s, const StepRecord& r, const SceneOptions& o, double scale) {
+void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
     const int n = static_cast<int>(r.loop.size());
     if (n == 0) return;
     auto pos = [&](int i) { return r.loop_positions[i]; };
@@ -39,8 +39,17 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o, double sca
         }
     }
     if (o.overlays.circles) {
+        // Near-collinear triples have huge circles; skip those beyond 1000 times the size
+        // of the loop (not of the scene, which is empty when only overlays are rebuilt).
+        double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+        for (const Vec2& p : r.loop_projected) {
+            lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x);
+            lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+        }
+        const double loop_size =
+            r.loop_projected.empty() ? 0 : std::hypot(hi_x - lo_x, hi_y - lo_y);
         for (const Circle& c : r.circles) {
-            if (!(c.radius > 0) || c.radius > 1e3 * scale) continue;
+            if (!(c.radius > 0) || c.radius > 1e3 * loop_size) continue;
             const int segments = 96;
             for (int k = 0; k < segments; ++k) {
                 double a0 = 2 * M_PI * k / segments, a1 = 2 * M_PI * (k + 1) / segments;
@@ -103,7 +112,6 @@ Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& face
             s.hi = {std::max(s.hi.x, p.x), std::max(s.hi.y, p.y), std::max(s.hi.z, p.z)};
         }
     }
-    const double scale = std::hypot(s.hi.x - s.lo.x, s.hi.y - s.lo.y, s.hi.z - s.lo.z);
     // Wireframe is the mesh unshaded in the background colour with its edges: hidden
     // edges stay hidden, as in the thesis's wireframe figures.
     const size_t nf = faces.size() / 3;
@@ -115,7 +123,7 @@ Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& face
             s.triangles.push_back(points[faces[3 * f + k]]);
     s.triangle_colors.assign(nf, planar || o.view == View::Wireframe ? kPlanar : kSurface);
     s.overlay_triangles_begin = s.triangles.size() / 3;
-    if (record) add_record(s, *record, o, scale);
+    if (record) add_record(s, *record, o);
 
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s%s%zu vertices  %zu triangles", o.title.c_str(),

@@ -109,3 +109,17 @@ TEST(Render, StacksOnlyChangePixelsNearTheLoop) {
     EXPECT_EQ(outside, 0);
     EXPECT_GT(dark, 20); // Exterior stack members are dark grey after Phase 1
 }
+
+TEST(Render, OverlaysAloneKeepTheirCircles) {
+    // The viewer rebuilds only the overlays after a step (no mesh points in the scene);
+    // every circumcircle and centre must still be there.
+    Fixture f = decimated_disk(25);
+    ASSERT_FALSE(f.record.circles.empty());
+    SceneOptions o;
+    o.overlays = {true, true, true, 2};
+    Scene with_mesh = build_scene(f.pts, f.faces, true, &f.record, o);
+    Scene alone = build_scene({}, {}, true, &f.record, o);
+    EXPECT_EQ(alone.lines.size(), with_mesh.lines.size());
+    EXPECT_EQ(alone.points.size(), with_mesh.points.size());
+    EXPECT_GT(alone.lines.size(), f.record.loop.size()); // more than the loop itself
+}
