@@ -16,6 +16,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <malloc.h>
 
 using namespace decimo::view;
 
@@ -107,6 +108,9 @@ void handle_keys(Viewer& v, Settings& s) {
 int main(int argc, char** argv) {
     // llvmpipe allocates large buffers per frame; keeping them off mmap is much faster.
     decimo::render::tune_malloc_for_llvmpipe();
+    // One malloc arena for all threads: the run's worker then reuses memory the load freed
+    // instead of faulting in fresh pages of its own arena (measured 35% slower runs).
+    mallopt(M_ARENA_MAX, 1);
     CLI::App app{"decimo-view: step through vertex-removal decimation"};
     std::string in = DECIMO_DEFAULT_MESH, script_path, screenshot;
     int frames = 0;
