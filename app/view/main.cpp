@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     bool was_running = false;
     int run_frames = 0;
     long long run_removed0 = 0;
-    double run_t0 = 0;
+    double run_t0 = 0, run_busy0 = 0;
     while (!glfwWindowShouldClose(win)) {
         glfwPollEvents();
         int w, h;
@@ -208,6 +208,7 @@ int main(int argc, char** argv) {
             run_frames = 0;
             run_t0 = glfwGetTime();
             run_removed0 = viewer.stats() ? viewer.stats()->removed : 0;
+            run_busy0 = viewer.stats() ? viewer.stats()->seconds : 0;
         }
         viewer.run_slice(0.030);
         if (was_running) ++run_frames;
@@ -215,9 +216,12 @@ int main(int argc, char** argv) {
             was_running = false;
             double t = glfwGetTime() - run_t0;
             long long removed = viewer.stats()->removed - run_removed0;
-            std::printf(
-                "decimo-view: run removed %lld vertices in %.3f s (%.0f/s), %d frames, %.1f fps\n",
-                removed, t, t > 0 ? removed / t : 0.0, run_frames, t > 0 ? run_frames / t : 0.0);
+            // Wall time (what the user waits) and the decimator's own time (comparable
+            // with the CLI's --stats seconds).
+            std::printf("decimo-view: run removed %lld vertices in %.3f s (%.0f/s), %d frames, "
+                        "%.1f fps; decimation %.3f s\n",
+                        removed, t, t > 0 ? removed / t : 0.0, run_frames,
+                        t > 0 ? run_frames / t : 0.0, viewer.stats()->seconds - run_busy0);
             std::fflush(stdout);
         }
 
