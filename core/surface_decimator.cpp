@@ -261,6 +261,21 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     if (progress) progress(stats_.removed, goal);
 }
 
+bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
+    in_run_ = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    bool over = false;
+    for (int done = 1; !over; ++done) {
+        over = alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished;
+        if (done % 32 == 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
+            break;
+    }
+    busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    in_run_ = false;
+    return over;
+}
+
 void SurfaceDecimator::note_changed_faces() {
     if (!opt_.keep_history) return; // batch runs: nobody redraws
     for (auto f : remover_.star().faces)

@@ -34,6 +34,10 @@ class SurfaceDecimator {
 
     // Steps until finished; progress(removed, target_removals) is called now and then.
     void run(const std::function<void(long long, long long)>& progress = {});
+    // Steps for about `seconds` (the clock is read every 32 steps), or until at most
+    // `stop_at_vertices` remain or nothing is left: one timing for the batch instead of
+    // one per step. True when decimation is over. For the viewer's run thread.
+    bool run_for(double seconds, long long stop_at_vertices);
 
     // Face indices changed since the last call (removed, reused or added), so a viewer can
     // update only those; `structural` is set when faces were appended or re-created

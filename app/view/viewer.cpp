@@ -152,11 +152,14 @@ void Viewer::run_worker() {
         while (main_waiting_)
             std::this_thread::yield();
         std::lock_guard<std::mutex> lock(mutex_);
+        if (decimator_) {
+            finished = decimator_->run_for(0.001, run_target_);
+            continue;
+        }
         const double t0 = now_seconds();
         for (int done = 1; !finished; ++done) {
             finished = live_vertex_count() <= run_target_ ||
-                       (volume_decimator_ ? volume_decimator_->step(nullptr)
-                                          : decimator_->step(nullptr)) == Outcome::Finished;
+                       volume_decimator_->step(nullptr) == Outcome::Finished;
             if (done % 32 == 0 && now_seconds() - t0 > 0.001) break;
         }
     }
