@@ -220,3 +220,22 @@ TEST(PlanarDecimation, StepRecordDescribesTheRemoval) {
     }
     EXPECT_EQ(checked, 50);
 }
+
+TEST(PlanarDecimation, RunForStopsAtTheVertexCountAndAccountsItsTime) {
+    SurfaceMesh m = from_points(generate_disk(3000, 8));
+    SurfaceDecimator dec(m, {});
+    const long long stop_at = dec.vertex_count() - 1000;
+    bool over = false;
+    int batches = 0;
+    while (!over && batches < 100000) {
+        over = dec.run_for(0.0005, stop_at);
+        ++batches;
+    }
+    EXPECT_TRUE(over);
+    EXPECT_EQ(dec.vertex_count(), stop_at); // one removal at a time: exactly at the count
+    EXPECT_EQ(dec.stats().removed, 1000);
+    EXPECT_GT(dec.stats().seconds, 0.0);
+    // Nothing left to do at that count: further batches return at once.
+    EXPECT_TRUE(dec.run_for(0.0005, stop_at));
+    EXPECT_EQ(dec.stats().removed, 1000);
+}
