@@ -119,7 +119,7 @@ class Viewer {
 
     std::unique_ptr<SurfaceMesh> mesh_, original_;
     std::unique_ptr<SurfaceDecimator> decimator_;
-    // Volumes: stepping, runs and saving; no undo, picking or regions yet.
+    // Volumes: stepping, runs, undo, regions (frozen only) and saving; no removal preview.
     std::unique_ptr<TetMesh> volume_, volume_original_;
     std::unique_ptr<VolumeDecimator> volume_decimator_;
     std::string path_;
