@@ -6,6 +6,7 @@
 #include "surface_io.hpp"
 #include "test_meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -182,4 +183,41 @@ TEST(SurfaceDecimation, BoundaryDecimationRemovesStraightBoundaryVertices) {
         if (!m.mesh.status(v).deleted() && m.mesh.is_boundary(v)) ++boundary;
     EXPECT_EQ(boundary, 4); // only the corners
     EXPECT_NEAR(check_surface(m).area, 1.0, 1e-12);
+}
+
+TEST(SurfaceDecimation, UndoRestoresInteriorAndBoundaryRemovals) {
+    // A wavy sheet with boundary decimation on: the history holds open (boundary) loops
+    // as well as closed ones, and undoing everything must give the input faces back.
+    RawMesh raw = make_sheet(16, 16, 0.05);
+    SurfaceMesh m = build_surface(raw, "sheet");
+    std::vector<Vec3d> p0;
+    std::vector<int> f0;
+    compact_surface(m, p0, f0);
+    DecimateOptions o;
+    o.keep_history = true;
+    o.boundary_tolerance = 1e-3;
+    o.tolerance = 0.02;
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    long long boundary_removed = dec.stats().removed - dec.stats().removed_interior;
+    ASSERT_GT(boundary_removed, 0);
+    ASSERT_GT(dec.stats().removed_interior, 0);
+    while (dec.undo()) {
+    }
+    std::vector<Vec3d> p1;
+    std::vector<int> f1;
+    compact_surface(m, p1, f1);
+    auto canon = [](const std::vector<int>& f) {
+        std::vector<std::array<int, 3>> t;
+        for (size_t i = 0; i < f.size(); i += 3) {
+            std::array<int, 3> a{f[i], f[i + 1], f[i + 2]};
+            std::rotate(a.begin(), std::min_element(a.begin(), a.end()), a.end());
+            t.push_back(a);
+        }
+        std::sort(t.begin(), t.end());
+        return t;
+    };
+    EXPECT_EQ(p0.size(), p1.size());
+    EXPECT_EQ(canon(f0), canon(f1));
+    EXPECT_EQ(dec.stats().elements_final, static_cast<long long>(f0.size() / 3));
 }
