@@ -294,22 +294,10 @@ std::vector<int> SurfaceDecimator::take_changed_faces(bool& structural) {
 }
 
 void SurfaceDecimator::record_history(const RemovalUndo& u) {
-    // The old faces are (v, loop[i], loop[i+1]): the loop is their second corners, and the
-    // last face's third corner ends an open (boundary) loop.
-    const size_t loop_begin = history_loops_.size(), local_begin = history_local_.size();
-    for (const auto& f : u.old_faces)
-        history_loops_.push_back(f[1]);
-    if (u.boundary && !u.old_faces.empty()) history_loops_.push_back(u.old_faces.back()[2]);
-    const size_t d = history_loops_.size() - loop_begin;
-    for (const auto& t : u.new_faces)
-        for (int id : t) {
-            size_t i = 0;
-            while (i + 1 < d && history_loops_[loop_begin + i] != id)
-                ++i;
-            history_local_.push_back(static_cast<uint16_t>(i));
-        }
-    history_.push_back({u.vertex, u.boundary, static_cast<uint32_t>(d),
-                        static_cast<uint32_t>(u.new_faces.size()), loop_begin, local_begin});
+    history_.push_back({u.vertex, u.boundary, static_cast<uint32_t>(u.old_faces.size()),
+                        static_cast<uint32_t>(u.new_faces.size()), history_faces_.size()});
+    history_faces_.insert(history_faces_.end(), u.old_faces.begin(), u.old_faces.end());
+    history_faces_.insert(history_faces_.end(), u.new_faces.begin(), u.new_faces.end());
 }
 
 void SurfaceDecimator::count_faces_changed() {
@@ -325,22 +313,12 @@ bool SurfaceDecimator::undo() {
     RemovalUndo& u = undo_scratch_;
     u.vertex = e.vertex;
     u.boundary = e.boundary;
-    auto loop = [&](size_t i) { return history_loops_[e.loop_begin + i]; };
-    const size_t d = e.loop_size, old_count = e.boundary ? d - 1 : d;
-    u.old_faces.clear();
-    for (size_t i = 0; i < old_count; ++i)
-        u.old_faces.push_back({e.vertex, loop(i), loop(i + 1 == d ? 0 : i + 1)});
-    u.new_faces.clear();
-    for (size_t k = 0; k < e.new_count; ++k) {
-        std::array<int, 3> t{};
-        for (int j = 0; j < 3; ++j)
-            t[j] = loop(history_local_[e.local_begin + 3 * k + j]);
-        u.new_faces.push_back(t);
-    }
-    history_loops_.resize(e.loop_begin);
-    history_local_.resize(e.local_begin);
+    auto first = history_faces_.begin() + static_cast<std::ptrdiff_t>(e.faces_begin);
+    u.old_faces.assign(first, first + e.old_count);
+    u.new_faces.assign(first + e.old_count, first + e.old_count + e.new_count);
+    history_faces_.resize(e.faces_begin);
     undo_removal(m_, u);
-    faces_alive_ += static_cast<long long>(old_count) - static_cast<long long>(e.new_count);
+    faces_alive_ += static_cast<long long>(e.old_count) - static_cast<long long>(e.new_count);
     ++alive_;
     --stats_.removed;
     if (!u.boundary) --stats_.removed_interior;

@@ -93,21 +93,18 @@ class SurfaceDecimator {
     std::vector<uint32_t> version_;
     Star scratch_star_;
 
-    // Undo history in flat arrays, so that recording it allocates nothing per removal:
-    // per removal its loop (global ids), and its new triangles as positions in that loop
-    // (16 bits each, the loop is at most a few thousand long); the old star follows from
-    // the vertex and the loop. Deques, because a vector's doubling copies and page-faults
-    // tens of megabytes on a long run. Redo needs only the vertex.
+    // Undo history in flat arrays (a removal's old faces, then its new ones), so that
+    // recording it costs no allocation per removal; deques, because a vector's doubling
+    // copies and page-faults tens of megabytes on a long run. Redo needs only the vertex.
     struct HistoryEntry {
         int vertex;
         bool boundary;
-        uint32_t loop_size, new_count;
-        size_t loop_begin, local_begin;
+        uint32_t old_count, new_count;
+        size_t faces_begin;
     };
     void record_history(const RemovalUndo& u);
     std::deque<HistoryEntry> history_;
-    std::deque<int> history_loops_;
-    std::deque<uint16_t> history_local_;
+    std::deque<std::array<int, 3>> history_faces_;
     std::vector<int> redo_;
     RemovalUndo undo_scratch_;
     long long faces_alive_ = 0;
