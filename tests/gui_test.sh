@@ -37,6 +37,19 @@ EOS
   [ "$(count_vertices "$W/out.off")" -eq $((2000 - 22)) ] || fail "expected 1978 vertices, got $(count_vertices "$W/out.off")"
   "$DECIMO" check "$W/out.off" --reference "$DISK" --delaunay > /dev/null || fail "saved mesh invalid"
   ;;
+run_then_undo)
+  # A run goes on the worker thread; afterwards its removals must undo one by one, and
+  # the saved mesh must be valid and still Delaunay.
+  cat > "$W/s" <<EOS
+run --target-vertices 1000
+undo 25
+save $W/out.off
+quit
+EOS
+  xrun "$VIEW" "$DISK" --script "$W/s"
+  [ "$(count_vertices "$W/out.off")" -eq 1025 ] || fail "expected 1025 vertices, got $(count_vertices "$W/out.off")"
+  "$DECIMO" check "$W/out.off" --reference "$DISK" --delaunay > /dev/null || fail "saved mesh invalid"
+  ;;
 region_freeze)
   # Freeze a screen rectangle, run to the end, and check every frozen vertex survived.
   cat > "$W/s" <<EOS
