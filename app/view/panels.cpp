@@ -64,6 +64,9 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
 
 void decimation_section(Viewer& v, PanelState& p) {
     if (!ImGui::CollapsingHeader("Decimation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    // No criterion chosen yet: show the one the decimator uses (plane for surfaces).
+    if (v.options.criterion.empty())
+        p.criterion = v.mesh() && v.mesh()->kind == MeshKind::Surface ? 1 : 0;
     bool changed = ImGui::Combo("criterion", &p.criterion, kCriteria, 3);
     changed |= ImGui::Checkbox("tolerance", &p.use_tolerance);
     ImGui::SameLine();
