@@ -166,4 +166,15 @@ std::vector<Vec3d> make_cube_points(int n, uint64_t seed) {
     return p;
 }
 
+std::vector<std::array<int, 3>> canonical_triangles(const std::vector<int>& faces) {
+    std::vector<std::array<int, 3>> t;
+    for (size_t i = 0; i + 2 < faces.size(); i += 3) {
+        std::array<int, 3> a{faces[i], faces[i + 1], faces[i + 2]};
+        std::rotate(a.begin(), std::min_element(a.begin(), a.end()), a.end());
+        t.push_back(a);
+    }
+    std::sort(t.begin(), t.end());
+    return t;
+}
+
 } // namespace decimo::testing

@@ -1,5 +1,5 @@
 // Surfaces the tests (and the benchmark) generate: sphere, torus, an open wavy sheet and
-// a bracket-like voxel part with holes and sharp edges.
+// a bracket-like voxel part with holes and sharp edges; and a way to compare face lists.
 #pragma once
 
 #include "raw_mesh.hpp"
@@ -16,6 +16,10 @@ RawMesh make_sheet(int nx, int ny, double wave); // one boundary loop
 // A plate of voxels with square through-holes: genus = holes, sharp edges, flat faces.
 // res subdivides every voxel face so flat regions hold removable vertices.
 RawMesh make_bracket(int holes, int res);
+
+// Triangles (three indices each) as a sorted list, each rotated to start at its smallest
+// index: equal lists mean the same faces with the same orientation.
+std::vector<std::array<int, 3>> canonical_triangles(const std::vector<int>& faces);
 
 // The unit cube's 8 corners plus uniform random points inside (volume tests and benchmark).
 std::vector<Vec3d> make_cube_points(int n, uint64_t seed);

@@ -3,6 +3,7 @@
 #include "mesh_check.hpp"
 #include "surface_decimator.hpp"
 #include "surface_io.hpp"
+#include "test_meshes.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -170,18 +171,7 @@ TEST(PlanarDecimation, UndoRestoresTheMeshExactly) {
     std::vector<int> f1;
     compact_surface(m, p1, f1);
     ASSERT_EQ(p0.size(), p1.size());
-    // Same set of triangles (as sorted vertex triples, orientation-preserving rotation).
-    auto canon = [](std::vector<int> f) {
-        std::vector<std::array<int, 3>> t;
-        for (size_t i = 0; i < f.size(); i += 3) {
-            std::array<int, 3> a{f[i], f[i + 1], f[i + 2]};
-            std::rotate(a.begin(), std::min_element(a.begin(), a.end()), a.end());
-            t.push_back(a);
-        }
-        std::sort(t.begin(), t.end());
-        return t;
-    };
-    EXPECT_EQ(canon(f0), canon(f1));
+    EXPECT_EQ(decimo::testing::canonical_triangles(f0), decimo::testing::canonical_triangles(f1));
     EXPECT_TRUE(dec.redo());
     EXPECT_EQ(dec.vertex_count(), static_cast<long long>(p0.size()) - 1);
 }

@@ -207,17 +207,7 @@ TEST(SurfaceDecimation, UndoRestoresInteriorAndBoundaryRemovals) {
     std::vector<Vec3d> p1;
     std::vector<int> f1;
     compact_surface(m, p1, f1);
-    auto canon = [](const std::vector<int>& f) {
-        std::vector<std::array<int, 3>> t;
-        for (size_t i = 0; i < f.size(); i += 3) {
-            std::array<int, 3> a{f[i], f[i + 1], f[i + 2]};
-            std::rotate(a.begin(), std::min_element(a.begin(), a.end()), a.end());
-            t.push_back(a);
-        }
-        std::sort(t.begin(), t.end());
-        return t;
-    };
     EXPECT_EQ(p0.size(), p1.size());
-    EXPECT_EQ(canon(f0), canon(f1));
+    EXPECT_EQ(decimo::testing::canonical_triangles(f0), decimo::testing::canonical_triangles(f1));
     EXPECT_EQ(dec.stats().elements_final, static_cast<long long>(f0.size() / 3));
 }
