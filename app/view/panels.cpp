@@ -252,10 +252,23 @@ void inspect_section(Viewer& v, PanelState& p) {
     }
 }
 
+// How much of the window's width the current panel hides, from its side to its far edge
+// (nothing when it is collapsed or not against that side).
+void covered_side(Viewer& v, bool left) {
+    const float w = ImGui::GetIO().DisplaySize.x;
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    double& covered = left ? v.covered_left : v.covered_right;
+    covered = 0;
+    if (w <= 0 || ImGui::IsWindowCollapsed()) return;
+    if (left && pos.x < 0.25f * w) covered = (pos.x + size.x) / w;
+    if (!left && pos.x + size.x > 0.75f * w) covered = (w - pos.x) / w;
+}
+
 void stats_window(Viewer& v) {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(320, 430), ImGuiCond_FirstUseEver);
     ImGui::Begin("Statistics");
+    covered_side(v, false);
     if (const DecimateStats* st = v.stats()) {
         const DecimateStats& s = *st;
         ImGui::Text("%s, %lld vertices (%lld at load)", s.kind.c_str(), s.vertices_final,
@@ -313,6 +326,7 @@ void draw_panels(Viewer& v, PanelState& p, Settings& settings, int, int) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 740), ImGuiCond_FirstUseEver);
     ImGui::Begin("Decimo");
+    covered_side(v, true);
     file_section(v, p, settings);
     decimation_section(v, p);
     view_section(v, p, settings);

@@ -715,7 +715,11 @@ void Viewer::draw(int width, int height) {
         } else {
             renderer_.upload_overlays(s);
         }
-        if (orbit.distance < 0) orbit.fit(s, double(width) / height);
+        if (orbit.distance < 0) {
+            const double shown = std::max(0.3, 1.0 - covered_left - covered_right);
+            orbit.fit(s, shown * width / height);
+            orbit.pan(0.5 * (covered_left - covered_right) * width, 0, height);
+        }
         scene_dirty_ = false;
         last_rebuild_ = t;
         projection_dirty_ = true;

@@ -93,6 +93,9 @@ class Viewer {
     Region::Shape region_shape = Region::Shape::Vertices; // what add_region makes of a selection
     bool follow_steps = true;                             // phase steps zoom to their loop
     render::ClipPlane clip; // volumes: where the cut view opens the mesh
+    // Fractions of the window's width the panels cover at the left and right (set by the
+    // window each frame), so that fitting centres the mesh in the part that shows.
+    double covered_left = 0, covered_right = 0;
 
     const StepRecord& record() const { return record_; }
     bool has_record() const { return has_record_; }
