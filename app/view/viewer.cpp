@@ -220,7 +220,7 @@ void Viewer::phase_step() {
     } else {
         if (!step()) return;
         // Surfaces keep the mesh from before the removal on screen for Phase 1 and Phase 2
-        // (its changed faces wait in pending_faces_); volumes redraw.
+        // (its changed faces stay marked in face_dirty_); volumes redraw.
         freeze_shown_ = true;
         phase_view_ = PhaseView::Phase1;
         if (follow_steps) zoom_to_step();
