@@ -206,11 +206,11 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     Outcome out;
     if (r == Reason::None) {
         bool was_boundary = remover_.star().boundary;
-        remover_.apply(m_, crit, opt_.keep_history ? &undo_scratch_ : nullptr);
+        remover_.apply(m_, crit);
         note_changed_faces();
         count_faces_changed();
         if (opt_.keep_history) {
-            record_history(undo_scratch_);
+            record_history();
             redo_.clear();
         }
         --alive_;
@@ -293,11 +293,16 @@ std::vector<int> SurfaceDecimator::take_changed_faces(bool& structural) {
     return out;
 }
 
-void SurfaceDecimator::record_history(const RemovalUndo& u) {
-    history_.push_back({u.vertex, u.boundary, static_cast<uint32_t>(u.old_faces.size()),
-                        static_cast<uint32_t>(u.new_faces.size()), history_faces_.size()});
-    history_faces_.insert(history_faces_.end(), u.old_faces.begin(), u.old_faces.end());
-    history_faces_.insert(history_faces_.end(), u.new_faces.begin(), u.new_faces.end());
+void SurfaceDecimator::record_history() {
+    // The old star's faces (v, loop[i], loop[i+1]), then the new triangles.
+    const Star& s = remover_.star();
+    const auto& planned = remover_.planned();
+    const int d = static_cast<int>(s.loop.size()), old_count = s.face_count();
+    history_.push_back({s.v.idx(), s.boundary, static_cast<uint32_t>(old_count),
+                        static_cast<uint32_t>(planned.size()), history_faces_.size()});
+    for (int i = 0; i < old_count; ++i)
+        history_faces_.push_back({s.v.idx(), s.loop[i].idx(), s.loop[next_in_loop(i, d)].idx()});
+    history_faces_.insert(history_faces_.end(), planned.begin(), planned.end());
 }
 
 void SurfaceDecimator::count_faces_changed() {
@@ -343,10 +348,10 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
         return Reason::Frozen;
     Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
     if (r != Reason::None) return r;
-    remover_.apply(m_, criterion_for(v), opt_.keep_history ? &undo_scratch_ : nullptr);
+    remover_.apply(m_, criterion_for(v));
     note_changed_faces();
     count_faces_changed();
-    if (opt_.keep_history) record_history(undo_scratch_);
+    if (opt_.keep_history) record_history();
     --alive_;
     ++stats_.removed;
     if (!remover_.star().boundary) ++stats_.removed_interior;

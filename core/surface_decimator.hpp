@@ -102,7 +102,7 @@ class SurfaceDecimator {
         uint32_t old_count, new_count;
         size_t faces_begin;
     };
-    void record_history(const RemovalUndo& u);
+    void record_history(); // the removal remover_ just applied
     std::deque<HistoryEntry> history_;
     std::deque<std::array<int, 3>> history_faces_;
     std::vector<int> redo_;

@@ -179,17 +179,8 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
     return Reason::None;
 }
 
-void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* undo) {
+void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
     TriMesh& mesh = m.mesh;
-    if (undo) {
-        undo->vertex = star_.v.idx();
-        undo->boundary = star_.boundary;
-        undo->old_faces.clear();
-        const int d = static_cast<int>(star_.loop.size());
-        for (int i = 0; i < star_.face_count(); ++i)
-            undo->old_faces.push_back(
-                {star_.v.idx(), star_.loop[i].idx(), star_.loop[next_in_loop(i, d)].idx()});
-    }
     fresh_.clear();
     if (star_.boundary) {
         // Rare (boundary decimation): the simple path through OpenMesh.
@@ -203,7 +194,6 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* un
         rewire_interior(mesh);
     }
     if (criterion) criterion->removed(m, star_, fresh_);
-    if (undo) undo->new_faces = planned_;
 }
 
 // Replaces the star of an interior vertex in place. A degree-d star has d faces and d

@@ -34,8 +34,9 @@ class SurfaceRemover {
     Reason plan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
                 Criterion* criterion, StepRecord* record);
 
-    // Applies the last successful plan. Fills undo if given.
-    void apply(SurfaceMesh& m, Criterion* criterion, RemovalUndo* undo);
+    // Applies the last successful plan. What undoing it takes is the star (before) and
+    // planned() (after), both still here until the next plan.
+    void apply(SurfaceMesh& m, Criterion* criterion);
 
     RemovalPath path() const { return path_; }
     ClassifyFailure classify_failure() const { return classification_.failure; }
