@@ -94,19 +94,9 @@ Outcome VolumeDecimator::step(StepRecord* record) {
     if (record) record->step = ++step_count_;
     Outcome out;
     if (r == Reason::None) {
-        for (int w : remover_.star().link)
-            dirty_[w] = 1;
         ++stats_.paths[static_cast<int>(remover_.path())];
-        if (opt_.keep_history) {
-            history_.emplace_back();
-            remover_.apply(m_, &history_.back());
-            redo_.clear();
-        } else {
-            remover_.apply(m_);
-        }
-        --alive_;
-        ++stats_.removed;
-        ++stats_.removed_interior;
+        apply_plan();
+        redo_.clear();
         ++removed_in_pass_;
         out = Outcome::Removed;
     } else {
@@ -146,19 +136,45 @@ bool VolumeDecimator::undo() {
     return true;
 }
 
+void VolumeDecimator::apply_plan() {
+    for (int w : remover_.star().link)
+        dirty_[w] = 1;
+    if (opt_.keep_history) {
+        history_.emplace_back();
+        remover_.apply(m_, &history_.back());
+    } else {
+        remover_.apply(m_);
+    }
+    --alive_;
+    ++stats_.removed;
+    ++stats_.removed_interior;
+}
+
 bool VolumeDecimator::redo() {
     if (redo_.empty()) return false;
     int v = redo_.back();
     redo_.pop_back();
     if (remover_.plan(m_, v, removal_, nullptr) != Reason::None) return false;
-    history_.emplace_back();
-    remover_.apply(m_, &history_.back());
-    for (int w : remover_.star().link)
-        dirty_[w] = 1;
-    --alive_;
-    ++stats_.removed;
-    ++stats_.removed_interior;
+    apply_plan();
     return true;
+}
+
+Reason VolumeDecimator::preview(int v, StepRecord& record) {
+    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || !candidate(v))
+        return Reason::Frozen;
+    return remover_.plan(m_, v, removal_, &record);
+}
+
+Reason VolumeDecimator::remove(int v, StepRecord* record) {
+    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || !candidate(v))
+        return Reason::Frozen;
+    Reason r = remover_.plan(m_, v, removal_, record);
+    if (r != Reason::None) return r;
+    ++stats_.paths[static_cast<int>(remover_.path())];
+    apply_plan();
+    redo_.clear();
+    if (record) record->step = ++step_count_;
+    return Reason::None;
 }
 
 const DecimateStats& VolumeDecimator::stats() {

@@ -25,9 +25,14 @@ class VolumeDecimator {
     // With options.keep_history (the GUI): undo the last removal exactly, redo it.
     bool undo();
     bool redo();
+    // The record of removing v, without changing the mesh (the GUI's preview).
+    Reason preview(int v, StepRecord& record);
+    // Removes v now if it can go; an edit, so what was undone can no longer be redone.
+    Reason remove(int v, StepRecord* record);
 
   private:
     bool candidate(int v) const;
+    void apply_plan(); // the last successful plan, with its bookkeeping
 
     TetMesh& m_;
     DecimateOptions opt_;

@@ -53,7 +53,7 @@ target_compile_definitions(render_tests PRIVATE DECIMO_SOURCE_DIR="${PROJECT_SOU
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # decimo-view under Xvfb (xvfb, xauth and xdotool come from scripts/setup-deps.sh).
-foreach(case open_step_undo_save run_then_undo region_freeze phase_step_screenshot xdotool_step_button script_error bad_file_keeps_mesh
+foreach(case open_step_undo_save run_then_undo volume_preview region_freeze phase_step_screenshot xdotool_step_button script_error bad_file_keeps_mesh
              volume_run box_region volume_freeze front_only)
   add_test(NAME gui.${case}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gui_test.sh $<TARGET_FILE:decimo-view> $<TARGET_FILE:decimo>

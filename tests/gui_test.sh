@@ -120,6 +120,19 @@ bad_file_keeps_mesh)
   xrun "$VIEW" "$W/bad.off" --script "$W/s2" 2> /dev/null || true
   [ ! -e "$W/out.off" ] || fail "a mesh was saved although none could be opened"
   ;;
+volume_preview)
+  # Pick a vertex in the cut view, preview its removal, commit it: one vertex fewer, valid.
+  cat > "$W/s" <<EOS
+wait 3
+pick 640 400
+commit
+save $W/out.mesh
+quit
+EOS
+  xrun "$VIEW" "$REPO/assets/ball-800.mesh" --script "$W/s"
+  [ "$(sed -n 4p "$W/out.mesh")" -eq 799 ] || fail "commit did not remove the previewed vertex"
+  "$DECIMO" check "$W/out.mesh" --reference "$REPO/assets/ball-800.mesh" > /dev/null || fail "saved volume invalid"
+  ;;
 volume_run)
   # A tetrahedral mesh: phase steps in the cut view, exact undo, a run, a valid saved volume.
   cat > "$W/s" <<EOS

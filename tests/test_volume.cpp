@@ -218,19 +218,26 @@ TEST(VolumeIO, BadInputNamesTheFile) {
     fs::remove_all(dir);
 }
 
+namespace {
+
+// Live tets as sorted vertex quadruples, for comparing two states of a mesh.
+std::vector<std::array<int, 4>> canonical_tets(const TetMesh& mesh) {
+    std::vector<std::array<int, 4>> t;
+    for (size_t i = 0; i < mesh.tets.size(); ++i)
+        if (mesh.alive[i]) {
+            auto q = mesh.tets[i];
+            std::sort(q.begin(), q.end());
+            t.push_back(q);
+        }
+    std::sort(t.begin(), t.end());
+    return t;
+}
+
+} // namespace
+
 TEST(Volume, UndoRestoresTheTetsExactly) {
     TetMesh m = mesh_of(cube_points(400, 13));
-    auto canon = [](const TetMesh& mesh) {
-        std::vector<std::array<int, 4>> t;
-        for (size_t i = 0; i < mesh.tets.size(); ++i)
-            if (mesh.alive[i]) {
-                auto q = mesh.tets[i];
-                std::sort(q.begin(), q.end());
-                t.push_back(q);
-            }
-        std::sort(t.begin(), t.end());
-        return t;
-    };
+    auto canon = canonical_tets;
     auto before = canon(m);
     DecimateOptions o;
     o.keep_history = true;
@@ -245,4 +252,42 @@ TEST(Volume, UndoRestoresTheTetsExactly) {
     ASSERT_TRUE(dec.redo());
     EXPECT_TRUE(check_volume(m).empty());
     EXPECT_EQ(dec.vertex_count(), 399);
+}
+
+TEST(Volume, PreviewChangesNothingAndRemoveDoesWhatItShowed) {
+    TetMesh m = mesh_of(cube_points(300, 21));
+    DecimateOptions o;
+    o.keep_history = true;
+    VolumeDecimator dec(m, o);
+    const auto before = canonical_tets(m);
+    // The first interior vertex that can go.
+    int v = -1;
+    StepRecord rec;
+    for (int w = 8; w < 300 && v < 0; ++w)
+        if (dec.preview(w, rec) == Reason::None) v = w;
+    ASSERT_GE(v, 0);
+    EXPECT_EQ(canonical_tets(m), before); // previews leave the mesh alone
+    EXPECT_EQ(rec.candidate, v);
+    EXPECT_FALSE(rec.loop.empty());
+    // The inserted tets as a set (the local tessellation may list them in another order).
+    auto tet_set = [](const std::vector<int>& flat) {
+        std::vector<std::array<int, 4>> t;
+        for (size_t i = 0; i + 3 < flat.size(); i += 4) {
+            std::array<int, 4> q{flat[i], flat[i + 1], flat[i + 2], flat[i + 3]};
+            std::sort(q.begin(), q.end());
+            t.push_back(q);
+        }
+        std::sort(t.begin(), t.end());
+        return t;
+    };
+    const auto shown = tet_set(rec.inserted);
+    ASSERT_FALSE(shown.empty());
+    ASSERT_EQ(dec.remove(v, &rec), Reason::None);
+    EXPECT_EQ(tet_set(rec.inserted), shown); // the removal inserted what the preview drew
+    EXPECT_EQ(dec.vertex_count(), 299);
+    EXPECT_TRUE(check_volume(m).empty());
+    EXPECT_EQ(dec.preview(v, rec), Reason::Frozen); // gone
+    EXPECT_EQ(dec.preview(0, rec), Reason::Frozen); // a cube corner: on the boundary
+    ASSERT_TRUE(dec.undo());
+    EXPECT_EQ(canonical_tets(m), before);
 }

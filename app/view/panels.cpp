@@ -238,12 +238,16 @@ void inspect_section(Viewer& v, PanelState& p) {
     if (!ImGui::CollapsingHeader("Inspect", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::TextWrapped("Click a vertex (orbit/pick tool) to preview its removal.");
     int pv = v.preview_vertex();
-    if (pv >= 0 && v.mesh()) {
-        const TriMesh& m = v.mesh()->mesh;
-        TriMesh::VertexHandle h(pv);
-        ImGui::Text("vertex %d: degree %u, %s", pv, m.valence(h),
-                    m.is_boundary(h) ? "boundary" : "interior");
+    if (pv >= 0) {
         const StepRecord& r = v.record();
+        if (v.mesh()) {
+            const TriMesh& m = v.mesh()->mesh;
+            TriMesh::VertexHandle h(pv);
+            ImGui::Text("vertex %d: degree %u, %s", pv, m.valence(h),
+                        m.is_boundary(h) ? "boundary" : "interior");
+        } else {
+            ImGui::Text("vertex %d: link of %zu vertices", pv, r.loop.size());
+        }
         ImGui::Text("outcome: %s",
                     r.outcome == Outcome::Removed ? "can be removed" : to_string(r.reason));
         if (button(p, "Commit")) v.commit_preview();

@@ -340,8 +340,9 @@ int Viewer::pick(double x, double y, double radius) const {
 
 void Viewer::preview(int v) {
     stop_run();
-    if (!decimator_ || v < 0) return; // surfaces only
-    Reason r = decimator_->preview(v, record_);
+    if ((!decimator_ && !volume_decimator_) || v < 0) return;
+    Reason r = volume_decimator_ ? volume_decimator_->preview(v, record_)
+                                 : decimator_->preview(v, record_);
     has_record_ = true;
     phase_view_ = PhaseView::Phase2;
     preview_vertex_ = v;
@@ -354,9 +355,10 @@ void Viewer::preview(int v) {
 
 void Viewer::commit_preview() {
     stop_run();
-    if (!decimator_ || preview_vertex_ < 0) return;
+    if ((!decimator_ && !volume_decimator_) || preview_vertex_ < 0) return;
     int v = preview_vertex_;
-    Reason r = decimator_->remove(v, &record_);
+    Reason r = volume_decimator_ ? volume_decimator_->remove(v, &record_)
+                                 : decimator_->remove(v, &record_);
     status = r == Reason::None ? "removed vertex " + std::to_string(v)
                                : std::string("not removed: ") + to_string(r);
     has_record_ = r == Reason::None;

@@ -122,7 +122,7 @@ class Viewer {
 
     std::unique_ptr<SurfaceMesh> mesh_, original_;
     std::unique_ptr<SurfaceDecimator> decimator_;
-    // Volumes: stepping, runs, undo, regions (frozen only) and saving; no removal preview.
+    // Volumes: stepping, runs, undo, preview, regions (frozen only) and saving.
     std::unique_ptr<TetMesh> volume_, volume_original_;
     std::unique_ptr<VolumeDecimator> volume_decimator_;
     std::string path_;
