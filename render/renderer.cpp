@@ -298,11 +298,6 @@ void Renderer::upload_overlays(const Scene& s) {
     glBindVertexArray(0);
 }
 
-void Renderer::draw(const Camera& camera, int width, int height) {
-    draw_scene(camera, width, height);
-    draw_screen(width, height);
-}
-
 void Renderer::draw_scene(const Camera& camera, int width, int height) {
     if (!ready_ || width <= 0 || height <= 0) return;
     const double aspect = double(width) / height;

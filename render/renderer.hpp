@@ -33,8 +33,6 @@ class Renderer {
     void upload_overlays(const Scene& scene);
     // Replaces mesh triangles [first, first + count) with slots' triangles [0, count).
     void update_mesh_triangles(const Scene& slots, size_t first, size_t count);
-    // Draws into the bound framebuffer, without anti-aliasing.
-    void draw(const Camera& camera, int width, int height);
     // Draws offscreen, smooths the edges and reads the image back: RGBA, bottom row first.
     void draw_to_pixels(const Camera& camera, int width, int height, std::vector<uint8_t>& rgba);
     // For windows: re-renders only when the scene or camera changed, then copies the
