@@ -122,6 +122,18 @@ void VolumeDecimator::run(const std::function<void(long long, long long)>& progr
     if (progress) progress(stats_.removed, goal);
 }
 
+bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices) {
+    const auto t0 = std::chrono::steady_clock::now();
+    bool over = false;
+    for (int done = 1; !over; ++done) {
+        over = alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished;
+        if (done % 32 == 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
+            break;
+    }
+    return over;
+}
+
 bool VolumeDecimator::undo() {
     if (history_.empty()) return false;
     undo_volume_removal(m_, history_.back());

@@ -20,6 +20,9 @@ class VolumeDecimator {
     VolumeDecimator(TetMesh& mesh, const DecimateOptions& options);
     Outcome step(StepRecord* record = nullptr);
     void run(const std::function<void(long long, long long)>& progress = {});
+    // Steps for about `seconds` (the clock is read every 32 steps), or until at most
+    // `stop_at_vertices` remain or nothing is left; true when decimation is over.
+    bool run_for(double seconds, long long stop_at_vertices);
     const DecimateStats& stats();
     long long vertex_count() const { return alive_; }
     // With options.keep_history (the GUI): undo the last removal exactly, redo it.

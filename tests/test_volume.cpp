@@ -291,3 +291,15 @@ TEST(Volume, PreviewChangesNothingAndRemoveDoesWhatItShowed) {
     ASSERT_TRUE(dec.undo());
     EXPECT_EQ(canonical_tets(m), before);
 }
+
+TEST(Volume, RunForStopsAtTheVertexCount) {
+    TetMesh m = mesh_of(cube_points(300, 5));
+    VolumeDecimator dec(m, {});
+    const long long stop_at = dec.vertex_count() - 100;
+    bool over = false;
+    for (int batches = 0; !over && batches < 100000; ++batches)
+        over = dec.run_for(0.0005, stop_at);
+    EXPECT_TRUE(over);
+    EXPECT_EQ(dec.vertex_count(), stop_at);
+    EXPECT_TRUE(check_volume(m).empty());
+}

@@ -145,6 +145,11 @@ void Viewer::start_run(long long target_vertices) {
     worker_ = std::thread(&Viewer::run_worker, this);
 }
 
+bool Viewer::run_batch(double seconds) {
+    return decimator_ ? decimator_->run_for(seconds, run_target_)
+                      : volume_decimator_->run_for(seconds, run_target_);
+}
+
 void Viewer::run_worker() {
     // Batches of about a millisecond, so the main thread waits at most that long.
     bool finished = false;
@@ -152,16 +157,7 @@ void Viewer::run_worker() {
         while (main_waiting_)
             std::this_thread::yield();
         std::lock_guard<std::mutex> lock(mutex_);
-        if (decimator_) {
-            finished = decimator_->run_for(0.001, run_target_);
-            continue;
-        }
-        const double t0 = now_seconds();
-        for (int done = 1; !finished; ++done) {
-            finished = live_vertex_count() <= run_target_ ||
-                       volume_decimator_->step(nullptr) == Outcome::Finished;
-            if (done % 32 == 0 && now_seconds() - t0 > 0.001) break;
-        }
+        finished = run_batch(0.001);
     }
     worker_done_ = true;
 }
@@ -238,16 +234,13 @@ void Viewer::run_slice(double budget) {
         stats_copy_ = *live_stats();
         vertex_count_copy_ = live_vertex_count();
         take_changed_faces(); // keeps the decimator's list short between scene rebuilds
-    } else {
-        const double t0 = now_seconds();
-        for (int done = 1;; ++done) {
+    } else if (steps_per_frame > 0) {
+        for (int done = 0; done < steps_per_frame && !finished; ++done)
             finished = live_vertex_count() <= run_target_ ||
                        (volume_decimator_ ? volume_decimator_->step(nullptr)
                                           : decimator_->step(nullptr)) == Outcome::Finished;
-            if (finished || (steps_per_frame > 0 ? done >= steps_per_frame
-                                                 : (done % 64 == 0 && now_seconds() - t0 > budget)))
-                break;
-        }
+    } else {
+        finished = run_batch(budget);
     }
     if (finished) {
         if (worker_.joinable()) worker_.join();
@@ -644,7 +637,6 @@ void Viewer::build_surface_scene(bool full, const render::SceneOptions& so, rend
         renderer_.update_mesh_triangles(run, static_cast<size_t>(pending_faces_[i]), j - i);
         i = j;
     }
-    pending_faces_.clear();
     // Overlays only; the mesh part of this scene is empty.
     static const std::vector<Vec3d> no_points;
     static const std::vector<int> no_faces;

@@ -112,6 +112,7 @@ class Viewer {
     void mark_dirty() { scene_dirty_ = mesh_full_dirty_ = true; }
 
   private:
+    bool run_batch(double seconds); // on the active decimator; true when the run is over
     void run_worker();
     const DecimateStats* live_stats();
     long long live_vertex_count() const;
