@@ -315,7 +315,7 @@ bool SurfaceDecimator::undo() {
     structural_change_ = true; // undo re-creates the old faces under new indices
     const HistoryEntry e = history_.back();
     history_.pop_back();
-    RemovalUndo& u = undo_scratch_;
+    RemovalUndo u;
     u.vertex = e.vertex;
     u.boundary = e.boundary;
     auto first = history_faces_.begin() + static_cast<std::ptrdiff_t>(e.faces_begin);

@@ -106,7 +106,6 @@ class SurfaceDecimator {
     std::deque<HistoryEntry> history_;
     std::deque<std::array<int, 3>> history_faces_;
     std::vector<int> redo_;
-    RemovalUndo undo_scratch_;
     long long faces_alive_ = 0;
     void count_faces_changed();
     std::vector<int> changed_faces_;
