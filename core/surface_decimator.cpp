@@ -1,5 +1,7 @@
 #include "surface_decimator.hpp"
 
+#include "timed_batch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -262,15 +264,10 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
 }
 
 bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
-    in_run_ = true;
+    in_run_ = true; // one timing for the batch instead of one per step
     const auto t0 = std::chrono::steady_clock::now();
-    bool over = false;
-    for (int done = 1; !over; ++done) {
-        over = alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished;
-        if (done % 32 == 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
-            break;
-    }
+    const bool over = timed_batch(
+        seconds, [&] { return alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished; });
     busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     in_run_ = false;
     return over;

@@ -1,5 +1,7 @@
 #include "volume_decimator.hpp"
 
+#include "timed_batch.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -123,15 +125,8 @@ void VolumeDecimator::run(const std::function<void(long long, long long)>& progr
 }
 
 bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices) {
-    const auto t0 = std::chrono::steady_clock::now();
-    bool over = false;
-    for (int done = 1; !over; ++done) {
-        over = alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished;
-        if (done % 32 == 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
-            break;
-    }
-    return over;
+    return timed_batch(
+        seconds, [&] { return alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished; });
 }
 
 bool VolumeDecimator::undo() {
