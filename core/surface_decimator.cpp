@@ -275,31 +275,28 @@ bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
 
 void SurfaceDecimator::note_changed_faces() {
     if (!opt_.keep_history) return; // batch runs: nobody redraws
+    // An interior removal reuses star faces for its new ones; a boundary removal appends
+    // faces, and a full refresh is simpler.
     for (auto f : remover_.star().faces)
         changed_faces_.push_back(f.idx());
-    for (auto f : remover_.fresh_faces())
-        changed_faces_.push_back(f.idx());
-    if (remover_.star().boundary) structural_change_ = true; // faces were appended
+    if (remover_.star().boundary) structural_change_ = true;
 }
 
-std::vector<int> SurfaceDecimator::take_changed_faces(bool& structural) {
+void SurfaceDecimator::take_changed_faces(std::vector<int>& out, bool& structural) {
     structural = structural_change_;
     structural_change_ = false;
-    std::vector<int> out;
+    out.clear();
     out.swap(changed_faces_);
-    return out;
 }
 
 void SurfaceDecimator::record_history() {
-    // The old star's faces (v, loop[i], loop[i+1]), then the new triangles.
     const Star& s = remover_.star();
-    const auto& planned = remover_.planned();
-    const int d = static_cast<int>(s.loop.size()), old_count = s.face_count();
-    history_.push_back({s.v.idx(), s.boundary, static_cast<uint32_t>(old_count),
-                        static_cast<uint32_t>(planned.size()), history_faces_.size()});
-    for (int i = 0; i < old_count; ++i)
-        history_faces_.push_back({s.v.idx(), s.loop[i].idx(), s.loop[next_in_loop(i, d)].idx()});
-    history_faces_.insert(history_faces_.end(), planned.begin(), planned.end());
+    for (auto h : s.loop)
+        history_.push_back(h.idx());
+    history_.push_back(s.v.idx());
+    history_.push_back(static_cast<int>(s.loop.size()));
+    history_.push_back(s.boundary);
+    ++history_entries_;
 }
 
 void SurfaceDecimator::count_faces_changed() {
@@ -308,29 +305,27 @@ void SurfaceDecimator::count_faces_changed() {
 }
 
 bool SurfaceDecimator::undo() {
-    if (history_.empty()) return false;
+    if (history_entries_ == 0) return false;
     structural_change_ = true; // undo re-creates the old faces under new indices
-    const HistoryEntry e = history_.back();
-    history_.pop_back();
+    auto trailer = history_.end() - 3;
+    const int d = trailer[1];
     RemovalUndo u;
-    u.vertex = e.vertex;
-    u.boundary = e.boundary;
-    auto first = history_faces_.begin() + static_cast<std::ptrdiff_t>(e.faces_begin);
-    u.old_faces.assign(first, first + e.old_count);
-    u.new_faces.assign(first + e.old_count, first + e.old_count + e.new_count);
-    history_faces_.resize(e.faces_begin);
-    undo_removal(m_, u);
-    faces_alive_ += static_cast<long long>(e.old_count) - static_cast<long long>(e.new_count);
+    u.vertex = trailer[0];
+    u.boundary = trailer[2] != 0;
+    u.loop.assign(trailer - d, trailer);
+    history_.erase(trailer - d, history_.end());
+    --history_entries_;
+    faces_alive_ += undo_removal(m_, u);
     ++alive_;
     --stats_.removed;
     if (!u.boundary) --stats_.removed_interior;
     finished_ = false;
-    redo_.push_back(e.vertex);
+    redo_.push_back(u.vertex);
     // The vertex is a candidate again, first in line.
     if (opt_.order == Order::Priority)
-        push_priority(e.vertex);
+        push_priority(u.vertex);
     else
-        current_.push_front(e.vertex);
+        current_.push_front(u.vertex);
     return true;
 }
 

@@ -41,12 +41,13 @@ class SurfaceDecimator {
 
     // Face indices changed since the last call (removed, reused or added), so a viewer can
     // update only those; `structural` is set when faces were appended or re-created
-    // (undo, boundary removals) and a full refresh is simpler.
-    std::vector<int> take_changed_faces(bool& structural);
+    // (undo, boundary removals) and a full refresh is simpler. `out` is swapped in, so the
+    // two buffers keep their capacity between calls.
+    void take_changed_faces(std::vector<int>& out, bool& structural);
 
     bool undo(); // the last removal; false if none
     bool redo();
-    size_t history_size() const { return history_.size(); }
+    size_t history_size() const { return history_entries_; }
     size_t redo_size() const { return redo_.size(); }
 
     bool finished() const { return finished_; }
@@ -93,18 +94,15 @@ class SurfaceDecimator {
     std::vector<uint32_t> version_;
     Star scratch_star_;
 
-    // Undo history in flat arrays (a removal's old faces, then its new ones), so that
-    // recording it costs no allocation per removal; deques, because a vector's doubling
-    // copies and page-faults tens of megabytes on a long run. Redo needs only the vertex.
-    struct HistoryEntry {
-        int vertex;
-        bool boundary;
-        uint32_t old_count, new_count;
-        size_t faces_begin;
-    };
+    // Undo history as one flat sequence of ints, so recording costs a few appends and no
+    // allocation per removal: each removal appends its loop, then {vertex, d, boundary},
+    // which undo reads first, from the back (see RemovalUndo for why the loop is enough).
+    // A deque, because its small blocks reuse freed heap memory, where a growing vector
+    // faults in fresh pages (on this project's VMs a long run took 40% longer). Redo
+    // needs only the vertex.
     void record_history(); // the removal remover_ just applied
-    std::deque<HistoryEntry> history_;
-    std::deque<std::array<int, 3>> history_faces_;
+    std::deque<int> history_;
+    size_t history_entries_ = 0;
     std::vector<int> redo_;
     long long faces_alive_ = 0;
     void count_faces_changed();

@@ -2,6 +2,7 @@
 
 #include "polygon_fallback.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace decimo {
@@ -314,22 +315,44 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
     r.path = path_;
 }
 
-void undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
+int undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
     TriMesh& mesh = m.mesh;
-    for (const auto& t : undo.new_faces) {
-        auto h = mesh.find_halfedge(TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]));
-        if (h.is_valid() && mesh.face_handle(h).is_valid())
-            mesh.delete_face(mesh.face_handle(h), false);
+    const int d = static_cast<int>(undo.loop.size());
+    const int old_count = undo.boundary ? d - 1 : d;
+    auto vh = [&](int i) { return TriMesh::VertexHandle(undo.loop[i]); };
+    auto on_loop = [&](TriMesh::HalfedgeHandle h) { // loop[i] -> loop[i+1] for some i
+        const int from = mesh.from_vertex_handle(h).idx(), to = mesh.to_vertex_handle(h).idx();
+        for (int i = 0; i < old_count; ++i)
+            if (undo.loop[i] == from) return undo.loop[next_in_loop(i, d)] == to;
+        return false;
+    };
+    // The new faces keep the loop's halfedges (loop[i] -> loop[i+1], as in the old faces)
+    // and tile the inside of the loop, so a fill from those halfedges that never crosses
+    // the loop finds them all (a polygon's triangulation is connected across diagonals).
+    std::vector<TriMesh::FaceHandle> inside;
+    for (int i = 0; i < old_count; ++i) {
+        TriMesh::FaceHandle f = mesh.face_handle(mesh.find_halfedge(vh(i), vh(next_in_loop(i, d))));
+        if (f.is_valid() && std::find(inside.begin(), inside.end(), f) == inside.end())
+            inside.push_back(f);
     }
+    for (size_t k = 0; k < inside.size(); ++k)
+        for (auto h : mesh.fh_range(inside[k])) {
+            if (on_loop(h)) continue;
+            TriMesh::FaceHandle g = mesh.opposite_face_handle(h);
+            if (g.is_valid() && std::find(inside.begin(), inside.end(), g) == inside.end())
+                inside.push_back(g);
+        }
+    for (auto f : inside)
+        mesh.delete_face(f, false);
     TriMesh::VertexHandle v(undo.vertex);
     mesh.status(v).set_deleted(false);
     mesh.set_halfedge_handle(v, TriMesh::HalfedgeHandle());
     std::vector<TriMesh::VertexHandle> f(3);
-    for (const auto& t : undo.old_faces) {
-        for (int i = 0; i < 3; ++i)
-            f[i] = TriMesh::VertexHandle(t[i]);
+    for (int i = 0; i < old_count; ++i) {
+        f = {v, vh(i), vh(next_in_loop(i, d))};
         mesh.add_face(f);
     }
+    return old_count - static_cast<int>(inside.size());
 }
 
 } // namespace decimo

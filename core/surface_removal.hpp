@@ -19,12 +19,14 @@ struct RemovalOptions {
     double boundary_tolerance = -1; // absolute; < 0 keeps every boundary vertex
 };
 
-// Enough to put a removed vertex back exactly.
+// Enough to put a removed vertex back exactly: the vertex and its loop. The old faces are
+// (vertex, loop[i], loop[i+1]); the faces the removal made are found in the mesh (what
+// lies inside the loop), since undo runs last-in first-out and so sees the mesh as the
+// removal left it. Recording is then a copy of the loop and nothing else.
 struct RemovalUndo {
     int vertex = -1;
-    bool boundary = false;
-    std::vector<std::array<int, 3>> old_faces; // global ids, original orientation
-    std::vector<std::array<int, 3>> new_faces; // by vertices: face handles change on undo
+    bool boundary = false; // open loop: d - 1 old faces
+    std::vector<int> loop;
 };
 
 class SurfaceRemover {
@@ -72,8 +74,9 @@ class SurfaceRemover {
     RemovalPath path_ = RemovalPath::None;
 };
 
-// Puts a removed vertex back: deletes the faces the removal created and re-adds the old
-// star. Exact, because positions never change.
-void undo_removal(SurfaceMesh& m, const RemovalUndo& undo);
+// Puts a removed vertex back: deletes the faces inside its loop (those its removal made)
+// and re-adds the old star. Exact, because positions never change. Returns the change in
+// the number of faces.
+int undo_removal(SurfaceMesh& m, const RemovalUndo& undo);
 
 } // namespace decimo

@@ -202,8 +202,15 @@ TEST(SurfaceDecimation, UndoRestoresInteriorAndBoundaryRemovals) {
     long long boundary_removed = dec.stats().removed - dec.stats().removed_interior;
     ASSERT_GT(boundary_removed, 0);
     ASSERT_GT(dec.stats().removed_interior, 0);
-    while (dec.undo()) {
-    }
+    auto alive_faces = [&] {
+        long long n = 0;
+        for (auto f : m.mesh.faces())
+            n += !m.mesh.status(f).deleted();
+        return n;
+    };
+    while (dec.undo())
+        ASSERT_EQ(dec.stats().elements_final, alive_faces()); // each undo's face count
+
     std::vector<Vec3d> p1;
     std::vector<int> f1;
     compact_surface(m, p1, f1);

@@ -96,10 +96,52 @@ void surface_case() {
     });
 }
 
+// The viewer's run, without the window: 1 ms batches (as its worker thread takes them) and
+// the changed faces taken every ~33 ms (once a frame), with undo history on, against the
+// CLI's plain run() on the same disk. Alternated, so both see the same machine load.
+void history_case(int n, int reps) {
+    in_child([n, reps] {
+        RawMesh raw;
+        raw.points = generate_disk(n, 2);
+        const SurfaceMesh loaded = build_surface(raw, "disk");
+        std::vector<double> plain, viewer;
+        for (int r = 0; r < reps; ++r) {
+            {
+                SurfaceMesh m = loaded;
+                SurfaceDecimator dec(m, {});
+                dec.run();
+                plain.push_back(dec.stats().seconds);
+            }
+            {
+                SurfaceMesh m = loaded;
+                DecimateOptions o;
+                o.keep_history = true;
+                SurfaceDecimator dec(m, o);
+                auto t0 = std::chrono::steady_clock::now();
+                bool structural = false;
+                std::vector<int> changed;
+                for (int batch = 1; !dec.run_for(0.001, 0); ++batch)
+                    if (batch % 33 == 0) dec.take_changed_faces(changed, structural);
+                viewer.push_back(
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            }
+        }
+        std::sort(plain.begin(), plain.end());
+        std::sort(viewer.begin(), viewer.end());
+        std::printf("| disk %d | %.3f / %.3f | %.3f / %.3f | %.2fx / %.2fx |\n", n, plain[0],
+                    plain[plain.size() / 2], viewer[0], viewer[viewer.size() / 2],
+                    viewer[0] / plain[0], viewer[viewer.size() / 2] / plain[plain.size() / 2]);
+    });
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+    if (argc > 1 && std::string(argv[1]) == "--viewer-run") { // the last table alone
+        history_case(200000, 5);
+        return 0;
+    }
     std::printf(
         "Planar pathological decimation of random disks (thesis Figures 7.2/7.3, 7.8-7.10)\n");
     std::printf("| case         | removed  | seconds | removals/s | block min | block med | block "
@@ -110,5 +152,8 @@ int main(int argc, char** argv) {
         planar_case(n);
     std::printf("\nSurface decimation\n");
     surface_case();
+    std::printf("\nViewer-style run (undo history, 1 ms batches) against run(), best / median\n");
+    std::printf("| case | run() s | viewer-style s | ratio |\n|---|---|---|---|\n");
+    history_case(quick ? 10000 : 200000, quick ? 1 : 5);
     return 0;
 }
