@@ -103,6 +103,33 @@ void handle_keys(Viewer& v, Settings& s) {
     if (ImGui::IsKeyPressed(GLFW_KEY_F)) v.fit_view(s.width, s.height);
 }
 
+// Software OpenGL shares the CPU with decimation, so frames are paced: a run is drawn at
+// kRunFps (enough to watch, and the worker keeps its core), and an idle window sleeps until
+// input arrives instead of redrawing the same picture hundreds of times a second.
+constexpr double kRunFps = 40;
+constexpr double kIdleWake = 0.5; // seconds; a redraw now and then even without input
+
+struct FramePacer {
+    double last = 0;
+    int settle = 0; // frames to draw after input, for ImGui's one-frame-late layout
+};
+
+void pace_frame(const Viewer& v, bool busy, FramePacer& p) {
+    const double now = glfwGetTime();
+    if (v.running()) {
+        // Input does not cut the wait short (the frame would cost the worker); the end
+        // of the run does (the worker posts an empty event).
+        for (double t = now; t < p.last + 1.0 / kRunFps && !v.worker_done(); t = glfwGetTime())
+            glfwWaitEventsTimeout(p.last + 1.0 / kRunFps - t);
+    } else if (busy || p.settle > 0) {
+        --p.settle;
+    } else {
+        glfwWaitEventsTimeout(kIdleWake);
+        if (glfwGetTime() - now < kIdleWake * 0.9) p.settle = 2; // woken by input
+    }
+    p.last = glfwGetTime();
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -139,7 +166,6 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
     GLFWwindow* win =
         glfwCreateWindow(settings.width, settings.height, "decimo-view", nullptr, nullptr);
     if (!win) {
@@ -163,6 +189,7 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_Init("#version 330");
 
     Viewer viewer;
+    viewer.on_worker_done = glfwPostEmptyEvent;
     viewer.scene_options.view = static_cast<decimo::render::View>(settings.view);
     viewer.scene_options.overlays = {true, true, true, 2};
     PanelState panels;
@@ -178,6 +205,7 @@ int main(int argc, char** argv) {
     // A run's figures (printed when it ends): wall time, frames drawn, removals.
     bool was_running = false;
     int run_frames = 0;
+    FramePacer pacer;
     long long run_removed0 = 0;
     double run_t0 = 0, run_busy0 = 0;
     while (!glfwWindowShouldClose(win)) {
@@ -271,6 +299,9 @@ int main(int argc, char** argv) {
         }
         glfwSwapBuffers(win);
         if (ctx.quit) break;
+        const bool scripted = next_line < script.size() || ctx.wait_frames > 0 ||
+                              (frames > 0 && frame < frames) || !screenshot.empty();
+        pace_frame(viewer, scripted || mouse.dragging, pacer);
         if (screenshot.empty() && frames > 0 && frame >= frames && next_line >= script.size())
             break;
     }

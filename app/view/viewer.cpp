@@ -160,6 +160,7 @@ void Viewer::run_worker() {
         finished = run_batch(0.001);
     }
     worker_done_ = true;
+    if (finished && on_worker_done) on_worker_done();
 }
 
 void Viewer::stop_run() {
@@ -556,10 +557,10 @@ Vec3d Viewer::point_of(int id) const {
 void Viewer::take_changed_faces() {
     if (!decimator_ || !mesh_) return;
     bool structural = false;
-    std::vector<int> changed = decimator_->take_changed_faces(structural);
+    decimator_->take_changed_faces(changed_faces_, structural);
     structural_pending_ = structural_pending_ || structural;
     face_dirty_.resize(mesh_->mesh.n_faces(), 0);
-    for (int f : changed)
+    for (int f : changed_faces_)
         if (f < static_cast<int>(face_dirty_.size())) face_dirty_[f] = 1;
 }
 

@@ -49,6 +49,10 @@ class Viewer {
     void start_run(long long target_vertices);
     void stop_run(); // waits for the worker; every editing action calls it first
     bool running() const { return running_; }
+    // Called on the worker thread when a run ends by itself, so a window that sleeps
+    // between paced frames wakes at once (GLFW: glfwPostEmptyEvent).
+    void (*on_worker_done)() = nullptr;
+    bool worker_done() const { return worker_done_; }
     void run_slice(double budget_seconds); // every frame: take the worker's progress
     bool undo();
     bool redo();
@@ -151,6 +155,7 @@ class Viewer {
     std::vector<Vec3d> shown_points_;
     std::vector<int> shown_faces_;
     std::vector<uint8_t> face_dirty_; // per face slot: changed since it was last sent
+    std::vector<int> changed_faces_;  // the decimator's list, kept for its capacity
     bool structural_pending_ = false; // faces appended or re-created: send everything
     std::vector<int> pending_faces_;  // changed slots in order, and their vertex ids
     std::vector<int> pending_ids_;
