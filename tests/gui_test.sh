@@ -101,6 +101,22 @@ EOS
     wait \$pid"
   [ "$(count_vertices "$W/out.off")" -eq 1999 ] || fail "after one click: $(count_vertices "$W/out.off") vertices"
   ;;
+idle_sleeps)
+  # With nothing to do the window waits for input instead of redrawing: over 3 idle
+  # seconds it may use a fraction of a second of CPU, where a spinning loop uses 3 or more.
+  xvfb-run -a -s '-screen 0 1280x800x24' sh -c "
+    '$VIEW' '$DISK' > /dev/null 2>&1 &
+    pid=\$!
+    sleep 4
+    t0=\$(awk '{print \$14 + \$15}' /proc/\$pid/stat)
+    sleep 3
+    t1=\$(awk '{print \$14 + \$15}' /proc/\$pid/stat)
+    kill \$pid
+    echo \$((t1 - t0)) > '$W/ticks'"
+  ticks=$(cat "$W/ticks") hz=$(getconf CLK_TCK)
+  echo "idle for 3 s: $ticks ticks of CPU at $hz per second"
+  [ "$ticks" -lt "$hz" ] || fail "the idle viewer used $ticks ticks ($hz per second) in 3 s"
+  ;;
 script_error)
   printf 'step 2\nfrobnicate\n' > "$W/s"
   set +e
