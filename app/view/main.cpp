@@ -104,9 +104,12 @@ void handle_keys(Viewer& v, Settings& s) {
 }
 
 // Software OpenGL shares the CPU with decimation, so frames are paced: a run is drawn at
-// kRunFps (enough to watch, and the worker keeps its core), and an idle window sleeps until
-// input arrives instead of redrawing the same picture hundreds of times a second.
-constexpr double kRunFps = 40;
+// kRunFps, a little above the 30 a person watching needs, so that a slow frame (a scene
+// rebuild) keeps the rate above 30. Every frame more slows the worker (each costs ~8 ms of
+// llvmpipe at 1280x800): a 100k-triangle run took 1.16x the CLI's time at 30 fps and
+// 1.25x at 40. An idle window sleeps until input arrives instead of redrawing the same
+// picture hundreds of times a second.
+constexpr double kRunFps = 36;
 constexpr double kIdleWake = 0.5; // seconds; a redraw now and then even without input
 
 struct FramePacer {
@@ -245,11 +248,12 @@ int main(int argc, char** argv) {
             double t = glfwGetTime() - run_t0;
             long long removed = viewer.stats()->removed - run_removed0;
             // Wall time (what the user waits) and the decimator's own time (comparable
-            // with the CLI's --stats seconds).
+            // with the CLI's --stats seconds). The frame rate counts intervals: the frame
+            // that started the run and the one that showed its end bound them.
             std::printf("decimo-view: run removed %lld vertices in %.3f s (%.0f/s), %d frames, "
                         "%.1f fps; decimation %.3f s\n",
                         removed, t, t > 0 ? removed / t : 0.0, run_frames,
-                        t > 0 ? run_frames / t : 0.0, viewer.stats()->seconds - run_busy0);
+                        t > 0 ? (run_frames - 1) / t : 0.0, viewer.stats()->seconds - run_busy0);
             std::fflush(stdout);
         }
 
