@@ -266,7 +266,6 @@ int main(int argc, char** argv) {
         ImGui::Render();
 
         viewer.draw(w, h);
-        viewer.read_depth(w, h);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         if (!panels.request_screenshot.empty()) {

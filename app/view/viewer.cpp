@@ -317,7 +317,8 @@ bool Viewer::visible_at(const glm::dvec3& projected) const {
     return std::fabs(projected.z - drawn) <= 0.01 * size;
 }
 
-int Viewer::pick(double x, double y, double radius) const {
+int Viewer::pick(double x, double y, double radius) {
+    update_picking();
     int best = -1;
     double best_d = radius * radius;
     for (size_t i = 0; i < projected_.size(); ++i) {
@@ -369,6 +370,7 @@ void Viewer::discard_preview() {
 void Viewer::select_polygon(const std::vector<glm::dvec2>& poly, bool add) {
     stop_run();
     if (poly.size() < 3) return;
+    update_picking();
     if (!add) selected_.clear();
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (auto& p : poly)
@@ -530,14 +532,16 @@ void Viewer::zoom_to_step() {
         orbit.distance = size * 4;
 }
 
-void Viewer::read_depth(int width, int height) {
+void Viewer::update_picking() {
+    // The scene target still holds the last image drawn, so its depth matches the camera.
+    if (projection_dirty_) project_all(width_, height_);
+    projection_dirty_ = false;
     if (!depth_dirty_) return;
     depth_dirty_ = false;
-    if (meta_.planar) {
+    if (meta_.planar)
         depth_.clear(); // everything on a plane is visible
-        return;
-    }
-    renderer_.read_depth(width, height, depth_);
+    else
+        renderer_.read_depth(width_, height_, depth_);
 }
 
 bool Viewer::vertex_alive(int id) const {
@@ -722,10 +726,6 @@ void Viewer::draw(int width, int height) {
     if (renderer_.draw_cached(orbit.camera(), width, height))
         projection_dirty_ = depth_dirty_ = true;
     if (scene_rebuilt) rebuild_cost_ = now_seconds() - t;
-    if (projection_dirty_) {
-        project_all(width, height); // picking and selection read these
-        projection_dirty_ = false;
-    }
 }
 
 } // namespace decimo::view

@@ -60,7 +60,7 @@ class Viewer {
     void apply_options();
 
     // Inspection: pick the vertex nearest to a pixel, preview its removal.
-    int pick(double x, double y, double radius_pixels) const;
+    int pick(double x, double y, double radius_pixels);
     void preview(int vertex);
     void commit_preview();
     void discard_preview();
@@ -83,8 +83,7 @@ class Viewer {
     // running, so decimation keeps most of the frame), then draws.
     void draw(int width, int height);
     void fit_view(int width, int height);
-    void zoom_to_step();                    // centre and zoom on the last step's loop
-    void read_depth(int width, int height); // after drawing the mesh, for visibility tests
+    void zoom_to_step(); // centre and zoom on the last step's loop
 
     // Everything the panels show and change.
     DecimateOptions options;
@@ -121,6 +120,9 @@ class Viewer {
     const DecimateStats* live_stats();
     long long live_vertex_count() const;
     void lock_for_main(std::unique_lock<std::mutex>& lock);
+    // Projected vertices and the depth buffer, for picking and selection; brought up to
+    // date only when one asks, since reading depth back costs an orbiting frame ~5 ms.
+    void update_picking();
     void project_all(int width, int height);
     bool visible_at(const glm::dvec3& projected) const;
     void after_change();
