@@ -406,24 +406,38 @@ void Renderer::ensure_targets(int width, int height) {
     cache_valid_ = false;
 }
 
-void Renderer::render_resolved(const Camera& camera, int width, int height) {
+void Renderer::render_scene(const Camera& camera, int width, int height) {
     ensure_targets(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
     draw_scene(camera, width, height);
+}
+
+void Renderer::finish_image(bool smooth, int width, int height) {
     glBindFramebuffer(GL_FRAMEBUFFER, image_fbo_);
-    glViewport(0, 0, width, height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glUseProgram(smooth_program_);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, scene_color_);
-    glUniform1i(glGetUniformLocation(smooth_program_, "u_image"), 0);
-    set_vec2(smooth_program_, "u_texel", 1.0f / width, 1.0f / height);
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    if (smooth) {
+        glViewport(0, 0, width, height);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        glUseProgram(smooth_program_);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, scene_color_);
+        glUniform1i(glGetUniformLocation(smooth_program_, "u_image"), 0);
+        set_vec2(smooth_program_, "u_texel", 1.0f / width, 1.0f / height);
+        glBindVertexArray(empty_vao_);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo_);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    }
     draw_screen(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::render_resolved(const Camera& camera, int width, int height) {
+    render_scene(camera, width, height);
+    finish_image(true, width, height);
 }
 
 void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
@@ -438,21 +452,30 @@ void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
 }
 
 bool Renderer::draw_cached(const Camera& camera, int width, int height) {
-    const bool same_camera =
-        cache_valid_ && camera.eye == cached_camera_.eye &&
-        camera.target == cached_camera_.target && camera.up == cached_camera_.up &&
-        camera.ortho == cached_camera_.ortho && camera.half_height == cached_camera_.half_height &&
-        camera.fov_degrees == cached_camera_.fov_degrees && width == fbo_w_ && height == fbo_h_;
-    if (!same_camera) {
-        render_resolved(camera, width, height);
+    const bool moved = camera.eye != cached_camera_.eye || camera.target != cached_camera_.target ||
+                       camera.up != cached_camera_.up || camera.ortho != cached_camera_.ortho ||
+                       camera.half_height != cached_camera_.half_height ||
+                       camera.fov_degrees != cached_camera_.fov_degrees || width != fbo_w_ ||
+                       height != fbo_h_;
+    const bool render = moved || !cache_valid_;
+    if (render) {
+        render_scene(camera, width, height);
+        // While the camera moves, frames skip the smoothing pass (on llvmpipe at 1280x800
+        // it costs about what a 100k-triangle mesh does); the first frame at rest smooths
+        // the same scene image, so what stays on screen is always the smoothed one.
+        finish_image(!moved, width, height);
+        smoothed_ = !moved;
         cached_camera_ = camera;
         cache_valid_ = true;
+    } else if (!smoothed_) {
+        finish_image(true, width, height);
+        smoothed_ = true;
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return !same_camera;
+    return render;
 }
 
 void Renderer::read_depth(int width, int height, std::vector<float>& depth) {

@@ -37,7 +37,8 @@ class Renderer {
     void draw_to_pixels(const Camera& camera, int width, int height, std::vector<uint8_t>& rgba);
     // For windows: re-renders only when the scene or camera changed, then copies the
     // cached image to the bound window framebuffer, so frames where nothing moved cost a
-    // blit. Returns true if it re-rendered.
+    // blit. Frames of a moving camera are not smoothed; the next frame at rest is.
+    // Returns true if it re-rendered (and the depth changed).
     bool draw_cached(const Camera& camera, int width, int height);
     // Depth of the last cached or offscreen image (window-depth formats may not match ours,
     // so a window reads visibility here rather than from its own depth buffer).
@@ -58,6 +59,8 @@ class Renderer {
                             std::vector<uint8_t>& bytes) const;
     void draw_scene(const Camera& camera, int width, int height);
     void draw_screen(int width, int height);
+    void render_scene(const Camera& camera, int width, int height); // into scene_fbo_
+    void finish_image(bool smooth, int width, int height);          // scene -> image_fbo_
     void render_resolved(const Camera& camera, int width, int height);
 
     // The scene is drawn into scene_fbo_ (a colour texture, and the depth that picking
@@ -65,7 +68,7 @@ class Renderer {
     // Why not 4x multisampling: on llvmpipe it tripled the frame time of a large mesh.
     unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0, image_fbo_ = 0, image_color_ = 0;
     int fbo_w_ = 0, fbo_h_ = 0;
-    bool cache_valid_ = false;
+    bool cache_valid_ = false, smoothed_ = false;
     Camera cached_camera_;
     Scene meta_;                   // bounding box, planar, shade (no geometry)
     std::vector<uint8_t> scratch_; // vertex data on its way to a buffer, reused

@@ -12,13 +12,20 @@ float luma(vec3 c) {
     return dot(c, vec3(0.299, 0.587, 0.114));
 }
 
+// The five taps every pixel takes read texels directly: on llvmpipe a filtered fetch
+// costs several times an unfiltered one, and these sit on texel centres anyway.
+vec3 texel(ivec2 p) {
+    return texelFetch(u_image, clamp(p, ivec2(0), textureSize(u_image, 0) - 1), 0).rgb;
+}
+
 void main() {
-    vec3 centre = texture(u_image, v_uv).rgb;
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    vec3 centre = texelFetch(u_image, p, 0).rgb;
     float m = luma(centre);
-    float nw = luma(textureOffset(u_image, v_uv, ivec2(-1, 1)).rgb);
-    float ne = luma(textureOffset(u_image, v_uv, ivec2(1, 1)).rgb);
-    float sw = luma(textureOffset(u_image, v_uv, ivec2(-1, -1)).rgb);
-    float se = luma(textureOffset(u_image, v_uv, ivec2(1, -1)).rgb);
+    float nw = luma(texel(p + ivec2(-1, 1)));
+    float ne = luma(texel(p + ivec2(1, 1)));
+    float sw = luma(texel(p + ivec2(-1, -1)));
+    float se = luma(texel(p + ivec2(1, -1)));
     float lo = min(m, min(min(nw, ne), min(sw, se)));
     float hi = max(m, max(max(nw, ne), max(sw, se)));
     if (hi - lo < max(1.0 / 32.0, hi / 8.0)) { // flat: leave it alone

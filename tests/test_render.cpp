@@ -6,6 +6,7 @@
 #include "surface_decimator.hpp"
 #include "surface_io.hpp"
 
+#include <glad/gl.h>
 #include <gtest/gtest.h>
 
 using namespace decimo;
@@ -31,7 +32,7 @@ Fixture decimated_disk(int steps) {
     return f;
 }
 
-std::vector<uint8_t> draw(const Scene& s, const Camera& cam) {
+void ensure_context() {
     static OffscreenContext ctx;
     static bool made = false;
     std::string err;
@@ -39,6 +40,11 @@ std::vector<uint8_t> draw(const Scene& s, const Camera& cam) {
         made = ctx.create(W, H, err);
         EXPECT_TRUE(made) << err;
     }
+}
+
+std::vector<uint8_t> draw(const Scene& s, const Camera& cam) {
+    ensure_context();
+    std::string err;
     Renderer r;
     EXPECT_TRUE(r.init(err)) << err;
     r.upload(s);
@@ -122,4 +128,43 @@ TEST(Render, OverlaysAloneKeepTheirCircles) {
     EXPECT_EQ(alone.lines.size(), with_mesh.lines.size());
     EXPECT_EQ(alone.points.size(), with_mesh.points.size());
     EXPECT_GT(alone.lines.size(), f.record.loop.size()); // more than the loop itself
+}
+
+TEST(Render, AMovingCameraSkipsSmoothingUntilItRests) {
+    // The window's cache: a frame whose camera moved is drawn without the smoothing pass;
+    // the next frame at rest must show exactly what a snapshot of that view shows.
+    ensure_context();
+    Fixture f = decimated_disk(25);
+    SceneOptions o;
+    o.legend = false;
+    Scene s = build_scene(f.pts, f.faces, true, &f.record, o);
+    Camera a = fit_camera(s, double(W) / H);
+    Camera b = a;
+    b.half_height *= 0.8; // zoom in
+    std::string err;
+    Renderer r;
+    ASSERT_TRUE(r.init(err)) << err;
+    r.upload(s);
+    auto window = [] {
+        std::vector<uint8_t> px(size_t(W) * H * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        return px;
+    };
+    EXPECT_TRUE(r.draw_cached(a, W, H));
+    EXPECT_TRUE(r.draw_cached(b, W, H)); // moved: re-rendered, not smoothed
+    std::vector<uint8_t> moving = window();
+    EXPECT_FALSE(r.draw_cached(b, W, H)); // at rest: the same scene image, smoothed
+    std::vector<uint8_t> rest = window();
+    std::vector<uint8_t> snapshot;
+    r.draw_to_pixels(b, W, H, snapshot);
+    long long moving_off = 0, rest_off = 0;
+    for (size_t i = 0; i < snapshot.size(); i += 4)
+        for (size_t c = 0; c < 3; ++c) {
+            moving_off += moving[i + c] != snapshot[i + c];
+            rest_off += rest[i + c] != snapshot[i + c];
+        }
+    EXPECT_EQ(rest_off, 0);
+    EXPECT_GT(moving_off, 100); // the smoothing pass changes the edges of a dense mesh
 }
