@@ -1,8 +1,9 @@
 #version 330 core
 // Post-process anti-aliasing in the spirit of FXAA: where the luma of the four diagonal
 // neighbours spans a visible range, blend along the direction of the edge they imply.
-// On llvmpipe this costs a few milliseconds per frame where 4x multisampling costs tens,
-// and the lines and edges drawn by the other shaders are already smooth.
+// On llvmpipe this costs ~12 ms at 1280x800 where 4x multisampling costs tens (so the
+// window skips it while the camera moves), and the lines and edges drawn by the other
+// shaders are already smooth.
 in vec2 v_uv;
 uniform sampler2D u_image;
 uniform vec2 u_texel; // 1 / image size
