@@ -117,6 +117,28 @@ idle_sleeps)
   echo "idle for 3 s: $ticks ticks of CPU at $hz per second"
   [ "$ticks" -lt "$hz" ] || fail "the idle viewer used $ticks ticks ($hz per second) in 3 s"
   ;;
+xdotool_target_count)
+  # Type a vertex count into the target field and press Run to target: that many remain.
+  cat > "$W/s" <<EOS
+dump-buttons $W/buttons.txt
+wait 300
+save $W/out.off
+quit
+EOS
+  xvfb-run -a -s '-screen 0 1280x800x24' sh -c "
+    '$VIEW' '$DISK' --script '$W/s' &
+    pid=\$!
+    for i in \$(seq 100); do [ -s '$W/buttons.txt' ] && break; sleep 0.1; done
+    win=\$(xdotool search --sync --name 'decimo-view' | head -1)
+    set -- \$(grep '^target count	' '$W/buttons.txt')
+    xdotool windowfocus --sync \$win mousemove --window \$win \$3 \$4 sleep 0.2 click --repeat 2 1 sleep 0.2
+    xdotool key --window \$win ctrl+a sleep 0.1 type --window \$win 777
+    xdotool key --window \$win Return sleep 0.2
+    set -- \$(grep '^Run to target	' '$W/buttons.txt')
+    xdotool mousemove --window \$win \$4 \$5 sleep 0.2 click 1
+    wait \$pid"
+  [ "$(count_vertices "$W/out.off")" -eq 777 ] || fail "after typing 777 and Run to target: $(count_vertices "$W/out.off") vertices"
+  ;;
 script_error)
   printf 'step 2\nfrobnicate\n' > "$W/s"
   set +e

@@ -15,10 +15,15 @@ const char* kCriteria[] = {"pathological", "plane", "original"};
 const char* kOrders[] = {"queue", "shuffle", "priority"};
 
 // A button whose rectangle is remembered, so scripts and tests can find it.
-bool button(PanelState& p, const char* label) {
-    bool pressed = ImGui::Button(label);
+// Where the last item is, by label, for tests that click it with xdotool.
+void note_item(PanelState& p, const char* label) {
     ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     p.buttons[label] = {a.x, a.y, b.x, b.y};
+}
+
+bool button(PanelState& p, const char* label) {
+    bool pressed = ImGui::Button(label);
+    note_item(p, label);
     return pressed;
 }
 
@@ -99,12 +104,17 @@ void decimation_section(Viewer& v, PanelState& p) {
     }
     ImGui::SliderInt("steps/frame", &v.steps_per_frame, 0, 2000,
                      v.steps_per_frame == 0 ? "as fast as possible" : "%d");
-    ImGui::SliderFloat("target ratio", &p.target_ratio, 0.0f, 1.0f, "%.2f");
-    ImGui::SameLine();
-    if (button(p, "Run to target"))
-        v.start_run(std::llround(p.target_ratio * v.initial_vertices()));
+    // One target, shown both ways: a fraction of the loaded vertices, or a vertex count.
+    const long long n0 = v.initial_vertices();
+    const double lo = 0, hi = 1;
+    ImGui::SliderScalar("target ratio", ImGuiDataType_Double, &p.target_ratio, &lo, &hi, "%.3f");
+    long long count = std::llround(p.target_ratio * n0);
+    const bool typed = ImGui::InputScalar("target count", ImGuiDataType_S64, &count);
+    note_item(p, "target count");
+    if (typed && n0 > 0) p.target_ratio = std::clamp(double(count), 0.0, double(n0)) / double(n0);
+    if (button(p, "Run to target")) v.start_run(std::llround(p.target_ratio * n0));
     if (v.stats()) {
-        long long n0 = v.initial_vertices(), n = v.vertex_count();
+        const long long n = v.vertex_count();
         float done = n0 > 0 ? float(n0 - n) / float(std::max<long long>(1, n0)) : 0;
         char buf[64];
         std::snprintf(buf, sizeof buf, "%lld of %lld vertices", n, n0);

@@ -20,7 +20,7 @@ struct PanelState {
     char shot_path[1024] = "decimo-view.png";
     char regions_path[1024] = "regions.json";
     bool allow_overwrite = false;
-    float target_ratio = 0.1f;
+    double target_ratio = 0.1; // of the loaded vertices; also edited as a vertex count
     float region_tolerance = 0.001f;
     SelectTool tool = SelectTool::None;
     float brush_radius = 20;
