@@ -235,6 +235,8 @@ void Viewer::run_slice(double budget) {
         stats_copy_ = *live_stats();
         vertex_count_copy_ = live_vertex_count();
         take_changed_faces(); // keeps the decimator's list short between scene rebuilds
+        lock.unlock();
+        mark_changed_faces(); // tens of thousands of scattered writes: not under the lock
     } else if (steps_per_frame > 0) {
         for (int done = 0; done < steps_per_frame && !finished; ++done)
             finished = live_vertex_count() <= run_target_ ||
@@ -563,9 +565,14 @@ void Viewer::take_changed_faces() {
     bool structural = false;
     decimator_->take_changed_faces(changed_faces_, structural);
     structural_pending_ = structural_pending_ || structural;
-    face_dirty_.resize(mesh_->mesh.n_faces(), 0);
+    faces_in_mesh_ = mesh_->mesh.n_faces();
+}
+
+void Viewer::mark_changed_faces() {
+    face_dirty_.resize(faces_in_mesh_, 0);
     for (int f : changed_faces_)
         if (f < static_cast<int>(face_dirty_.size())) face_dirty_[f] = 1;
+    changed_faces_.clear();
 }
 
 bool Viewer::capture_surface() {
@@ -575,6 +582,7 @@ bool Viewer::capture_surface() {
     // This part reads the mesh (under the run's lock); build_surface_scene does the rest.
     const TriMesh& tm = mesh_->mesh;
     take_changed_faces();
+    mark_changed_faces();
     const bool structural = structural_pending_;
     structural_pending_ = false;
     auto slot = [&](int f, int* out) {

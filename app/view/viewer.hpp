@@ -148,8 +148,12 @@ class Viewer {
     DecimateStats stats_copy_;
     long long vertex_count_copy_ = 0;
     std::vector<int> selected_; // original vertex ids, sorted
-    void take_changed_faces();  // the decimator's changed faces, into face_dirty_
-    bool capture_surface();     // reads the mesh; true: everything must be re-sent
+    // The decimator's changed faces: taken (under the run's lock), then marked in
+    // face_dirty_ (which needs no lock).
+    void take_changed_faces();
+    void mark_changed_faces();
+    size_t faces_in_mesh_ = 0;
+    bool capture_surface(); // reads the mesh; true: everything must be re-sent
     void build_surface_scene(bool full, const render::SceneOptions& so, render::Scene& s);
     bool vertex_alive(int id) const;
     Vec3d point_of(int id) const;
