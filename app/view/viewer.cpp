@@ -137,6 +137,9 @@ void Viewer::start_run(long long target_vertices) {
     if (preview_vertex_ >= 0) discard_preview();
     running_ = true;
     run_target_ = target_vertices;
+    // The first picture of the run's progress comes a rebuild interval in: redrawing the
+    // mesh as the run starts would only compete with it (a short run never needs one).
+    last_rebuild_ = now_seconds();
     if (steps_per_frame > 0 || !live_stats()) return; // stepped by run_slice
     stats_copy_ = *live_stats();
     vertex_count_copy_ = live_vertex_count();
