@@ -103,18 +103,18 @@ void handle_keys(Viewer& v, Settings& s) {
     if (ImGui::IsKeyPressed(GLFW_KEY_F)) v.fit_view(s.width, s.height);
 }
 
-// Software OpenGL shares the CPU with decimation, so frames are paced: a run is drawn at
-// kRunFps, a little above the 30 a person watching needs, so that a slow frame (a scene
-// rebuild) keeps the rate above 30. Every frame more slows the worker (each costs ~8 ms of
-// llvmpipe at 1280x800): a 100k-triangle run took 1.16x the CLI's time at 30 fps and
-// 1.25x at 40. An idle window sleeps until input arrives instead of redrawing the same
-// picture hundreds of times a second.
+// Software OpenGL shares the CPU with decimation, so frames are paced. A run is drawn at
+// kRunFps, a little above the 30 a person watching needs so that a slow frame keeps the
+// rate above 30; each frame costs ~8 ms of llvmpipe at 1280x800, taken from the run (a
+// 100k-triangle run took 1.16x the CLI's time at 30 fps and 1.25x at 40). An idle window
+// sleeps until input arrives instead of redrawing the same picture hundreds of times a
+// second.
 constexpr double kRunFps = 36;
 constexpr double kIdleWake = 0.5; // seconds; a redraw now and then even without input
 
 struct FramePacer {
     double last = 0;
-    int settle = 0; // frames to draw after input, for ImGui's one-frame-late layout
+    int settle = 3; // frames to draw after input (and at start), for ImGui's late layout
 };
 
 void pace_frame(const Viewer& v, bool busy, FramePacer& p) {

@@ -137,6 +137,7 @@ void Viewer::start_run(long long target_vertices) {
     if (preview_vertex_ >= 0) discard_preview();
     running_ = true;
     run_target_ = target_vertices;
+    worker_done_ = false; // also for stepped runs, which the frame pacer asks about
     // The first picture of the run's progress comes a rebuild interval in: redrawing the
     // mesh as the run starts would only compete with it (a short run never needs one).
     // The interval follows the last rebuild's cost, but a load's full upload is no guide
@@ -147,7 +148,6 @@ void Viewer::start_run(long long target_vertices) {
     stats_copy_ = *live_stats();
     vertex_count_copy_ = live_vertex_count();
     stop_request_ = false;
-    worker_done_ = false;
     worker_ = std::thread(&Viewer::run_worker, this);
 }
 
