@@ -36,8 +36,8 @@ class SurfaceRemover {
     Reason plan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
                 Criterion* criterion, StepRecord* record);
 
-    // Applies the last successful plan. What undoing it takes is the star (before) and
-    // planned() (after), both still here until the next plan.
+    // Applies the last successful plan. What undoing it takes is the star's vertex and
+    // loop (RemovalUndo), still here until the next plan.
     void apply(SurfaceMesh& m, Criterion* criterion);
 
     RemovalPath path() const { return path_; }
@@ -46,7 +46,6 @@ class SurfaceRemover {
     size_t local_triangle_count() const { return local_.size(); }
     // Faces the last apply() created or reused (the star's faces are the others it touched).
     const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
-    const std::vector<std::array<int, 3>>& planned() const { return planned_; }
 
   private:
     Reason check(const SurfaceMesh& m);
