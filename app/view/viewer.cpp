@@ -582,53 +582,68 @@ void Viewer::mark_changed_faces() {
 }
 
 bool Viewer::capture_surface() {
-    // The mesh buffer holds one triangle per OpenMesh face index (deleted faces collapse to
-    // a point), so a removal changes a handful of slots: only those are re-sent. Appended or
-    // re-created faces (undo, boundary removals) and view changes rebuild everything.
+    // The mesh buffer holds the alive faces in face-index order, one slot each, so a
+    // removal changes a handful of slots and only those are re-sent: its reused faces in
+    // place, its deleted ones collapsed to a point. Faces that have no slot (appended or
+    // re-created: undo, boundary removals), view changes, and a buffer that is mostly
+    // collapsed slots (after a long run every frame would still draw them all) rebuild it.
     // This part reads the mesh (under the run's lock); build_surface_scene does the rest.
     const TriMesh& tm = mesh_->mesh;
     take_changed_faces();
     mark_changed_faces();
     const bool structural = structural_pending_;
     structural_pending_ = false;
-    auto slot = [&](int f, int* out) {
-        TriMesh::FaceHandle fh(f);
-        if (tm.status(fh).deleted()) {
-            out[0] = out[1] = out[2] = 0;
-            return;
-        }
+    auto ids_of = [&](int f, int* out) {
         int k = 0;
-        for (auto v : tm.fv_range(fh))
+        for (auto v : tm.fv_range(TriMesh::FaceHandle(f)))
             out[k++] = v.idx();
     };
-    pending_faces_.clear();
-    pending_ids_.clear();
-    if (mesh_full_dirty_ || structural || tm.n_faces() != uploaded_faces_) {
+    auto alive = [&](int f) { return !tm.status(TriMesh::FaceHandle(f)).deleted(); };
+    auto rebuild_all = [&] {
         shown_points_.resize(tm.n_vertices());
         for (size_t v = 0; v < tm.n_vertices(); ++v) {
             const Vec3& p = tm.point(TriMesh::VertexHandle(static_cast<int>(v)));
             shown_points_[v] = {p[0], p[1], p[2]};
         }
-        shown_faces_.resize(3 * tm.n_faces());
-        for (size_t f = 0; f < tm.n_faces(); ++f)
-            slot(static_cast<int>(f), &shown_faces_[3 * f]);
+        shown_faces_.clear();
+        slot_of_face_.assign(tm.n_faces(), -1);
+        for (size_t f = 0; f < tm.n_faces(); ++f) {
+            if (!alive(static_cast<int>(f))) continue;
+            slot_of_face_[f] = static_cast<int>(shown_faces_.size() / 3);
+            shown_faces_.resize(shown_faces_.size() + 3);
+            ids_of(static_cast<int>(f), &shown_faces_[shown_faces_.size() - 3]);
+        }
+        slots_used_ = slots_alive_ = shown_faces_.size() / 3;
         uploaded_faces_ = tm.n_faces();
         std::fill(face_dirty_.begin(), face_dirty_.end(), 0);
         mesh_full_dirty_ = false;
+        pending_faces_.clear();
+        pending_ids_.clear();
         return true;
-    }
-    if (!freeze_shown_) { // a frozen view keeps the marks for later
-        // The marks, scanned in order: sorted and without repeats for free.
-        for (size_t f = 0; f < face_dirty_.size(); ++f) {
-            if (!face_dirty_[f]) continue;
-            face_dirty_[f] = 0;
-            pending_faces_.push_back(static_cast<int>(f));
-            int ids[3];
-            slot(static_cast<int>(f), ids);
-            pending_ids_.insert(pending_ids_.end(), ids, ids + 3);
+    };
+    pending_faces_.clear();
+    pending_ids_.clear();
+    if (mesh_full_dirty_ || structural || tm.n_faces() != uploaded_faces_) return rebuild_all();
+    if (freeze_shown_) return false; // a frozen view keeps its picture and the marks for later
+    // The marks, scanned in order: slots follow face order, so these come sorted.
+    for (size_t f = 0; f < face_dirty_.size(); ++f) {
+        if (!face_dirty_[f]) continue;
+        face_dirty_[f] = 0;
+        int& slot = slot_of_face_[f];
+        const bool is_alive = alive(static_cast<int>(f));
+        if (slot < 0 && is_alive) return rebuild_all(); // a face with no slot yet
+        if (slot < 0) continue;                         // deleted before it was ever shown
+        pending_faces_.push_back(slot);
+        int ids[3] = {0, 0, 0};
+        if (is_alive) {
+            ids_of(static_cast<int>(f), ids);
+        } else {
+            slot = -1;
+            --slots_alive_;
         }
+        pending_ids_.insert(pending_ids_.end(), ids, ids + 3);
     }
-    return false;
+    return 2 * slots_alive_ < slots_used_ ? rebuild_all() : false;
 }
 
 void Viewer::build_surface_scene(bool full, const render::SceneOptions& so, render::Scene& s) {

@@ -157,9 +157,12 @@ class Viewer {
     void build_surface_scene(bool full, const render::SceneOptions& so, render::Scene& s);
     bool vertex_alive(int id) const;
     Vec3d point_of(int id) const;
-    // The surface as uploaded: every vertex position by id, one triangle slot per face id.
+    // The surface as uploaded: every vertex position by id, one triangle slot per alive
+    // face (in face order), and which slot each face index has (-1: none).
     std::vector<Vec3d> shown_points_;
     std::vector<int> shown_faces_;
+    std::vector<int> slot_of_face_;
+    size_t slots_used_ = 0, slots_alive_ = 0;
     std::vector<uint8_t> face_dirty_; // per face slot: changed since it was last sent
     std::vector<int> changed_faces_;  // the decimator's list, kept for its capacity
     bool structural_pending_ = false; // faces appended or re-created: send everything
