@@ -138,12 +138,10 @@ void Viewer::start_run(long long target_vertices) {
     running_ = true;
     run_target_ = target_vertices;
     worker_done_ = false; // also for stepped runs, which the frame pacer asks about
-    // The first picture of the run's progress comes a rebuild interval in: redrawing the
-    // mesh as the run starts would only compete with it (a short run never needs one).
-    // The interval follows the last rebuild's cost, but a load's full upload is no guide
-    // to the incremental ones of a run: at most a second, then it adapts.
+    // The first picture of the run's progress comes a rebuild interval in (ten times what
+    // the last rebuild cost, so that redrawing takes at most a tenth of the run): redrawing
+    // the mesh as the run starts would only compete with it, and a short run needs none.
     last_rebuild_ = now_seconds();
-    rebuild_cost_ = std::min(rebuild_cost_, 0.1);
     if (steps_per_frame > 0 || !live_stats()) return; // stepped by run_slice
     stats_copy_ = *live_stats();
     vertex_count_copy_ = live_vertex_count();
