@@ -103,6 +103,18 @@ void handle_keys(Viewer& v, Settings& s) {
     if (ImGui::IsKeyPressed(GLFW_KEY_F)) v.fit_view(s.width, s.height);
 }
 
+// ImGui fills every panel pixel by sampling its font atlas (solid shapes use a white texel
+// of it), and llvmpipe's filtered sampling made ImGui about a fifth of a frame. The default
+// font is a pixel font drawn on the pixel grid, so nearest sampling draws the same panels
+// (no pixel off by more than 24 in a 1280x800 screenshot) for 15-20% less per frame.
+void sample_font_nearest() {
+    const auto font = static_cast<GLuint>(reinterpret_cast<intptr_t>(ImGui::GetIO().Fonts->TexID));
+    glBindTexture(GL_TEXTURE_2D, font);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 // Software OpenGL shares the CPU with decimation, so frames are paced. A run is drawn at
 // kRunFps, a little above the 30 a person watching needs so that a slow frame keeps the
 // rate above 30; each frame costs ~8 ms of llvmpipe at 1280x800, taken from the run (a
@@ -258,6 +270,7 @@ int main(int argc, char** argv) {
         }
 
         ImGui_ImplOpenGL3_NewFrame();
+        if (frame == 0) sample_font_nearest(); // the backend made the atlas just now
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         draw_panels(viewer, panels, settings, w, h);
