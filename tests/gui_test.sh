@@ -23,6 +23,23 @@ check_survivors() {
   echo "$k"
 }
 
+# Opens the disk with a script that writes the panel items' centres, waits FRAMES frames
+# and saves $W/out.off; meanwhile ACTIONS (shell run in the display, with $win the window
+# and `at LABEL` the centre of an item) drive the real window with xdotool.
+drive_view() {
+  frames=$1 actions=$2
+  printf 'dump-buttons %s\nwait %s\nsave %s\nquit\n' "$W/buttons.txt" "$frames" "$W/out.off" > "$W/s"
+  xvfb-run -a -s '-screen 0 1280x800x24' env BUTTONS="$W/buttons.txt" sh -c "
+    at() { grep \"^\$1\$(printf '\\t')\" \"\$BUTTONS\" | cut -f2,3 | tr '\\t' ' '; }
+    '$VIEW' '$DISK' --script '$W/s' &
+    pid=\$!
+    for i in \$(seq 100); do [ -s \"\$BUTTONS\" ] && break; sleep 0.1; done
+    win=\$(xdotool search --sync --name 'decimo-view' | head -1)
+    xdotool windowfocus --sync \$win
+    $actions
+    wait \$pid"
+}
+
 case $CASE in
 open_step_undo_save)
   cat > "$W/s" <<EOS
@@ -85,20 +102,7 @@ EOS
   ;;
 xdotool_step_button)
   # A real click on the Step button: the mesh must lose exactly one vertex.
-  cat > "$W/s" <<EOS
-dump-buttons $W/buttons.txt
-wait 150
-save $W/out.off
-quit
-EOS
-  xvfb-run -a -s '-screen 0 1280x800x24' sh -c "
-    '$VIEW' '$DISK' --script '$W/s' &
-    pid=\$!
-    for i in \$(seq 100); do [ -s '$W/buttons.txt' ] && break; sleep 0.1; done
-    set -- \$(grep '^Step	' '$W/buttons.txt')
-    win=\$(xdotool search --sync --name 'decimo-view' | head -1)
-    xdotool windowfocus --sync \$win mousemove --window \$win \$2 \$3 sleep 0.2 click 1
-    wait \$pid"
+  drive_view 150 'xdotool mousemove --window $win $(at Step) sleep 0.2 click 1'
   [ "$(count_vertices "$W/out.off")" -eq 1999 ] || fail "after one click: $(count_vertices "$W/out.off") vertices"
   ;;
 idle_sleeps)
@@ -119,24 +123,10 @@ idle_sleeps)
   ;;
 xdotool_target_count)
   # Type a vertex count into the target field and press Run to target: that many remain.
-  cat > "$W/s" <<EOS
-dump-buttons $W/buttons.txt
-wait 300
-save $W/out.off
-quit
-EOS
-  xvfb-run -a -s '-screen 0 1280x800x24' sh -c "
-    '$VIEW' '$DISK' --script '$W/s' &
-    pid=\$!
-    for i in \$(seq 100); do [ -s '$W/buttons.txt' ] && break; sleep 0.1; done
-    win=\$(xdotool search --sync --name 'decimo-view' | head -1)
-    set -- \$(grep '^target count	' '$W/buttons.txt')
-    xdotool windowfocus --sync \$win mousemove --window \$win \$3 \$4 sleep 0.2 click --repeat 2 1 sleep 0.2
-    xdotool key --window \$win ctrl+a sleep 0.1 type --window \$win 777
-    xdotool key --window \$win Return sleep 0.2
-    set -- \$(grep '^Run to target	' '$W/buttons.txt')
-    xdotool mousemove --window \$win \$4 \$5 sleep 0.2 click 1
-    wait \$pid"
+  drive_view 300 'xdotool mousemove --window $win $(at "target count") sleep 0.2 click --repeat 2 1 sleep 0.2
+    xdotool key --window $win ctrl+a sleep 0.1 type --window $win 777
+    xdotool key --window $win Return sleep 0.2
+    xdotool mousemove --window $win $(at "Run to target") sleep 0.2 click 1'
   [ "$(count_vertices "$W/out.off")" -eq 777 ] || fail "after typing 777 and Run to target: $(count_vertices "$W/out.off") vertices"
   ;;
 script_error)
