@@ -23,20 +23,12 @@ SurfaceMesh planar(std::vector<Vec3d> pts, std::vector<int> tris) {
     return build_surface(raw, "test");
 }
 
-// Faces as sorted vertex triples, for comparing two decimated meshes.
+// The alive faces, for comparing two decimated meshes of the same input.
 std::vector<std::array<int, 3>> face_set(const SurfaceMesh& m) {
-    std::vector<std::array<int, 3>> out;
-    for (auto f : m.mesh.faces()) {
-        if (m.mesh.status(f).deleted()) continue;
-        std::array<int, 3> t{};
-        int k = 0;
-        for (auto v : m.mesh.fv_range(f))
-            t[k++] = v.idx();
-        std::sort(t.begin(), t.end());
-        out.push_back(t);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
+    std::vector<Vec3d> points;
+    std::vector<int> faces;
+    compact_surface(m, points, faces);
+    return decimo::testing::canonical_triangles(faces);
 }
 
 } // namespace
