@@ -16,6 +16,7 @@ struct Camera {
     glm::dvec3 eye{0, 0, 3}, target{0, 0, 0}, up{0, 1, 0};
     double fov_degrees = 35;
     double half_height = 1; // orthographic
+    bool operator==(const Camera&) const = default;
 };
 
 Camera fit_camera(const Scene& scene, double aspect);

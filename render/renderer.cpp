@@ -452,11 +452,7 @@ void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
 }
 
 bool Renderer::draw_cached(const Camera& camera, int width, int height) {
-    const bool moved = camera.eye != cached_camera_.eye || camera.target != cached_camera_.target ||
-                       camera.up != cached_camera_.up || camera.ortho != cached_camera_.ortho ||
-                       camera.half_height != cached_camera_.half_height ||
-                       camera.fov_degrees != cached_camera_.fov_degrees || width != fbo_w_ ||
-                       height != fbo_h_;
+    const bool moved = camera != cached_camera_ || width != fbo_w_ || height != fbo_h_;
     const bool render = moved || !cache_valid_;
     if (render) {
         render_scene(camera, width, height);
