@@ -1,9 +1,12 @@
 #include "predicates.hpp"
 
+#include "expansion.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <gmpxx.h>
+#include <initializer_list>
 
 namespace decimo {
 
@@ -21,15 +24,24 @@ int sign_of(const mpq_class& v) {
     return sgn(v);
 }
 
-int orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
-    ++counters.exact_orient2d;
+// Expansion arithmetic is exact while no product of four differences under- or overflows.
+// Coordinates within [1e-30, 1e30] (or zero) keep every component of every intermediate
+// far from both ends of the double range; anything else takes the GMP path.
+bool in_expansion_range(std::initializer_list<double> coords) {
+    for (double c : coords) {
+        const double m = std::fabs(c);
+        if (m != 0 && !(m >= 1e-30 && m <= 1e30)) return false;
+    }
+    return true;
+}
+
+int orient2d_rational(const Vec2& a, const Vec2& b, const Vec2& c) {
     mpq_class acx = mpq_class(a.x) - c.x, bcx = mpq_class(b.x) - c.x;
     mpq_class acy = mpq_class(a.y) - c.y, bcy = mpq_class(b.y) - c.y;
     return sign_of(mpq_class(acx * bcy - acy * bcx));
 }
 
-int incircle_exact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-    ++counters.exact_incircle;
+int incircle_rational(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
     mpq_class adx = mpq_class(a.x) - d.x, ady = mpq_class(a.y) - d.y;
     mpq_class bdx = mpq_class(b.x) - d.x, bdy = mpq_class(b.y) - d.y;
     mpq_class cdx = mpq_class(c.x) - d.x, cdy = mpq_class(c.y) - d.y;
@@ -39,6 +51,32 @@ int incircle_exact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
     mpq_class det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
                     clift * (adx * bdy - bdx * ady);
     return sign_of(det);
+}
+
+int orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
+    ++counters.exact_orient2d;
+    if (!in_expansion_range({a.x, a.y, b.x, b.y, c.x, c.y})) return orient2d_rational(a, b, c);
+    using namespace expansion;
+    const auto acx = difference(a.x, c.x), bcx = difference(b.x, c.x);
+    const auto acy = difference(a.y, c.y), bcy = difference(b.y, c.y);
+    return expansion::difference(product(acx, bcy), product(acy, bcx)).sign();
+}
+
+int incircle_exact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    ++counters.exact_incircle;
+    if (!in_expansion_range({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y}))
+        return incircle_rational(a, b, c, d);
+    using namespace expansion;
+    const auto adx = difference(a.x, d.x), ady = difference(a.y, d.y);
+    const auto bdx = difference(b.x, d.x), bdy = difference(b.y, d.y);
+    const auto cdx = difference(c.x, d.x), cdy = difference(c.y, d.y);
+    const auto alift = sum(product(adx, adx), product(ady, ady));
+    const auto blift = sum(product(bdx, bdx), product(bdy, bdy));
+    const auto clift = sum(product(cdx, cdx), product(cdy, cdy));
+    const auto bc = expansion::difference(product(bdx, cdy), product(cdx, bdy));
+    const auto ca = expansion::difference(product(cdx, ady), product(adx, cdy));
+    const auto ab = expansion::difference(product(adx, bdy), product(bdx, ady));
+    return sum(sum(product(alift, bc), product(blift, ca)), product(clift, ab)).sign();
 }
 
 int orient3d_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {

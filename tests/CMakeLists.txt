@@ -15,7 +15,7 @@ add_executable(decimo_tests
   test_planar_embedding.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
-target_link_libraries(decimo_tests PRIVATE decimo_test_meshes GTest::gtest_main)
+target_link_libraries(decimo_tests PRIVATE decimo_test_meshes PkgConfig::GMP GTest::gtest_main)
 gtest_discover_tests(decimo_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end: the CLI contract, bad input, exit codes, atomic writes.

@@ -1,6 +1,7 @@
 #include "predicates.hpp"
 
 #include <cmath>
+#include <gmpxx.h>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -92,4 +93,67 @@ TEST(Predicates, PerturbationBreaksEveryTieConsistently) {
     EXPECT_NE(u, 0);
     // Swapping two points of the tet flips orientation and the sign of insphere.
     EXPECT_EQ(-u, insphere_sos(c[1], c[0], c[2], c[3], c[4], 1, 0, 2, 3, 4));
+}
+
+namespace {
+
+// Independent references: GMP rationals, exact for any doubles.
+int rational_orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+    mpq_class acx = mpq_class(a.x) - c.x, bcx = mpq_class(b.x) - c.x;
+    mpq_class acy = mpq_class(a.y) - c.y, bcy = mpq_class(b.y) - c.y;
+    return sgn(mpq_class(acx * bcy - acy * bcx));
+}
+
+int rational_incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    auto lift = [&](const Vec2& p, mpq_class& x, mpq_class& y) {
+        x = mpq_class(p.x) - d.x;
+        y = mpq_class(p.y) - d.y;
+        return mpq_class(x * x + y * y);
+    };
+    mpq_class ax, ay, bx, by, cx, cy;
+    mpq_class al = lift(a, ax, ay), bl = lift(b, bx, by), cl = lift(c, cx, cy);
+    return sgn(
+        mpq_class(al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay)));
+}
+
+} // namespace
+
+TEST(Predicates, ExactPlanarPredicatesMatchRationalArithmetic) {
+    // Inputs where the double filter gives up: grid cells (co-circular), the same cells
+    // moved by a few ulps, points on a computed circle, all at several scales and offsets,
+    // and a few outside the expansion range (the rational path).
+    std::mt19937_64 rng(11);
+    std::uniform_int_distribution<int> ulps(-3, 3);
+    int compared = 0, nonzero = 0;
+    for (double scale : {1e-25, 1e-6, 1.0, 3e4, 1e20, 1e-200, 1e200})
+        for (double offset : {0.0, 1.0, 12345.678})
+            for (int k = 0; k < 300; ++k) {
+                auto jitter = [&](double v) {
+                    for (int u = ulps(rng); u != 0; u += u > 0 ? -1 : 1)
+                        v = std::nextafter(v, u > 0 ? HUGE_VAL : -HUGE_VAL);
+                    return v;
+                };
+                Vec2 p[4];
+                if (k % 2 == 0) {
+                    const double cell[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+                    for (int i = 0; i < 4; ++i)
+                        p[i] = {jitter(offset + scale * cell[i][0]),
+                                jitter(offset + scale * cell[i][1])};
+                } else {
+                    for (int i = 0; i < 4; ++i) {
+                        const double t = 0.7 * (k + 1) * (i + 1);
+                        p[i] = {offset + scale * std::cos(t), offset + scale * std::sin(t)};
+                    }
+                }
+                ASSERT_EQ(exact::incircle(p[0], p[1], p[2], p[3]),
+                          rational_incircle(p[0], p[1], p[2], p[3]))
+                    << "scale " << scale << " offset " << offset << " case " << k;
+                ASSERT_EQ(exact::orient2d(p[0], p[1], p[2]), rational_orient2d(p[0], p[1], p[2]));
+                ASSERT_EQ(exact::orient2d(p[0], p[2], p[3]), rational_orient2d(p[0], p[2], p[3]));
+                nonzero += exact::incircle(p[0], p[1], p[2], p[3]) != 0;
+                ++compared;
+            }
+    // Both answers occur: the test would notice a predicate stuck at zero or never zero.
+    EXPECT_GT(nonzero, compared / 4);
+    EXPECT_LT(nonzero, compared);
 }
