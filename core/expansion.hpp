@@ -6,10 +6,10 @@
 // and products of doubles are turned into expansions without rounding error (two_sum,
 // two_product), so a polynomial of double inputs can be evaluated exactly on the stack.
 //
-// Why not GMP rationals: the planar predicates fall back to exact arithmetic on nearly every
-// removal of a grid-like surface (four projected grid points are nearly co-circular), and
-// each GMP rational operation allocates. On a 100k-triangle torus the fallback took 15% of
-// a run, and the allocations contended for malloc's lock with a viewer's drawing threads.
+// Why not GMP rationals: every GMP rational operation allocates. Four projected points of a
+// grid-like surface are often nearly co-circular, so the 100k-triangle torus run takes the
+// exact in-circle test 1554 times; as rationals that was 55k mallocs (contending for malloc's
+// lock with a viewer's drawing threads) at ~3 us a test, as expansions 0.4 us and none.
 //
 // Exactness holds while no intermediate overflows or underflows; the callers check their
 // inputs' range and keep GMP for the rest.

@@ -4,8 +4,8 @@
 // sign when it exceeds a forward error bound (Shewchuk's stage-A bounds); otherwise it
 // recomputes the determinant exactly. Inputs are doubles, which are exact dyadic rationals,
 // so the exact result is the true sign. The planar predicates recompute with floating-point
-// expansions on the stack (expansion.hpp: no allocation; grid-like input needs them on
-// most removals), the 3D ones and out-of-range planar input with GMP rationals.
+// expansions on the stack (expansion.hpp: no allocation, a run must not allocate), the 3D
+// ones and out-of-range planar input with GMP rationals.
 //
 // The *_sos variants add a symbolic perturbation keyed on global vertex ids: every point
 // is lifted by an infinitesimal weight that grows with its id, so four co-circular points
