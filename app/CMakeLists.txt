@@ -20,6 +20,7 @@ add_executable(decimo-view
   view/script.cpp
   view/settings.cpp
   view/orbit_camera.cpp
+  view/run_affinity.cpp
 )
 target_compile_options(decimo-view PRIVATE ${DECIMO_WARNINGS})
 target_compile_definitions(decimo-view PRIVATE DECIMO_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/assets/robust-disk-2000.off")

@@ -67,3 +67,10 @@ if(TETGEN_EXECUTABLE)
   add_test(NAME volume.quality_meshes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/quality_meshes.sh $<TARGET_FILE:decimo>
                                               ${TETGEN_EXECUTABLE} ${PROJECT_SOURCE_DIR})
 endif()
+
+# The viewer's thread placement during runs (Linux affinity; no window needed).
+add_executable(view_tests test_run_affinity.cpp ${PROJECT_SOURCE_DIR}/app/view/run_affinity.cpp)
+target_compile_options(view_tests PRIVATE ${DECIMO_WARNINGS})
+target_include_directories(view_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view)
+target_link_libraries(view_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60)

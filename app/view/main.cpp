@@ -117,10 +117,9 @@ void sample_font_nearest() {
 
 // Software OpenGL shares the CPU with decimation, so frames are paced. A run is drawn at
 // kRunFps, a little above the 30 a person watching needs so that a slow frame keeps the
-// rate above 30; each frame costs ~8 ms of llvmpipe at 1280x800, taken from the run (a
-// 100k-triangle run took 1.16x the CLI's time at 30 fps and 1.25x at 40). An idle window
-// sleeps until input arrives instead of redrawing the same picture hundreds of times a
-// second.
+// rate above 30; each frame costs ~8 ms of llvmpipe at 1280x800, drawn on the cores the
+// run's worker does not use (run_affinity.hpp). An idle window sleeps until input arrives
+// instead of redrawing the same picture hundreds of times a second.
 constexpr double kRunFps = 36;
 constexpr double kIdleWake = 0.5; // seconds; a redraw now and then even without input
 

@@ -147,6 +147,7 @@ void Viewer::start_run(long long target_vertices) {
     vertex_count_copy_ = live_vertex_count();
     stop_request_ = false;
     worker_ = std::thread(&Viewer::run_worker, this);
+    keep_off_worker_core(worker_, affinity_);
 }
 
 bool Viewer::run_batch(double seconds) {
@@ -171,6 +172,7 @@ void Viewer::stop_run() {
     if (worker_.joinable()) {
         stop_request_ = true;
         worker_.join();
+        restore_affinity(affinity_);
     }
     if (!running_) return;
     running_ = false;
@@ -251,6 +253,7 @@ void Viewer::run_slice(double budget) {
     }
     if (finished) {
         if (worker_.joinable()) worker_.join();
+        restore_affinity(affinity_);
         running_ = false;
         status = "run finished";
     }

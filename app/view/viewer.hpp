@@ -7,6 +7,7 @@
 #include "orbit_camera.hpp"
 #include "regions.hpp"
 #include "renderer.hpp"
+#include "run_affinity.hpp"
 #include "scene.hpp"
 #include "step_record.hpp"
 #include "surface_decimator.hpp"
@@ -143,6 +144,7 @@ class Viewer {
     // The worker owns the mesh and decimator while it runs; the main thread takes mutex_
     // to read them (once per frame, and to rebuild the scene).
     std::thread worker_;
+    RunAffinity affinity_; // the worker's core is its own while it runs
     std::mutex mutex_;
     std::atomic<bool> stop_request_{false}, worker_done_{false}, main_waiting_{false};
     DecimateStats stats_copy_;
