@@ -110,7 +110,6 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     } else {
         current_.assign(order.begin(), order.end());
     }
-    started_ = block_start_ = std::chrono::steady_clock::now();
 }
 
 bool SurfaceDecimator::candidate(int v) const {
@@ -223,10 +222,14 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         requeue_neighbours();
         out = Outcome::Removed;
         if (stats_.removed % 500 == 0) {
-            auto now = std::chrono::steady_clock::now();
-            double s = std::chrono::duration<double>(now - block_start_).count();
-            stats_.block_rates.push_back(s > 0 ? 500.0 / s : 0.0);
-            block_start_ = now;
+            // Busy time, not wall time: a viewer pauses between runs and steps.
+            const double busy =
+                busy_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                              (in_run_ ? batch_start_ : t0))
+                                    .count();
+            stats_.block_rates.push_back(
+                busy > block_busy_start_ ? 500.0 / (busy - block_busy_start_) : 0.0);
+            block_busy_start_ = busy;
         }
     } else {
         ++stats_.rejected[static_cast<int>(r)];
@@ -254,7 +257,7 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     long long goal = std::max<long long>(0, alive_ - target_);
     long long tick = 0;
     in_run_ = true;
-    auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = batch_start_ = std::chrono::steady_clock::now();
     while (step(nullptr) != Outcome::Finished) {
         if (progress && ++tick % 4096 == 0) progress(stats_.removed, goal);
     }
@@ -265,7 +268,7 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
 
 bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
     in_run_ = true; // one timing for the batch instead of one per step
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = batch_start_ = std::chrono::steady_clock::now();
     const bool over = timed_batch(
         seconds, [&] { return alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished; });
     busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -108,8 +108,8 @@ class SurfaceDecimator {
     void count_faces_changed();
     std::vector<int> changed_faces_;
     bool structural_change_ = false;
-    std::chrono::steady_clock::time_point started_, block_start_;
-    double busy_seconds_ = 0;
+    std::chrono::steady_clock::time_point batch_start_; // of the current run or run_for
+    double busy_seconds_ = 0, block_busy_start_ = 0;
     bool in_run_ = false;
 };
 

@@ -110,9 +110,9 @@ Outcome VolumeDecimator::step(StepRecord* record) {
     }
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out == Outcome::Removed && stats_.removed % 500 == 0) {
-        static thread_local double last = 0;
-        stats_.block_rates.push_back(seconds_ > last ? 500.0 / (seconds_ - last) : 0.0);
-        last = seconds_;
+        stats_.block_rates.push_back(seconds_ > block_start_ ? 500.0 / (seconds_ - block_start_)
+                                                             : 0.0);
+        block_start_ = seconds_;
     }
     return out;
 }

@@ -49,7 +49,7 @@ class VolumeDecimator {
     std::vector<char> dirty_, waiting_flag_, region_frozen_;
     long long removed_in_pass_ = 0, increase_in_pass_ = 0;
     uint64_t step_count_ = 0;
-    double seconds_ = 0;
+    double seconds_ = 0, block_start_ = 0; // busy seconds; when the current block began
     std::vector<VolumeUndo> history_;
     std::vector<int> redo_;
 };

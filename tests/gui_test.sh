@@ -129,6 +129,18 @@ xdotool_target_count)
     xdotool mousemove --window $win $(at "Run to target") sleep 0.2 click 1'
   [ "$(count_vertices "$W/out.off")" -eq 777 ] || fail "after typing 777 and Run to target: $(count_vertices "$W/out.off") vertices"
   ;;
+stats_plots)
+  # After a run the Statistics panel shows the removal-rate plot (one point per 500
+  # removals) and the incident-element histogram, each as wide as the panel's content.
+  printf 'run\nwait 3\ndump-buttons %s\nwait 3\nquit\n' "$W/items.txt" > "$W/s"
+  xrun "$VIEW" "$DISK" --script "$W/s"
+  for item in "removal rate plot" "incident histogram"; do
+    size=$(grep "^$item$(printf '\t')" "$W/items.txt" | cut -f4,5) || fail "no $item in the panel"
+    w=${size%%$(printf '\t')*} h=${size##*$(printf '\t')}
+    echo "$item: $w x $h pixels"
+    [ "$w" -ge 250 ] && [ "$h" -ge 50 ] || fail "$item is $w x $h pixels"
+  done
+  ;;
 script_error)
   printf 'step 2\nfrobnicate\n' > "$W/s"
   set +e

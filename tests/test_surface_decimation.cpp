@@ -7,8 +7,10 @@
 #include "test_meshes.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <thread>
 
 using namespace decimo;
 using namespace decimo::testing;
@@ -217,4 +219,21 @@ TEST(SurfaceDecimation, UndoRestoresInteriorAndBoundaryRemovals) {
     EXPECT_EQ(p0.size(), p1.size());
     EXPECT_EQ(decimo::testing::canonical_triangles(f0), decimo::testing::canonical_triangles(f1));
     EXPECT_EQ(dec.stats().elements_final, static_cast<long long>(f0.size() / 3));
+}
+
+TEST(SurfaceDecimation, BlockRatesCountBusyTimeNotPauses) {
+    // A viewer steps, pauses and runs again; the removal rate of a block of 500 removals
+    // must not count the pause (as wall time it would be under 500 / 0.3 s).
+    SurfaceMesh m = build_surface(make_torus(48, 24), "generated");
+    DecimateOptions o;
+    o.criterion = "pathological";
+    SurfaceDecimator dec(m, o);
+    int removed = 0;
+    while (removed < 250)
+        removed += dec.step(nullptr) == Outcome::Removed;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    dec.run_for(10.0, 0); // the rest of the block, and beyond, in one batch
+    ASSERT_GE(dec.stats().block_rates.size(), 2u);
+    for (double rate : dec.stats().block_rates)
+        EXPECT_GT(rate, 500 / 0.3);
 }

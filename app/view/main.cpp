@@ -298,7 +298,7 @@ int main(int argc, char** argv) {
             std::ofstream out(ctx.pending_buttons + ".tmp");
             for (const auto& [label, r] : panels.buttons)
                 out << label << '\t' << int((r.x0 + r.x1) / 2) << '\t' << int((r.y0 + r.y1) / 2)
-                    << '\n';
+                    << '\t' << int(r.x1 - r.x0) << '\t' << int(r.y1 - r.y0) << '\n';
             out.close();
             std::rename((ctx.pending_buttons + ".tmp").c_str(), ctx.pending_buttons.c_str());
             ctx.pending_buttons.clear();

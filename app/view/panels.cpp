@@ -14,13 +14,13 @@ namespace {
 const char* kCriteria[] = {"pathological", "plane", "original"};
 const char* kOrders[] = {"queue", "shuffle", "priority"};
 
-// A button whose rectangle is remembered, so scripts and tests can find it.
-// Where the last item is, by label, for tests that click it with xdotool.
+// Where the last item is, by label, for tests that click or measure it.
 void note_item(PanelState& p, const char* label) {
     ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     p.buttons[label] = {a.x, a.y, b.x, b.y};
 }
 
+// A button whose rectangle is remembered, so scripts and tests can find it.
 bool button(PanelState& p, const char* label) {
     bool pressed = ImGui::Button(label);
     note_item(p, label);
@@ -278,10 +278,12 @@ void covered_side(Viewer& v, bool left) {
     if (!left && pos.x + size.x > 0.75f * w) covered = (w - pos.x) / w;
 }
 
-void stats_window(Viewer& v) {
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(320, 430), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Statistics");
+void stats_window(Viewer& v, PanelState& p) {
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 360, 10), ImGuiCond_FirstUseEver);
+    // A fixed width (a million removals fit on a line) and the height of its content: what
+    // it does not need stays scene.
+    ImGui::SetNextWindowSizeConstraints(ImVec2(350, 0), ImVec2(350, FLT_MAX));
+    ImGui::Begin("Statistics", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     covered_side(v, false);
     if (const DecimateStats* st = v.stats()) {
         const DecimateStats& s = *st;
@@ -295,18 +297,27 @@ void stats_window(Viewer& v) {
             if (s.rejected[r])
                 ImGui::Text("  rejected %s: %lld", to_string(static_cast<Reason>(r)),
                             s.rejected[r]);
-        const auto& rate = v.rate_history();
-        if (!rate.empty()) {
-            float mx = *std::max_element(rate.begin(), rate.end());
+        // ImGui 1.86's plots take no negative "fill the width" size (it draws nothing).
+        const ImVec2 plot_size(ImGui::GetContentRegionAvail().x, 70);
+        // Removals per second of busy time, each point a block of 500 removals: the
+        // thesis's Figures 7.2-7.7, growing as the run goes.
+        if (s.block_rates.size() >= 2) {
+            std::vector<float> rate(s.block_rates.begin(), s.block_rates.end());
             char over[64];
-            std::snprintf(over, sizeof over, "%.0f removals/s", rate.back());
-            ImGui::PlotLines("##rate", rate.data(), int(rate.size()), 0, over, 0, mx * 1.1f,
-                             ImVec2(-1, 70));
+            std::snprintf(over, sizeof over, "%.0f removals/s (blocks of 500)", rate.back());
+            ImGui::PlotLines("##rate", rate.data(), int(rate.size()), 0, over, 0,
+                             1.1f * *std::max_element(rate.begin(), rate.end()), plot_size);
+            note_item(p, "removal rate plot");
         }
         std::vector<float> hist(s.incident_histogram.begin(), s.incident_histogram.end());
-        if (!hist.empty())
-            ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0,
-                                 "incident elements (at load)", 0, FLT_MAX, ImVec2(-1, 70));
+        if (!hist.empty()) {
+            char over[64];
+            std::snprintf(over, sizeof over, "vertices by incident elements 0-%zu (at load)",
+                          hist.size() - 1);
+            ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0, over, 0, FLT_MAX,
+                                 plot_size);
+            note_item(p, "incident histogram");
+        }
     }
     if (v.has_record()) {
         const StepRecord& r = v.record();
@@ -349,7 +360,7 @@ void draw_panels(Viewer& v, PanelState& p, Settings& settings, int, int) {
     ImGui::Separator();
     ImGui::TextWrapped("%s", v.status.c_str());
     ImGui::End();
-    stats_window(v);
+    stats_window(v, p);
 }
 
 } // namespace decimo::view

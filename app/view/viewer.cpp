@@ -67,7 +67,6 @@ bool Viewer::open(const std::string& path, std::string& error) {
     freeze_shown_ = false;
     preview_vertex_ = -1;
     running_ = false;
-    rate_history_.clear();
     scene_dirty_ = mesh_full_dirty_ = true;
     meta_.lo = meta_.hi = {0, 0, 0};
     orbit.distance = -1; // fit on the next draw
@@ -95,8 +94,6 @@ void Viewer::apply_options() {
         options.regions = regions;
         decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
     }
-    rate_last_removed_ = 0;
-    rate_last_time_ = now_seconds();
 }
 
 void Viewer::after_change() {
@@ -196,7 +193,6 @@ void Viewer::reset() {
     apply_options();
     has_record_ = false;
     running_ = false;
-    rate_history_.clear();
     after_change();
     status = "reset to the loaded mesh";
 }
@@ -259,15 +255,6 @@ void Viewer::run_slice(double budget) {
     }
     has_record_ = false;
     after_change();
-    const double t = now_seconds();
-    if (t - rate_last_time_ > 0.25) {
-        long long removed = stats()->removed;
-        rate_history_.push_back(
-            static_cast<float>((removed - rate_last_removed_) / (t - rate_last_time_)));
-        if (rate_history_.size() > 400) rate_history_.erase(rate_history_.begin());
-        rate_last_removed_ = removed;
-        rate_last_time_ = t;
-    }
 }
 
 bool Viewer::undo() {

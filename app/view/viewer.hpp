@@ -112,7 +112,6 @@ class Viewer {
     long long vertex_count() const;
     const SurfaceMesh* mesh() const { return mesh_.get(); }
     long long initial_vertices() const { return initial_vertices_; }
-    const std::vector<float>& rate_history() const { return rate_history_; }
     void mark_dirty() { scene_dirty_ = mesh_full_dirty_ = true; }
 
   private:
@@ -185,9 +184,6 @@ class Viewer {
     std::vector<float> depth_;
     std::vector<glm::dvec3> projected_; // per shown vertex: pixel x, y and view distance
     render::Matrices matrices_;
-    std::vector<float> rate_history_;
-    long long rate_last_removed_ = 0;
-    double rate_last_time_ = 0;
 };
 
 } // namespace decimo::view
