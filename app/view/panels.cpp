@@ -322,8 +322,13 @@ void stats_window(Viewer& v, PanelState& p) {
     if (v.has_record()) {
         const StepRecord& r = v.record();
         ImGui::Separator();
-        ImGui::Text("step %llu: vertex %d, %s of %zu", static_cast<unsigned long long>(r.step),
-                    r.candidate, r.vertices_per_simplex == 4 ? "link" : "loop", r.loop.size());
+        const bool preview = v.preview_vertex() >= 0; // planned, the mesh unchanged
+        if (preview)
+            ImGui::Text("preview: vertex %d, %s of %zu", r.candidate,
+                        r.vertices_per_simplex == 4 ? "link" : "loop", r.loop.size());
+        else
+            ImGui::Text("step %llu: vertex %d, %s of %zu", static_cast<unsigned long long>(r.step),
+                        r.candidate, r.vertices_per_simplex == 4 ? "link" : "loop", r.loop.size());
         int counts[2][3] = {};
         for (auto st : r.classification.phase1)
             ++counts[0][int(st)];
@@ -335,7 +340,9 @@ void stats_window(Viewer& v, PanelState& p) {
         ImGui::Text("Phase 1: %d valid, %d interior, %d exterior", counts[0][0], counts[0][1],
                     counts[0][2]);
         ImGui::Text("Phase 2: %d valid, %d rejected", counts[1][0], counts[1][1] + counts[1][2]);
-        ImGui::Text("%s via %s%s%s", r.outcome == Outcome::Removed ? "removed" : "kept",
+        ImGui::Text("%s via %s%s%s",
+                    preview ? (r.outcome == Outcome::Removed ? "would be removed" : "would stay")
+                            : (r.outcome == Outcome::Removed ? "removed" : "kept"),
                     to_string(r.path), r.reason == Reason::None ? "" : ", reason ",
                     r.reason == Reason::None ? "" : to_string(r.reason));
         if (v.phase_view() != PhaseView::Inserted)
