@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 #include <dirent.h>
-#include <pthread.h>
+#include <unistd.h>
 
 namespace decimo::view {
 
@@ -19,18 +19,21 @@ template <class F> void for_each_thread(F f) {
 
 } // namespace
 
-void keep_off_worker_core(std::thread& worker, RunAffinity& a) {
+void keep_others_off_this_core(RunAffinity& a) {
     if (a.split || sched_getaffinity(0, sizeof a.original, &a.original) != 0) return;
-    if (CPU_COUNT(&a.original) < 2) return;
-    int worker_cpu = -1;
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-        if (CPU_ISSET(c, &a.original)) worker_cpu = c;
+    const int here = sched_getcpu();
+    if (CPU_COUNT(&a.original) < 2 || here < 0 || !CPU_ISSET(here, &a.original)) return;
     cpu_set_t others = a.original, own;
-    CPU_CLR(worker_cpu, &others);
+    CPU_CLR(here, &others);
     CPU_ZERO(&own);
-    CPU_SET(worker_cpu, &own);
-    for_each_thread([&](pid_t tid) { sched_setaffinity(tid, sizeof others, &others); });
-    pthread_setaffinity_np(worker.native_handle(), sizeof own, &own);
+    CPU_SET(here, &own);
+    const pid_t self = gettid();
+    for_each_thread([&](pid_t tid) {
+        if (tid == self)
+            sched_setaffinity(tid, sizeof own, &own);
+        else
+            sched_setaffinity(tid, sizeof others, &others);
+    });
     a.split = true;
 }
 

@@ -144,7 +144,6 @@ void Viewer::start_run(long long target_vertices) {
     vertex_count_copy_ = live_vertex_count();
     stop_request_ = false;
     worker_ = std::thread(&Viewer::run_worker, this);
-    keep_off_worker_core(worker_, affinity_);
 }
 
 bool Viewer::run_batch(double seconds) {
@@ -153,6 +152,7 @@ bool Viewer::run_batch(double seconds) {
 }
 
 void Viewer::run_worker() {
+    keep_others_off_this_core(affinity_);
     // Batches of about a millisecond, so the main thread waits at most that long.
     bool finished = false;
     while (!finished && !stop_request_) {
