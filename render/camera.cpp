@@ -30,7 +30,11 @@ Camera fit_camera(const Scene& s, double aspect) {
     } else {
         // A three-quarter view from the front, above and to the right.
         glm::dvec3 dir = glm::normalize(glm::dvec3(0.55, -0.75, 0.6));
-        double dist = radius / std::sin(glm::radians(c.fov_degrees) * 0.5) * 1.05;
+        // The bounding sphere must fit the narrower of the two fields of view: a tall
+        // viewport (or the strip between the viewer's panels) is narrower than it is high.
+        const double half_v = glm::radians(c.fov_degrees) * 0.5;
+        const double half_h = std::atan(std::tan(half_v) * aspect);
+        double dist = radius / std::sin(std::min(half_v, half_h)) * 1.05;
         c.eye = centre + dir * dist;
         c.up = {0, 0, 1};
     }

@@ -168,3 +168,24 @@ TEST(Render, AMovingCameraSkipsSmoothingUntilItRests) {
     EXPECT_EQ(rest_off, 0);
     EXPECT_GT(moving_off, 100); // the smoothing pass changes the edges of a dense mesh
 }
+
+TEST(Render, FittedCameraKeepsTheBoxInViewAtAnyAspect) {
+    // A wide box seen from the fitted three-quarter view: every corner must land inside
+    // the viewport, for wide windows and for the narrow strip between the viewer's panels.
+    Scene s;
+    s.lo = {0, 0, 0};
+    s.hi = {4, 2, 0.5};
+    for (double aspect : {2.0, 1.33, 0.74, 0.4}) {
+        const int height = 800, width = static_cast<int>(aspect * height);
+        const Camera c = fit_camera(s, aspect);
+        for (int k = 0; k < 8; ++k) {
+            const Vec3d corner{k & 1 ? s.hi.x : s.lo.x, k & 2 ? s.hi.y : s.lo.y,
+                               k & 4 ? s.hi.z : s.lo.z};
+            const glm::dvec2 p = to_pixel(c, s, width, height, corner);
+            EXPECT_GE(p.x, 0) << "aspect " << aspect;
+            EXPECT_LE(p.x, width) << "aspect " << aspect;
+            EXPECT_GE(p.y, 0) << "aspect " << aspect;
+            EXPECT_LE(p.y, height) << "aspect " << aspect;
+        }
+    }
+}
