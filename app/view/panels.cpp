@@ -335,17 +335,25 @@ void stats_window(Viewer& v, PanelState& p) {
         for (auto st : r.classification.phase2)
             ++counts[1][int(st)];
         const bool tets = r.vertices_per_simplex == 4;
-        ImGui::Text("local Delaunay: %zu %s", r.local_simplices.size() / r.vertices_per_simplex,
-                    tets ? "tetrahedra" : "triangles");
-        ImGui::Text("Phase 1: %d valid, %d interior, %d exterior", counts[0][0], counts[0][1],
-                    counts[0][2]);
-        ImGui::Text("Phase 2: %d valid, %d rejected", counts[1][0], counts[1][1] + counts[1][2]);
-        ImGui::Text("%s via %s%s%s",
-                    preview ? (r.outcome == Outcome::Removed ? "would be removed" : "would stay")
-                            : (r.outcome == Outcome::Removed ? "removed" : "kept"),
-                    to_string(r.path), r.reason == Reason::None ? "" : ", reason ",
-                    r.reason == Reason::None ? "" : to_string(r.reason));
-        if (v.phase_view() != PhaseView::Inserted)
+        const bool removed = r.outcome == Outcome::Removed;
+        const char* verdict = preview ? (removed ? "would be removed" : "would stay")
+                                      : (removed ? "removed" : "kept");
+        if (r.local_simplices.empty()) {
+            // Rejected before any tessellation (the criterion, a frozen region, ...).
+            ImGui::Text("%s: %s, before tessellating", verdict, to_string(r.reason));
+        } else {
+            ImGui::Text("local Delaunay: %zu %s", r.local_simplices.size() / r.vertices_per_simplex,
+                        tets ? "tetrahedra" : "triangles");
+            ImGui::Text("Phase 1: %d valid, %d interior, %d exterior", counts[0][0], counts[0][1],
+                        counts[0][2]);
+            ImGui::Text("Phase 2: %d valid, %d rejected", counts[1][0],
+                        counts[1][1] + counts[1][2]);
+            if (removed)
+                ImGui::Text("%s via %s", verdict, to_string(r.path));
+            else
+                ImGui::Text("%s: %s", verdict, to_string(r.reason));
+        }
+        if (v.phase_view() != PhaseView::Inserted && !r.local_simplices.empty())
             ImGui::Text("showing %s",
                         v.phase_view() == PhaseView::Phase1 ? "after Phase 1" : "after Phase 2");
     }
