@@ -25,3 +25,9 @@ if(CGAL_FOUND)
 endif()
 add_test(NAME bench.volume_smoke COMMAND bench_volume --quick)
 set_tests_properties(bench.volume_smoke PROPERTIES LABELS bench)
+
+# decimo-view's runs against the CLI's (needs Xvfb); a one-pair smoke run in the suite.
+add_test(NAME bench.viewer_smoke
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench_viewer.sh $<TARGET_FILE:decimo>
+                 $<TARGET_FILE:decimo-view> $<TARGET_FILE:bench_decimation> 1 --quick)
+set_tests_properties(bench.viewer_smoke PROPERTIES LABELS bench)

@@ -138,6 +138,10 @@ void history_case(int n, int reps) {
 
 int main(int argc, char** argv) {
     bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+    if (argc > 2 && std::string(argv[1]) == "--write-torus") { // the surface case's mesh
+        save_surface(build_surface(testing::make_torus(250, 200), "torus"), argv[2]);
+        return 0;
+    }
     if (argc > 1 && std::string(argv[1]) == "--viewer-run") { // the last table alone
         history_case(200000, 5);
         return 0;
