@@ -6,6 +6,7 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
@@ -451,16 +452,60 @@ void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
     cache_valid_ = false; // the image target now holds this image, not the window's
 }
 
+namespace {
+
+// b is a with the target moved within the view plane of an orthographic camera: the image
+// slides by a whole number of pixels and nothing in it changes.
+bool slides(const Camera& a, const Camera& b) {
+    if (!a.ortho || !b.ortho || a.half_height != b.half_height || a.up != b.up) return false;
+    const glm::dvec3 da = a.eye - a.target, db = b.eye - b.target;
+    return glm::length(da - db) <= 1e-9 * glm::length(da);
+}
+
+} // namespace
+
 bool Renderer::draw_cached(const Camera& camera, int width, int height) {
-    const bool moved = camera != cached_camera_ || width != fbo_w_ || height != fbo_h_;
+    const bool resized = width != fbo_w_ || height != fbo_h_;
+    const bool moved = camera != cached_camera_ || resized;
+    // A pan of a planar view whose render is slow slides the cached image while the
+    // camera moves (the uncovered margin stays background); the first frame at rest
+    // renders. Panning a 400k-triangle disk on llvmpipe went from 16 fps to a blit's rate.
+    const bool still = camera == last_camera_;
+    last_camera_ = camera;
+    if (moved && !resized && cache_valid_ && !still && slide_pans_slower_than >= 0 &&
+        render_seconds_ > slide_pans_slower_than && slides(cached_camera_, camera)) {
+        const Camera& c = cached_camera_;
+        const glm::dvec3 forward = glm::normalize(c.target - c.eye);
+        const glm::dvec3 right = glm::normalize(glm::cross(forward, c.up));
+        const glm::dvec3 up = glm::cross(right, forward);
+        const double per_unit = height / (2 * c.half_height);
+        const glm::dvec3 d = c.target - camera.target;
+        const int dx = static_cast<int>(std::lround(glm::dot(d, right) * per_unit));
+        const int dy = static_cast<int>(std::lround(glm::dot(d, up) * per_unit));
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width, height);
+        glClearColor(1, 1, 1, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
+        glBlitFramebuffer(0, 0, width, height, dx, dy, width + dx, height + dy, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return false;
+    }
     const bool render = moved || !cache_valid_;
     if (render) {
+        const auto t0 = std::chrono::steady_clock::now();
         render_scene(camera, width, height);
+        // The vertex stage runs as the draw calls are made, so their time is most of a
+        // software render's cost.
+        render_seconds_ =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         // While the camera moves, frames skip the smoothing pass (on llvmpipe at 1280x800
         // it costs about what a 100k-triangle mesh does); the first frame at rest smooths
         // the same scene image, so what stays on screen is always the smoothed one.
-        finish_image(!moved, width, height);
-        smoothed_ = !moved;
+        const bool smooth = !moved || still;
+        finish_image(smooth, width, height);
+        smoothed_ = smooth;
         cached_camera_ = camera;
         cache_valid_ = true;
     } else if (!smoothed_) {

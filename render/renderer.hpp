@@ -39,7 +39,10 @@ class Renderer {
     // cached image to the bound window framebuffer, so frames where nothing moved cost a
     // blit. Frames of a moving camera are not smoothed; the next frame at rest is.
     // Returns true if it re-rendered (and the depth changed).
+    // A planar view whose last render took longer than this (seconds; negative: never)
+    // slides the cached image while it pans instead of rendering; see draw_cached.
     bool draw_cached(const Camera& camera, int width, int height);
+    double slide_pans_slower_than = -1;
     // Depth of the last cached or offscreen image (window-depth formats may not match ours,
     // so a window reads visibility here rather than from its own depth buffer).
     void read_depth(int width, int height, std::vector<float>& depth);
@@ -69,10 +72,11 @@ class Renderer {
     unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0, image_fbo_ = 0, image_color_ = 0;
     int fbo_w_ = 0, fbo_h_ = 0;
     bool cache_valid_ = false, smoothed_ = false;
-    Camera cached_camera_;
-    Scene meta_;                   // bounding box, planar, shade (no geometry)
-    std::vector<uint8_t> scratch_; // vertex data on its way to a buffer, reused
-    double mean_edge_length_ = 0;  // of the mesh wireframe, for fading it when dense
+    Camera cached_camera_, last_camera_; // what the image shows; what the last frame asked
+    double render_seconds_ = 0;          // of the last render_scene
+    Scene meta_;                         // bounding box, planar, shade (no geometry)
+    std::vector<uint8_t> scratch_;       // vertex data on its way to a buffer, reused
+    double mean_edge_length_ = 0;        // of the mesh wireframe, for fading it when dense
     bool ready_ = false;
 };
 

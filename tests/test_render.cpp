@@ -189,3 +189,53 @@ TEST(Render, FittedCameraKeepsTheBoxInViewAtAnyAspect) {
         }
     }
 }
+
+TEST(Render, APanOfASlowPlanarViewSlidesTheImageUntilItRests) {
+    // With every render counted as slow, a pan by 10 pixels shows the last image moved by
+    // 10 pixels (background where nothing was drawn yet), and the frame at rest renders.
+    ensure_context();
+    Fixture f = decimated_disk(25);
+    SceneOptions o;
+    o.legend = false;
+    Scene s = build_scene(f.pts, f.faces, true, &f.record, o);
+    const Camera a = fit_camera(s, double(W) / H);
+    ASSERT_TRUE(a.ortho);
+    Camera b = a;
+    const double pixel = 2 * a.half_height / H;
+    b.target.x += 10 * pixel;
+    b.eye.x += 10 * pixel;
+    std::string err;
+    Renderer r;
+    ASSERT_TRUE(r.init(err)) << err;
+    r.slide_pans_slower_than = 0;
+    r.upload(s);
+    auto window = [] {
+        std::vector<uint8_t> px(size_t(W) * H * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        return px;
+    };
+    r.draw_cached(a, W, H);
+    r.draw_cached(a, W, H); // at rest, smoothed
+    const std::vector<uint8_t> before = window();
+    EXPECT_FALSE(r.draw_cached(b, W, H)); // slid, not rendered
+    const std::vector<uint8_t> slid = window();
+    long long off = 0, margin_drawn = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const uint8_t v = slid[(size_t(y) * W + x) * 4 + c];
+                if (x < W - 10)
+                    off += v != before[(size_t(y) * W + x + 10) * 4 + c];
+                else
+                    margin_drawn += v != 255;
+            }
+    EXPECT_EQ(off, 0);
+    EXPECT_EQ(margin_drawn, 0);
+    EXPECT_TRUE(r.draw_cached(b, W, H)); // at rest: rendered, and what a snapshot shows
+    const std::vector<uint8_t> rest = window();
+    std::vector<uint8_t> snapshot;
+    r.draw_to_pixels(b, W, H, snapshot);
+    EXPECT_EQ(rest, snapshot);
+}

@@ -670,6 +670,8 @@ void Viewer::draw(int width, int height) {
         std::string err;
         renderer_ready_ = renderer_.init(err);
         if (!renderer_ready_) status = err;
+        // Slower than 30 fps: a pan slides the last image until the camera rests.
+        renderer_.slide_pans_slower_than = 1.0 / 30;
     }
     width_ = width, height_ = height;
     if (!has_mesh() || !renderer_ready_) {
