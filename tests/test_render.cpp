@@ -59,6 +59,24 @@ std::array<int, 3> at(const std::vector<uint8_t>& px, int x, int y) {
     return {px[i], px[i + 1], px[i + 2]};
 }
 
+// The disk after 25 steps with the last record's overlays, no legend: what the window
+// tests draw.
+Scene stepped_disk_scene() {
+    Fixture f = decimated_disk(25);
+    SceneOptions o;
+    o.legend = false;
+    return build_scene(f.pts, f.faces, true, &f.record, o);
+}
+
+// What the bound window framebuffer holds now, RGBA, bottom row first.
+std::vector<uint8_t> read_window() {
+    std::vector<uint8_t> px(size_t(W) * H * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    return px;
+}
+
 } // namespace
 
 TEST(Render, CandidateIsDrawnAtItsProjectedPosition) {
@@ -134,10 +152,7 @@ TEST(Render, AMovingCameraSkipsSmoothingUntilItRests) {
     // The window's cache: a frame whose camera moved is drawn without the smoothing pass;
     // the next frame at rest must show exactly what a snapshot of that view shows.
     ensure_context();
-    Fixture f = decimated_disk(25);
-    SceneOptions o;
-    o.legend = false;
-    Scene s = build_scene(f.pts, f.faces, true, &f.record, o);
+    const Scene s = stepped_disk_scene();
     Camera a = fit_camera(s, double(W) / H);
     Camera b = a;
     b.half_height *= 0.8; // zoom in
@@ -145,18 +160,11 @@ TEST(Render, AMovingCameraSkipsSmoothingUntilItRests) {
     Renderer r;
     ASSERT_TRUE(r.init(err)) << err;
     r.upload(s);
-    auto window = [] {
-        std::vector<uint8_t> px(size_t(W) * H * 4);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-        return px;
-    };
     EXPECT_TRUE(r.draw_cached(a, W, H));
     EXPECT_TRUE(r.draw_cached(b, W, H)); // moved: re-rendered, not smoothed
-    std::vector<uint8_t> moving = window();
+    std::vector<uint8_t> moving = read_window();
     EXPECT_FALSE(r.draw_cached(b, W, H)); // at rest: the same scene image, smoothed
-    std::vector<uint8_t> rest = window();
+    std::vector<uint8_t> rest = read_window();
     std::vector<uint8_t> snapshot;
     r.draw_to_pixels(b, W, H, snapshot);
     long long moving_off = 0, rest_off = 0;
@@ -194,10 +202,7 @@ TEST(Render, APanOfASlowPlanarViewSlidesTheImageUntilItRests) {
     // With every render counted as slow, a pan by 10 pixels shows the last image moved by
     // 10 pixels (background where nothing was drawn yet), and the frame at rest renders.
     ensure_context();
-    Fixture f = decimated_disk(25);
-    SceneOptions o;
-    o.legend = false;
-    Scene s = build_scene(f.pts, f.faces, true, &f.record, o);
+    const Scene s = stepped_disk_scene();
     const Camera a = fit_camera(s, double(W) / H);
     ASSERT_TRUE(a.ortho);
     Camera b = a;
@@ -209,18 +214,11 @@ TEST(Render, APanOfASlowPlanarViewSlidesTheImageUntilItRests) {
     ASSERT_TRUE(r.init(err)) << err;
     r.slide_pans_slower_than = 0;
     r.upload(s);
-    auto window = [] {
-        std::vector<uint8_t> px(size_t(W) * H * 4);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-        return px;
-    };
     r.draw_cached(a, W, H);
     r.draw_cached(a, W, H); // at rest, smoothed
-    const std::vector<uint8_t> before = window();
+    const std::vector<uint8_t> before = read_window();
     EXPECT_FALSE(r.draw_cached(b, W, H)); // slid, not rendered
-    const std::vector<uint8_t> slid = window();
+    const std::vector<uint8_t> slid = read_window();
     long long off = 0, margin_drawn = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x)
@@ -234,7 +232,7 @@ TEST(Render, APanOfASlowPlanarViewSlidesTheImageUntilItRests) {
     EXPECT_EQ(off, 0);
     EXPECT_EQ(margin_drawn, 0);
     EXPECT_TRUE(r.draw_cached(b, W, H)); // at rest: rendered, and what a snapshot shows
-    const std::vector<uint8_t> rest = window();
+    const std::vector<uint8_t> rest = read_window();
     std::vector<uint8_t> snapshot;
     r.draw_to_pixels(b, W, H, snapshot);
     EXPECT_EQ(rest, snapshot);
