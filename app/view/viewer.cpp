@@ -601,8 +601,7 @@ bool Viewer::capture_surface() {
             shown_faces_.resize(shown_faces_.size() + 3);
             ids_of(static_cast<int>(f), &shown_faces_[shown_faces_.size() - 3]);
         }
-        slots_used_ = slots_alive_ = shown_faces_.size() / 3;
-        uploaded_faces_ = tm.n_faces();
+        slots_alive_ = shown_faces_.size() / 3;
         std::fill(face_dirty_.begin(), face_dirty_.end(), 0);
         mesh_full_dirty_ = false;
         pending_faces_.clear();
@@ -611,7 +610,8 @@ bool Viewer::capture_surface() {
     };
     pending_faces_.clear();
     pending_ids_.clear();
-    if (mesh_full_dirty_ || structural || tm.n_faces() != uploaded_faces_) return rebuild_all();
+    if (mesh_full_dirty_ || structural || tm.n_faces() != slot_of_face_.size())
+        return rebuild_all();
     if (freeze_shown_) return false; // a frozen view keeps its picture and the marks for later
     // The marks, scanned in order: slots follow face order, so these come sorted.
     for (size_t f = 0; f < face_dirty_.size(); ++f) {
@@ -631,7 +631,7 @@ bool Viewer::capture_surface() {
         }
         pending_ids_.insert(pending_ids_.end(), ids, ids + 3);
     }
-    return 2 * slots_alive_ < slots_used_ ? rebuild_all() : false;
+    return 2 * slots_alive_ < shown_faces_.size() / 3 ? rebuild_all() : false;
 }
 
 void Viewer::build_surface_scene(bool full, const render::SceneOptions& so, render::Scene& s) {

@@ -162,14 +162,13 @@ class Viewer {
     // face (in face order), and which slot each face index has (-1: none).
     std::vector<Vec3d> shown_points_;
     std::vector<int> shown_faces_;
-    std::vector<int> slot_of_face_;
-    size_t slots_used_ = 0, slots_alive_ = 0;
+    std::vector<int> slot_of_face_;   // sized by the face count when the buffer was built
+    size_t slots_alive_ = 0;          // of the shown_faces_.size() / 3 slots
     std::vector<uint8_t> face_dirty_; // per face slot: changed since it was last sent
     std::vector<int> changed_faces_;  // the decimator's list, kept for its capacity
     bool structural_pending_ = false; // faces appended or re-created: send everything
     std::vector<int> pending_faces_;  // changed slots in order, and their vertex ids
     std::vector<int> pending_ids_;
-    size_t uploaded_faces_ = 0;
     bool mesh_full_dirty_ = true;
     render::Color mesh_color_{1, 1, 1, 1};
     bool freeze_shown_ = false; // showing Phase 1/2: keep the pre-removal mesh on screen
