@@ -455,11 +455,19 @@ void Renderer::draw_to_pixels(const Camera& camera, int width, int height,
 namespace {
 
 // b is a with the target moved within the view plane of an orthographic camera: the image
-// slides by a whole number of pixels and nothing in it changes.
-bool slides(const Camera& a, const Camera& b) {
+// slides and nothing in it changes. Returns whether it does, and by how many pixels.
+bool slide_offset(const Camera& a, const Camera& b, int height, int& dx, int& dy) {
     if (!a.ortho || !b.ortho || a.half_height != b.half_height || a.up != b.up) return false;
     const glm::dvec3 da = a.eye - a.target, db = b.eye - b.target;
-    return glm::length(da - db) <= 1e-9 * glm::length(da);
+    if (glm::length(da - db) > 1e-9 * glm::length(da)) return false;
+    const glm::dvec3 forward = glm::normalize(-da);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, a.up));
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double per_unit = height / (2 * a.half_height);
+    const glm::dvec3 d = a.target - b.target;
+    dx = static_cast<int>(std::lround(glm::dot(d, right) * per_unit));
+    dy = static_cast<int>(std::lround(glm::dot(d, up) * per_unit));
+    return true;
 }
 
 } // namespace
@@ -472,28 +480,17 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
     // renders. Panning a 400k-triangle disk on llvmpipe went from 16 fps to a blit's rate.
     const bool still = camera == last_camera_;
     last_camera_ = camera;
-    if (moved && !resized && cache_valid_ && !still && slide_pans_slower_than >= 0 &&
-        render_seconds_ > slide_pans_slower_than && slides(cached_camera_, camera)) {
-        const Camera& c = cached_camera_;
-        const glm::dvec3 forward = glm::normalize(c.target - c.eye);
-        const glm::dvec3 right = glm::normalize(glm::cross(forward, c.up));
-        const glm::dvec3 up = glm::cross(right, forward);
-        const double per_unit = height / (2 * c.half_height);
-        const glm::dvec3 d = c.target - camera.target;
-        const int dx = static_cast<int>(std::lround(glm::dot(d, right) * per_unit));
-        const int dy = static_cast<int>(std::lround(glm::dot(d, up) * per_unit));
+    int dx = 0, dy = 0;
+    const bool slide = moved && !resized && cache_valid_ && !still && slide_pans_slower_than >= 0 &&
+                       render_seconds_ > slide_pans_slower_than &&
+                       slide_offset(cached_camera_, camera, height, dx, dy);
+    const bool render = !slide && (moved || !cache_valid_);
+    if (slide) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, width, height);
         glClearColor(1, 1, 1, 1);
         glClear(GL_COLOR_BUFFER_BIT);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
-        glBlitFramebuffer(0, 0, width, height, dx, dy, width + dx, height + dy, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        return false;
-    }
-    const bool render = moved || !cache_valid_;
-    if (render) {
+    } else if (render) {
         const auto t0 = std::chrono::steady_clock::now();
         render_scene(camera, width, height);
         // The vertex stage runs as the draw calls are made, so their time is most of a
@@ -514,7 +511,8 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, dx, dy, width + dx, height + dy, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return render;
 }

@@ -39,9 +39,9 @@ class Renderer {
     // cached image to the bound window framebuffer, so frames where nothing moved cost a
     // blit. Frames of a moving camera are not smoothed; the next frame at rest is.
     // Returns true if it re-rendered (and the depth changed).
-    // A planar view whose last render took longer than this (seconds; negative: never)
-    // slides the cached image while it pans instead of rendering; see draw_cached.
     bool draw_cached(const Camera& camera, int width, int height);
+    // A planar view whose last render took longer than this (seconds; negative: never)
+    // slides the cached image while it pans instead of rendering.
     double slide_pans_slower_than = -1;
     // Depth of the last cached or offscreen image (window-depth formats may not match ours,
     // so a window reads visibility here rather than from its own depth buffer).
