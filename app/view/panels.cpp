@@ -323,18 +323,12 @@ void stats_window(Viewer& v, PanelState& p) {
         const StepRecord& r = v.record();
         ImGui::Separator();
         const bool preview = v.preview_vertex() >= 0; // planned, the mesh unchanged
-        if (preview)
-            ImGui::Text("preview: vertex %d, %s of %zu", r.candidate,
-                        r.vertices_per_simplex == 4 ? "link" : "loop", r.loop.size());
-        else
-            ImGui::Text("step %llu: vertex %d, %s of %zu", static_cast<unsigned long long>(r.step),
-                        r.candidate, r.vertices_per_simplex == 4 ? "link" : "loop", r.loop.size());
-        int counts[2][3] = {};
-        for (auto st : r.classification.phase1)
-            ++counts[0][int(st)];
-        for (auto st : r.classification.phase2)
-            ++counts[1][int(st)];
         const bool tets = r.vertices_per_simplex == 4;
+        char what[32] = "preview";
+        if (!preview)
+            std::snprintf(what, sizeof what, "step %llu", static_cast<unsigned long long>(r.step));
+        ImGui::Text("%s: vertex %d, %s of %zu", what, r.candidate, tets ? "link" : "loop",
+                    r.loop.size());
         const bool removed = r.outcome == Outcome::Removed;
         const char* verdict = preview ? (removed ? "would be removed" : "would stay")
                                       : (removed ? "removed" : "kept");
@@ -342,6 +336,11 @@ void stats_window(Viewer& v, PanelState& p) {
             // Rejected before any tessellation (the criterion, a frozen region, ...).
             ImGui::Text("%s: %s, before tessellating", verdict, to_string(r.reason));
         } else {
+            int counts[2][3] = {};
+            for (auto st : r.classification.phase1)
+                ++counts[0][int(st)];
+            for (auto st : r.classification.phase2)
+                ++counts[1][int(st)];
             ImGui::Text("local Delaunay: %zu %s", r.local_simplices.size() / r.vertices_per_simplex,
                         tets ? "tetrahedra" : "triangles");
             ImGui::Text("Phase 1: %d valid, %d interior, %d exterior", counts[0][0], counts[0][1],
@@ -352,10 +351,10 @@ void stats_window(Viewer& v, PanelState& p) {
                 ImGui::Text("%s via %s", verdict, to_string(r.path));
             else
                 ImGui::Text("%s: %s", verdict, to_string(r.reason));
+            if (v.phase_view() != PhaseView::Inserted)
+                ImGui::Text("showing %s", v.phase_view() == PhaseView::Phase1 ? "after Phase 1"
+                                                                              : "after Phase 2");
         }
-        if (v.phase_view() != PhaseView::Inserted && !r.local_simplices.empty())
-            ImGui::Text("showing %s",
-                        v.phase_view() == PhaseView::Phase1 ? "after Phase 1" : "after Phase 2");
     }
     ImGui::End();
 }
