@@ -135,8 +135,8 @@ stats_plots)
   printf 'run\nwait 3\ndump-buttons %s\nwait 3\nquit\n' "$W/items.txt" > "$W/s"
   xrun "$VIEW" "$DISK" --script "$W/s"
   for item in "removal rate plot" "incident histogram"; do
-    size=$(grep "^$item$(printf '\t')" "$W/items.txt" | cut -f4,5) || fail "no $item in the panel"
-    w=${size%%$(printf '\t')*} h=${size##*$(printf '\t')}
+    line=$(grep "^$item$(printf '\t')" "$W/items.txt") || fail "no $item in the panel"
+    w=$(echo "$line" | cut -f4) h=$(echo "$line" | cut -f5)
     echo "$item: $w x $h pixels"
     [ "$w" -ge 250 ] && [ "$h" -ge 50 ] || fail "$item is $w x $h pixels"
   done
