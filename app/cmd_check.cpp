@@ -1,9 +1,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "mesh_check.hpp"
-#include "surface_io.hpp"
-#include "volume_decimator.hpp"
-#include "volume_io.hpp"
+#include "decimate/volume_decimator.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
+#include "mesh/mesh_check.hpp"
 
 #include <cmath>
 

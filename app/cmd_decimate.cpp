@@ -1,12 +1,12 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "input_error.hpp"
-#include "mesh_check.hpp"
-#include "regions.hpp"
-#include "surface_decimator.hpp"
-#include "surface_io.hpp"
-#include "volume_decimator.hpp"
-#include "volume_io.hpp"
+#include "decimate/regions.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "decimate/volume_decimator.hpp"
+#include "io/input_error.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
+#include "mesh/mesh_check.hpp"
 
 #include <cmath>
 #include <fstream>

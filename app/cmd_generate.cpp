@@ -1,10 +1,10 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "delaunay_3d.hpp"
-#include "generate.hpp"
-#include "input_error.hpp"
-#include "surface_io.hpp"
-#include "volume_io.hpp"
+#include "geometry/delaunay_3d.hpp"
+#include "io/input_error.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
+#include "mesh/generate.hpp"
 
 #include <random>
 

@@ -1,9 +1,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "mesh_check.hpp"
-#include "raw_mesh.hpp"
-#include "surface_io.hpp"
-#include "volume_io.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
+#include "mesh/mesh_check.hpp"
+#include "mesh/raw_mesh.hpp"
 #include <algorithm>
 
 namespace decimo::cli {

@@ -1,7 +1,7 @@
 // decimo: batch vertex-removal decimation from the command line (DESIGN.md section 4).
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "input_error.hpp"
+#include "io/input_error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <exception>

@@ -1,27 +1,27 @@
 # The decimation library: no OpenGL, no windowing; links into any program.
 add_library(decimo_core STATIC
-  predicates.cpp
-  delaunay_2d.cpp
-  classify.cpp
-  polygon_fallback.cpp
-  names.cpp
-  star.cpp
-  criteria.cpp
-  surface_removal.cpp
-  raw_readers.cpp
-  surface_io.cpp
-  planar_embedding.cpp
-  regions.cpp
-  decimate_stats.cpp
-  surface_decimator.cpp
-  generate.cpp
-  mesh_check.cpp
-  text_reader.cpp
-  delaunay_3d.cpp
-  tet_mesh.cpp
-  volume_removal.cpp
-  volume_decimator.cpp
-  volume_io.cpp
+  geometry/delaunay_2d.cpp
+  geometry/delaunay_3d.cpp
+  geometry/planar_embedding.cpp
+  geometry/predicates.cpp
+  mesh/generate.cpp
+  mesh/mesh_check.cpp
+  mesh/star.cpp
+  mesh/tet_mesh.cpp
+  io/raw_readers.cpp
+  io/surface_io.cpp
+  io/text_reader.cpp
+  io/volume_io.cpp
+  decimate/classify.cpp
+  decimate/criteria.cpp
+  decimate/decimate_stats.cpp
+  decimate/names.cpp
+  decimate/polygon_fallback.cpp
+  decimate/regions.cpp
+  decimate/surface_decimator.cpp
+  decimate/surface_removal.cpp
+  decimate/volume_decimator.cpp
+  decimate/volume_removal.cpp
 )
 target_include_directories(decimo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_core PRIVATE ${DECIMO_WARNINGS})

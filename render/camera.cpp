@@ -1,6 +1,6 @@
 #include "camera.hpp"
 
-#include "input_error.hpp"
+#include "io/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>

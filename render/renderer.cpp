@@ -1,7 +1,7 @@
 #include "renderer.hpp"
 
+#include "io/surface_io.hpp"
 #include "shader_sources.hpp"
-#include "surface_io.hpp"
 
 #include <glad/gl.h>
 

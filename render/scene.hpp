@@ -3,8 +3,8 @@
 // renderer knows nothing else about decimation.
 #pragma once
 
-#include "predicates.hpp"
-#include "step_record.hpp"
+#include "decimate/step_record.hpp"
+#include "geometry/predicates.hpp"
 
 #include <array>
 #include <string>

@@ -2,8 +2,8 @@
 // clip plane so the tets it cuts show, and a step's local tets and link on top (Figure 6.4).
 #pragma once
 
+#include "mesh/tet_mesh.hpp"
 #include "scene.hpp"
-#include "tet_mesh.hpp"
 
 namespace decimo::render {
 

@@ -1,8 +1,8 @@
 // The thesis's planar configurations (Figures 3.5-3.11) through the local Delaunay and the
 // Valid / Interior / Exterior classification, with the stacks' contents asserted.
-#include "classify.hpp"
-#include "delaunay_2d.hpp"
-#include "polygon_fallback.hpp"
+#include "decimate/classify.hpp"
+#include "decimate/polygon_fallback.hpp"
+#include "geometry/delaunay_2d.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "input_error.hpp"
-#include "regions.hpp"
-#include "surface_io.hpp"
+#include "decimate/regions.hpp"
+#include "io/input_error.hpp"
+#include "io/surface_io.hpp"
 #include "test_meshes.hpp"
 
 #include <cstdio>

@@ -2,7 +2,7 @@
 // a bracket-like voxel part with holes and sharp edges; and a way to compare face lists.
 #pragma once
 
-#include "raw_mesh.hpp"
+#include "mesh/raw_mesh.hpp"
 
 #include <array>
 #include <cstdint>

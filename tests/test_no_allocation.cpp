@@ -1,7 +1,7 @@
 // The local tessellation and classification allocate nothing per call once warm (the
 // brief's "scratch buffers reused across removals"). Counted by replacing operator new.
-#include "classify.hpp"
-#include "delaunay_2d.hpp"
+#include "decimate/classify.hpp"
+#include "geometry/delaunay_2d.hpp"
 
 #include <atomic>
 #include <cmath>

@@ -1,8 +1,8 @@
 // Property tests on random Delaunay disks, a grid and the Figure 3.12 mesh.
-#include "generate.hpp"
-#include "mesh_check.hpp"
-#include "surface_decimator.hpp"
-#include "surface_io.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "io/surface_io.hpp"
+#include "mesh/generate.hpp"
+#include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
 
 #include <cmath>

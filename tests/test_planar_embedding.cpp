@@ -1,8 +1,8 @@
 // The planar-embedding test, and that skipping the edge searches it allows changes nothing.
-#include "generate.hpp"
-#include "planar_embedding.hpp"
-#include "surface_decimator.hpp"
-#include "surface_io.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "geometry/planar_embedding.hpp"
+#include "io/surface_io.hpp"
+#include "mesh/generate.hpp"
 #include "test_meshes.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "predicates.hpp"
+#include "geometry/predicates.hpp"
 
 #include <cmath>
 #include <gmpxx.h>

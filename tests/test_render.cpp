@@ -1,10 +1,10 @@
 // Headless rendering through OSMesa: the overlays change the right pixels.
 #include "camera.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "io/surface_io.hpp"
 #include "offscreen.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
-#include "surface_decimator.hpp"
-#include "surface_io.hpp"
 
 #include <glad/gl.h>
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // Surfaces: genus, boundary loops and manifoldness survive; `original` keeps the input
 // within tolerance (measured); regions freeze what they cover.
-#include "criteria.hpp"
-#include "mesh_check.hpp"
-#include "surface_decimator.hpp"
-#include "surface_io.hpp"
+#include "decimate/criteria.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "io/surface_io.hpp"
+#include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
 
 #include <algorithm>

@@ -1,11 +1,11 @@
 // Volume decimation (chapter 6): random Delaunay tetrahedrizations, a co-spherical grid,
 // the thesis's unit cube, a non-Delaunay (jittered) mesh that needs the fallback, and the
 // file formats.
-#include "delaunay_3d.hpp"
-#include "input_error.hpp"
+#include "decimate/volume_decimator.hpp"
+#include "geometry/delaunay_3d.hpp"
+#include "io/input_error.hpp"
+#include "io/volume_io.hpp"
 #include "test_meshes.hpp"
-#include "volume_decimator.hpp"
-#include "volume_io.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -1,8 +1,8 @@
 #include "viewer.hpp"
 
-#include "input_error.hpp"
-#include "surface_io.hpp"
-#include "volume_io.hpp"
+#include "io/input_error.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
 
 #include <glad/gl.h>
 

@@ -3,15 +3,15 @@
 // renderer and the regions; nothing else of substance.
 #pragma once
 
-#include "decimate_options.hpp"
+#include "decimate/decimate_options.hpp"
+#include "decimate/regions.hpp"
+#include "decimate/step_record.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "decimate/volume_decimator.hpp"
 #include "orbit_camera.hpp"
-#include "regions.hpp"
 #include "renderer.hpp"
 #include "run_affinity.hpp"
 #include "scene.hpp"
-#include "step_record.hpp"
-#include "surface_decimator.hpp"
-#include "volume_decimator.hpp"
 #include "volume_scene.hpp"
 
 #include <atomic>

@@ -4,10 +4,10 @@
 // With CGAL (optional, detected at configure time) it times Delaunay_triangulation_2::remove
 // on the same points in the same run and prints the ratio.
 #include "bench_util.hpp"
-#include "generate.hpp"
-#include "mesh_check.hpp"
-#include "surface_decimator.hpp"
-#include "surface_io.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "io/surface_io.hpp"
+#include "mesh/generate.hpp"
+#include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
 
 #include <algorithm>

@@ -3,10 +3,10 @@
 // `decimo snapshot` process when its path is given.
 //   bench_render [path/to/decimo]
 #include "camera.hpp"
+#include "io/surface_io.hpp"
 #include "offscreen.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
-#include "surface_io.hpp"
 #include "test_meshes.hpp"
 
 #include <chrono>

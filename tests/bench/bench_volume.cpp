@@ -3,10 +3,10 @@
 // tet, and CGAL's Delaunay_triangulation_3::remove on the same points in the same run when
 // CGAL is installed (optional).
 #include "bench_util.hpp"
-#include "delaunay_3d.hpp"
+#include "decimate/volume_decimator.hpp"
+#include "geometry/delaunay_3d.hpp"
+#include "io/volume_io.hpp"
 #include "test_meshes.hpp"
-#include "volume_decimator.hpp"
-#include "volume_io.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,9 +1,9 @@
 // libFuzzer target for every reader. The input's first byte picks the format;
 // the rest is written to a temporary file with that extension and loaded. Any exception
 // other than InputError, any crash or hang is a bug.
-#include "input_error.hpp"
-#include "surface_io.hpp"
-#include "volume_io.hpp"
+#include "io/input_error.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,0 +1,35 @@
+// Counters of a decimation run: what `--stats` writes and the GUI's panels plot.
+#pragma once
+
+#include "decimate/step_record.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+struct DecimateStats {
+    std::string kind;
+    long long vertices_initial = 0, vertices_final = 0;
+    long long boundary_vertices = 0, interior_vertices_initial = 0;
+    long long elements_initial = 0, elements_final = 0;
+    long long removed = 0, removed_interior = 0, attempts = 0;
+    std::array<long long, kReasonCount> rejected{};
+    std::array<long long, 4> paths{}; // by RemovalPath
+    long long passes = 0;
+    int max_incident_initial = 0;
+    std::vector<long long> incident_histogram; // initial: count of vertices by incident elements
+    double seconds = 0;
+    std::vector<double> block_rates;     // removals per second for each block of 500 removals
+    long long local_simplices_total = 0; // summed local tessellation sizes (mean = / attempts)
+    long long loop_vertices_total = 0;   // summed loop / link sizes (mean = / attempts)
+    // Volumes (Tables 6.1-6.3)
+    std::vector<long long> element_increase_per_pass;
+
+    double removals_per_second() const { return seconds > 0 ? removed / seconds : 0; }
+    std::string to_json() const;
+};
+
+} // namespace decimo

@@ -1,0 +1,38 @@
+// Regions that constrain decimation: boxes, spheres and explicit vertex lists, each with
+// its own criterion and tolerance, or frozen. The same JSON is read by `decimo decimate
+// --regions` and written by the viewer. Schema (README, "Regions"):
+//   {"regions": [{"name": "lid", "box": {"min": [x,y,z], "max": [x,y,z]},
+//                 "criterion": "plane", "tolerance": 0.002},
+//                {"sphere": {"center": [x,y,z], "radius": r}, "frozen": true},
+//                {"vertices": [12, 13, 40], "criterion": "original", "tolerance": 0.001}]}
+#pragma once
+
+#include "geometry/predicates.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+struct Region {
+    enum class Shape { Box, Sphere, Vertices } shape = Shape::Box;
+    std::string name;
+    Vec3d lo, hi;      // box
+    Vec3d centre;      // sphere
+    double radius = 0; // sphere
+    std::vector<int> vertices;
+    bool frozen = false;
+    std::string criterion;           // empty: the run's criterion
+    std::optional<double> tolerance; // fraction of the bounding-box diagonal
+    bool hidden = false;             // viewer only
+
+    bool contains(int id, const Vec3d& p) const;
+};
+
+// Throws InputError naming the file.
+std::vector<Region> load_regions(const std::string& path);
+std::vector<Region> parse_regions(const std::string& json_text, const std::string& path);
+std::string regions_to_json(const std::vector<Region>& regions);
+
+} // namespace decimo

@@ -1,0 +1,373 @@
+#include "decimate/surface_decimator.hpp"
+
+#include "decimate/timed_batch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace decimo {
+
+namespace {
+
+double bbox_diagonal(const TriMesh& mesh) {
+    Vec3 lo(INFINITY, INFINITY, INFINITY), hi(-INFINITY, -INFINITY, -INFINITY);
+    for (auto v : mesh.vertices()) {
+        lo.minimize(mesh.point(v));
+        hi.maximize(mesh.point(v));
+    }
+    return mesh.n_vertices() ? (hi - lo).norm() : 0.0;
+}
+
+} // namespace
+
+SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& options)
+    : m_(mesh), opt_(options) {
+    const TriMesh& tm = m_.mesh;
+    const double diag = bbox_diagonal(tm);
+    const bool has_target = opt_.target_vertices >= 0 || opt_.target_ratio >= 0;
+    removal_.fallback = opt_.fallback;
+    removal_.boundary_tolerance =
+        std::isnan(opt_.boundary_tolerance) ? -1.0 : opt_.boundary_tolerance * diag;
+
+    auto make = [&](const std::string& name, std::optional<double> tol) {
+        std::string n =
+            name.empty() ? (m_.kind == MeshKind::Planar ? "pathological" : "plane") : name;
+        // With a target and no tolerance, vertices go in criterion order to the target.
+        double t = tol ? *tol * diag : (has_target ? kUnlimited : 0.001 * diag);
+        if (n == "pathological") return make_pathological();
+        if (n == "plane") return make_plane(t);
+        if (n == "original") return make_original(t, m_);
+        if (n == "scalar") {
+            if (m_.scalar.empty())
+                throw std::invalid_argument("criterion 'scalar' needs a per-vertex field");
+            double th = std::isnan(opt_.scalar_threshold) ? kUnlimited : opt_.scalar_threshold;
+            return make_scalar(th, m_.scalar);
+        }
+        throw std::invalid_argument("unknown criterion '" + n + "'");
+    };
+    std::optional<double> gtol;
+    if (!std::isnan(opt_.tolerance)) gtol = opt_.tolerance;
+    criteria_.push_back(make(opt_.criterion, gtol));
+    stats_.kind = to_string(m_.kind);
+
+    const int n = static_cast<int>(tm.n_vertices());
+    region_of_.assign(n, -1);
+    for (size_t r = 0; r < opt_.regions.size(); ++r) {
+        const Region& g = opt_.regions[r];
+        if (!g.frozen)
+            criteria_.push_back(make(g.criterion.empty() ? opt_.criterion : g.criterion,
+                                     g.tolerance ? g.tolerance : gtol));
+        int16_t slot = g.frozen ? int16_t(-2) : int16_t(criteria_.size() - 1);
+        for (int v = 0; v < n; ++v) {
+            const Vec3& p = tm.point(TriMesh::VertexHandle(v));
+            if (g.contains(v, {p[0], p[1], p[2]})) region_of_[v] = slot;
+        }
+    }
+
+    // Initial statistics.
+    for (auto v : tm.vertices()) {
+        if (tm.status(v).deleted()) continue;
+        ++alive_;
+        int valence = static_cast<int>(tm.valence(v));
+        const int incident = incident_faces(tm, v);
+        stats_.max_incident_initial = std::max(stats_.max_incident_initial, incident);
+        if (static_cast<int>(stats_.incident_histogram.size()) <= incident)
+            stats_.incident_histogram.resize(incident + 1, 0);
+        ++stats_.incident_histogram[incident];
+        if (valence == 0) continue;
+        if (tm.is_boundary(v))
+            ++stats_.boundary_vertices;
+        else
+            ++stats_.interior_vertices_initial;
+    }
+    stats_.vertices_initial = alive_;
+    stats_.elements_initial = static_cast<long long>(tm.n_faces());
+    faces_alive_ = 0;
+    for (auto f : tm.faces())
+        if (!tm.status(f).deleted()) ++faces_alive_;
+    if (opt_.target_vertices >= 0)
+        target_ = opt_.target_vertices;
+    else if (opt_.target_ratio >= 0)
+        target_ = std::llround(opt_.target_ratio * alive_);
+    else
+        target_ = 0;
+
+    dirty_.assign(n, 0);
+    waiting_flag_.assign(n, 0);
+    version_.assign(n, 0);
+    std::vector<int> order;
+    for (int v = 0; v < n; ++v)
+        if (candidate(v)) order.push_back(v);
+    if (opt_.order == Order::Shuffle) {
+        std::mt19937_64 rng(opt_.seed);
+        std::shuffle(order.begin(), order.end(), rng);
+    }
+    if (opt_.order == Order::Priority) {
+        for (int v : order)
+            push_priority(v);
+    } else {
+        current_.assign(order.begin(), order.end());
+    }
+}
+
+bool SurfaceDecimator::candidate(int v) const {
+    TriMesh::VertexHandle h(v);
+    const TriMesh& tm = m_.mesh;
+    if (tm.status(h).deleted() || tm.is_isolated(h)) return false;
+    if (!m_.frozen.empty() && m_.frozen[v]) return false;
+    if (region_of_[v] == -2) return false;
+    if (tm.is_boundary(h) && removal_.boundary_tolerance < 0) return false;
+    return true;
+}
+
+Criterion* SurfaceDecimator::criterion_for(int v) {
+    int r = region_of_[v];
+    return criteria_[r < 0 ? 0 : r].get();
+}
+
+void SurfaceDecimator::push_priority(int v) {
+    if (gather_star(m_, TriMesh::VertexHandle(v), scratch_star_) != StarStatus::Ok) return;
+    double value = scratch_star_.boundary ? 0.0 : criterion_for(v)->value(m_, scratch_star_);
+    heap_.push({value, v, ++version_[v]});
+}
+
+bool SurfaceDecimator::next_candidate(int& v) {
+    if (opt_.order == Order::Priority) {
+        while (!heap_.empty()) {
+            Entry e = heap_.top();
+            heap_.pop();
+            if (e.version != version_[e.v] || !candidate(e.v)) continue;
+            v = e.v;
+            ++version_[e.v]; // consumed; a neighbour's removal pushes it again
+            return true;
+        }
+        if (stats_.passes == 0) stats_.passes = 1;
+        return false;
+    }
+    for (;;) {
+        while (!current_.empty()) {
+            v = current_.front();
+            current_.pop_front();
+            if (candidate(v)) return true;
+        }
+        ++stats_.passes;
+        if (removed_in_pass_ == 0) return false;
+        removed_in_pass_ = 0;
+        // Next pass: only the rejected vertices whose neighbourhood changed since; the
+        // others keep waiting.
+        size_t kept = 0;
+        for (int w : waiting_) {
+            if (!candidate(w)) {
+                waiting_flag_[w] = 0;
+            } else if (dirty_[w]) {
+                waiting_flag_[w] = 0;
+                current_.push_back(w);
+            } else {
+                waiting_[kept++] = w;
+            }
+        }
+        waiting_.resize(kept);
+        for (int w : current_)
+            dirty_[w] = 0;
+        if (current_.empty()) return false;
+    }
+}
+
+void SurfaceDecimator::requeue_neighbours() {
+    for (auto h : remover_.star().loop) {
+        int w = h.idx();
+        dirty_[w] = 1;
+        if (opt_.order == Order::Priority && candidate(w)) push_priority(w);
+    }
+}
+
+Outcome SurfaceDecimator::step(StepRecord* record) {
+    if (finished_) return Outcome::Finished;
+    // run() times the whole loop; single steps (the GUI) time themselves.
+    const bool timed = !in_run_;
+    auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+    int v = -1;
+    if (alive_ <= target_ || !next_candidate(v)) {
+        finished_ = true;
+        if (record) {
+            record->clear();
+            record->outcome = Outcome::Finished;
+        }
+        return Outcome::Finished;
+    }
+    ++stats_.attempts;
+    TriMesh::VertexHandle h(v);
+    Criterion* crit = criterion_for(v);
+    Reason r = remover_.plan(m_, h, removal_, crit, record);
+    stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
+    stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
+    if (record) record->step = ++step_count_;
+    Outcome out;
+    if (r == Reason::None) {
+        bool was_boundary = remover_.star().boundary;
+        remover_.apply(m_, crit);
+        note_changed_faces();
+        count_faces_changed();
+        if (opt_.keep_history) {
+            record_history();
+            redo_.clear();
+        }
+        --alive_;
+        ++stats_.removed;
+        if (!was_boundary) ++stats_.removed_interior;
+        ++removed_in_pass_;
+        ++stats_.paths[static_cast<int>(remover_.path())];
+        requeue_neighbours();
+        out = Outcome::Removed;
+        if (stats_.removed % 500 == 0) {
+            // Busy time, not wall time: a viewer pauses between runs and steps.
+            const double busy =
+                busy_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                              (in_run_ ? batch_start_ : t0))
+                                    .count();
+            stats_.block_rates.push_back(
+                busy > block_busy_start_ ? 500.0 / (busy - block_busy_start_) : 0.0);
+            block_busy_start_ = busy;
+        }
+    } else {
+        ++stats_.rejected[static_cast<int>(r)];
+        if (opt_.order != Order::Priority && !waiting_flag_[v]) {
+            waiting_flag_[v] = 1;
+            dirty_[v] = 0;
+            waiting_.push_back(v);
+        } else if (opt_.order != Order::Priority) {
+            dirty_[v] = 0;
+        }
+        out = Outcome::Rejected;
+    }
+    if (timed)
+        busy_seconds_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+Reason SurfaceDecimator::preview(int v, StepRecord& record) {
+    if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices())) return Reason::Frozen;
+    return remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), &record);
+}
+
+void SurfaceDecimator::run(const std::function<void(long long, long long)>& progress) {
+    long long goal = std::max<long long>(0, alive_ - target_);
+    long long tick = 0;
+    in_run_ = true;
+    const auto t0 = batch_start_ = std::chrono::steady_clock::now();
+    while (step(nullptr) != Outcome::Finished) {
+        if (progress && ++tick % 4096 == 0) progress(stats_.removed, goal);
+    }
+    busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    in_run_ = false;
+    if (progress) progress(stats_.removed, goal);
+}
+
+bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
+    in_run_ = true; // one timing for the batch instead of one per step
+    const auto t0 = batch_start_ = std::chrono::steady_clock::now();
+    const bool over = timed_batch(
+        seconds, [&] { return alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished; });
+    busy_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    in_run_ = false;
+    return over;
+}
+
+void SurfaceDecimator::note_changed_faces() {
+    if (!opt_.keep_history) return; // batch runs: nobody redraws
+    // An interior removal reuses star faces for its new ones; a boundary removal appends
+    // faces, and a full refresh is simpler.
+    for (auto f : remover_.star().faces)
+        changed_faces_.push_back(f.idx());
+    if (remover_.star().boundary) structural_change_ = true;
+}
+
+void SurfaceDecimator::take_changed_faces(std::vector<int>& out, bool& structural) {
+    structural = structural_change_;
+    structural_change_ = false;
+    out.clear();
+    out.swap(changed_faces_);
+}
+
+void SurfaceDecimator::record_history() {
+    const Star& s = remover_.star();
+    for (auto h : s.loop)
+        history_.push_back(h.idx());
+    history_.push_back(s.v.idx());
+    history_.push_back(static_cast<int>(s.loop.size()));
+    history_.push_back(s.boundary);
+    ++history_entries_;
+}
+
+void SurfaceDecimator::count_faces_changed() {
+    faces_alive_ += static_cast<long long>(remover_.fresh_faces().size()) -
+                    static_cast<long long>(remover_.star().face_count());
+}
+
+bool SurfaceDecimator::undo() {
+    if (history_entries_ == 0) return false;
+    structural_change_ = true; // undo re-creates the old faces under new indices
+    auto trailer = history_.end() - 3;
+    const int d = trailer[1];
+    RemovalUndo u;
+    u.vertex = trailer[0];
+    u.boundary = trailer[2] != 0;
+    u.loop.assign(trailer - d, trailer);
+    history_.erase(trailer - d, history_.end());
+    --history_entries_;
+    faces_alive_ += undo_removal(m_, u);
+    ++alive_;
+    --stats_.removed;
+    if (!u.boundary) --stats_.removed_interior;
+    finished_ = false;
+    redo_.push_back(u.vertex);
+    // The vertex is a candidate again, first in line.
+    if (opt_.order == Order::Priority)
+        push_priority(u.vertex);
+    else
+        current_.push_front(u.vertex);
+    return true;
+}
+
+Reason SurfaceDecimator::remove(int v, StepRecord* record) {
+    Reason r = remove_now(v, record);
+    if (r == Reason::None) redo_.clear(); // a new edit: what was undone cannot be redone
+    return r;
+}
+
+Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
+    if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v))
+        return Reason::Frozen;
+    Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
+    if (r != Reason::None) return r;
+    remover_.apply(m_, criterion_for(v));
+    note_changed_faces();
+    count_faces_changed();
+    if (opt_.keep_history) record_history();
+    --alive_;
+    ++stats_.removed;
+    if (!remover_.star().boundary) ++stats_.removed_interior;
+    ++stats_.paths[static_cast<int>(remover_.path())];
+    requeue_neighbours();
+    if (record) record->step = ++step_count_;
+    return Reason::None;
+}
+
+bool SurfaceDecimator::redo() {
+    if (redo_.empty()) return false;
+    int v = redo_.back();
+    redo_.pop_back();
+    return remove_now(v, nullptr) == Reason::None;
+}
+
+const DecimateStats& SurfaceDecimator::stats() {
+    stats_.vertices_final = alive_;
+    stats_.elements_final = faces_alive_;
+    stats_.seconds = busy_seconds_;
+    return stats_;
+}
+
+} // namespace decimo

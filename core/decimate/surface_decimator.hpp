@@ -1,0 +1,116 @@
+// The stepping decimator for planar and surface meshes: owns the candidate queue, the
+// criteria (global and per region), statistics and undo history. step() processes one
+// candidate; run() steps to the end or the target.
+#pragma once
+
+#include "decimate/criteria.hpp"
+#include "decimate/decimate_options.hpp"
+#include "decimate/decimate_stats.hpp"
+#include "decimate/step_record.hpp"
+#include "decimate/surface_removal.hpp"
+
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <queue>
+#include <vector>
+
+namespace decimo {
+
+class SurfaceDecimator {
+  public:
+    // Throws std::invalid_argument on inconsistent options (unknown criterion...).
+    SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& options);
+
+    // Processes one candidate: Removed, Rejected, or Finished when nothing is left or the
+    // target is reached. record may be null (batch runs).
+    Outcome step(StepRecord* record = nullptr);
+
+    // Plans the removal of v and fills record without changing anything (GUI preview).
+    Reason preview(int v, StepRecord& record);
+    // Removes v now if it can go (the GUI's "commit" after a preview); undoable.
+    Reason remove(int v, StepRecord* record = nullptr);
+
+    // Steps until finished; progress(removed, target_removals) is called now and then.
+    void run(const std::function<void(long long, long long)>& progress = {});
+    // Steps for about `seconds` (the clock is read every 32 steps), or until at most
+    // `stop_at_vertices` remain or nothing is left: one timing for the batch instead of
+    // one per step. True when decimation is over. For the viewer's run thread.
+    bool run_for(double seconds, long long stop_at_vertices);
+
+    // Face indices changed since the last call (removed, reused or added), so a viewer can
+    // update only those; `structural` is set when faces were appended or re-created
+    // (undo, boundary removals) and a full refresh is simpler. `out` is swapped in, so the
+    // two buffers keep their capacity between calls.
+    void take_changed_faces(std::vector<int>& out, bool& structural);
+
+    bool undo(); // the last removal; false if none
+    bool redo();
+    size_t history_size() const { return history_entries_; }
+    size_t redo_size() const { return redo_.size(); }
+
+    bool finished() const { return finished_; }
+    long long vertex_count() const { return alive_; }
+    long long target_vertices() const { return target_; }
+    const DecimateStats& stats();
+    const SurfaceMesh& mesh() const { return m_; }
+
+  private:
+    Criterion* criterion_for(int v);
+    bool candidate(int v) const;
+    bool next_candidate(int& v);
+    void requeue_neighbours();
+    void push_priority(int v);
+    Reason remove_now(int v, StepRecord* record);
+    void note_changed_faces();
+
+    SurfaceMesh& m_;
+    DecimateOptions opt_;
+    RemovalOptions removal_;
+    std::vector<std::unique_ptr<Criterion>> criteria_; // [0] global, then one per region
+    std::vector<int16_t> region_of_;                   // -1: global; -2: frozen
+    SurfaceRemover remover_;
+    DecimateStats stats_;
+    long long alive_ = 0, target_ = 0;
+    bool finished_ = false;
+    uint64_t step_count_ = 0;
+
+    // Queue and shuffle orders: passes over a deque; rejected vertices wait for a change.
+    std::deque<int> current_;
+    std::vector<int> waiting_;
+    std::vector<char> dirty_, waiting_flag_;
+    long long removed_in_pass_ = 0;
+    // Priority order: lazy min-heap keyed by criterion value, versioned per vertex.
+    struct Entry {
+        double value;
+        int v;
+        uint32_t version;
+        bool operator>(const Entry& o) const {
+            return value > o.value || (value == o.value && v > o.v);
+        }
+    };
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+    std::vector<uint32_t> version_;
+    Star scratch_star_;
+
+    // Undo history as one flat sequence of ints, so recording costs a few appends and no
+    // allocation per removal: each removal appends its loop, then {vertex, d, boundary},
+    // which undo reads first, from the back (see RemovalUndo for why the loop is enough).
+    // A deque, because its small blocks reuse freed heap memory, where a growing vector
+    // faults in fresh pages (on this project's VMs a long run took 40% longer). Redo
+    // needs only the vertex.
+    void record_history(); // the removal remover_ just applied
+    std::deque<int> history_;
+    size_t history_entries_ = 0;
+    std::vector<int> redo_;
+    long long faces_alive_ = 0;
+    void count_faces_changed();
+    std::vector<int> changed_faces_;
+    bool structural_change_ = false;
+    std::chrono::steady_clock::time_point batch_start_; // of the current run or run_for
+    double busy_seconds_ = 0, block_busy_start_ = 0;
+    bool in_run_ = false;
+};
+
+} // namespace decimo

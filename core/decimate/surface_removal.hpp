@@ -1,0 +1,81 @@
+// Removal of one vertex from a planar or surface triangle mesh (chapters 3 and 5): gather
+// the star, project the loop, tessellate it with the local Delaunay, classify, fall back
+// to the constrained hole triangulation if allowed, check, and only then change the mesh.
+#pragma once
+
+#include "decimate/classify.hpp"
+#include "decimate/criteria.hpp"
+#include "decimate/step_record.hpp"
+#include "geometry/delaunay_2d.hpp"
+#include "mesh/star.hpp"
+
+#include <array>
+#include <vector>
+
+namespace decimo {
+
+struct RemovalOptions {
+    bool fallback = true;           // constrained fallback when the thesis path fails
+    double boundary_tolerance = -1; // absolute; < 0 keeps every boundary vertex
+};
+
+// Enough to put a removed vertex back exactly: the vertex and its loop. The old faces are
+// (vertex, loop[i], loop[i+1]); the faces the removal made are found in the mesh (what
+// lies inside the loop), since undo runs last-in first-out and so sees the mesh as the
+// removal left it. Recording is then a copy of the loop and nothing else.
+struct RemovalUndo {
+    int vertex = -1;
+    bool boundary = false; // open loop: d - 1 old faces
+    std::vector<int> loop;
+};
+
+class SurfaceRemover {
+  public:
+    // Plans the removal of v without touching the mesh. Reason::None means it can go;
+    // the plan stays until the next call. record (may be null) receives the drawing data.
+    Reason plan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
+                Criterion* criterion, StepRecord* record);
+
+    // Applies the last successful plan. What undoing it takes is the star's vertex and
+    // loop (RemovalUndo), still here until the next plan.
+    void apply(SurfaceMesh& m, Criterion* criterion);
+
+    RemovalPath path() const { return path_; }
+    ClassifyFailure classify_failure() const { return classification_.failure; }
+    const Star& star() const { return star_; }
+    size_t local_triangle_count() const { return local_.size(); }
+    // Faces the last apply() created or reused (the star's faces are the others it touched).
+    const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
+
+  private:
+    Reason check(const SurfaceMesh& m);
+    void fill_record(const SurfaceMesh& m, StepRecord& r) const;
+    void rewire_interior(TriMesh& mesh);
+
+    Star star_;
+    Delaunay2D dt_;
+    Classifier classifier_;
+    Classification classification_;
+    std::vector<int64_t> ids_;
+    std::vector<std::array<int, 3>> local_; // local Delaunay triangles, loop-local
+    std::vector<int> flat_;                 // same, flattened for the classifier
+    std::vector<uint64_t> loop_keys_;
+    std::vector<std::array<int, 3>> chosen_;  // loop-local triangles to insert
+    std::vector<std::array<int, 3>> planned_; // global ids
+    std::vector<TriMesh::VertexHandle> fvh_;
+    std::vector<TriMesh::FaceHandle> fresh_;
+    std::vector<TriMesh::HalfedgeHandle> spokes_, loop_he_;
+    struct Diagonal {
+        int i, j;
+        TriMesh::HalfedgeHandle h; // loop[i] -> loop[j]
+    };
+    std::vector<Diagonal> diagonals_;
+    RemovalPath path_ = RemovalPath::None;
+};
+
+// Puts a removed vertex back: deletes the faces inside its loop (those its removal made)
+// and re-adds the old star. Exact, because positions never change. Returns the change in
+// the number of faces.
+int undo_removal(SurfaceMesh& m, const RemovalUndo& undo);
+
+} // namespace decimo

@@ -1,0 +1,275 @@
+#include "decimate/volume_decimator.hpp"
+
+#include "decimate/timed_batch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace decimo {
+
+VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
+    : m_(mesh), opt_(options) {
+    removal_.fallback = opt_.fallback;
+    removal_.allow_element_increase = opt_.allow_element_increase;
+    stats_.kind = "volume";
+    const int n = static_cast<int>(m_.points.size());
+    // Regions: frozen ones keep their vertices (other criteria are planar/surface only).
+    // Kept here, not in the mesh, so a later decimator with other regions starts clean.
+    region_frozen_.assign(n, 0);
+    for (const Region& g : opt_.regions)
+        if (g.frozen)
+            for (int v = 0; v < n; ++v)
+                if (g.contains(v, m_.points[v])) region_frozen_[v] = 1;
+    std::vector<int> incident(n, 0);
+    for (size_t t = 0; t < m_.tets.size(); ++t)
+        if (m_.alive[t])
+            for (int v : m_.tets[t])
+                ++incident[v];
+    for (int v = 0; v < n; ++v) {
+        if (m_.vertex_tet[v] < 0) continue;
+        ++alive_;
+        if (m_.boundary[v])
+            ++stats_.boundary_vertices;
+        else
+            ++stats_.interior_vertices_initial;
+        stats_.max_incident_initial = std::max(stats_.max_incident_initial, incident[v]);
+        if (static_cast<int>(stats_.incident_histogram.size()) <= incident[v])
+            stats_.incident_histogram.resize(incident[v] + 1, 0);
+        ++stats_.incident_histogram[incident[v]];
+    }
+    stats_.vertices_initial = alive_;
+    stats_.elements_initial = static_cast<long long>(m_.tet_count());
+    target_ = opt_.target_vertices >= 0 ? opt_.target_vertices
+              : opt_.target_ratio >= 0  ? std::llround(opt_.target_ratio * alive_)
+                                        : 0;
+    dirty_.assign(n, 0);
+    waiting_flag_.assign(n, 0);
+    for (int v = 0; v < n; ++v)
+        if (candidate(v)) current_.push_back(v);
+}
+
+bool VolumeDecimator::candidate(int v) const {
+    return m_.vertex_tet[v] >= 0 && !m_.boundary[v] && !m_.frozen[v] && !region_frozen_[v];
+}
+
+Outcome VolumeDecimator::step(StepRecord* record) {
+    if (finished_) return Outcome::Finished;
+    auto t0 = std::chrono::steady_clock::now();
+    int v = -1;
+    for (;;) {
+        if (alive_ <= target_) break;
+        while (!current_.empty() && v < 0) {
+            int w = current_.front();
+            current_.pop_front();
+            if (candidate(w)) v = w;
+        }
+        if (v >= 0) break;
+        // End of a pass.
+        ++stats_.passes;
+        stats_.element_increase_per_pass.push_back(increase_in_pass_);
+        increase_in_pass_ = 0;
+        if (removed_in_pass_ == 0) break;
+        removed_in_pass_ = 0;
+        size_t kept = 0;
+        for (int w : waiting_) {
+            if (!candidate(w))
+                waiting_flag_[w] = 0;
+            else if (dirty_[w])
+                waiting_flag_[w] = 0, dirty_[w] = 0, current_.push_back(w);
+            else
+                waiting_[kept++] = w;
+        }
+        waiting_.resize(kept);
+        if (current_.empty()) break;
+    }
+    if (v < 0) {
+        finished_ = true;
+        if (record) record->clear();
+        return Outcome::Finished;
+    }
+    ++stats_.attempts;
+    Reason r = remover_.plan(m_, v, removal_, record);
+    stats_.local_simplices_total += static_cast<long long>(remover_.local_tet_count());
+    stats_.loop_vertices_total += static_cast<long long>(remover_.star().link.size());
+    if (record) record->step = ++step_count_;
+    Outcome out;
+    if (r == Reason::None) {
+        ++stats_.paths[static_cast<int>(remover_.path())];
+        apply_plan();
+        redo_.clear();
+        ++removed_in_pass_;
+        out = Outcome::Removed;
+    } else {
+        ++stats_.rejected[static_cast<int>(r)];
+        if (r == Reason::ElementIncrease) ++increase_in_pass_;
+        if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting_.push_back(v);
+        dirty_[v] = 0;
+        out = Outcome::Rejected;
+    }
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (out == Outcome::Removed && stats_.removed % 500 == 0) {
+        stats_.block_rates.push_back(seconds_ > block_start_ ? 500.0 / (seconds_ - block_start_)
+                                                             : 0.0);
+        block_start_ = seconds_;
+    }
+    return out;
+}
+
+void VolumeDecimator::run(const std::function<void(long long, long long)>& progress) {
+    long long goal = std::max<long long>(0, alive_ - target_), tick = 0;
+    while (step(nullptr) != Outcome::Finished)
+        if (progress && ++tick % 1024 == 0) progress(stats_.removed, goal);
+    if (progress) progress(stats_.removed, goal);
+}
+
+bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices) {
+    return timed_batch(
+        seconds, [&] { return alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished; });
+}
+
+bool VolumeDecimator::undo() {
+    if (history_.empty()) return false;
+    undo_volume_removal(m_, history_.back());
+    int v = history_.back().vertex;
+    history_.pop_back();
+    ++alive_;
+    --stats_.removed;
+    --stats_.removed_interior;
+    finished_ = false;
+    current_.push_front(v);
+    redo_.push_back(v);
+    return true;
+}
+
+void VolumeDecimator::apply_plan() {
+    for (int w : remover_.star().link)
+        dirty_[w] = 1;
+    if (opt_.keep_history) {
+        history_.emplace_back();
+        remover_.apply(m_, &history_.back());
+    } else {
+        remover_.apply(m_);
+    }
+    --alive_;
+    ++stats_.removed;
+    ++stats_.removed_interior;
+}
+
+bool VolumeDecimator::redo() {
+    if (redo_.empty()) return false;
+    int v = redo_.back();
+    redo_.pop_back();
+    if (remover_.plan(m_, v, removal_, nullptr) != Reason::None) return false;
+    apply_plan();
+    return true;
+}
+
+Reason VolumeDecimator::preview(int v, StepRecord& record) {
+    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || !candidate(v))
+        return Reason::Frozen;
+    return remover_.plan(m_, v, removal_, &record);
+}
+
+Reason VolumeDecimator::remove(int v, StepRecord* record) {
+    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || !candidate(v))
+        return Reason::Frozen;
+    Reason r = remover_.plan(m_, v, removal_, record);
+    if (r != Reason::None) return r;
+    ++stats_.paths[static_cast<int>(remover_.path())];
+    apply_plan();
+    redo_.clear();
+    if (record) record->step = ++step_count_;
+    return Reason::None;
+}
+
+const DecimateStats& VolumeDecimator::stats() {
+    stats_.vertices_final = alive_;
+    stats_.elements_final = static_cast<long long>(m_.tet_count());
+    stats_.seconds = seconds_;
+    return stats_;
+}
+
+std::vector<std::string> check_volume(const TetMesh& m) {
+    std::vector<std::string> problems;
+    static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    std::map<std::array<int, 3>, std::pair<int, std::array<int, 3>>> faces;
+    for (size_t t = 0; t < m.tets.size(); ++t) {
+        if (!m.alive[t]) continue;
+        const auto& v = m.tets[t];
+        int o = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+        bool frozen = m.frozen[v[0]] && m.frozen[v[1]] && m.frozen[v[2]] && m.frozen[v[3]];
+        if (o < 0 || (o == 0 && !frozen)) {
+            if (problems.size() < 10)
+                problems.push_back("tet " + std::to_string(t) + " is inverted or flat");
+        }
+        for (int i = 0; i < 4; ++i) {
+            std::array<int, 3> f = {v[face[i][0]], v[face[i][1]], v[face[i][2]]};
+            std::array<int, 3> k = f;
+            std::sort(k.begin(), k.end());
+            auto [it, fresh] = faces.emplace(k, std::make_pair(1, f));
+            if (fresh) continue;
+            ++it->second.first;
+            // Opposite orientation: the same cyclic order reversed.
+            const auto& g = it->second.second;
+            bool opposite = false;
+            for (int r = 0; r < 3; ++r)
+                if (g[0] == f[r] && g[1] == f[(r + 2) % 3] && g[2] == f[(r + 1) % 3])
+                    opposite = true;
+            if (it->second.first > 2 || !opposite)
+                if (problems.size() < 10)
+                    problems.push_back("face shared badly (non-conforming) at tet " +
+                                       std::to_string(t));
+        }
+    }
+    return problems;
+}
+
+std::vector<std::array<double, 9>> boundary_by_position(const TetMesh& m) {
+    std::vector<std::array<int, 3>> tri;
+    boundary_triangles(m, tri);
+    std::vector<std::array<double, 9>> out;
+    for (const auto& t : tri) {
+        std::array<std::array<double, 3>, 3> p;
+        for (int k = 0; k < 3; ++k)
+            p[k] = {m.points[t[k]].x, m.points[t[k]].y, m.points[t[k]].z};
+        std::sort(p.begin(), p.end());
+        out.push_back(
+            {p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], p[2][0], p[2][1], p[2][2]});
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+double total_volume(const TetMesh& m) {
+    double v = 0;
+    for (size_t t = 0; t < m.tets.size(); ++t)
+        if (m.alive[t]) {
+            const auto& q = m.tets[t];
+            v += tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+        }
+    return v;
+}
+
+long long count_non_delaunay_faces(const TetMesh& m) {
+    long long bad = 0;
+    for (size_t t = 0; t < m.tets.size(); ++t) {
+        if (!m.alive[t]) continue;
+        const auto& v = m.tets[t];
+        for (int i = 0; i < 4; ++i) {
+            int n = m.nb[t][i];
+            if (n < 0 || n < static_cast<int>(t)) continue;
+            int far = -1;
+            for (int x : m.tets[n])
+                if (std::find(v.begin(), v.end(), x) == v.end()) far = x;
+            const auto& P = m.points;
+            if (insphere_sos(P[v[0]], P[v[1]], P[v[2]], P[v[3]], P[far], v[0], v[1], v[2], v[3],
+                             far) > 0)
+                ++bad;
+        }
+    }
+    return bad;
+}
+
+} // namespace decimo

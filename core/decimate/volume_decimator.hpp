@@ -1,0 +1,67 @@
+// The stepping decimator for tetrahedral meshes: pathological removal of interior vertices
+// in input order, passes that retry a rejected vertex only after its neighbourhood
+// changed, targets, and the statistics of Tables 6.1-6.3.
+#pragma once
+
+#include "decimate/decimate_options.hpp"
+#include "decimate/decimate_stats.hpp"
+#include "decimate/step_record.hpp"
+#include "decimate/volume_removal.hpp"
+
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+class VolumeDecimator {
+  public:
+    VolumeDecimator(TetMesh& mesh, const DecimateOptions& options);
+    Outcome step(StepRecord* record = nullptr);
+    void run(const std::function<void(long long, long long)>& progress = {});
+    // Steps for about `seconds` (the clock is read every 32 steps), or until at most
+    // `stop_at_vertices` remain or nothing is left; true when decimation is over.
+    bool run_for(double seconds, long long stop_at_vertices);
+    const DecimateStats& stats();
+    long long vertex_count() const { return alive_; }
+    // With options.keep_history (the GUI): undo the last removal exactly, redo it.
+    bool undo();
+    bool redo();
+    // The record of removing v, without changing the mesh (the GUI's preview).
+    Reason preview(int v, StepRecord& record);
+    // Removes v now if it can go; an edit, so what was undone can no longer be redone.
+    Reason remove(int v, StepRecord* record);
+
+  private:
+    bool candidate(int v) const;
+    void apply_plan(); // the last successful plan, with its bookkeeping
+
+    TetMesh& m_;
+    DecimateOptions opt_;
+    VolumeRemovalOptions removal_;
+    VolumeRemover remover_;
+    DecimateStats stats_;
+    long long alive_ = 0, target_ = 0;
+    bool finished_ = false;
+    std::deque<int> current_;
+    std::vector<int> waiting_;
+    std::vector<char> dirty_, waiting_flag_, region_frozen_;
+    long long removed_in_pass_ = 0, increase_in_pass_ = 0;
+    uint64_t step_count_ = 0;
+    double seconds_ = 0, block_start_ = 0; // busy seconds; when the current block began
+    std::vector<VolumeUndo> history_;
+    std::vector<int> redo_;
+};
+
+// Validity of a tet mesh: every tet positively oriented, each interior face shared by two
+// tets with opposite orientation. Returns problems (empty: valid).
+std::vector<std::string> check_volume(const TetMesh& m);
+// Boundary triangles as sorted coordinate triples, to compare two meshes by position.
+std::vector<std::array<double, 9>> boundary_by_position(const TetMesh& m);
+double total_volume(const TetMesh& m);
+// Faces whose opposite vertex lies strictly inside the neighbour's circumsphere
+// (exact insphere with the global perturbation).
+long long count_non_delaunay_faces(const TetMesh& m);
+
+} // namespace decimo

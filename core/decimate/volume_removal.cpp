@@ -1,0 +1,339 @@
+#include "decimate/volume_removal.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace decimo {
+
+namespace {
+
+// Shape quality in (0, 1]: 1 for the regular tet (volume over the cube of the RMS edge).
+double quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
+    auto l2 = [](const Vec3d& p, const Vec3d& q) {
+        return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
+    };
+    double s = l2(a, b) + l2(a, c) + l2(a, d) + l2(b, c) + l2(b, d) + l2(c, d);
+    double rms = std::sqrt(s / 6);
+    return tet_volume(a, b, c, d) / (rms * rms * rms) * 8.48528137423857; // 6 * sqrt(2)
+}
+
+} // namespace
+
+template <class Visit> bool VolumeRemover::any_tet_around(const TetMesh& m, int a, Visit visit) {
+    // Breadth-first over the tets that contain a, through the faces that contain a.
+    int t0 = m.vertex_tet[a];
+    if (t0 < 0) return false;
+    if (marks_.size() < m.tets.size()) marks_.resize(m.tets.size(), 0);
+    ++stamp_;
+    around_.assign(1, t0);
+    marks_[t0] = stamp_;
+    for (size_t k = 0; k < around_.size(); ++k) {
+        const auto& tv = m.tets[around_[k]];
+        if (visit(tv)) return true;
+        for (int i = 0; i < 4; ++i) {
+            if (tv[i] == a) continue;
+            int n = m.nb[around_[k]][i];
+            if (n >= 0 && marks_[n] != stamp_) {
+                marks_[n] = stamp_;
+                around_.push_back(n);
+            }
+        }
+    }
+    return false;
+}
+
+bool VolumeRemover::adjacent(const TetMesh& m, int a, int b) {
+    return any_tet_around(m, a, [b](const std::array<int, 4>& t) {
+        return t[0] == b || t[1] == b || t[2] == b || t[3] == b;
+    });
+}
+
+bool VolumeRemover::face_exists(const TetMesh& m, int a, int b, int c) {
+    return any_tet_around(m, a, [b, c](const std::array<int, 4>& t) {
+        bool hb = false, hc = false;
+        for (int x : t)
+            hb |= x == b, hc |= x == c;
+        return hb && hc;
+    });
+}
+
+Reason VolumeRemover::check(const TetMesh& m) {
+    auto P = [&](int i) -> const Vec3d& { return m.points[star_.link[i]]; };
+    double old_volume = 0, new_volume = 0;
+    for (int t : star_.tets) {
+        const auto& v = m.tets[t];
+        old_volume += tet_volume(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+    }
+    for (const auto& t : chosen_) {
+        if (orient3d(P(t[0]), P(t[1]), P(t[2]), P(t[3])) <= 0) return Reason::Flipped;
+        new_volume += tet_volume(P(t[0]), P(t[1]), P(t[2]), P(t[3]));
+    }
+    // Every loop face covered once, every inner face matched and every tet positive: the
+    // new tets tile the star exactly. The floating-point volume is a sanity check of that.
+    if (std::fabs(new_volume - old_volume) > 1e-9 * std::fabs(old_volume))
+        return Reason::MeasureChanged;
+    // Euler-Schlaefli: a tetrahedralized ball has V - E + F - T = 1 [6, Topology Consistency].
+    // With every loop face used once and every inner face twice, F = (4T + L) / 2; V and E
+    // are counted.
+    {
+        auto& edges = euler_edges_;
+        auto& used = euler_verts_;
+        edges.clear();
+        used.assign(star_.link.size(), 0);
+        for (const auto& t : chosen_)
+            for (int i = 0; i < 4; ++i) {
+                used[t[i]] = 1;
+                for (int j = i + 1; j < 4; ++j) {
+                    int e[2] = {t[i], t[j]};
+                    edges.push_back(face_key(e, 2));
+                }
+            }
+        std::sort(edges.begin(), edges.end());
+        const long long E = std::unique(edges.begin(), edges.end()) - edges.begin();
+        const long long V = std::count(used.begin(), used.end(), 1);
+        const long long T = static_cast<long long>(chosen_.size());
+        const long long F = (4 * T + static_cast<long long>(star_.link_faces.size())) / 2;
+        if (V - E + F - T != 1) return Reason::CountMismatch;
+    }
+    // Link edges (edges of link faces): everything else the new tets use must be new.
+    auto is_link_edge = [&](int a, int b) {
+        for (const auto& f : star_.link_faces)
+            for (int e = 0; e < 3; ++e)
+                if ((f[e] == a && f[(e + 1) % 3] == b) || (f[e] == b && f[(e + 1) % 3] == a))
+                    return true;
+        return false;
+    };
+    auto& checked = checked_edges_;
+    checked.clear();
+    for (const auto& t : chosen_) {
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) {
+                int a = std::min(t[i], t[j]), b = std::max(t[i], t[j]);
+                if (std::find(checked.begin(), checked.end(), std::make_pair(a, b)) !=
+                    checked.end())
+                    continue;
+                checked.emplace_back(a, b);
+                if (!is_link_edge(a, b) && adjacent(m, star_.link[a], star_.link[b]))
+                    return Reason::EdgeExists;
+            }
+        for (int f = 0; f < 4; ++f) {
+            int fv[3], n = 0;
+            for (int i = 0; i < 4; ++i)
+                if (i != f) fv[n++] = t[i];
+            uint64_t key = face_key(fv, 3);
+            if (std::find(loop_keys_.begin(), loop_keys_.end(), key) != loop_keys_.end()) continue;
+            if (is_link_edge(fv[0], fv[1]) && is_link_edge(fv[1], fv[2]) &&
+                is_link_edge(fv[0], fv[2]) &&
+                face_exists(m, star_.link[fv[0]], star_.link[fv[1]], star_.link[fv[2]]))
+                return Reason::EdgeExists;
+        }
+    }
+    return Reason::None;
+}
+
+bool VolumeRemover::try_collapse(const TetMesh& m) {
+    // Half-edge collapse v -> u: every star tet not containing u, with v replaced by u.
+    const int k = static_cast<int>(star_.link.size());
+    double best = 0;
+    std::vector<std::array<int, 4>> candidate, best_tets;
+    for (int u = 0; u < k; ++u) {
+        candidate.clear();
+        double worst = 1;
+        bool ok = true;
+        for (const auto& f : star_.link_faces) {
+            if (f[0] == u || f[1] == u || f[2] == u) continue;
+            // f faces away from v, so (f reversed, u) is positive when u is on v's side.
+            std::array<int, 4> t = {f[0], f[2], f[1], u};
+            const Vec3d &a = m.points[star_.link[t[0]]], &b = m.points[star_.link[t[1]]],
+                        &c = m.points[star_.link[t[2]]], &d = m.points[star_.link[t[3]]];
+            if (orient3d(a, b, c, d) <= 0) {
+                ok = false;
+                break;
+            }
+            worst = std::min(worst, quality(a, b, c, d));
+            candidate.push_back(t);
+        }
+        if (!ok || candidate.empty() || worst <= best) continue;
+        chosen_ = candidate;
+        if (check(m) != Reason::None) continue;
+        best = worst;
+        best_tets = candidate;
+    }
+    chosen_ = best_tets;
+    return !chosen_.empty();
+}
+
+Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& opt,
+                           StepRecord* record) {
+    path_ = RemovalPath::None;
+    chosen_.clear();
+    local_.clear();
+    classification_ = {};
+    auto finish = [&](Reason r) {
+        if (record) {
+            fill_record(m, *record);
+            record->candidate = v;
+            record->candidate_position = m.points[v];
+            record->outcome = r == Reason::None ? Outcome::Removed : Outcome::Rejected;
+            record->reason = r;
+        }
+        return r;
+    };
+    if (record) record->clear();
+    star_.link.clear();
+    if (m.vertex_tet[v] < 0 || m.frozen[v]) return finish(Reason::Frozen);
+    if (m.boundary[v]) return finish(Reason::Boundary);
+    if (!gather_tet_star(m, v, star_, marks_, stamp_)) return finish(Reason::NonManifold);
+    const int k = static_cast<int>(star_.link.size());
+    link_pts_.resize(k);
+    ids_.resize(k);
+    order_.resize(k);
+    for (int i = 0; i < k; ++i) {
+        link_pts_[i] = m.points[star_.link[i]];
+        ids_[i] = star_.link[i];
+        order_[i] = i;
+    }
+    loop_keys_.clear();
+    for (const auto& f : star_.link_faces)
+        loop_keys_.push_back(face_key(f.data(), 3));
+
+    Reason reason = Reason::Classification;
+    bool seeded = false;
+    if (dt_.build(link_pts_, ids_, order_)) {
+        dt_.finite_tets(local_);
+        flat_.clear();
+        for (const auto& t : local_)
+            flat_.insert(flat_.end(), t.begin(), t.end());
+        classifier_.classify(4, flat_, loop_keys_, classification_);
+        if (!classification_.ok() && opt.fallback) {
+            // Beyond the thesis: seed Phase 1 by orientation. A local tet holding a link face
+            // lies inside the link exactly when its fourth vertex is on v's side of that face
+            // (link faces face away from v), which orient3d decides exactly. On Delaunay input
+            // this recovers the tets the thesis's seeding misses (Figure 3.10's 3D cousin).
+            seeds_.clear();
+            for (size_t s = 0; s < local_.size(); ++s) {
+                const auto& t = local_[s];
+                for (const auto& f : star_.link_faces) {
+                    int x = -1, shared = 0;
+                    for (int q : t) {
+                        if (q == f[0] || q == f[1] || q == f[2])
+                            ++shared;
+                        else
+                            x = q;
+                    }
+                    if (shared == 3 && orient3d(link_pts_[f[0]], link_pts_[f[1]], link_pts_[f[2]],
+                                                link_pts_[x]) < 0) {
+                        seeds_.push_back(static_cast<int>(s));
+                        break;
+                    }
+                }
+            }
+            classifier_.classify(4, flat_, loop_keys_, classification_, seeds_);
+            seeded = true;
+        }
+        if (classification_.ok()) {
+            for (int s : classification_.valid)
+                chosen_.push_back(local_[s]);
+            reason = check(m);
+            if (reason == Reason::None && chosen_.size() > star_.tets.size() &&
+                !opt.allow_element_increase)
+                reason = Reason::ElementIncrease;
+            if (reason == Reason::None)
+                path_ = seeded ? RemovalPath::Fallback : RemovalPath::Delaunay;
+        }
+    } else {
+        reason = Reason::ProjectionDegenerate;
+    }
+    // An element increase is not a failure of the tessellation: like the thesis, wait for
+    // the neighbourhood to change rather than collapse (which would lose the Delaunay
+    // property on Delaunay input).
+    if (reason != Reason::None && reason != Reason::ElementIncrease && opt.fallback &&
+        try_collapse(m)) {
+        path_ = RemovalPath::Collapse;
+        reason = Reason::None;
+    }
+    if (reason != Reason::None) chosen_.clear();
+    return finish(reason);
+}
+
+void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
+    const int v = star_.v;
+    outside_.clear();
+    for (size_t i = 0; i < star_.link_faces.size(); ++i) {
+        const auto& f = star_.link_faces[i];
+        std::array<int, 3> k = {star_.link[f[0]], star_.link[f[1]], star_.link[f[2]]};
+        std::sort(k.begin(), k.end());
+        outside_.push_back({k, star_.link_outside[i][0], star_.link_outside[i][1]});
+    }
+    inserted_.clear();
+    for (const auto& t : chosen_)
+        inserted_.push_back(
+            {star_.link[t[0]], star_.link[t[1]], star_.link[t[2]], star_.link[t[3]]});
+    if (undo) {
+        undo->vertex = v;
+        undo->old_tets.clear();
+        for (int t : star_.tets)
+            undo->old_tets.push_back(m.tets[t]);
+        undo->old_ids = star_.tets;
+        undo->outside = outside_;
+    }
+    std::vector<int> fresh = replace_tets(m, star_.tets, inserted_, outside_);
+    if (undo) undo->new_tets = fresh;
+    m.vertex_tet[v] = -1;
+}
+
+void undo_volume_removal(TetMesh& m, const VolumeUndo& u) {
+    // The old tets go back into their old slots, so ids recorded by earlier removals (their
+    // new tets, their outside neighbours) stay valid as the history unwinds.
+    replace_tets(m, u.new_tets, u.old_tets, u.outside, &u.old_ids); // also points v at a tet
+}
+
+void VolumeRemover::fill_record(const TetMesh& m, StepRecord& r) const {
+    r.loop = star_.link;
+    r.loop_positions.clear();
+    for (int g : star_.link)
+        r.loop_positions.push_back(m.points[g]);
+    r.vertices_per_simplex = 4;
+    r.local_simplices.clear();
+    r.spheres.clear();
+    for (const auto& t : local_) {
+        r.local_simplices.insert(r.local_simplices.end(), t.begin(), t.end());
+        // Circumcentre relative to a: solve [b; c; d] u = (|b|^2, |c|^2, |d|^2) / 2 by Cramer.
+        const Vec3d &a = m.points[star_.link[t[0]]], &b = m.points[star_.link[t[1]]],
+                    &c = m.points[star_.link[t[2]]], &d = m.points[star_.link[t[3]]];
+        const double M[3][3] = {{b.x - a.x, b.y - a.y, b.z - a.z},
+                                {c.x - a.x, c.y - a.y, c.z - a.z},
+                                {d.x - a.x, d.y - a.y, d.z - a.z}};
+        double rhs[3];
+        for (int i = 0; i < 3; ++i)
+            rhs[i] = 0.5 * (M[i][0] * M[i][0] + M[i][1] * M[i][1] + M[i][2] * M[i][2]);
+        auto det3 = [](const double(&q)[3][3]) {
+            return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
+                   q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+                   q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
+        };
+        double det = det3(M), u[3] = {0, 0, 0};
+        Sphere s;
+        if (det != 0) {
+            for (int col = 0; col < 3; ++col) {
+                double q[3][3];
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j)
+                        q[i][j] = j == col ? rhs[i] : M[i][j];
+                u[col] = det3(q) / det;
+            }
+            s.centre = {a.x + u[0], a.y + u[1], a.z + u[2]};
+            s.radius = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        }
+        r.spheres.push_back(s);
+    }
+    r.loop_faces = loop_keys_;
+    r.classification = classification_;
+    r.classify_failure = classification_.failure;
+    r.inserted.clear();
+    for (const auto& t : chosen_)
+        r.inserted.insert(r.inserted.end(), t.begin(), t.end());
+    r.path = path_;
+}
+
+} // namespace decimo

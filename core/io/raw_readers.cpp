@@ -1,0 +1,497 @@
+// Strict readers for OFF, OBJ, PLY (ascii, binary little/big endian) and STL (ascii and
+// binary). They accept what the formats allow and reject everything else with a message;
+// counts are checked against the file size before anything is allocated, so a corrupt
+// header cannot ask for terabytes.
+#include "io/input_error.hpp"
+#include "io/text_reader.hpp"
+#include "mesh/raw_mesh.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace decimo {
+
+namespace {
+
+void check_indices(const std::string& path, const RawMesh& m) {
+    for (int i : m.indices)
+        if (i < 0 || static_cast<size_t>(i) >= m.points.size())
+            throw InputError(path, "vertex index " + std::to_string(i) + " out of range (" +
+                                       std::to_string(m.points.size()) + " vertices)");
+}
+
+} // namespace
+
+std::string lower_extension(const std::string& path) {
+    size_t dot = path.find_last_of('.');
+    size_t slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = path.substr(dot + 1);
+    for (char& c : e)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+RawMesh read_off(const std::string& path) {
+    std::string data = slurp(path);
+    Tokens tk{data};
+    std::string_view tok;
+    if (!tk.next(tok) || (tok != "OFF" && tok != "COFF" && tok != "NOFF"))
+        throw InputError(path, "not an OFF file (missing OFF header)");
+    bool colours = tok == "COFF", normals = tok == "NOFF";
+    long long nv, nf;
+    if (!tk.next(tok)) throw InputError(path, "truncated header");
+    nv = parse_int(path, tok, "header");
+    if (!tk.next(tok)) throw InputError(path, "truncated header");
+    nf = parse_int(path, tok, "header");
+    if (!tk.next(tok)) throw InputError(path, "truncated header");
+    parse_int(path, tok, "header");
+    if (nv < 0 || nf < 0) throw InputError(path, "negative element count in header");
+    // Each vertex takes at least 6 bytes of text, each face at least 8.
+    if (static_cast<unsigned long long>(nv) * 6 + static_cast<unsigned long long>(nf) * 8 >
+        data.size() + 16)
+        throw InputError(path, "header counts (" + std::to_string(nv) + " vertices, " +
+                                   std::to_string(nf) + " faces) exceed the file size; truncated?");
+    RawMesh m;
+    m.points.reserve(nv);
+    for (long long i = 0; i < nv; ++i) {
+        double c[3];
+        for (double& x : c) {
+            if (!tk.next(tok)) throw InputError(path, "truncated at vertex " + std::to_string(i));
+            x = parse_double(path, tok, "vertex");
+        }
+        m.points.push_back({c[0], c[1], c[2]});
+        // COFF/NOFF lines carry extra values; skip to the end of the line.
+        if (colours || normals) {
+            while (tk.pos < data.size() && data[tk.pos] != '\n')
+                ++tk.pos;
+        }
+    }
+    for (long long f = 0; f < nf; ++f) {
+        if (!tk.next(tok)) throw InputError(path, "truncated at face " + std::to_string(f));
+        long long k = parse_int(path, tok, "face");
+        if (k < 1 || k > 1000000)
+            throw InputError(path, "face " + std::to_string(f) + " has bad vertex count " +
+                                       std::to_string(k));
+        for (long long j = 0; j < k; ++j) {
+            if (!tk.next(tok)) throw InputError(path, "truncated at face " + std::to_string(f));
+            long long idx = parse_int(path, tok, "face");
+            if (idx < 0 || idx >= nv)
+                throw InputError(path, "face " + std::to_string(f) + " has vertex index " +
+                                           std::to_string(idx) + " out of range (" +
+                                           std::to_string(nv) + " vertices)");
+            m.indices.push_back(static_cast<int>(idx));
+        }
+        m.face_offsets.push_back(static_cast<int>(m.indices.size()));
+        // Face colours may follow on the same line.
+        while (tk.pos < data.size() && data[tk.pos] != '\n')
+            ++tk.pos;
+    }
+    return m;
+}
+
+RawMesh read_obj(const std::string& path) {
+    std::string data = slurp(path);
+    RawMesh m;
+    std::istringstream in(data);
+    std::string line;
+    size_t lineno = 0;
+    while (std::getline(in, line)) {
+        ++lineno;
+        std::istringstream ls(line);
+        std::string tag;
+        if (!(ls >> tag) || tag[0] == '#') continue;
+        if (tag == "v") {
+            std::string a, b, c;
+            if (!(ls >> a >> b >> c))
+                throw InputError(path,
+                                 "line " + std::to_string(lineno) + ": vertex needs 3 coordinates");
+            m.points.push_back({parse_double(path, a, "vertex"), parse_double(path, b, "vertex"),
+                                parse_double(path, c, "vertex")});
+        } else if (tag == "f") {
+            std::string w;
+            int k = 0;
+            while (ls >> w) {
+                std::string head = w.substr(0, w.find('/'));
+                long long idx = parse_int(path, head, "face");
+                long long n = static_cast<long long>(m.points.size());
+                if (idx < 0)
+                    idx = n + idx;
+                else
+                    idx -= 1; // OBJ is 1-based, negatives relative
+                if (idx < 0 || idx >= n)
+                    throw InputError(path, "line " + std::to_string(lineno) +
+                                               ": vertex index out of range");
+                m.indices.push_back(static_cast<int>(idx));
+                ++k;
+            }
+            if (k < 3)
+                throw InputError(path, "line " + std::to_string(lineno) +
+                                           ": face with fewer than 3 vertices");
+            m.face_offsets.push_back(static_cast<int>(m.indices.size()));
+        } else if (tag == "vn" || tag == "vt" || tag == "vp" || tag == "o" || tag == "g" ||
+                   tag == "s" || tag == "usemtl" || tag == "mtllib" || tag == "l") {
+            continue;
+        } else {
+            bool printable = std::all_of(tag.begin(), tag.end(),
+                                         [](unsigned char c) { return std::isprint(c); });
+            if (!printable)
+                throw InputError(path, "line " + std::to_string(lineno) +
+                                           ": not an OBJ file (binary data)");
+            throw InputError(path, "line " + std::to_string(lineno) + ": unknown OBJ statement '" +
+                                       tag.substr(0, 20) + "'");
+        }
+    }
+    if (m.points.empty()) throw InputError(path, "no vertices");
+    return m;
+}
+
+namespace {
+
+enum class PlyType { I8, U8, I16, U16, I32, U32, F32, F64 };
+
+bool ply_type(const std::string& s, PlyType& t) {
+    if (s == "char" || s == "int8")
+        t = PlyType::I8;
+    else if (s == "uchar" || s == "uint8")
+        t = PlyType::U8;
+    else if (s == "short" || s == "int16")
+        t = PlyType::I16;
+    else if (s == "ushort" || s == "uint16")
+        t = PlyType::U16;
+    else if (s == "int" || s == "int32")
+        t = PlyType::I32;
+    else if (s == "uint" || s == "uint32")
+        t = PlyType::U32;
+    else if (s == "float" || s == "float32")
+        t = PlyType::F32;
+    else if (s == "double" || s == "float64")
+        t = PlyType::F64;
+    else
+        return false;
+    return true;
+}
+
+int ply_size(PlyType t) {
+    switch (t) {
+    case PlyType::I8:
+    case PlyType::U8:
+        return 1;
+    case PlyType::I16:
+    case PlyType::U16:
+        return 2;
+    case PlyType::I32:
+    case PlyType::U32:
+    case PlyType::F32:
+        return 4;
+    case PlyType::F64:
+        return 8;
+    }
+    return 1;
+}
+
+struct PlyProperty {
+    std::string name;
+    PlyType type;
+    bool list = false;
+    PlyType count_type = PlyType::U8;
+};
+
+struct PlyElement {
+    std::string name;
+    long long count = 0;
+    std::vector<PlyProperty> props;
+};
+
+// Reads PLY values from either text tokens or binary bytes.
+struct PlyReader {
+    const std::string& path;
+    const std::string& data;
+    size_t pos;
+    int format; // 0 ascii, 1 little endian, 2 big endian
+    Tokens tokens;
+
+    double read(PlyType t) {
+        if (format == 0) {
+            std::string_view tok;
+            if (!tokens.next(tok)) throw InputError(path, "truncated data");
+            return parse_double(path, tok, "data");
+        }
+        int n = ply_size(t);
+        if (pos + n > data.size()) throw InputError(path, "truncated binary data");
+        unsigned char b[8];
+        std::memcpy(b, data.data() + pos, n);
+        pos += n;
+        bool swap = (format == 2) == (std::endian::native == std::endian::little);
+        if (swap) std::reverse(b, b + n);
+        switch (t) {
+        case PlyType::I8: {
+            int8_t v;
+            std::memcpy(&v, b, 1);
+            return v;
+        }
+        case PlyType::U8:
+            return b[0];
+        case PlyType::I16: {
+            int16_t v;
+            std::memcpy(&v, b, 2);
+            return v;
+        }
+        case PlyType::U16: {
+            uint16_t v;
+            std::memcpy(&v, b, 2);
+            return v;
+        }
+        case PlyType::I32: {
+            int32_t v;
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+        case PlyType::U32: {
+            uint32_t v;
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+        case PlyType::F32: {
+            float v;
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+        case PlyType::F64: {
+            double v;
+            std::memcpy(&v, b, 8);
+            return v;
+        }
+        }
+        return 0;
+    }
+};
+
+} // namespace
+
+RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
+    std::string data = slurp(path);
+    if (data.compare(0, 3, "ply") != 0)
+        throw InputError(path, "not a PLY file (missing 'ply' magic)");
+    size_t end = data.find("end_header");
+    if (end == std::string::npos) throw InputError(path, "PLY header has no end_header");
+    size_t body = data.find('\n', end);
+    if (body == std::string::npos) throw InputError(path, "truncated after end_header");
+    ++body;
+    std::istringstream hs(data.substr(0, end));
+    std::string line;
+    int format = -1;
+    std::vector<PlyElement> elements;
+    while (std::getline(hs, line)) {
+        std::istringstream ls(line);
+        std::string w;
+        ls >> w;
+        if (w == "format") {
+            std::string f;
+            ls >> f;
+            format = f == "ascii"                  ? 0
+                     : f == "binary_little_endian" ? 1
+                     : f == "binary_big_endian"    ? 2
+                                                   : -1;
+            if (format < 0) throw InputError(path, "unknown PLY format '" + f + "'");
+        } else if (w == "element") {
+            PlyElement e;
+            std::string cnt;
+            ls >> e.name >> cnt;
+            e.count = parse_int(path, cnt, "header");
+            if (e.count < 0) throw InputError(path, "negative element count");
+            elements.push_back(e);
+        } else if (w == "property") {
+            if (elements.empty()) throw InputError(path, "property before any element");
+            PlyProperty p;
+            std::string t;
+            ls >> t;
+            if (t == "list") {
+                std::string ct, it;
+                ls >> ct >> it >> p.name;
+                p.list = true;
+                if (!ply_type(ct, p.count_type) || !ply_type(it, p.type))
+                    throw InputError(path, "bad PLY list type");
+            } else {
+                ls >> p.name;
+                if (!ply_type(t, p.type))
+                    throw InputError(path, "bad PLY property type '" + t + "'");
+            }
+            elements.back().props.push_back(p);
+        }
+    }
+    if (format < 0) throw InputError(path, "PLY header has no format line");
+    for (const auto& e : elements)
+        if (static_cast<unsigned long long>(e.count) > data.size())
+            throw InputError(path,
+                             "element '" + e.name + "' count exceeds the file size; truncated?");
+
+    RawMesh m;
+    PlyReader r{path, data, body, format, Tokens{data, body}};
+    for (const auto& e : elements) {
+        if (e.name == "vertex") {
+            int ix = -1, iy = -1, iz = -1, is = -1;
+            for (size_t i = 0; i < e.props.size(); ++i) {
+                const auto& n = e.props[i].name;
+                if (n == "x")
+                    ix = static_cast<int>(i);
+                else if (n == "y")
+                    iy = static_cast<int>(i);
+                else if (n == "z")
+                    iz = static_cast<int>(i);
+                else if (!e.props[i].list && !scalar_property.empty() && n == scalar_property)
+                    is = static_cast<int>(i);
+            }
+            if (ix < 0 || iy < 0) throw InputError(path, "vertex element lacks x/y properties");
+            if (is >= 0)
+                m.scalar_name = e.props[is].name;
+            else if (!scalar_property.empty())
+                throw InputError(path, "no vertex property '" + scalar_property + "'");
+            m.points.reserve(e.count);
+            std::vector<double> vals(e.props.size());
+            for (long long k = 0; k < e.count; ++k) {
+                for (size_t i = 0; i < e.props.size(); ++i) {
+                    if (e.props[i].list) {
+                        long long c = static_cast<long long>(r.read(e.props[i].count_type));
+                        for (long long j = 0; j < c; ++j)
+                            r.read(e.props[i].type);
+                        vals[i] = 0;
+                    } else {
+                        vals[i] = r.read(e.props[i].type);
+                    }
+                }
+                Vec3d p{vals[ix], vals[iy], iz >= 0 ? vals[iz] : 0.0};
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                    throw InputError(path, "non-finite coordinate at vertex " + std::to_string(k));
+                m.points.push_back(p);
+                if (is >= 0) m.scalar.push_back(vals[is]);
+            }
+        } else if (e.name == "face") {
+            int il = -1;
+            for (size_t i = 0; i < e.props.size(); ++i)
+                if (e.props[i].list &&
+                    (e.props[i].name == "vertex_indices" || e.props[i].name == "vertex_index"))
+                    il = static_cast<int>(i);
+            if (il < 0) throw InputError(path, "face element lacks a vertex_indices list");
+            for (long long k = 0; k < e.count; ++k) {
+                for (size_t i = 0; i < e.props.size(); ++i) {
+                    if (e.props[i].list) {
+                        double cd = r.read(e.props[i].count_type);
+                        if (cd < 0 || cd > 1000000)
+                            throw InputError(path, "bad list length in face " + std::to_string(k));
+                        long long c = static_cast<long long>(cd);
+                        for (long long j = 0; j < c; ++j) {
+                            double v = r.read(e.props[i].type);
+                            if (static_cast<int>(i) == il) {
+                                if (v < 0 || v >= static_cast<double>(m.points.size()) ||
+                                    v != std::floor(v))
+                                    throw InputError(path, "face " + std::to_string(k) +
+                                                               " has vertex index out of range");
+                                m.indices.push_back(static_cast<int>(v));
+                            }
+                        }
+                        if (static_cast<int>(i) == il) {
+                            if (c < 3)
+                                throw InputError(path, "face " + std::to_string(k) +
+                                                           " has fewer than 3 vertices");
+                            m.face_offsets.push_back(static_cast<int>(m.indices.size()));
+                        }
+                    } else {
+                        r.read(e.props[i].type);
+                    }
+                }
+            }
+        } else {
+            for (long long k = 0; k < e.count; ++k)
+                for (const auto& p : e.props) {
+                    if (p.list) {
+                        long long c = static_cast<long long>(r.read(p.count_type));
+                        if (c < 0 || c > 1000000) throw InputError(path, "bad list length");
+                        for (long long j = 0; j < c; ++j)
+                            r.read(p.type);
+                    } else {
+                        r.read(p.type);
+                    }
+                }
+        }
+    }
+    if (m.points.empty()) throw InputError(path, "no vertices");
+    return m;
+}
+
+RawMesh read_stl(const std::string& path) {
+    std::string data = slurp(path);
+    RawMesh m;
+    bool binary = false;
+    if (data.size() >= 84) {
+        uint32_t n;
+        std::memcpy(&n, data.data() + 80, 4);
+        binary = 84 + 50ull * n == data.size();
+    }
+    if (binary) {
+        uint32_t n;
+        std::memcpy(&n, data.data() + 80, 4);
+        for (uint32_t t = 0; t < n; ++t) {
+            const char* rec = data.data() + 84 + 50ull * t;
+            for (int k = 0; k < 3; ++k) {
+                float c[3];
+                std::memcpy(c, rec + 12 + 12 * k, 12);
+                if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+                    throw InputError(path, "non-finite coordinate in facet " + std::to_string(t));
+                m.indices.push_back(static_cast<int>(m.points.size()));
+                m.points.push_back({c[0], c[1], c[2]});
+            }
+            m.face_offsets.push_back(static_cast<int>(m.indices.size()));
+        }
+        return m;
+    }
+    if (data.compare(0, 5, "solid") != 0)
+        throw InputError(path, "not an STL file (neither binary nor 'solid')");
+    Tokens tk{data};
+    std::string_view tok;
+    int in_facet = 0;
+    while (tk.next(tok)) {
+        if (tok == "vertex") {
+            double c[3];
+            for (double& x : c) {
+                if (!tk.next(tok)) throw InputError(path, "truncated vertex");
+                x = parse_double(path, tok, "vertex");
+            }
+            m.indices.push_back(static_cast<int>(m.points.size()));
+            m.points.push_back({c[0], c[1], c[2]});
+            ++in_facet;
+        } else if (tok == "endfacet") {
+            if (in_facet != 3) throw InputError(path, "facet without exactly 3 vertices");
+            m.face_offsets.push_back(static_cast<int>(m.indices.size()));
+            in_facet = 0;
+        }
+    }
+    if (in_facet != 0) throw InputError(path, "truncated facet");
+    if (m.points.empty()) throw InputError(path, "no facets");
+    return m;
+}
+
+RawMesh read_raw_surface(const std::string& path, const std::string& scalar_property) {
+    std::string ext = lower_extension(path);
+    RawMesh m;
+    if (ext == "off")
+        m = read_off(path);
+    else if (ext == "obj")
+        m = read_obj(path);
+    else if (ext == "ply")
+        m = read_ply(path, scalar_property);
+    else if (ext == "stl")
+        m = read_stl(path);
+    else
+        throw InputError(path, "unknown extension '." + ext + "' (expected off, obj, ply, stl)");
+    check_indices(path, m);
+    return m;
+}
+
+} // namespace decimo

@@ -1,0 +1,64 @@
+// Shared pieces of the text-format readers: whole-file reads, a tokenizer that skips
+// '#' comments, and number parsing that names the file on failure.
+#include "io/text_reader.hpp"
+
+#include "io/input_error.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+namespace decimo {
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "cannot open file");
+    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (data.empty()) throw InputError(path, "file is empty");
+    return data;
+}
+
+// A tokenizer over text that skips whitespace and '#' comments.
+bool Tokens::next(std::string_view& tok) {
+    for (;;) {
+        while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos])))
+            ++pos;
+        if (pos < s.size() && s[pos] == '#') {
+            while (pos < s.size() && s[pos] != '\n')
+                ++pos;
+            continue;
+        }
+        break;
+    }
+    if (pos >= s.size()) return false;
+    size_t b = pos;
+    while (pos < s.size() && !std::isspace(static_cast<unsigned char>(s[pos])))
+        ++pos;
+    tok = std::string_view(s).substr(b, pos - b);
+    return true;
+}
+
+double parse_double(const std::string& path, std::string_view tok, const char* what) {
+    std::string t(tok);
+    char* end = nullptr;
+    double v = std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || *end != '\0')
+        throw InputError(path, std::string("bad number '") + t + "' in " + what);
+    if (!std::isfinite(v)) throw InputError(path, std::string("non-finite coordinate in ") + what);
+    return v;
+}
+
+long long parse_int(const std::string& path, std::string_view tok, const char* what) {
+    std::string t(tok);
+    char* end = nullptr;
+    errno = 0;
+    long long v = std::strtoll(t.c_str(), &end, 10);
+    if (end == t.c_str() || *end != '\0' || errno == ERANGE)
+        throw InputError(path, std::string("bad integer '") + t.substr(0, 40) + "' in " + what);
+    return v;
+}
+
+} // namespace decimo

@@ -1,0 +1,492 @@
+#include "io/volume_io.hpp"
+
+#include "geometry/delaunay_3d.hpp"
+#include "io/input_error.hpp"
+#include "io/surface_io.hpp"
+#include "io/text_reader.hpp"
+#include "mesh/raw_mesh.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <unordered_map>
+
+namespace decimo {
+
+namespace {
+
+std::string stem_of(const std::string& path) {
+    return path.substr(0, path.find_last_of('.'));
+}
+
+void check_tets(const std::string& path, const TetMesh& m) {
+    for (const auto& t : m.tets)
+        for (int v : t)
+            if (v < 0 || static_cast<size_t>(v) >= m.points.size())
+                throw InputError(path, "tetrahedron vertex " + std::to_string(v) +
+                                           " out of range (" + std::to_string(m.points.size()) +
+                                           " vertices)");
+    if (m.tets.empty()) throw InputError(path, "no tetrahedra");
+}
+
+void check_count(const std::string& path, long long n, size_t bytes, int min_bytes,
+                 const char* what) {
+    if (n < 0 || static_cast<unsigned long long>(n) * min_bytes > bytes + 16)
+        throw InputError(path, std::string(what) + " count " + std::to_string(n) +
+                                   " exceeds the file size; truncated?");
+}
+
+std::string next_token(Tokens& tk, const std::string& path, const char* what) {
+    std::string_view t;
+    if (!tk.next(t)) throw InputError(path, std::string("truncated in ") + what);
+    return std::string(t);
+}
+
+std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long long>& ids_out) {
+    std::string data = slurp(path);
+    Tokens tk{data};
+    long long n = parse_int(path, next_token(tk, path, "header"), "header");
+    long long dim = parse_int(path, next_token(tk, path, "header"), "header");
+    long long attrs = parse_int(path, next_token(tk, path, "header"), "header");
+    long long markers = parse_int(path, next_token(tk, path, "header"), "header");
+    if (dim != 3) throw InputError(path, "expected 3D nodes, got dimension " + std::to_string(dim));
+    check_count(path, n, data.size(), 8, "node");
+    std::vector<Vec3d> pts;
+    pts.reserve(n);
+    for (long long i = 0; i < n; ++i) {
+        ids_out.push_back(parse_int(path, next_token(tk, path, "nodes"), "node id"));
+        double c[3];
+        for (double& x : c)
+            x = parse_double(path, next_token(tk, path, "nodes"), "node");
+        pts.push_back({c[0], c[1], c[2]});
+        for (long long a = 0; a < attrs + (markers ? 1 : 0); ++a)
+            next_token(tk, path, "nodes");
+    }
+    return pts;
+}
+
+TetMesh read_tetgen(const std::string& path) {
+    std::string stem = stem_of(path);
+    std::vector<long long> node_ids;
+    std::vector<Vec3d> pts = read_node_points(stem + ".node", node_ids);
+    if (!std::filesystem::exists(stem + ".ele")) return tetrahedralize(pts, stem + ".node");
+    long long base = node_ids.empty() ? 0 : node_ids.front(); // 0- or 1-based from the first id
+    std::string ele = stem + ".ele";
+    std::string data = slurp(ele);
+    Tokens tk{data};
+    long long n = parse_int(ele, next_token(tk, ele, "header"), "header");
+    long long per = parse_int(ele, next_token(tk, ele, "header"), "header");
+    long long attrs = parse_int(ele, next_token(tk, ele, "header"), "header");
+    if (per != 4 && per != 10) throw InputError(ele, "expected 4 (or 10) nodes per tetrahedron");
+    check_count(ele, n, data.size(), 8, "tetrahedron");
+    TetMesh m;
+    m.points = std::move(pts);
+    for (long long i = 0; i < n; ++i) {
+        next_token(tk, ele, "tetrahedra");
+        std::array<int, 4> t;
+        for (int k = 0; k < per; ++k) {
+            long long v = parse_int(ele, next_token(tk, ele, "tetrahedra"), "tetrahedron") - base;
+            if (k < 4) t[k] = static_cast<int>(v);
+        }
+        for (long long a = 0; a < attrs; ++a)
+            next_token(tk, ele, "tetrahedra");
+        m.tets.push_back(t);
+    }
+    check_tets(ele, m);
+    return m;
+}
+
+TetMesh read_medit(const std::string& path) {
+    std::string data = slurp(path);
+    Tokens tk{data};
+    TetMesh m;
+    std::string_view t;
+    bool saw_header = false;
+    while (tk.next(t)) {
+        std::string w(t);
+        if (w == "MeshVersionFormatted") {
+            saw_header = true;
+            next_token(tk, path, "header");
+        } else if (w == "Dimension") {
+            if (parse_int(path, next_token(tk, path, "header"), "dimension") != 3)
+                throw InputError(path, "only 3D Medit meshes are supported");
+        } else if (w == "Vertices") {
+            long long n = parse_int(path, next_token(tk, path, "Vertices"), "Vertices");
+            check_count(path, n, data.size(), 8, "vertex");
+            for (long long i = 0; i < n; ++i) {
+                double c[3];
+                for (double& x : c)
+                    x = parse_double(path, next_token(tk, path, "Vertices"), "Vertices");
+                next_token(tk, path, "Vertices"); // reference
+                m.points.push_back({c[0], c[1], c[2]});
+            }
+        } else if (w == "Tetrahedra") {
+            long long n = parse_int(path, next_token(tk, path, "Tetrahedra"), "Tetrahedra");
+            check_count(path, n, data.size(), 10, "tetrahedron");
+            for (long long i = 0; i < n; ++i) {
+                std::array<int, 4> q;
+                for (int& v : q)
+                    v = static_cast<int>(
+                        parse_int(path, next_token(tk, path, "Tetrahedra"), "Tetrahedra") - 1);
+                next_token(tk, path, "Tetrahedra");
+                m.tets.push_back(q);
+            }
+        } else if (w == "End") {
+            break;
+        } else if (!saw_header) {
+            throw InputError(path, "not a Medit mesh (missing MeshVersionFormatted)");
+        } else {
+            // Other sections (Triangles, Edges, Corners, ...): "Name count" then rows whose
+            // width we know for the common ones; skip them.
+            int width = w == "Triangles"                                               ? 4
+                        : w == "Edges"                                                 ? 3
+                        : w == "Quadrilaterals"                                        ? 5
+                        : w == "Hexahedra"                                             ? 9
+                        : (w == "Corners" || w == "RequiredVertices" || w == "Ridges") ? 1
+                                                                                       : -1;
+            if (width < 0) continue; // a keyword without a count we know
+            long long n = parse_int(path, next_token(tk, path, w.c_str()), w.c_str());
+            check_count(path, n, data.size(), 2 * width, w.c_str());
+            for (long long i = 0; i < n * width; ++i)
+                next_token(tk, path, w.c_str());
+            m.notes.push_back("ignored the " + w + " section");
+        }
+    }
+    check_tets(path, m);
+    return m;
+}
+
+TetMesh read_vtk(const std::string& path) {
+    std::string data = slurp(path);
+    if (data.compare(0, 23, "# vtk DataFile Version ") != 0)
+        throw InputError(path, "not a VTK legacy file");
+    size_t l1 = data.find('\n'), l2 = data.find('\n', l1 + 1);
+    if (l2 == std::string::npos) throw InputError(path, "truncated header");
+    std::string rest = data.substr(l2 + 1);
+    Tokens tk{rest};
+    if (next_token(tk, path, "header") != "ASCII")
+        throw InputError(path, "only ASCII VTK files are supported");
+    if (next_token(tk, path, "header") != "DATASET" ||
+        next_token(tk, path, "header") != "UNSTRUCTURED_GRID")
+        throw InputError(path, "expected DATASET UNSTRUCTURED_GRID");
+    TetMesh m;
+    std::vector<std::vector<int>> cells;
+    std::string_view t;
+    while (tk.next(t)) {
+        std::string w(t);
+        if (w == "POINTS") {
+            long long n = parse_int(path, next_token(tk, path, "POINTS"), "POINTS");
+            next_token(tk, path, "POINTS");
+            check_count(path, n, data.size(), 6, "point");
+            for (long long i = 0; i < n; ++i) {
+                double c[3];
+                for (double& x : c)
+                    x = parse_double(path, next_token(tk, path, "POINTS"), "POINTS");
+                m.points.push_back({c[0], c[1], c[2]});
+            }
+        } else if (w == "CELLS") {
+            long long n = parse_int(path, next_token(tk, path, "CELLS"), "CELLS");
+            next_token(tk, path, "CELLS");
+            check_count(path, n, data.size(), 4, "cell");
+            for (long long i = 0; i < n; ++i) {
+                long long k = parse_int(path, next_token(tk, path, "CELLS"), "CELLS");
+                if (k < 1 || k > 64) throw InputError(path, "bad cell size " + std::to_string(k));
+                std::vector<int> c(k);
+                for (int& v : c)
+                    v = static_cast<int>(parse_int(path, next_token(tk, path, "CELLS"), "CELLS"));
+                cells.push_back(c);
+            }
+        } else if (w == "CELL_TYPES") {
+            long long n = parse_int(path, next_token(tk, path, "CELL_TYPES"), "CELL_TYPES");
+            if (n != static_cast<long long>(cells.size()))
+                throw InputError(path, "CELL_TYPES count differs from CELLS");
+            size_t other = 0;
+            for (long long i = 0; i < n; ++i) {
+                long long type = parse_int(path, next_token(tk, path, "CELL_TYPES"), "CELL_TYPES");
+                if (type == 10 && cells[i].size() == 4)
+                    m.tets.push_back({cells[i][0], cells[i][1], cells[i][2], cells[i][3]});
+                else
+                    ++other;
+            }
+            if (other)
+                m.notes.push_back("ignored " + std::to_string(other) + " non-tetrahedral cells");
+        } else {
+            break; // POINT_DATA / CELL_DATA: not needed
+        }
+    }
+    check_tets(path, m);
+    return m;
+}
+
+TetMesh read_gmsh(const std::string& path) {
+    std::string data = slurp(path);
+    Tokens tk{data};
+    TetMesh m;
+    std::string_view t;
+    double version = 0;
+    std::vector<long long> tags; // node tag per point
+    std::vector<std::array<long long, 4>> raw_tets;
+    size_t other = 0;
+    while (tk.next(t)) {
+        std::string w(t);
+        if (w == "$MeshFormat") {
+            version = parse_double(path, next_token(tk, path, "$MeshFormat"), "$MeshFormat");
+            if (parse_int(path, next_token(tk, path, "$MeshFormat"), "file type") != 0)
+                throw InputError(path, "only ASCII Gmsh files are supported");
+            next_token(tk, path, "$MeshFormat");
+        } else if (w == "$Nodes") {
+            if (version >= 4) {
+                long long blocks = parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
+                long long total = parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
+                check_count(path, total, data.size(), 8, "node");
+                next_token(tk, path, "$Nodes");
+                next_token(tk, path, "$Nodes");
+                for (long long b = 0; b < blocks; ++b) {
+                    next_token(tk, path, "$Nodes");
+                    next_token(tk, path, "$Nodes");
+                    long long parametric =
+                        parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
+                    long long n = parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
+                    check_count(path, n, data.size(), 8, "node");
+                    for (long long i = 0; i < n; ++i)
+                        tags.push_back(parse_int(path, next_token(tk, path, "$Nodes"), "node tag"));
+                    for (long long i = 0; i < n; ++i) {
+                        double c[3];
+                        for (double& x : c)
+                            x = parse_double(path, next_token(tk, path, "$Nodes"), "node");
+                        for (long long p = 0; p < parametric; ++p)
+                            next_token(tk, path, "$Nodes");
+                        m.points.push_back({c[0], c[1], c[2]});
+                    }
+                }
+            } else {
+                long long n = parse_int(path, next_token(tk, path, "$Nodes"), "$Nodes");
+                check_count(path, n, data.size(), 8, "node");
+                for (long long i = 0; i < n; ++i) {
+                    tags.push_back(parse_int(path, next_token(tk, path, "$Nodes"), "node tag"));
+                    double c[3];
+                    for (double& x : c)
+                        x = parse_double(path, next_token(tk, path, "$Nodes"), "node");
+                    m.points.push_back({c[0], c[1], c[2]});
+                }
+            }
+        } else if (w == "$Elements") {
+            auto nodes_of = [](long long type) {
+                switch (type) {
+                case 1:
+                    return 2;
+                case 2:
+                    return 3;
+                case 3:
+                    return 4;
+                case 4:
+                    return 4;
+                case 5:
+                    return 8;
+                case 6:
+                    return 6;
+                case 7:
+                    return 5;
+                case 8:
+                    return 3;
+                case 9:
+                    return 6;
+                case 11:
+                    return 10;
+                case 15:
+                    return 1;
+                default:
+                    return -1;
+                }
+            };
+            // An element's node list (the same in 2.2 and 4.1): keep tets, count the rest.
+            auto element_nodes = [&](long long type) {
+                int k = nodes_of(type);
+                if (k < 0)
+                    throw InputError(path, "unsupported Gmsh element type " + std::to_string(type));
+                std::array<long long, 4> q{};
+                for (int j = 0; j < k; ++j) {
+                    long long v = parse_int(path, next_token(tk, path, "$Elements"), "element");
+                    if (j < 4) q[j] = v;
+                }
+                if (type == 4 || type == 11)
+                    raw_tets.push_back(q);
+                else
+                    ++other;
+            };
+            if (version >= 4) {
+                long long blocks = parse_int(path, next_token(tk, path, "$Elements"), "$Elements");
+                next_token(tk, path, "$Elements");
+                next_token(tk, path, "$Elements");
+                next_token(tk, path, "$Elements");
+                for (long long b = 0; b < blocks; ++b) {
+                    next_token(tk, path, "$Elements");
+                    next_token(tk, path, "$Elements");
+                    long long type =
+                        parse_int(path, next_token(tk, path, "$Elements"), "element type");
+                    long long n = parse_int(path, next_token(tk, path, "$Elements"), "$Elements");
+                    check_count(path, n, data.size(), 4, "element");
+                    for (long long i = 0; i < n; ++i) {
+                        next_token(tk, path, "$Elements");
+                        element_nodes(type);
+                    }
+                }
+            } else {
+                long long n = parse_int(path, next_token(tk, path, "$Elements"), "$Elements");
+                check_count(path, n, data.size(), 8, "element");
+                for (long long i = 0; i < n; ++i) {
+                    next_token(tk, path, "$Elements");
+                    long long type =
+                        parse_int(path, next_token(tk, path, "$Elements"), "element type");
+                    long long ntags =
+                        parse_int(path, next_token(tk, path, "$Elements"), "element tags");
+                    if (ntags < 0 || ntags > 64) throw InputError(path, "bad tag count");
+                    for (long long j = 0; j < ntags; ++j)
+                        next_token(tk, path, "$Elements");
+                    element_nodes(type);
+                }
+            }
+        }
+    }
+    if (version == 0) throw InputError(path, "not a Gmsh file (no $MeshFormat)");
+    // Node tags to indices.
+    std::unordered_map<long long, int> index;
+    for (size_t i = 0; i < tags.size(); ++i)
+        index[tags[i]] = static_cast<int>(i);
+    for (const auto& q : raw_tets) {
+        std::array<int, 4> tt;
+        for (int j = 0; j < 4; ++j) {
+            auto it = index.find(q[j]);
+            if (it == index.end())
+                throw InputError(path, "element refers to unknown node " + std::to_string(q[j]));
+            tt[j] = it->second;
+        }
+        m.tets.push_back(tt);
+    }
+    if (other) m.notes.push_back("ignored " + std::to_string(other) + " non-tetrahedral elements");
+    check_tets(path, m);
+    return m;
+}
+
+} // namespace
+
+bool is_volume_path(const std::string& path) {
+    std::string e = lower_extension(path);
+    return e == "node" || e == "ele" || e == "mesh" || e == "vtk" || e == "msh";
+}
+
+TetMesh tetrahedralize(const std::vector<Vec3d>& pts, const std::string& path) {
+    std::vector<int64_t> ids(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i)
+        ids[i] = static_cast<int64_t>(i);
+    std::vector<int> order;
+    morton_order(pts, order);
+    Delaunay3D dt;
+    if (!dt.build(pts, ids, order))
+        throw InputError(path, "point set is degenerate (coplanar or repeated points)");
+    TetMesh m;
+    m.points = pts;
+    dt.finite_tets(m.tets);
+    m.notes.push_back("tetrahedralized " + std::to_string(pts.size()) + " points (Delaunay)");
+    return m;
+}
+
+TetMesh load_volume(const std::string& path) {
+    std::string e = lower_extension(path);
+    TetMesh m;
+    if (e == "node" || e == "ele")
+        m = read_tetgen(path);
+    else if (e == "mesh")
+        m = read_medit(path);
+    else if (e == "vtk")
+        m = read_vtk(path);
+    else if (e == "msh")
+        m = read_gmsh(path);
+    else
+        throw InputError(path, "unknown volume extension '." + e + "'");
+    std::string err = finish_tet_mesh(m);
+    if (!err.empty()) throw InputError(path, err);
+    return m;
+}
+
+void compact_volume(const TetMesh& m, std::vector<Vec3d>& pts,
+                    std::vector<std::array<int, 4>>& tets) {
+    std::vector<int> remap(m.points.size(), -1);
+    pts.clear();
+    tets.clear();
+    for (size_t i = 0; i < m.points.size(); ++i)
+        if (m.vertex_tet[i] >= 0)
+            remap[i] = static_cast<int>(pts.size()), pts.push_back(m.points[i]);
+    for (size_t t = 0; t < m.tets.size(); ++t)
+        if (m.alive[t])
+            tets.push_back({remap[m.tets[t][0]], remap[m.tets[t][1]], remap[m.tets[t][2]],
+                            remap[m.tets[t][3]]});
+}
+
+void save_volume(const TetMesh& m, const std::string& path) {
+    std::string e = lower_extension(path);
+    std::vector<Vec3d> pts;
+    std::vector<std::array<int, 4>> tets;
+    compact_volume(m, pts, tets);
+    auto num = [](std::ostringstream& o, double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.17g", v);
+        o << b;
+    };
+    if (e == "node" || e == "ele") {
+        std::ostringstream n, t;
+        n << pts.size() << " 3 0 0\n";
+        for (size_t i = 0; i < pts.size(); ++i) {
+            n << i << ' ', num(n, pts[i].x), n << ' ', num(n, pts[i].y), n << ' ', num(n, pts[i].z),
+                n << '\n';
+        }
+        t << tets.size() << " 4 0\n";
+        for (size_t i = 0; i < tets.size(); ++i)
+            t << i << ' ' << tets[i][0] << ' ' << tets[i][1] << ' ' << tets[i][2] << ' '
+              << tets[i][3] << '\n';
+        std::string stem = stem_of(path);
+        write_atomically(stem + ".node", n.str());
+        write_atomically(stem + ".ele", t.str());
+    } else if (e == "mesh") {
+        std::ostringstream o;
+        o << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << pts.size() << '\n';
+        for (const auto& p : pts)
+            num(o, p.x), o << ' ', num(o, p.y), o << ' ', num(o, p.z), o << " 0\n";
+        o << "Tetrahedra\n" << tets.size() << '\n';
+        for (const auto& q : tets)
+            o << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << " 0\n";
+        o << "End\n";
+        write_atomically(path, o.str());
+    } else if (e == "vtk") {
+        std::ostringstream o;
+        o << "# vtk DataFile Version 3.0\ndecimo\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
+          << pts.size() << " double\n";
+        for (const auto& p : pts)
+            num(o, p.x), o << ' ', num(o, p.y), o << ' ', num(o, p.z), o << '\n';
+        o << "CELLS " << tets.size() << ' ' << tets.size() * 5 << '\n';
+        for (const auto& q : tets)
+            o << "4 " << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
+        o << "CELL_TYPES " << tets.size() << '\n';
+        for (size_t i = 0; i < tets.size(); ++i)
+            o << "10\n";
+        write_atomically(path, o.str());
+    } else if (e == "msh") {
+        std::ostringstream o;
+        o << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << pts.size() << '\n';
+        for (size_t i = 0; i < pts.size(); ++i) {
+            o << i + 1 << ' ', num(o, pts[i].x), o << ' ', num(o, pts[i].y), o << ' ',
+                num(o, pts[i].z), o << '\n';
+        }
+        o << "$EndNodes\n$Elements\n" << tets.size() << '\n';
+        for (size_t i = 0; i < tets.size(); ++i)
+            o << i + 1 << " 4 0 " << tets[i][0] + 1 << ' ' << tets[i][1] + 1 << ' '
+              << tets[i][2] + 1 << ' ' << tets[i][3] + 1 << '\n';
+        o << "$EndElements\n";
+        write_atomically(path, o.str());
+    } else {
+        throw InputError(path, "unknown volume output extension '." + e +
+                                   "' (node, ele, mesh, vtk, msh)");
+    }
+}
+
+} // namespace decimo

@@ -1,0 +1,36 @@
+// Validity checks of a decimated triangle mesh, shared by `decimo check` and the tests.
+#pragma once
+
+#include "mesh/tri_mesh.hpp"
+
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+struct CheckReport {
+    bool valid = true;
+    std::vector<std::string> problems; // one line each
+    long long non_delaunay_edges = 0;
+    double area = 0; // planar: signed area (in the mesh's orientation)
+    long long boundary_edges = 0;
+    int genus = 0, boundary_loops = 0, components = 0;
+    void fail(std::string p) {
+        valid = false;
+        if (problems.size() < 20) problems.push_back(std::move(p));
+    }
+};
+
+// Topology (manifold, oriented), planar orientation, no duplicate faces.
+CheckReport check_surface(const SurfaceMesh& m);
+
+// Every interior edge locally Delaunay under the exact perturbed incircle (planar meshes).
+long long count_non_delaunay_edges(const SurfaceMesh& m);
+
+// The boundary edges as sorted coordinate pairs, for comparing two meshes by position.
+std::vector<std::array<double, 6>> boundary_edge_set(const SurfaceMesh& m);
+
+// Counts connected components, boundary loops and the genus (Euler characteristic).
+void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops, int& genus);
+
+} // namespace decimo

@@ -1,0 +1,96 @@
+#include "mesh/star.hpp"
+
+#include <cmath>
+
+namespace decimo {
+
+Vec2 project(const Star& s, const Vec3& p, MeshKind kind, int planar_orientation) {
+    if (kind == MeshKind::Planar) return {p[0], planar_orientation * p[1]};
+    Vec3 d = p - s.centroid;
+    return {OpenMesh::dot(d, s.axis_x), OpenMesh::dot(d, s.axis_y)};
+}
+
+StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star) {
+    const TriMesh& mesh = m.mesh;
+    star.v = v;
+    star.loop.clear();
+    star.faces.clear();
+    star.loop2d.clear();
+    TriMesh::HalfedgeHandle h0 = mesh.halfedge_handle(v);
+    if (!h0.is_valid()) return StarStatus::NonManifold;
+    star.boundary = mesh.is_boundary(h0);
+    // Interior: walk the outgoing halfedges counter-clockwise once round. Boundary: start
+    // just past the boundary gap and stop on the boundary halfedge, so the loop runs from
+    // one boundary neighbour to the other.
+    TriMesh::HalfedgeHandle h = star.boundary ? mesh.ccw_rotated_halfedge_handle(h0) : h0;
+    const size_t guard = 4096;
+    for (;;) {
+        star.loop.push_back(mesh.to_vertex_handle(h));
+        if (star.boundary && h == h0) break;
+        if (mesh.is_boundary(h)) return StarStatus::NonManifold; // a second gap
+        star.faces.push_back(mesh.face_handle(h));
+        h = mesh.ccw_rotated_halfedge_handle(h);
+        if (!star.boundary && h == h0) break;
+        if (star.loop.size() > guard) return StarStatus::NonManifold;
+    }
+    const size_t d = star.loop.size();
+    if (d < 3) return StarStatus::NonManifold;
+    for (size_t i = 0; i < d; ++i)
+        for (size_t j = i + 1; j < d; ++j)
+            if (star.loop[i] == star.loop[j]) return StarStatus::NonManifold;
+
+    const Vec3& pv = mesh.point(v);
+    star.loop2d.resize(d);
+    if (m.kind == MeshKind::Planar) {
+        // The mesh's own plane: nothing to fit, the distance to it is zero, and the
+        // projection is exact. Only the star's area must be positive.
+        for (size_t i = 0; i < d; ++i)
+            star.loop2d[i] = project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation);
+        star.v2d = project(star, pv, m.kind, m.planar_orientation);
+        double area2 = 0;
+        for (int i = 0; i < star.face_count(); ++i) {
+            const Vec2 &a = star.loop2d[i], &b = star.loop2d[next_in_loop(i, static_cast<int>(d))];
+            area2 +=
+                (a.x - star.v2d.x) * (b.y - star.v2d.y) - (a.y - star.v2d.y) * (b.x - star.v2d.x);
+        }
+        if (!(area2 > 0)) return StarStatus::Degenerate;
+        star.normal = Vec3(0, 0, m.planar_orientation);
+        star.centroid = pv;
+        star.area = 0.5 * area2;
+        star.plane_distance = 0;
+        return StarStatus::Ok;
+    }
+
+    // Eq. 5.1: area-weighted normal and centroid of the star's triangles.
+    Vec3 n(0, 0, 0), c(0, 0, 0);
+    double area = 0;
+    for (size_t i = 0; i < static_cast<size_t>(star.face_count()); ++i) {
+        const Vec3& a = mesh.point(star.loop[i]);
+        const Vec3& b = mesh.point(star.loop[(i + 1) % d]);
+        Vec3 cr = OpenMesh::cross(a - pv, b - pv);
+        double ai = 0.5 * cr.norm();
+        n += 0.5 * cr;
+        c += ai * (pv + a + b) / 3.0;
+        area += ai;
+    }
+    double nl = n.norm();
+    if (!(nl > 0) || !(area > 0)) return StarStatus::Degenerate;
+    star.normal = n / nl;
+    star.centroid = c / area;
+    star.area = area;
+    star.plane_distance = std::fabs(OpenMesh::dot(star.normal, pv - star.centroid));
+
+    // R_x from the candidate to its first neighbour, flattened into the plane.
+    Vec3 rx = mesh.point(star.loop[0]) - pv;
+    rx -= OpenMesh::dot(rx, star.normal) * star.normal;
+    double l = rx.norm();
+    if (!(l > 0)) return StarStatus::Degenerate;
+    star.axis_x = rx / l;
+    star.axis_y = OpenMesh::cross(star.normal, star.axis_x);
+    for (size_t i = 0; i < d; ++i)
+        star.loop2d[i] = project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation);
+    star.v2d = project(star, pv, m.kind, m.planar_orientation);
+    return StarStatus::Ok;
+}
+
+} // namespace decimo

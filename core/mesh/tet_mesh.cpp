@@ -1,0 +1,246 @@
+#include "mesh/tet_mesh.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace decimo {
+
+namespace {
+
+// The face opposite vertex i, ordered so that its normal points away from tets[t][i]:
+// outward for the tet, so boundary faces come out oriented outward.
+constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+struct FaceKey {
+    int a, b, c;
+    bool operator==(const FaceKey&) const = default;
+};
+struct FaceHash {
+    size_t operator()(const FaceKey& k) const {
+        return (size_t(k.a) * 73856093u) ^ (size_t(k.b) * 19349663u) ^ (size_t(k.c) * 83492791u);
+    }
+};
+FaceKey key(int a, int b, int c) {
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    return {a, b, c};
+}
+
+} // namespace
+
+double tet_volume(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
+    double bx = b.x - a.x, by = b.y - a.y, bz = b.z - a.z;
+    double cx = c.x - a.x, cy = c.y - a.y, cz = c.z - a.z;
+    double dx = d.x - a.x, dy = d.y - a.y, dz = d.z - a.z;
+    return (bx * (cy * dz - cz * dy) - by * (cx * dz - cz * dx) + bz * (cx * dy - cy * dx)) / 6.0;
+}
+
+size_t TetMesh::vertex_count() const {
+    size_t n = 0;
+    for (int t : vertex_tet)
+        n += t >= 0;
+    return n;
+}
+
+int TetMesh::add_tet(const std::array<int, 4>& v) {
+    int t;
+    if (!free_slots.empty()) {
+        t = free_slots.back();
+        free_slots.pop_back();
+        tets[t] = v;
+        nb[t] = {-1, -1, -1, -1};
+        alive[t] = 1;
+    } else {
+        t = static_cast<int>(tets.size());
+        tets.push_back(v);
+        nb.push_back({-1, -1, -1, -1});
+        alive.push_back(1);
+    }
+    return t;
+}
+
+void TetMesh::add_tet_at(int slot, const std::array<int, 4>& v) {
+    // Recently freed slots sit at the back of the free list.
+    for (size_t i = free_slots.size(); i-- > 0;)
+        if (free_slots[i] == slot) {
+            free_slots.erase(free_slots.begin() + static_cast<long>(i));
+            break;
+        }
+    tets[slot] = v;
+    nb[slot] = {-1, -1, -1, -1};
+    alive[slot] = 1;
+}
+
+void TetMesh::remove_tet(int t) {
+    alive[t] = 0;
+    free_slots.push_back(t);
+}
+
+std::string finish_tet_mesh(TetMesh& m) {
+    const size_t n = m.points.size();
+    m.nb.assign(m.tets.size(), {-1, -1, -1, -1});
+    m.alive.assign(m.tets.size(), 1);
+    m.free_slots.clear();
+    m.vertex_tet.assign(n, -1);
+    m.boundary.assign(n, 0);
+    m.frozen.assign(n, 0);
+    size_t inverted = 0, flat = 0;
+    for (auto& t : m.tets) {
+        int o = orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+        if (o < 0) {
+            std::swap(t[0], t[1]);
+            ++inverted;
+        } else if (o == 0) {
+            ++flat;
+            for (int v : t)
+                m.frozen[v] = 1;
+        }
+    }
+    if (inverted)
+        m.notes.push_back("reoriented " + std::to_string(inverted) + " inverted tetrahedra");
+    if (flat)
+        m.notes.push_back("kept " + std::to_string(flat) +
+                          " zero-volume tetrahedra; their vertices are kept");
+    std::unordered_map<FaceKey, std::pair<int, int>, FaceHash> open;
+    open.reserve(m.tets.size() * 2);
+    for (int t = 0; t < static_cast<int>(m.tets.size()); ++t) {
+        const auto& v = m.tets[t];
+        for (int i = 0; i < 4; ++i) {
+            m.vertex_tet[v[i]] = t;
+            FaceKey k = key(v[kFace[i][0]], v[kFace[i][1]], v[kFace[i][2]]);
+            auto it = open.find(k);
+            if (it == open.end()) {
+                open.emplace(k, std::make_pair(t, i));
+            } else {
+                auto [u, j] = it->second;
+                if (u < 0) return "face shared by more than two tetrahedra (not a manifold volume)";
+                m.nb[t][i] = u;
+                m.nb[u][j] = t;
+                it->second = {-1, -1};
+            }
+        }
+    }
+    for (const auto& [k, tf] : open) {
+        if (tf.first < 0) continue;
+        m.boundary[k.a] = m.boundary[k.b] = m.boundary[k.c] = 1;
+    }
+    return "";
+}
+
+bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>& marks,
+                     uint32_t& stamp) {
+    s.v = v;
+    s.tets.clear();
+    s.link.clear();
+    s.link_faces.clear();
+    s.link_outside.clear();
+    int t0 = m.vertex_tet[v];
+    if (t0 < 0) return false;
+    if (marks.size() < m.tets.size()) marks.resize(m.tets.size(), 0);
+    ++stamp;
+    // Walk tets around v through the faces that contain v.
+    s.tets.push_back(t0);
+    marks[t0] = stamp;
+    for (size_t k = 0; k < s.tets.size(); ++k) {
+        int t = s.tets[k];
+        const auto& tv = m.tets[t];
+        for (int i = 0; i < 4; ++i) {
+            if (tv[i] == v) continue; // the face opposite v is a link face, not a way round v
+            int n = m.nb[t][i];
+            if (n < 0) return false; // v touches the boundary
+            if (marks[n] != stamp) {
+                marks[n] = stamp;
+                s.tets.push_back(n);
+            }
+        }
+        if (s.tets.size() > 4096) return false;
+    }
+    auto local = [&](int g) {
+        for (size_t i = 0; i < s.link.size(); ++i)
+            if (s.link[i] == g) return static_cast<int>(i);
+        s.link.push_back(g);
+        return static_cast<int>(s.link.size()) - 1;
+    };
+    for (int t : s.tets) {
+        const auto& tv = m.tets[t];
+        int iv = static_cast<int>(std::find(tv.begin(), tv.end(), v) - tv.begin());
+        // Link face: the tet's face opposite v, which faces away from v.
+        std::array<int, 3> f;
+        for (int k = 0; k < 3; ++k)
+            f[k] = local(tv[kFace[iv][k]]);
+        s.link_faces.push_back(f);
+        int out = m.nb[t][iv];
+        int j = -1;
+        if (out >= 0)
+            for (int q = 0; q < 4; ++q)
+                if (m.nb[out][q] == t) j = q;
+        s.link_outside.push_back({out, j});
+    }
+    return true;
+}
+
+std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
+                              const std::vector<std::array<int, 4>>& insert,
+                              const std::vector<OutsideFace>& outside,
+                              const std::vector<int>* slots) {
+    for (int t : remove)
+        m.remove_tet(t);
+    std::vector<int> fresh;
+    fresh.reserve(insert.size());
+    for (size_t i = 0; i < insert.size(); ++i) {
+        if (slots) {
+            m.add_tet_at((*slots)[i], insert[i]);
+            fresh.push_back((*slots)[i]);
+        } else {
+            fresh.push_back(m.add_tet(insert[i]));
+        }
+    }
+    struct Open {
+        std::array<int, 3> face;
+        int tet, index;
+    };
+    std::vector<Open> open;
+    for (size_t n = 0; n < insert.size(); ++n) {
+        const auto& t = insert[n];
+        for (int f = 0; f < 4; ++f) {
+            std::array<int, 3> k = {t[kFace[f][0]], t[kFace[f][1]], t[kFace[f][2]]};
+            std::sort(k.begin(), k.end());
+            auto out = std::find_if(outside.begin(), outside.end(),
+                                    [&](const OutsideFace& o) { return o.face == k; });
+            if (out != outside.end()) {
+                m.nb[fresh[n]][f] = out->tet;
+                if (out->tet >= 0) m.nb[out->tet][out->index] = fresh[n];
+                continue;
+            }
+            auto it =
+                std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.face == k; });
+            if (it != open.end()) {
+                m.nb[fresh[n]][f] = it->tet;
+                m.nb[it->tet][it->index] = fresh[n];
+                *it = open.back();
+                open.pop_back();
+            } else {
+                open.push_back({k, fresh[n], f});
+            }
+        }
+        for (int v : t)
+            m.vertex_tet[v] = fresh[n];
+    }
+    return fresh;
+}
+
+void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out) {
+    out.clear();
+    for (size_t t = 0; t < m.tets.size(); ++t) {
+        if (!m.alive[t]) continue;
+        for (int i = 0; i < 4; ++i) {
+            if (m.nb[t][i] >= 0) continue;
+            const auto& v = m.tets[t];
+            // kFace orders the face so that v[i] is on its negative side: outward normal.
+            out.push_back({v[kFace[i][0]], v[kFace[i][1]], v[kFace[i][2]]});
+        }
+    }
+}
+
+} // namespace decimo

@@ -1,0 +1,73 @@
+// The compact tetrahedral mesh (OpenMesh has none): positions, tets as four vertex ids kept
+// positively oriented, the neighbour across each face, one incident tet per vertex, and a
+// free list so removals and insertions reuse slots. Boundary faces (used by one tet) and
+// boundary vertices are found once at load [6, Volume Boundary Extraction].
+#pragma once
+
+#include "geometry/predicates.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+struct TetMesh {
+    std::vector<Vec3d> points;
+    std::vector<std::array<int, 4>> tets; // orient3d(p0, p1, p2, p3) > 0
+    std::vector<std::array<int, 4>> nb;   // across the face opposite tets[t][i]; -1 boundary
+    std::vector<char> alive;
+    std::vector<int> free_slots;
+    std::vector<int> vertex_tet; // one alive incident tet, -1 if none (removed or unused)
+    std::vector<char> boundary;  // vertex on the boundary surface
+    std::vector<char> frozen;    // kept: zero-volume tets, regions
+    std::vector<std::string> notes;
+
+    size_t tet_count() const { return tets.size() - free_slots.size(); }
+    size_t vertex_count() const;
+    int add_tet(const std::array<int, 4>& v);
+    // Puts a tet back into a free slot it had before (undo keeps ids stable this way).
+    void add_tet_at(int slot, const std::array<int, 4>& v);
+    void remove_tet(int t);
+};
+
+// Builds adjacency, boundary flags and vertex_tet from points + tets. Inverted tets are
+// reoriented (noted); zero-volume tets are kept and their vertices frozen. Non-manifold
+// faces (shared by 3+ tets) are an error (returns the message, empty if fine).
+std::string finish_tet_mesh(TetMesh& m);
+
+// The star of v: incident tets, link vertices (global ids) and the link faces opposite v,
+// gathered by walking face neighbours, in time proportional to its size.
+struct TetStar {
+    int v = -1;
+    std::vector<int> tets;
+    std::vector<int> link;                      // global vertex ids
+    std::vector<std::array<int, 3>> link_faces; // link-local indices, facing away from v
+    std::vector<std::array<int, 2>>
+        link_outside; // per link face: the tet beyond it and its face index
+};
+bool gather_tet_star(const TetMesh& m, int v, TetStar& star, std::vector<uint32_t>& marks,
+                     uint32_t& stamp);
+
+// A face of a hole's boundary and the tet beyond it (-1 on the mesh boundary).
+struct OutsideFace {
+    std::array<int, 3> face; // global vertex ids, sorted
+    int tet, index;          // the outside tet and the index of its face
+};
+
+// Replaces the tets `remove` by `insert` (global vertex ids, positively oriented): links
+// their faces on the hole's boundary to the tets outside and inner faces to each other,
+// and points every inserted vertex at a new tet. Returns the new tets' ids. Removal and
+// its undo are both this, with the roles of old and new swapped.
+// `slots`, if given, are the ids the inserted tets must get (undo restores old ids).
+std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
+                              const std::vector<std::array<int, 4>>& insert,
+                              const std::vector<OutsideFace>& outside,
+                              const std::vector<int>* slots = nullptr);
+
+// The boundary surface as triangles oriented outward (consistently, Figures 6.2-6.3).
+void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out);
+
+double tet_volume(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d);
+
+} // namespace decimo
