@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(DECIMO_BUILD_TESTS "Build the test suite" ON)
 option(DECIMO_BUILD_BENCH "Build the benchmarks" ON)
 option(DECIMO_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
+option(DECIMO_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 # Our own code is -Wall -Wextra clean; third-party headers come in as SYSTEM.
 set(DECIMO_WARNINGS -Wall -Wextra)
@@ -26,6 +27,11 @@ if(DECIMO_FUZZ)
   # The core must be instrumented too, or the fuzzer sees no coverage.
   add_compile_options(-fsanitize=fuzzer-no-link,address)
   add_link_options(-fsanitize=address)
+endif()
+if(DECIMO_SANITIZE)
+  # Any report is fatal, so a sanitizer finding fails its test (./test.sh --sanitize).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 add_subdirectory(core)
 add_subdirectory(render)

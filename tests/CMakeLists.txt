@@ -7,6 +7,7 @@ target_include_directories(decimo_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 
 add_executable(decimo_tests
   test_predicates.cpp
+  test_predicate_scales.cpp
   test_classify.cpp
   test_planar_decimation.cpp
   test_surface_decimation.cpp

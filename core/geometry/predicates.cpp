@@ -133,8 +133,9 @@ PredicateCounters& predicate_counters() {
 namespace detail {
 
 int orient2d_uncertain(const Vec2& a, const Vec2& b, const Vec2& c) {
-    // Both products exactly zero means the determinant is exactly zero.
-    if ((a.x - c.x) * (b.y - c.y) == 0 && (a.y - c.y) * (b.x - c.x) == 0) return 0;
+    // Both products zero means the determinant is zero, but only if a factor of each is
+    // zero: a product of nonzero differences may merely have underflowed.
+    if ((a.x == c.x || b.y == c.y) && (a.y == c.y || b.x == c.x)) return 0;
     return orient2d_exact(a, b, c);
 }
 
@@ -159,7 +160,9 @@ int orient3d(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
     // Shewchuk's sign convention: positive when d is below the plane of counter-clockwise
     // a, b, c. We flip it so that positive means "positively oriented tetrahedron" in the
     // usual right-handed sense (d above the counter-clockwise triangle a, b, c).
-    if (det > bound || -det > bound) return -sign_of(det);
+    if ((det > bound || -det > bound) &&
+        detail::filter_safe(adx, bdx, cdx, ady, bdy, cdy, adz, bdz, cdz))
+        return -sign_of(det);
     return -orient3d_exact(a, b, c, d);
 }
 
@@ -197,7 +200,9 @@ int insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, con
     // Shewchuk's insphere is positive for e inside when orient3d (his sign) is positive,
     // i.e. for our negatively oriented order. Flip so that "inside" is positive for our
     // positively oriented tetrahedra.
-    if (det > bound || -det > bound) return -sign_of(det);
+    if ((det > bound || -det > bound) &&
+        detail::filter_safe(aex, bex, cex, dex, aey, bey, cey, dey, aez, bez, cez, dez))
+        return -sign_of(det);
     return -insphere_exact(a, b, c, d, e);
 }
 

@@ -73,14 +73,27 @@ int incircle_tie(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int
 inline int sign_of(double v) {
     return (v > 0) - (v < 0);
 }
+// The filters' error bounds assume every rounding is relative, i.e. that no product
+// underflows into the subnormal range or overflows. With every coordinate difference zero
+// or within [2^-150, 2^150], products of up to five of them (insphere's degree), and the
+// differences of such products, stay normal; outside it the predicates take the exact path.
+inline bool filter_safe(double d) {
+    const double m = std::fabs(d);
+    return m == 0 || (m >= 0x1p-150 && m <= 0x1p150);
+}
+template <class... D> inline bool filter_safe(double d, D... rest) {
+    return filter_safe(d) & filter_safe(rest...);
+}
 } // namespace detail
 
 inline int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
-    double detleft = (a.x - c.x) * (b.y - c.y);
-    double detright = (a.y - c.y) * (b.x - c.x);
+    const double acx = a.x - c.x, bcy = b.y - c.y, acy = a.y - c.y, bcx = b.x - c.x;
+    double detleft = acx * bcy;
+    double detright = acy * bcx;
     double det = detleft - detright;
     double bound = detail::kOrient2dBound * (std::fabs(detleft) + std::fabs(detright));
-    if (det > bound || -det > bound) return detail::sign_of(det);
+    if ((det > bound || -det > bound) && detail::filter_safe(acx, bcy, acy, bcx))
+        return detail::sign_of(det);
     return detail::orient2d_uncertain(a, b, c);
 }
 
@@ -98,7 +111,8 @@ inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) 
                        (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                        (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
     double bound = detail::kIncircleBound * permanent;
-    if (det > bound || -det > bound) return detail::sign_of(det);
+    if ((det > bound || -det > bound) && detail::filter_safe(adx, bdx, cdx, ady, bdy, cdy))
+        return detail::sign_of(det);
     return detail::incircle_uncertain(a, b, c, d);
 }
 

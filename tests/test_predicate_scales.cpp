@@ -1,0 +1,215 @@
+// The filtered predicates against GMP rationals on near-degenerate inputs at scales from
+// 1e-150 to 1e150: where products of coordinate differences under- or overflow, the
+// filters' error bounds no longer hold and the predicates must take the exact path.
+#include "geometry/predicates.hpp"
+
+#include <gmpxx.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+using namespace decimo;
+
+namespace {
+
+// The doubles as integers of one common scale (all times 2^-e for the smallest exponent e):
+// the determinants are homogeneous, so their signs are unchanged, and GMP's integers are
+// several times faster than its rationals.
+template <size_t N> std::array<mpz_class, N> as_integers(const std::array<double, N>& v) {
+    long min_exp = 0;
+    bool any = false;
+    for (double x : v)
+        if (x != 0) {
+            int e;
+            std::frexp(x, &e);
+            min_exp = any ? std::min<long>(min_exp, e - 53) : e - 53;
+            any = true;
+        }
+    std::array<mpz_class, N> out;
+    for (size_t i = 0; i < N; ++i) {
+        if (v[i] == 0) continue;
+        int e;
+        const double m = std::frexp(v[i], &e);
+        out[i] = static_cast<long>(std::ldexp(m, 53));
+        mpz_mul_2exp(out[i].get_mpz_t(), out[i].get_mpz_t(), e - 53 - min_exp);
+    }
+    return out;
+}
+
+int sign_orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+    auto z = as_integers<6>({a.x, a.y, b.x, b.y, c.x, c.y});
+    mpz_class acx = z[0] - z[4], acy = z[1] - z[5], bcx = z[2] - z[4], bcy = z[3] - z[5];
+    return sgn(mpz_class(acx * bcy - acy * bcx));
+}
+
+int sign_incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    auto z = as_integers<8>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y});
+    mpz_class x[3], y[3], l[3];
+    for (int i = 0; i < 3; ++i) {
+        x[i] = z[2 * i] - z[6];
+        y[i] = z[2 * i + 1] - z[7];
+        l[i] = x[i] * x[i] + y[i] * y[i];
+    }
+    mpz_class det = l[0] * (x[1] * y[2] - x[2] * y[1]) + l[1] * (x[2] * y[0] - x[0] * y[2]) +
+                    l[2] * (x[0] * y[1] - x[1] * y[0]);
+    return sgn(det);
+}
+
+// det of the 3x3 rows m[r0], m[r1], m[r2] (first three columns).
+template <class M> mpz_class det3(const M& m, int r0, int r1, int r2) {
+    return mpz_class(m[r0][0] * (m[r1][1] * m[r2][2] - m[r1][2] * m[r2][1]) -
+                     m[r0][1] * (m[r1][0] * m[r2][2] - m[r1][2] * m[r2][0]) +
+                     m[r0][2] * (m[r1][0] * m[r2][1] - m[r1][1] * m[r2][0]));
+}
+
+// Positive when d lies above the counter-clockwise triangle a, b, c (Decimo's convention).
+int sign_orient3d(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
+    auto z = as_integers<12>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z});
+    mpz_class m[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k)
+            m[i][k] = z[3 * (i + 1) + k] - z[k];
+    return sgn(det3(m, 0, 1, 2));
+}
+
+// Positive when e lies inside the sphere through the positively oriented a, b, c, d.
+int sign_insphere(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e) {
+    auto z = as_integers<15>(
+        {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y, e.z});
+    mpz_class m[4][4];
+    for (int i = 0; i < 4; ++i) {
+        for (int k = 0; k < 3; ++k)
+            m[i][k] = z[3 * i + k] - z[12 + k];
+        m[i][3] = m[i][0] * m[i][0] + m[i][1] * m[i][1] + m[i][2] * m[i][2];
+    }
+    mpz_class det = -m[0][3] * det3(m, 1, 2, 3) + m[1][3] * det3(m, 0, 2, 3) -
+                    m[2][3] * det3(m, 0, 1, 3) + m[3][3] * det3(m, 0, 1, 2);
+    // det > 0 means e inside for a negatively oriented a, b, c, d; orient the answer.
+    return -sgn(det) * sign_orient3d(a, b, c, d);
+}
+
+// Cases per predicate and scale; the sanitizer build may lower it (DECIMO_PREDICATE_CASES).
+int case_count() {
+    if (const char* s = std::getenv("DECIMO_PREDICATE_CASES")) return std::atoi(s);
+    return 100000;
+}
+
+const double kScales[] = {1e-150, 1e-100, 1e-80, 1e-64, 1e-30, 1.0, 1e30, 1e64, 1e100, 1e150};
+
+struct Generator {
+    std::mt19937_64 rng;
+    double scale;
+    std::uniform_real_distribution<double> unit{-1.0, 1.0};
+    std::uniform_int_distribution<int> ulps{-2, 2};
+
+    double jitter(double v) {
+        for (int u = ulps(rng); u != 0; u += u > 0 ? -1 : 1)
+            v = std::nextafter(v, u > 0 ? HUGE_VAL : -HUGE_VAL);
+        return v;
+    }
+    double coord() { return scale * unit(rng); }
+    // Half the cases leave the computed degenerate point as rounded, half move it by ulps.
+    bool move(int k) const { return k % 2 == 1; }
+};
+
+} // namespace
+
+TEST(PredicateScales, UnderflowedProductsAreNotZero) {
+    // Both products underflow to 0 in double; the determinant is 1e-340 > 0.
+    EXPECT_EQ(orient2d({1e-170, 0}, {0, 1e-170}, {0, 0}), 1);
+    EXPECT_EQ(orient2d({0, 1e-170}, {1e-170, 0}, {0, 0}), -1);
+    EXPECT_EQ(orient3d({1e-110, 0, 0}, {0, 1e-110, 0}, {0, 0, 1e-110}, {0, 0, 0}),
+              sign_orient3d({1e-110, 0, 0}, {0, 1e-110, 0}, {0, 0, 1e-110}, {0, 0, 0}));
+}
+
+TEST(PredicateScales, Orient2dMatchesGmpOnNearlyCollinearPoints) {
+    const int n = case_count();
+    for (double s : kScales) {
+        Generator g{std::mt19937_64(1), s};
+        int bad = 0, zero = 0;
+        for (int k = 0; k < n; ++k) {
+            Vec2 a{g.coord(), g.coord()}, b{g.coord(), g.coord()};
+            const double t = g.unit(g.rng);
+            Vec2 c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+            if (g.move(k)) c = {g.jitter(c.x), g.jitter(c.y)};
+            const int want = sign_orient2d(a, b, c);
+            bad += orient2d(a, b, c) != want;
+            zero += want == 0;
+        }
+        EXPECT_EQ(bad, 0) << "scale " << s;
+        EXPECT_LT(zero, n) << "scale " << s; // not all degenerate: signs are tested too
+    }
+}
+
+TEST(PredicateScales, IncircleMatchesGmpOnNearlyCocircularPoints) {
+    const int n = case_count();
+    for (double s : kScales) {
+        Generator g{std::mt19937_64(2), s};
+        int bad = 0, zero = 0;
+        for (int k = 0; k < n; ++k) {
+            const double cx = g.coord(), cy = g.coord(), r = s * (0.1 + std::fabs(g.unit(g.rng)));
+            Vec2 p[4];
+            for (auto& q : p) {
+                const double t = 3.14159 * g.unit(g.rng);
+                q = {cx + r * std::cos(t), cy + r * std::sin(t)};
+            }
+            if (orient2d(p[0], p[1], p[2]) < 0) std::swap(p[0], p[1]);
+            if (g.move(k)) p[3] = {g.jitter(p[3].x), g.jitter(p[3].y)};
+            const int want = sign_incircle(p[0], p[1], p[2], p[3]);
+            bad += incircle(p[0], p[1], p[2], p[3]) != want;
+            zero += want == 0;
+        }
+        EXPECT_EQ(bad, 0) << "scale " << s;
+        EXPECT_LT(zero, n) << "scale " << s;
+    }
+}
+
+TEST(PredicateScales, Orient3dMatchesGmpOnNearlyCoplanarPoints) {
+    const int n = case_count();
+    for (double s : kScales) {
+        Generator g{std::mt19937_64(3), s};
+        int bad = 0;
+        for (int k = 0; k < n; ++k) {
+            Vec3d a{g.coord(), g.coord(), g.coord()}, b{g.coord(), g.coord(), g.coord()},
+                c{g.coord(), g.coord(), g.coord()};
+            const double u = g.unit(g.rng), v = g.unit(g.rng);
+            Vec3d d{a.x + u * (b.x - a.x) + v * (c.x - a.x),
+                    a.y + u * (b.y - a.y) + v * (c.y - a.y),
+                    a.z + u * (b.z - a.z) + v * (c.z - a.z)};
+            if (g.move(k)) d = {g.jitter(d.x), g.jitter(d.y), g.jitter(d.z)};
+            bad += orient3d(a, b, c, d) != sign_orient3d(a, b, c, d);
+        }
+        EXPECT_EQ(bad, 0) << "scale " << s;
+    }
+}
+
+TEST(PredicateScales, InsphereMatchesGmpOnNearlyCosphericalPoints) {
+    const int n = case_count();
+    for (double s : kScales) {
+        Generator g{std::mt19937_64(4), s};
+        int bad = 0, tested = 0;
+        for (int k = 0; k < n; ++k) {
+            const Vec3d c{g.coord(), g.coord(), g.coord()};
+            const double r = s * (0.1 + std::fabs(g.unit(g.rng)));
+            Vec3d p[5];
+            for (auto& q : p) {
+                const double z = g.unit(g.rng), t = 3.14159 * g.unit(g.rng);
+                const double w = std::sqrt(std::max(0.0, 1 - z * z));
+                q = {c.x + r * w * std::cos(t), c.y + r * w * std::sin(t), c.z + r * z};
+            }
+            const int o = sign_orient3d(p[0], p[1], p[2], p[3]);
+            if (o == 0) continue; // insphere is defined for a proper tetrahedron only
+            if (o < 0) std::swap(p[0], p[1]);
+            if (g.move(k)) p[4] = {g.jitter(p[4].x), g.jitter(p[4].y), g.jitter(p[4].z)};
+            bad += insphere(p[0], p[1], p[2], p[3], p[4]) !=
+                   sign_insphere(p[0], p[1], p[2], p[3], p[4]);
+            ++tested;
+        }
+        EXPECT_EQ(bad, 0) << "scale " << s;
+        EXPECT_GT(tested, n * 9 / 10) << "scale " << s;
+    }
+}
