@@ -1,6 +1,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "decimate/volume_decimator.hpp"
+#include "io/input_error.hpp"
+#include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/mesh_check.hpp"
@@ -42,8 +44,13 @@ int run_check_volume(const CheckArgs& a) {
 }
 
 int run_check(const CheckArgs& a) {
+    require_input_file(a.in);
+    if (!a.reference.empty()) require_input_file(a.reference);
     if (is_volume_path(a.in)) return run_check_volume(a);
     SurfaceMesh m = load_surface(a.in);
+    if (a.delaunay && m.kind != MeshKind::Planar)
+        throw InputError(a.in, "--delaunay applies to planar and tetrahedral meshes; this is a " +
+                                   std::string(to_string(m.kind)) + " mesh");
     CheckReport r = check_surface(m);
     std::vector<std::string> problems = r.problems;
     if (!a.reference.empty()) {
@@ -62,12 +69,9 @@ int run_check(const CheckArgs& a) {
         if (c0 != c1 || b0 != b1 || g0 != g1)
             problems.push_back("topology (components, boundary loops, genus) differs");
     }
-    if (a.delaunay) {
-        if (m.kind != MeshKind::Planar)
-            problems.push_back("--delaunay needs a planar mesh");
-        else if (long long bad = count_non_delaunay_edges(m))
+    if (a.delaunay)
+        if (long long bad = count_non_delaunay_edges(m))
             problems.push_back(std::to_string(bad) + " edges are not locally Delaunay");
-    }
     if (!a.quiet) {
         std::printf("%s: %s, %zu vertices, %zu faces, %d components, %d boundary loops, genus %d\n",
                     a.in.c_str(), to_string(m.kind), m.mesh.n_vertices(), m.mesh.n_faces(),

@@ -4,6 +4,7 @@
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
 #include "io/input_error.hpp"
+#include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/mesh_check.hpp"
@@ -25,10 +26,20 @@ struct DecimateArgs {
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
 };
 
+// One line after the run: counts, and where the removals came from.
+std::string summary_tail(const DecimateStats& st, const std::vector<Region>& regions) {
+    std::string s = "; paths: delaunay " + std::to_string(st.paths[int(RemovalPath::Delaunay)]) +
+                    ", fallback " + std::to_string(st.paths[int(RemovalPath::Fallback)]) +
+                    ", collapse " + std::to_string(st.paths[int(RemovalPath::Collapse)]);
+    for (size_t r = 0; r < regions.size() && r < st.region_vertices.size(); ++r)
+        s += (r == 0 ? "; regions: " : ", ") + regions[r].name + " " +
+             std::to_string(st.region_vertices[r]) + " vertices";
+    return s;
+}
+
 int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
-    TetMesh mesh = load_volume(a.in); // input problems first
-    if (!is_volume_path(a.out))
-        throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
+    TetMesh mesh = load_volume(a.in);
+    if (!a.regions.empty()) validate_regions(opt.regions, mesh.points.size(), true, a.regions);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
             std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
@@ -47,12 +58,13 @@ int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
     if (!a.quiet)
         std::fprintf(
             stderr,
-            "decimo: %lld -> %lld vertices (%.1f%% of interior), %lld -> %lld tets in %.3f s\n",
+            "decimo: %lld -> %lld vertices (%.1f%% of interior), %lld -> %lld tets in %.3f s%s\n",
             st.vertices_initial, st.vertices_final,
             st.interior_vertices_initial
                 ? 100.0 * st.removed_interior / st.interior_vertices_initial
                 : 0.0,
-            st.elements_initial, st.elements_final, st.seconds);
+            st.elements_initial, st.elements_final, st.seconds,
+            summary_tail(st, opt.regions).c_str());
     return kOk;
 }
 
@@ -74,15 +86,46 @@ DecimateOptions options_from(const DecimateArgs& a) {
     return opt;
 }
 
-int run_decimate(const DecimateArgs& a) {
+// Everything that can be refused without reading the mesh, refused before reading it: a
+// 2M-triangle mesh takes seconds to load and decimate.
+void check_before_work(const DecimateArgs& a) {
+    require_input_file(a.in);
+    require_output_path(a.out);
+    if (!a.stats.empty()) require_output_path(a.stats);
     if (same_file(a.in, a.out) && !a.overwrite)
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
-    if (is_volume_path(a.in)) return run_volume(a, options_from(a));
+    if (is_volume_path(a.in)) {
+        if (!is_volume_path(a.out))
+            throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
+        auto refuse = [&](const std::string& option) {
+            throw InputError(a.in, option + " does not apply to a tetrahedral mesh");
+        };
+        if (!a.criterion.empty() && a.criterion != "pathological")
+            refuse("--criterion " + a.criterion);
+        if (!std::isnan(a.tolerance)) refuse("--tolerance");
+        if (!std::isnan(a.boundary_tolerance)) refuse("--boundary-tolerance");
+        if (!a.scalar_property.empty()) refuse("--scalar-property");
+        if (!std::isnan(a.scalar_threshold)) refuse("--scalar-threshold");
+    } else {
+        if (!is_surface_output_path(a.out))
+            throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
+        if (a.allow_increase)
+            throw InputError(a.in, "--allow-element-increase applies to tetrahedral meshes only");
+        if (a.criterion == "pathological" && !std::isnan(a.tolerance))
+            throw InputError(a.in, "--tolerance does not apply to --criterion pathological");
+    }
+}
+
+int run_decimate(const DecimateArgs& a) {
+    check_before_work(a);
+    DecimateOptions opt = options_from(a); // the regions file's own errors, still before reading
+    if (is_volume_path(a.in)) return run_volume(a, opt);
     SurfaceMesh mesh = load_surface(a.in, a.scalar_property);
+    if (!a.regions.empty())
+        validate_regions(opt.regions, mesh.mesh.n_vertices(), false, a.regions);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
             std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
-    DecimateOptions opt = options_from(a);
     std::unique_ptr<SurfaceDecimator> dec;
     try {
         dec = std::make_unique<SurfaceDecimator>(mesh, opt);
@@ -102,12 +145,12 @@ int run_decimate(const DecimateArgs& a) {
     if (!a.stats.empty()) write_atomically(a.stats, st.to_json());
     if (!a.quiet)
         std::fprintf(stderr,
-                     "decimo: %lld -> %lld vertices (%lld removed, %.1f%% of interior) in %.3f s\n",
+                     "decimo: %lld -> %lld vertices (%lld removed, %.1f%% of interior) in %.3f s%s\n",
                      st.vertices_initial, st.vertices_final, st.removed,
                      st.interior_vertices_initial
                          ? 100.0 * st.removed_interior / st.interior_vertices_initial
                          : 0.0,
-                     st.seconds);
+                     st.seconds, summary_tail(st, opt.regions).c_str());
     return kOk;
 }
 

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "geometry/delaunay_3d.hpp"
 #include "io/input_error.hpp"
+#include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/generate.hpp"
@@ -50,6 +51,7 @@ int generate_volume(const GenerateArgs& a) {
 }
 
 int run_generate(const GenerateArgs& a) {
+    require_output_path(a.out);
     std::vector<Vec3d> pts;
     if (a.shape == "disk")
         pts = generate_disk(a.n, a.seed, a.dense_circle);

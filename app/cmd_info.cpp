@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/mesh_check.hpp"
@@ -43,6 +44,8 @@ int run_info_volume(const std::string& in, const std::string& boundary_out) {
 }
 
 int run_info(const std::string& in, const std::string& boundary_out) {
+    require_input_file(in);
+    if (!boundary_out.empty()) require_output_path(boundary_out);
     if (is_volume_path(in)) return run_info_volume(in, boundary_out);
     SurfaceMesh m = load_surface(in);
     const TriMesh& t = m.mesh;

@@ -4,6 +4,7 @@
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
 #include "io/input_error.hpp"
+#include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "offscreen.hpp"
@@ -52,6 +53,8 @@ int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::
 }
 
 int run_snapshot(const SnapshotArgs& a) {
+    require_input_file(a.in);
+    require_output_path(a.out);
     // llvmpipe allocates large buffers per frame; keeping them off mmap is ~3x faster.
     decimo::render::tune_malloc_for_llvmpipe();
     auto t0 = std::chrono::steady_clock::now();

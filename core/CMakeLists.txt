@@ -8,6 +8,7 @@ add_library(decimo_core STATIC
   mesh/mesh_check.cpp
   mesh/star.cpp
   mesh/tet_mesh.cpp
+  io/path_checks.cpp
   io/raw_readers.cpp
   io/surface_io.cpp
   io/text_reader.cpp

@@ -29,6 +29,7 @@ std::string DecimateStats::to_json() const {
     for (int p = 1; p < 4; ++p)
         paths_j[to_string(static_cast<RemovalPath>(p))] = paths[p];
     j["paths"] = paths_j;
+    j["region_vertices"] = region_vertices;
     j["attempts"] = attempts;
     j["mean_local_simplices"] = attempts ? double(local_simplices_total) / attempts : 0.0;
     j["mean_loop_size"] = attempts ? double(loop_vertices_total) / attempts : 0.0;

@@ -19,6 +19,7 @@ struct DecimateStats {
     std::array<long long, kReasonCount> rejected{};
     std::array<long long, 4> paths{}; // by RemovalPath
     long long passes = 0;
+    std::vector<long long> region_vertices; // per region of the options: vertices it holds
     int max_incident_initial = 0;
     std::vector<long long> incident_histogram; // initial: count of vertices by incident elements
     double seconds = 0;

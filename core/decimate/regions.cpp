@@ -1,10 +1,12 @@
 #include "decimate/regions.hpp"
 
 #include "io/input_error.hpp"
+#include "io/path_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -27,21 +29,27 @@ bool Region::contains(int id, const Vec3d& p) const {
 
 namespace {
 
-Vec3d vec3(const nlohmann::json& j, const std::string& path, const char* what) {
+Vec3d vec3(const nlohmann::json& j, const std::string& path, const std::string& what) {
     if (!j.is_array() || j.size() < 2 || j.size() > 3)
-        throw InputError(path, std::string(what) + " must be an array of 2 or 3 numbers");
+        throw InputError(path, what + " must be an array of 2 or 3 numbers");
     double c[3] = {0, 0, 0};
     for (size_t i = 0; i < j.size(); ++i) {
-        if (!j[i].is_number()) throw InputError(path, std::string(what) + " must hold numbers");
+        if (!j[i].is_number()) throw InputError(path, what + " must hold numbers");
         c[i] = j[i].get<double>();
-        if (!std::isfinite(c[i])) throw InputError(path, std::string(what) + " is not finite");
+        if (!std::isfinite(c[i])) throw InputError(path, what + " is not finite");
     }
     return {c[0], c[1], c[2]};
 }
 
-} // namespace
-
-namespace {
+void require_keys(const nlohmann::json& obj, std::initializer_list<const char*> known,
+                  const std::string& path, const std::string& where) {
+    for (const auto& [key, value] : obj.items()) {
+        bool ok = false;
+        for (const char* k : known)
+            ok = ok || key == k;
+        if (!ok) throw InputError(path, where + ": unknown key \"" + key + "\"");
+    }
+}
 
 std::vector<Region> parse_regions_unchecked(const std::string& text, const std::string& path) {
     nlohmann::json doc;
@@ -58,17 +66,45 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
         std::string where = "region " + std::to_string(k++);
         if (!r.is_object()) throw InputError(path, where + " is not an object");
         Region g;
-        g.name = r.value("name", where);
+        if (r.contains("name")) {
+            if (!r["name"].is_string()) throw InputError(path, where + ": name must be a string");
+            g.name = r["name"].get<std::string>();
+            where += " ('" + g.name + "')";
+        } else {
+            g.name = where;
+        }
+        // A misspelt key would otherwise be ignored and the region silently do less.
+        require_keys(r, {"name", "box", "sphere", "vertices", "frozen", "hidden", "criterion",
+                         "tolerance"},
+                     path, where);
+        if (r.contains("box") + r.contains("sphere") + r.contains("vertices") > 1)
+            throw InputError(path, where + " has more than one of \"box\", \"sphere\", \"vertices\"");
         if (r.contains("box")) {
             g.shape = Region::Shape::Box;
-            g.lo = vec3(r["box"].value("min", nlohmann::json()), path, "box.min");
-            g.hi = vec3(r["box"].value("max", nlohmann::json()), path, "box.max");
+            const auto& b = r["box"];
+            if (!b.is_object()) throw InputError(path, where + ": box must be an object");
+            require_keys(b, {"min", "max"}, path, where + ": box");
+            g.lo = vec3(b.value("min", nlohmann::json()), path, where + ": box.min");
+            g.hi = vec3(b.value("max", nlohmann::json()), path, where + ": box.max");
+            const double lo[3] = {g.lo.x, g.lo.y, g.lo.z}, hi[3] = {g.hi.x, g.hi.y, g.hi.z};
+            for (int i = 0; i < 3; ++i)
+                if (lo[i] > hi[i])
+                    throw InputError(path, where + ": box is inverted (box.min." + "xyz"[i] +
+                                               " > box.max." + "xyz"[i] + ")");
+            if (lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2])
+                throw InputError(path, where + ": box is empty (box.min == box.max)");
         } else if (r.contains("sphere")) {
             g.shape = Region::Shape::Sphere;
-            g.centre = vec3(r["sphere"].value("center", nlohmann::json()), path, "sphere.center");
-            if (!r["sphere"].contains("radius") || !r["sphere"]["radius"].is_number())
+            const auto& sp = r["sphere"];
+            if (!sp.is_object()) throw InputError(path, where + ": sphere must be an object");
+            require_keys(sp, {"center", "radius"}, path, where + ": sphere");
+            g.centre = vec3(sp.value("center", nlohmann::json()), path,
+                            where + ": sphere.center");
+            if (!sp.contains("radius") || !sp["radius"].is_number())
                 throw InputError(path, where + ": sphere.radius must be a number");
-            g.radius = r["sphere"]["radius"].get<double>();
+            g.radius = sp["radius"].get<double>();
+            if (!(g.radius > 0) || !std::isfinite(g.radius))
+                throw InputError(path, where + ": sphere.radius must be positive and finite");
         } else if (r.contains("vertices")) {
             g.shape = Region::Shape::Vertices;
             if (!r["vertices"].is_array())
@@ -76,12 +112,17 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
             for (const auto& v : r["vertices"]) {
                 if (!v.is_number_integer() || v.get<long long>() < 0)
                     throw InputError(path, where + ": vertex ids must be non-negative integers");
+                if (v.get<long long>() > std::numeric_limits<int>::max())
+                    throw InputError(path, where + ": vertex id " + v.dump() + " is out of range");
                 g.vertices.push_back(v.get<int>());
             }
             std::sort(g.vertices.begin(), g.vertices.end());
         } else {
             throw InputError(path, where + " needs a \"box\", \"sphere\" or \"vertices\" entry");
         }
+        for (const char* flag : {"frozen", "hidden"})
+            if (r.contains(flag) && !r[flag].is_boolean())
+                throw InputError(path, where + ": " + flag + " must be true or false");
         g.frozen = r.value("frozen", false);
         g.hidden = r.value("hidden", false);
         if (r.contains("criterion")) {
@@ -113,7 +154,27 @@ std::vector<Region> parse_regions(const std::string& text, const std::string& pa
     }
 }
 
+void validate_regions(const std::vector<Region>& regions, size_t vertex_count, bool volume,
+                      const std::string& path) {
+    for (size_t k = 0; k < regions.size(); ++k) {
+        const Region& g = regions[k];
+        std::string where = "region " + std::to_string(k);
+        if (g.name != where) where += " ('" + g.name + "')";
+        if (!g.vertices.empty() && static_cast<size_t>(g.vertices.back()) >= vertex_count)
+            throw InputError(path, where + ": vertex id " + std::to_string(g.vertices.back()) +
+                                       " is out of range (the mesh has " +
+                                       std::to_string(vertex_count) + " vertices)");
+        if (volume && !g.frozen &&
+            !(g.criterion.empty() || g.criterion == "pathological"))
+            throw InputError(path, where + ": criterion '" + g.criterion +
+                                       "' does not apply to tetrahedral meshes");
+        if (volume && !g.frozen && g.tolerance)
+            throw InputError(path, where + ": tolerance does not apply to tetrahedral meshes");
+    }
+}
+
 std::vector<Region> load_regions(const std::string& path) {
+    require_input_file(path);
     std::ifstream in(path);
     if (!in) throw InputError(path, "cannot open regions file");
     std::stringstream ss;

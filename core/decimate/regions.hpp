@@ -33,6 +33,11 @@ struct Region {
 // Throws InputError naming the file.
 std::vector<Region> load_regions(const std::string& path);
 std::vector<Region> parse_regions(const std::string& json_text, const std::string& path);
+// What can be checked only against the mesh: vertex ids in range, and for tetrahedral
+// meshes no criterion but the pathological one (tets have no other yet). Throws
+// InputError naming the regions file and the region.
+void validate_regions(const std::vector<Region>& regions, size_t vertex_count, bool volume,
+                      const std::string& path);
 std::string regions_to_json(const std::vector<Region>& regions);
 
 } // namespace decimo

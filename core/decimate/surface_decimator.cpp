@@ -54,6 +54,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
 
     const int n = static_cast<int>(tm.n_vertices());
     region_of_.assign(n, -1);
+    std::vector<int> winner(n, -1); // the region that holds each vertex (the later one wins)
     for (size_t r = 0; r < opt_.regions.size(); ++r) {
         const Region& g = opt_.regions[r];
         if (!g.frozen)
@@ -62,9 +63,13 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         int16_t slot = g.frozen ? int16_t(-2) : int16_t(criteria_.size() - 1);
         for (int v = 0; v < n; ++v) {
             const Vec3& p = tm.point(TriMesh::VertexHandle(v));
-            if (g.contains(v, {p[0], p[1], p[2]})) region_of_[v] = slot;
+            if (g.contains(v, {p[0], p[1], p[2]})) region_of_[v] = slot, winner[v] = int(r);
         }
     }
+    stats_.region_vertices.assign(opt_.regions.size(), 0);
+    for (int v = 0; v < n; ++v)
+        if (winner[v] >= 0 && !tm.status(TriMesh::VertexHandle(v)).deleted())
+            ++stats_.region_vertices[winner[v]];
 
     // Initial statistics.
     for (auto v : tm.vertices()) {

@@ -18,10 +18,16 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     // Regions: frozen ones keep their vertices (other criteria are planar/surface only).
     // Kept here, not in the mesh, so a later decimator with other regions starts clean.
     region_frozen_.assign(n, 0);
-    for (const Region& g : opt_.regions)
-        if (g.frozen)
-            for (int v = 0; v < n; ++v)
-                if (g.contains(v, m_.points[v])) region_frozen_[v] = 1;
+    std::vector<int> winner(n, -1); // the region that holds each vertex (the later one wins)
+    for (size_t r = 0; r < opt_.regions.size(); ++r)
+        for (int v = 0; v < n; ++v)
+            if (opt_.regions[r].contains(v, m_.points[v])) winner[v] = int(r);
+    stats_.region_vertices.assign(opt_.regions.size(), 0);
+    for (int v = 0; v < n; ++v)
+        if (winner[v] >= 0 && m_.vertex_tet[v] >= 0) {
+            region_frozen_[v] = opt_.regions[winner[v]].frozen;
+            ++stats_.region_vertices[winner[v]];
+        }
     std::vector<int> incident(n, 0);
     for (size_t t = 0; t < m_.tets.size(); ++t)
         if (m_.alive[t])

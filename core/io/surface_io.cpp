@@ -258,9 +258,14 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
 
 } // namespace
 
+bool is_surface_output_path(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == "off" || ext == "obj" || ext == "ply" || ext == "stl";
+}
+
 void save_surface(const SurfaceMesh& m, const std::string& path) {
     std::string ext = lower_extension(path);
-    if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    if (!is_surface_output_path(path))
         throw InputError(path,
                          "unknown output extension '." + ext + "' (expected off, obj, ply, stl)");
     std::vector<Vec3d> pts;

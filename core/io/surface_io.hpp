@@ -23,6 +23,8 @@ void delaunay_faces(const std::vector<Vec3d>& points, std::vector<int>& faces);
 // Writes the surviving vertices in input order and the live faces. The file appears
 // atomically (temporary file, then rename). Throws InputError on write failure.
 void save_surface(const SurfaceMesh& m, const std::string& path);
+// Whether save_surface can write this extension (off, obj, ply, stl).
+bool is_surface_output_path(const std::string& path);
 
 // The same compaction, as plain arrays (for tests, snapshots, the GUI).
 void compact_surface(const SurfaceMesh& m, std::vector<Vec3d>& points, std::vector<int>& faces,

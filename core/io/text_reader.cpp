@@ -3,6 +3,7 @@
 #include "io/text_reader.hpp"
 
 #include "io/input_error.hpp"
+#include "io/path_checks.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -14,6 +15,7 @@
 namespace decimo {
 
 std::string slurp(const std::string& path) {
+    require_input_file(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "cannot open file");
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,0 +1,81 @@
+#!/bin/sh
+# Bad paths, options that do not apply and bad regions: each gets exit 2, one line on
+# stderr that names the path or option and the problem, and no output.
+# Usage: cli_refusals.sh DECIMO ASSETS_DIR
+set -u
+DECIMO=$1
+ASSETS=$2
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+status=0
+SURF=$ASSETS/bracket.off
+PLANAR=$ASSETS/robust-disk-2000.off
+VOL=$ASSETS/ball-800.mesh
+
+# expect NAME "TEXT THE MESSAGE MUST HOLD" COMMAND...
+expect() {
+  name=$1 want=$2
+  shift 2
+  "$@" > /dev/null 2> "$WORK/err" < /dev/null
+  rc=$?
+  lines=$(wc -l < "$WORK/err")
+  if [ "$rc" -ne 2 ]; then echo "FAIL $name: exit $rc, expected 2"; cat "$WORK/err"; status=1; return; fi
+  if [ "$lines" -ne 1 ]; then echo "FAIL $name: $lines stderr lines"; cat "$WORK/err"; status=1; return; fi
+  if ! grep -qF -- "$want" "$WORK/err"; then echo "FAIL $name: message lacks '$want'"; cat "$WORK/err"; status=1; return; fi
+  if ls "$WORK" | grep -q '^out'; then echo "FAIL $name: output written"; status=1; rm -f "$WORK"/out*; return; fi
+  echo "ok $name: $(cat "$WORK/err")"
+}
+
+mkdir "$WORK/dir.off"
+mkfifo "$WORK/fifo.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' > "$WORK/truncated.off"
+expect input-directory "$WORK/dir.off: is a directory" "$DECIMO" decimate "$WORK/dir.off" "$WORK/out.off"
+expect input-fifo "$WORK/fifo.off: is a FIFO" "$DECIMO" decimate "$WORK/fifo.off" "$WORK/out.off"
+expect info-directory "$WORK/dir.off: is a directory" "$DECIMO" info "$WORK/dir.off"
+expect check-directory "$WORK/dir.off: is a directory" "$DECIMO" check "$WORK/dir.off"
+expect input-missing "$WORK/none.off: cannot open" "$DECIMO" decimate "$WORK/none.off" "$WORK/out.off"
+# The output is checked before the input is read: a broken input is not even looked at.
+expect output-dir-missing "$WORK/no/out.off: output directory $WORK/no does not exist" \
+  "$DECIMO" decimate "$WORK/truncated.off" "$WORK/no/out.off"
+expect output-is-directory "output is a directory" "$DECIMO" decimate "$SURF" "$WORK"
+expect output-extension "surface output needs" "$DECIMO" decimate "$WORK/truncated.off" "$WORK/out.mesh"
+expect stats-dir-missing "$WORK/no/s.json: output directory" "$DECIMO" decimate "$SURF" "$WORK/out.off" --stats "$WORK/no/s.json"
+expect snapshot-dir-missing "output directory" "$DECIMO" snapshot "$SURF" "$WORK/no/out.png"
+
+# Options that do not apply to the input's kind.
+expect tet-plane "--criterion plane does not apply to a tetrahedral mesh" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion plane
+expect tet-original "--criterion original does not apply" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion original
+expect tet-boundary "--boundary-tolerance does not apply" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --boundary-tolerance 0.01
+expect tet-tolerance "--tolerance does not apply" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --tolerance 0.01
+expect surface-increase "--allow-element-increase applies to tetrahedral meshes only" "$DECIMO" decimate "$SURF" "$WORK/out.off" --allow-element-increase
+expect check-delaunay-surface "--delaunay applies to planar and tetrahedral meshes" "$DECIMO" check "$SURF" --delaunay
+
+# Regions: each error names the region and the field.
+region() { printf '%s' "$2" > "$WORK/$1.json"; echo "$WORK/$1.json"; }
+expect region-inverted "region 0 ('lid'): box is inverted (box.min.y > box.max.y)" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region inverted '{"regions":[{"name":"lid","box":{"min":[0,1,0],"max":[1,0,1]}}]}')"
+expect region-empty "region 0 ('dot'): box is empty" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region empty '{"regions":[{"name":"dot","box":{"min":[1,1,1],"max":[1,1,1]}}]}')"
+expect region-radius "region 1: sphere.radius must be positive" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region radius '{"regions":[{"vertices":[1]},{"sphere":{"center":[0,0,0],"radius":-1}}]}')"
+expect region-id "region 0 ('far'): vertex id 99999999 is out of range" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region id '{"regions":[{"name":"far","vertices":[3,99999999]}]}')"
+expect region-key "region 0: unknown key \"tolerence\"" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region key '{"regions":[{"vertices":[3],"tolerence":0.1}]}')"
+expect region-box-key "region 0: box: unknown key \"maximum\"" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region boxkey '{"regions":[{"box":{"min":[0,0,0],"maximum":[1,1,1]}}]}')"
+expect region-criterion "region 0: unknown criterion 'flat'" "$DECIMO" decimate "$SURF" "$WORK/out.off" \
+  --regions "$(region crit '{"regions":[{"vertices":[3],"criterion":"flat"}]}')"
+expect region-tet-criterion "region 0: criterion 'plane' does not apply to tetrahedral meshes" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" \
+  --regions "$(region tet '{"regions":[{"vertices":[3],"criterion":"plane"}]}')"
+expect region-file-directory "$WORK/dir.off: is a directory" "$DECIMO" decimate "$SURF" "$WORK/out.off" --regions "$WORK/dir.off"
+
+# The summary line: removals by path, vertices per region.
+"$DECIMO" decimate "$PLANAR" "$WORK/ok.off" \
+  --regions "$(region ok '{"regions":[{"name":"core","sphere":{"center":[0,0,0],"radius":0.3},"frozen":true}]}')" 2> "$WORK/err"
+if ! grep -Eq 'paths: delaunay [0-9]+, fallback [0-9]+, collapse 0; regions: core [1-9][0-9]* vertices' "$WORK/err"; then
+  echo "FAIL summary line: $(cat "$WORK/err")"; status=1
+else
+  echo "ok summary: $(tail -1 "$WORK/err")"
+fi
+exit $status
