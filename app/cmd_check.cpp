@@ -15,7 +15,7 @@ namespace {
 
 struct CheckArgs {
     std::string in, reference;
-    bool delaunay = false, quiet = false;
+    bool delaunay = false, quiet = false, weld = false;
 };
 
 int run_check_volume(const CheckArgs& a) {
@@ -47,16 +47,16 @@ int run_check(const CheckArgs& a) {
     require_input_file(a.in);
     if (!a.reference.empty()) require_input_file(a.reference);
     if (is_volume_path(a.in)) return run_check_volume(a);
-    SurfaceMesh m = load_surface(a.in);
+    SurfaceMesh m = load_surface(a.in, "", a.weld);
     if (a.delaunay && m.kind != MeshKind::Planar)
         throw InputError(a.in, "--delaunay applies to planar and tetrahedral meshes; this is a " +
                                    std::string(to_string(m.kind)) + " mesh");
     CheckReport r = check_surface(m);
     std::vector<std::string> problems = r.problems;
     if (!a.reference.empty()) {
-        SurfaceMesh ref = load_surface(a.reference);
-        if (boundary_edge_set(ref) != boundary_edge_set(m))
-            problems.push_back("boundary differs from the reference");
+        SurfaceMesh ref = load_surface(a.reference, "", a.weld);
+        for (auto& p : compare_with_reference(ref, m))
+            problems.push_back(std::move(p));
         if (m.kind == MeshKind::Planar) {
             CheckReport rr = check_surface(ref);
             if (std::fabs(rr.area - r.area) > 1e-9 * std::fabs(rr.area))
@@ -89,9 +89,12 @@ std::function<int()> add_check(CLI::App& app) {
     auto a = std::make_shared<CheckArgs>();
     CLI::App* c = app.add_subcommand("check", "Verify that a mesh is a valid tessellation");
     c->add_option("IN", a->in, "Mesh to check")->required();
-    c->add_option("--reference", a->reference, "Original mesh: same boundary, area and topology");
+    c->add_option("--reference", a->reference,
+                  "Original mesh: same boundary, non-manifold edges, components, area and "
+                  "topology; no face lost whose vertices all survive");
     c->add_flag("--delaunay", a->delaunay,
                 "Also require every edge to be locally Delaunay (planar)");
+    c->add_flag("--weld", a->weld, "Merge coincident vertices of both meshes (as decimate --weld)");
     c->add_flag("--quiet", a->quiet, "Exit code only");
     return [a] { return run_check(*a); };
 }

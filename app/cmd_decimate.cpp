@@ -24,6 +24,7 @@ struct DecimateArgs {
     long long target_vertices = -1;
     uint64_t seed = 1;
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
+    bool weld = false;
 };
 
 // One line after the run: counts, and where the removals came from.
@@ -106,6 +107,7 @@ void check_before_work(const DecimateArgs& a) {
         if (!std::isnan(a.boundary_tolerance)) refuse("--boundary-tolerance");
         if (!a.scalar_property.empty()) refuse("--scalar-property");
         if (!std::isnan(a.scalar_threshold)) refuse("--scalar-threshold");
+        if (a.weld) refuse("--weld");
     } else {
         if (!is_surface_output_path(a.out))
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
@@ -120,9 +122,8 @@ int run_decimate(const DecimateArgs& a) {
     check_before_work(a);
     DecimateOptions opt = options_from(a); // the regions file's own errors, still before reading
     if (is_volume_path(a.in)) return run_volume(a, opt);
-    SurfaceMesh mesh = load_surface(a.in, a.scalar_property);
-    if (!a.regions.empty())
-        validate_regions(opt.regions, mesh.mesh.n_vertices(), false, a.regions);
+    SurfaceMesh mesh = load_surface(a.in, a.scalar_property, a.weld);
+    if (!a.regions.empty()) validate_regions(opt.regions, mesh.mesh.n_vertices(), false, a.regions);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
             std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
@@ -144,13 +145,14 @@ int run_decimate(const DecimateArgs& a) {
     save_surface(mesh, a.out);
     if (!a.stats.empty()) write_atomically(a.stats, st.to_json());
     if (!a.quiet)
-        std::fprintf(stderr,
-                     "decimo: %lld -> %lld vertices (%lld removed, %.1f%% of interior) in %.3f s%s\n",
-                     st.vertices_initial, st.vertices_final, st.removed,
-                     st.interior_vertices_initial
-                         ? 100.0 * st.removed_interior / st.interior_vertices_initial
-                         : 0.0,
-                     st.seconds, summary_tail(st, opt.regions).c_str());
+        std::fprintf(
+            stderr,
+            "decimo: %lld -> %lld vertices (%lld removed, %.1f%% of interior) in %.3f s%s\n",
+            st.vertices_initial, st.vertices_final, st.removed,
+            st.interior_vertices_initial
+                ? 100.0 * st.removed_interior / st.interior_vertices_initial
+                : 0.0,
+            st.seconds, summary_tail(st, opt.regions).c_str());
     return kOk;
 }
 
@@ -192,6 +194,8 @@ std::function<int()> add_decimate(CLI::App& app) {
     c->add_option("--scalar-property", a->scalar_property,
                   "PLY vertex property for --criterion scalar");
     c->add_option("--scalar-threshold", a->scalar_threshold, "Vertices with field <= this may go");
+    c->add_flag("--weld", a->weld,
+                "Merge coincident vertices (always done for STL); pinches it makes are kept");
     c->add_flag("--overwrite-input", a->overwrite, "Allow OUT to be the input file");
     c->add_flag("--quiet", a->quiet, "No progress bar or summary");
     return [a] { return run_decimate(*a); };

@@ -43,11 +43,11 @@ int run_info_volume(const std::string& in, const std::string& boundary_out) {
     return kOk;
 }
 
-int run_info(const std::string& in, const std::string& boundary_out) {
+int run_info(const std::string& in, const std::string& boundary_out, bool weld) {
     require_input_file(in);
     if (!boundary_out.empty()) require_output_path(boundary_out);
     if (is_volume_path(in)) return run_info_volume(in, boundary_out);
-    SurfaceMesh m = load_surface(in);
+    SurfaceMesh m = load_surface(in, "", weld);
     const TriMesh& t = m.mesh;
     long long boundary = 0, frozen = 0;
     int max_incident = 0;
@@ -65,6 +65,13 @@ int run_info(const std::string& in, const std::string& boundary_out) {
         in.c_str(), to_string(m.kind), t.n_vertices(), boundary,
         static_cast<long long>(t.n_vertices()) - boundary, t.n_faces(), frozen, max_incident, comps,
         loops, genus);
+    const SoupTopology& st = m.topology;
+    std::printf("non_manifold_edges: %lld\nnon_manifold_vertices: %lld\npinch_vertices: %lld\n"
+                "duplicate_faces: %lld\nreoriented_faces: %lld\nunorientable_components: "
+                "%lld\nside_faces: %zu\n",
+                st.non_manifold_edges, st.non_manifold_vertices, st.pinch_vertices,
+                st.duplicate_faces, m.reoriented.flipped, m.reoriented.unorientable_components,
+                m.side_faces.size());
     if (!m.scalar_name.empty()) std::printf("scalar: %s\n", m.scalar_name.c_str());
     for (const auto& n : m.notes)
         std::printf("note: %s\n", n.c_str());
@@ -80,7 +87,9 @@ std::function<int()> add_info(CLI::App& app) {
     c->add_option("IN", *in, "Mesh")->required();
     c->add_option("--boundary", *boundary,
                   "Volumes: write the outward-oriented boundary surface (off, obj, ply, stl)");
-    return [in, boundary] { return run_info(*in, *boundary); };
+    auto weld = std::make_shared<bool>(false);
+    c->add_flag("--weld", *weld, "Merge coincident vertices first (as decimate --weld)");
+    return [in, boundary, weld] { return run_info(*in, *boundary, *weld); };
 }
 
 } // namespace decimo::cli

@@ -6,6 +6,7 @@ add_library(decimo_core STATIC
   geometry/predicates.cpp
   mesh/generate.cpp
   mesh/mesh_check.cpp
+  mesh/soup_topology.cpp
   mesh/star.cpp
   mesh/tet_mesh.cpp
   io/path_checks.cpp

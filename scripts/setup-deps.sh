@@ -1,5 +1,6 @@
 #!/bin/sh
-# Installs the Debian 12 packages Decimo needs to build, test and run.
+# Installs the Debian 12 packages Decimo needs to build, test and run
+# (with --sanitize, also what the sanitizer suite needs).
 # The one package list of the project: run.sh and test.sh both call this.
 # Only packages that are missing are installed, so a second run costs nothing.
 set -eu
@@ -11,6 +12,9 @@ PACKAGES="
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
 "
+
+# The sanitizer suite and the fuzzers (./test.sh --sanitize) need clang and its runtimes.
+if [ "${1:-}" = "--sanitize" ]; then PACKAGES="$PACKAGES clang libclang-rt-14-dev"; fi
 
 missing=""
 for p in $PACKAGES; do

@@ -36,14 +36,23 @@ TEST(IO, RoundTripEveryFormatKeepsVerticesAndFaces) {
     }
 }
 
-TEST(IO, MergesCoincidentVerticesAndDropsRepeatedIndices) {
+TEST(IO, MergesCoincidentVerticesOnlyWhenAskedAndDropsRepeatedIndices) {
     std::string p = temp_path("dup.off");
     std::ofstream(p)
         << "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n3 0 1 2\n3 3 4 2\n3 0 0 1\n";
-    SurfaceMesh m = load_surface(p);
-    EXPECT_EQ(m.mesh.n_vertices(), 4u);
-    EXPECT_EQ(m.mesh.n_faces(), 2u);
-    EXPECT_EQ(m.notes.size(), 2u);
+    // An indexed format keeps its vertices: the seam at (1, 0, 0) stays two vertices.
+    SurfaceMesh kept = load_surface(p);
+    EXPECT_EQ(kept.mesh.n_vertices(), 5u);
+    EXPECT_EQ(kept.mesh.n_faces(), 2u);
+    // Unwelded, the two triangles meet only at vertex 2: a pinch, kept and reported.
+    EXPECT_EQ(kept.topology.pinch_vertices, 1);
+    EXPECT_TRUE(kept.frozen[2]);
+    EXPECT_EQ(kept.notes.size(), 2u); // the dropped face, the pinch
+    SurfaceMesh welded = load_surface(p, "", true);
+    EXPECT_EQ(welded.mesh.n_vertices(), 4u);
+    EXPECT_EQ(welded.mesh.n_faces(), 2u);
+    EXPECT_EQ(welded.topology.pinch_vertices, 0);
+    EXPECT_EQ(welded.notes.size(), 2u); // merged, dropped
     fs::remove(p);
 }
 

@@ -23,6 +23,24 @@ TriMesh::HalfedgeHandle halfedge_between(const TriMesh& mesh, TriMesh::VertexHan
     return TriMesh::HalfedgeHandle();
 }
 
+// Side faces (non-manifold input kept beside the mesh) have only frozen, defect vertices,
+// so the sorted searches run only where such vertices meet.
+bool on_side_edge(const SurfaceMesh& m, int a, int b) {
+    return !m.side_faces.empty() && m.input_defect[a] && m.input_defect[b] && m.side_edge(a, b);
+}
+
+bool doubles_side_face(const SurfaceMesh& m, int a, int b, int c) {
+    if (m.side_faces.empty() || !m.input_defect[a] || !m.input_defect[b] || !m.input_defect[c])
+        return false;
+    std::array<int, 3> t = {a, b, c};
+    std::sort(t.begin(), t.end());
+    for (auto s : m.side_faces) {
+        std::sort(s.begin(), s.end());
+        if (s == t) return true;
+    }
+    return false;
+}
+
 double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
@@ -134,6 +152,9 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
     for (const auto& t : chosen_) {
         const Vec2 &a = star_.loop2d[t[0]], &b = star_.loop2d[t[1]], &c = star_.loop2d[t[2]];
         if (orient2d(a, b, c) <= 0) return Reason::Flipped;
+        if (doubles_side_face(m, star_.loop[t[0]].idx(), star_.loop[t[1]].idx(),
+                              star_.loop[t[2]].idx()))
+            return Reason::EdgeExists;
         new_area += area2(a, b, c);
         if (m.kind == MeshKind::Surface) {
             // The 3D triangle must face the same way as the average plane.
@@ -152,7 +173,8 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
             // A diagonal is shared by two new triangles, once in each direction; the chord
             // has one.
             if (!loop_edge && (i < j || chord) &&
-                halfedge_between(m.mesh, star_.loop[i], star_.loop[j]).is_valid())
+                (halfedge_between(m.mesh, star_.loop[i], star_.loop[j]).is_valid() ||
+                 on_side_edge(m, star_.loop[i].idx(), star_.loop[j].idx())))
                 return Reason::EdgeExists;
             if (loop_edge && d == 3) {
                 // The face across this loop edge must not be the new triangle reversed

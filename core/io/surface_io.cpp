@@ -3,7 +3,11 @@
 #include "geometry/delaunay_2d.hpp"
 #include "geometry/planar_embedding.hpp"
 #include "io/input_error.hpp"
+#include "mesh/soup_topology.hpp"
 
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -46,40 +50,73 @@ void delaunay_faces(const std::vector<Vec3d>& points, std::vector<int>& faces) {
             faces.insert(faces.end(), t.v.begin(), t.v.end());
 }
 
-SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
+namespace {
+
+// Input ids of the distinct positions: the first occurrence of each keeps its id.
+std::vector<int> weld_map(const std::vector<Vec3d>& points, std::vector<Vec3d>& welded) {
+    std::unordered_map<Vec3d, int, PointHash, PointEq> first;
+    first.reserve(points.size() * 2);
+    std::vector<int> remap(points.size());
+    welded.clear();
+    for (size_t i = 0; i < points.size(); ++i) {
+        auto [it, fresh] = first.emplace(points[i], static_cast<int>(welded.size()));
+        remap[i] = it->second;
+        if (fresh) welded.push_back(points[i]);
+    }
+    return remap;
+}
+
+std::string plural(long long n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+} // namespace
+
+SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld) {
     SurfaceMesh out;
     TriMesh& mesh = out.mesh;
-    // Merge coincident vertices.
-    std::unordered_map<Vec3d, int, PointHash, PointEq> first;
-    first.reserve(raw.points.size() * 2);
-    std::vector<int> remap(raw.points.size());
+    // A point set has no faces to keep apart, and an STL file is a soup whose every
+    // triangle has its own corners: both are welded. Indexed formats keep their vertices
+    // (seams and their attributes survive) unless the user asks.
+    const bool point_set = raw.face_count() == 0;
+    weld = weld || point_set || lower_extension(path) == "stl";
     std::vector<Vec3d> pts;
+    std::vector<int> remap;
     std::vector<double> scalar;
-    for (size_t i = 0; i < raw.points.size(); ++i) {
-        auto [it, fresh] = first.emplace(raw.points[i], static_cast<int>(pts.size()));
-        remap[i] = it->second;
-        if (fresh) {
-            pts.push_back(raw.points[i]);
-            if (!raw.scalar.empty()) scalar.push_back(raw.scalar[i]);
+    if (weld) {
+        remap = weld_map(raw.points, pts);
+        if (!raw.scalar.empty()) {
+            scalar.resize(pts.size());
+            for (size_t i = raw.points.size(); i-- > 0;)
+                scalar[remap[i]] = raw.scalar[i]; // ends on the first occurrence's value
         }
+        if (pts.size() < raw.points.size())
+            out.notes.push_back("merged " + std::to_string(raw.points.size() - pts.size()) +
+                                " coincident vertices");
+    } else {
+        pts = raw.points;
+        remap.resize(pts.size());
+        for (size_t i = 0; i < remap.size(); ++i)
+            remap[i] = static_cast<int>(i);
+        scalar = raw.scalar;
     }
-    if (pts.size() < raw.points.size())
-        out.notes.push_back("merged " + std::to_string(raw.points.size() - pts.size()) +
-                            " coincident vertices");
     bool planar = true;
     for (const auto& p : pts)
         planar = planar && p.z == pts[0].z;
 
-    std::vector<int> faces; // triangles, after remap
-    if (raw.face_count() == 0) {
+    std::vector<Triangle> faces;
+    if (point_set) {
         if (!planar) throw InputError(path, "point set is not planar; cannot triangulate it");
-        delaunay_faces(pts, faces);
-        if (faces.empty())
+        std::vector<int> flat;
+        delaunay_faces(pts, flat);
+        if (flat.empty())
             throw InputError(path,
                              "point set is degenerate (fewer than 3 points or all collinear)");
+        for (size_t f = 0; f < flat.size(); f += 3)
+            faces.push_back({flat[f], flat[f + 1], flat[f + 2]});
         out.notes.push_back("triangulated " + std::to_string(pts.size()) + " points (Delaunay)");
     } else {
-        size_t dropped = 0;
+        long long dropped = 0, dropped_fans = 0;
         std::vector<int> poly;
         for (size_t f = 0; f < raw.face_count(); ++f) {
             poly.clear();
@@ -93,27 +130,49 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
                 ++dropped;
                 continue;
             }
-            for (size_t k = 1; k + 1 < poly.size(); ++k)
-                faces.insert(faces.end(), {poly[0], poly[k], poly[k + 1]});
+            for (size_t k = 1; k + 1 < poly.size(); ++k) {
+                // A polygon that visits a vertex twice has fan triangles without area.
+                if (poly[0] == poly[k] || poly[k] == poly[k + 1] || poly[0] == poly[k + 1]) {
+                    ++dropped_fans;
+                    continue;
+                }
+                faces.push_back({poly[0], poly[k], poly[k + 1]});
+            }
         }
         if (dropped)
-            out.notes.push_back("dropped " + std::to_string(dropped) +
-                                " faces with fewer than 3 distinct vertices");
+            out.notes.push_back("dropped " + plural(dropped, "face", "faces") +
+                                " with fewer than 3 distinct vertices");
+        if (dropped_fans)
+            out.notes.push_back("dropped " + plural(dropped_fans, "triangle", "triangles") +
+                                " of polygons that visit a vertex twice");
     }
     if (faces.empty()) throw InputError(path, "no usable faces");
+
+    const Reorientation turned = orient_consistently(faces);
+    if (turned.flipped)
+        out.notes.push_back("reoriented " + plural(turned.flipped, "face", "faces") +
+                            " to agree with their neighbours");
+    if (turned.unorientable_components)
+        out.notes.push_back(
+            plural(turned.unorientable_components, "component is", "components are") +
+            " not orientable; their faces keep the input's winding");
+    const SoupTopology topo = soup_topology(pts.size(), faces);
 
     for (const auto& p : pts)
         mesh.add_vertex(Vec3(p.x, p.y, p.z));
     out.frozen.assign(pts.size(), 0);
+    out.input_defect = topo.vertex_defect;
     out.kind = planar ? MeshKind::Planar : MeshKind::Surface;
     std::vector<TriMesh::VertexHandle> fv(3);
-    size_t rejected = 0, degenerate = 0;
+    size_t degenerate = 0;
     double signed_area = 0;
-    for (size_t f = 0; f < faces.size(); f += 3) {
-        int a = faces[f], b = faces[f + 1], c = faces[f + 2];
-        if (a == b || b == c || a == c) continue;
+    // OpenMesh reports each face it cannot link on its error stream; those faces are kept
+    // on the side instead, and the user's terminal is not ours to fill.
+    omerr().disable();
+    for (const Triangle& t : faces) {
+        const int a = t[0], b = t[1], c = t[2];
         for (int i = 0; i < 3; ++i)
-            fv[i] = TriMesh::VertexHandle(faces[f + i]);
+            fv[i] = TriMesh::VertexHandle(t[i]);
         const Vec3d &pa = pts[a], &pb = pts[b], &pc = pts[c];
         bool flat;
         if (planar) {
@@ -130,30 +189,60 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path) {
             out.frozen[a] = out.frozen[b] = out.frozen[c] = 1;
         }
         if (!mesh.add_face(fv).is_valid()) {
-            ++rejected;
-            out.frozen[a] = out.frozen[b] = out.frozen[c] = 1;
+            out.side_faces.push_back(t);
+            out.input_defect[a] = out.input_defect[b] = out.input_defect[c] = 1;
         }
     }
+    omerr().enable();
     if (mesh.n_faces() == 0) throw InputError(path, "no face could be added (not a manifold mesh)");
-    if (rejected)
-        out.notes.push_back("skipped " + std::to_string(rejected) +
-                            " non-manifold faces; their vertices are kept");
+    // Pinches OpenMesh did link are non-manifold vertices in its mesh too.
+    for (auto v : mesh.vertices())
+        if (!mesh.is_isolated(v) && !mesh.is_manifold(v)) out.input_defect[v.idx()] = 1;
+    long long defects = 0;
+    for (size_t v = 0; v < pts.size(); ++v)
+        if (out.input_defect[v]) out.frozen[v] = 1, ++defects;
+    for (const Triangle& t : out.side_faces)
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[k], b = t[(k + 1) % 3];
+            out.side_edges.push_back(a < b ? (uint64_t(a) << 32 | uint32_t(b))
+                                           : (uint64_t(b) << 32 | uint32_t(a)));
+        }
+    std::sort(out.side_edges.begin(), out.side_edges.end());
+    if (topo.non_manifold_edges || topo.pinch_vertices || topo.duplicate_faces)
+        out.notes.push_back(
+            "non-manifold input kept as it is: " +
+            plural(topo.non_manifold_edges, "non-manifold edge", "non-manifold edges") + ", " +
+            plural(topo.pinch_vertices, "pinch vertex", "pinch vertices") + ", " +
+            plural(topo.duplicate_faces, "duplicate face", "duplicate faces") + "; " +
+            plural(defects, "vertex stays", "vertices stay"));
+    if (!out.side_faces.empty())
+        out.notes.push_back(plural(static_cast<long long>(out.side_faces.size()), "face", "faces") +
+                            " OpenMesh cannot link are kept beside the mesh, unchanged");
     if (degenerate)
-        out.notes.push_back("kept " + std::to_string(degenerate) +
-                            " degenerate faces; their vertices are kept");
+        out.notes.push_back("kept " + plural(degenerate, "degenerate face", "degenerate faces") +
+                            "; their vertices are kept");
+    out.topology = topo;
+    out.reoriented = turned;
+    out.topology.vertex_defect.clear(); // input_defect holds it, with the side faces' vertices
     // Vertices no face uses are not part of the tessellation; keep them frozen too.
     for (auto v : mesh.vertices())
         if (mesh.is_isolated(v)) out.frozen[v.idx()] = 1;
     out.planar_orientation = signed_area < 0 ? -1 : 1;
-    out.planar_embedding = is_planar_embedding(out);
+    out.planar_embedding = out.side_faces.empty() && is_planar_embedding(out);
     out.scalar = std::move(scalar);
     out.scalar_name = raw.scalar_name;
     return out;
 }
 
-SurfaceMesh load_surface(const std::string& path, const std::string& scalar_property) {
+bool SurfaceMesh::side_edge(int a, int b) const {
+    const uint64_t k =
+        a < b ? (uint64_t(a) << 32 | uint32_t(b)) : (uint64_t(b) << 32 | uint32_t(a));
+    return std::binary_search(side_edges.begin(), side_edges.end(), k);
+}
+
+SurfaceMesh load_surface(const std::string& path, const std::string& scalar_property, bool weld) {
     RawMesh raw = read_raw_surface(path, scalar_property);
-    return build_surface(raw, path);
+    return build_surface(raw, path, weld);
 }
 
 void compact_surface(const SurfaceMesh& m, std::vector<Vec3d>& points, std::vector<int>& faces,
@@ -176,6 +265,9 @@ void compact_surface(const SurfaceMesh& m, std::vector<Vec3d>& points, std::vect
         for (auto v : mesh.fv_range(f))
             faces.push_back(remap[v.idx()]);
     }
+    for (const auto& t : m.side_faces)
+        for (int v : t)
+            faces.push_back(remap[v]);
 }
 
 void write_atomically(const std::string& path, const std::string& contents) {

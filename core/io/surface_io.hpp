@@ -10,12 +10,15 @@ namespace decimo {
 
 // Reads any supported surface format. A file with vertices and no faces is a point set:
 // it must be planar and is Delaunay-triangulated. Throws InputError.
-SurfaceMesh load_surface(const std::string& path, const std::string& scalar_property = "");
+SurfaceMesh load_surface(const std::string& path, const std::string& scalar_property = "",
+                         bool weld = false);
 
-// Builds the mesh from a soup: merges coincident vertices (first occurrence wins, so ids
-// keep input order), drops repeated indices, fan-splits polygons, freezes the vertices of
-// degenerate elements and of faces OpenMesh cannot add without breaking manifoldness.
-SurfaceMesh build_surface(const RawMesh& raw, const std::string& path);
+// Builds the mesh from a soup. Coincident vertices are merged only with `weld` (always
+// for STL and point sets; the first occurrence keeps its id). Polygons are fan-split;
+// winding is made consistent per orientable component. Nothing of the input is lost:
+// faces OpenMesh cannot link (a third face on an edge, a duplicate) are kept as
+// side_faces, and the vertices of those, of pinches and of degenerate faces are frozen.
+SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld = false);
 
 // Delaunay triangulation of planar points (z ignored); faces counter-clockwise.
 void delaunay_faces(const std::vector<Vec3d>& points, std::vector<int>& faces);

@@ -1,6 +1,7 @@
 #include "mesh/mesh_check.hpp"
 
 #include "geometry/predicates.hpp"
+#include "io/surface_io.hpp"
 
 #include <algorithm>
 #include <set>
@@ -39,6 +40,87 @@ std::vector<std::array<double, 6>> boundary_edge_set(const SurfaceMesh& m) {
     }
     std::sort(out.begin(), out.end());
     return out;
+}
+
+namespace {
+
+using Position = std::array<double, 3>;
+
+Position position(const std::vector<Vec3d>& pts, int i) {
+    return {pts[i].x, pts[i].y, pts[i].z};
+}
+
+// Every face of the mesh (side faces too) as its sorted vertex positions.
+std::vector<std::array<Position, 3>> faces_by_position(const SurfaceMesh& m) {
+    std::vector<Vec3d> pts;
+    std::vector<int> flat;
+    compact_surface(m, pts, flat);
+    std::vector<std::array<Position, 3>> out(flat.size() / 3);
+    for (size_t f = 0; f < out.size(); ++f) {
+        for (int k = 0; k < 3; ++k)
+            out[f][k] = position(pts, flat[3 * f + k]);
+        std::sort(out[f].begin(), out[f].end());
+    }
+    return out;
+}
+
+// Edges used by exactly one face, as sorted position pairs.
+std::vector<std::array<Position, 2>>
+boundary_by_position(const std::vector<std::array<Position, 3>>& faces) {
+    std::vector<std::array<Position, 2>> edges;
+    for (const auto& f : faces)
+        for (int k = 0; k < 3; ++k) {
+            std::array<Position, 2> e = {f[k], f[(k + 1) % 3]};
+            if (e[1] < e[0]) std::swap(e[0], e[1]);
+            edges.push_back(e);
+        }
+    std::sort(edges.begin(), edges.end());
+    std::vector<std::array<Position, 2>> once;
+    for (size_t i = 0; i < edges.size();) {
+        size_t j = i + 1;
+        while (j < edges.size() && edges[j] == edges[i])
+            ++j;
+        if (j - i == 1) once.push_back(edges[i]);
+        i = j;
+    }
+    return once;
+}
+
+} // namespace
+
+std::vector<std::string> compare_with_reference(const SurfaceMesh& reference,
+                                                const SurfaceMesh& result) {
+    std::vector<std::string> problems;
+    const auto ref_faces = faces_by_position(reference), out_faces = faces_by_position(result);
+    const auto b0 = boundary_by_position(ref_faces), b1 = boundary_by_position(out_faces);
+    if (b0 != b1)
+        problems.push_back("boundary differs from the reference (" + std::to_string(b1.size()) +
+                           " boundary edges, the reference has " + std::to_string(b0.size()) + ")");
+    const SoupTopology &t0 = reference.topology, &t1 = result.topology;
+    if (t0.non_manifold_edges != t1.non_manifold_edges)
+        problems.push_back(std::to_string(t1.non_manifold_edges) +
+                           " non-manifold edges, the reference has " +
+                           std::to_string(t0.non_manifold_edges));
+    if (t0.components != t1.components)
+        problems.push_back(std::to_string(t1.components) + " components, the reference has " +
+                           std::to_string(t0.components));
+    std::vector<Position> kept;
+    for (const auto& f : out_faces)
+        kept.insert(kept.end(), f.begin(), f.end());
+    std::sort(kept.begin(), kept.end());
+    std::vector<std::array<Position, 3>> sorted_out = out_faces;
+    std::sort(sorted_out.begin(), sorted_out.end());
+    long long lost = 0;
+    for (const auto& f : ref_faces) {
+        bool untouched = true; // no vertex of it was removed, so nothing may have replaced it
+        for (const auto& p : f)
+            untouched = untouched && std::binary_search(kept.begin(), kept.end(), p);
+        if (untouched && !std::binary_search(sorted_out.begin(), sorted_out.end(), f)) ++lost;
+    }
+    if (lost)
+        problems.push_back(std::to_string(lost) +
+                           " input faces whose vertices all survive are missing");
+    return problems;
 }
 
 void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops, int& genus) {
@@ -110,7 +192,9 @@ CheckReport check_surface(const SurfaceMesh& m) {
     }
     for (auto v : mesh.vertices()) {
         if (mesh.status(v).deleted() || mesh.is_isolated(v)) continue;
-        if (!mesh.is_manifold(v)) r.fail("vertex " + std::to_string(v.idx()) + " is not manifold");
+        const bool as_loaded = !m.input_defect.empty() && m.input_defect[v.idx()];
+        if (!mesh.is_manifold(v) && !as_loaded)
+            r.fail("vertex " + std::to_string(v.idx()) + " is not manifold");
     }
     for (auto e : mesh.edges())
         if (!mesh.status(e).deleted() && mesh.is_boundary(e)) ++r.boundary_edges;

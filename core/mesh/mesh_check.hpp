@@ -30,6 +30,12 @@ long long count_non_delaunay_edges(const SurfaceMesh& m);
 // The boundary edges as sorted coordinate pairs, for comparing two meshes by position.
 std::vector<std::array<double, 6>> boundary_edge_set(const SurfaceMesh& m);
 
+// A decimated mesh against the input it came from (both as loaded, side faces included),
+// by vertex position: the same boundary edges, non-manifold edges and components, and
+// every input face whose three vertices survive still there. One line per problem.
+std::vector<std::string> compare_with_reference(const SurfaceMesh& reference,
+                                                const SurfaceMesh& result);
+
 // Counts connected components, boundary loops and the genus (Euler characteristic).
 void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops, int& genus);
 

@@ -3,7 +3,12 @@
 // place during a run and their ids (the input order) stay stable.
 #pragma once
 
+#include "mesh/soup_topology.hpp"
+
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <array>
+#include <cstdint>
 
 #include <string>
 #include <vector>
@@ -49,6 +54,18 @@ struct SurfaceMesh {
     std::vector<double> scalar;
     std::string scalar_name;
     std::vector<std::string> notes; // what the loader fixed (merged vertices, dropped faces)
+    // Input faces OpenMesh cannot link (a third face on an edge, a duplicate): kept as they
+    // are, beside the mesh, and written with its faces. Their vertices are frozen.
+    std::vector<std::array<int, 3>> side_faces;
+    std::vector<uint64_t> side_edges; // their edges, sorted keys (lo << 32 | hi)
+    // Per vertex: non-manifold in the input (a pinch, on a non-manifold edge or a side
+    // face). Frozen; checks accept such a vertex as the input had it.
+    std::vector<char> input_defect;
+    SoupTopology topology; // the input's, as loaded (vertex_defect left empty)
+    Reorientation reoriented; // faces the loader turned to agree with their neighbours
+
+    // Whether a removal that makes the edge a-b would double an edge of a side face.
+    bool side_edge(int a, int b) const;
 };
 
 } // namespace decimo
