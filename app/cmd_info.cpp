@@ -63,8 +63,8 @@ int run_info(const std::string& in, const std::string& boundary_out, bool weld) 
         "faces: %zu\nfrozen_vertices: %lld\nmax_incident: %d\ncomponents: %d\nboundary_loops: "
         "%d\ngenus: %d\n",
         in.c_str(), to_string(m.kind), t.n_vertices(), boundary,
-        static_cast<long long>(t.n_vertices()) - boundary, t.n_faces(), frozen, max_incident, comps,
-        loops, genus);
+        static_cast<long long>(t.n_vertices()) - boundary, t.n_faces() + m.side_faces.size(),
+        frozen, max_incident, comps, loops, genus);
     const SoupTopology& st = m.topology;
     std::printf("non_manifold_edges: %lld\nnon_manifold_vertices: %lld\npinch_vertices: %lld\n"
                 "duplicate_faces: %lld\nreoriented_faces: %lld\nunorientable_components: "

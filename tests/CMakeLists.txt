@@ -25,6 +25,8 @@ add_test(NAME cli.end_to_end COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_e
                                        ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.refusals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.sh $<TARGET_FILE:decimo>
                                   ${PROJECT_SOURCE_DIR}/assets)
+add_test(NAME cli.defects COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_defects.sh $<TARGET_FILE:decimo>
+                                 ${PROJECT_SOURCE_DIR}/assets)
 add_test(NAME cli.bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:decimo>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 

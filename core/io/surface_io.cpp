@@ -216,8 +216,9 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
             plural(topo.duplicate_faces, "duplicate face", "duplicate faces") + "; " +
             plural(defects, "vertex stays", "vertices stay"));
     if (!out.side_faces.empty())
-        out.notes.push_back(plural(static_cast<long long>(out.side_faces.size()), "face", "faces") +
-                            " OpenMesh cannot link are kept beside the mesh, unchanged");
+        out.notes.push_back("kept " +
+                            plural(static_cast<long long>(out.side_faces.size()), "face", "faces") +
+                            " OpenMesh cannot link beside the mesh, unchanged");
     if (degenerate)
         out.notes.push_back("kept " + plural(degenerate, "degenerate face", "degenerate faces") +
                             "; their vertices are kept");
