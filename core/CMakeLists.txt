@@ -4,6 +4,7 @@ add_library(decimo_core STATIC
   geometry/delaunay_3d.cpp
   geometry/planar_embedding.cpp
   geometry/predicates.cpp
+  geometry/simple_polygon.cpp
   mesh/generate.cpp
   mesh/mesh_check.cpp
   mesh/soup_topology.cpp

@@ -101,7 +101,10 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         int e[2] = {i, next_in_loop(i, d)};
         loop_keys_.push_back(face_key(e, 2)); // for boundary vertices the last is the chord
     }
-    bool have_dt = dt_.build(star_.loop2d, ids_, Delaunay2D::Locate::Scan);
+    // Scanning every triangle to locate a point is fastest for the usual loops of a few
+    // dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk short.
+    bool have_dt = dt_.build(star_.loop2d, ids_,
+                             d > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
     if (have_dt) {
         dt_.finite_triangles(local_);
         flat_.clear();

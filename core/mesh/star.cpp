@@ -1,5 +1,6 @@
 #include "mesh/star.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace decimo {
@@ -23,7 +24,8 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     // just past the boundary gap and stop on the boundary halfedge, so the loop runs from
     // one boundary neighbour to the other.
     TriMesh::HalfedgeHandle h = star.boundary ? mesh.ccw_rotated_halfedge_handle(h0) : h0;
-    const size_t guard = 4096;
+    // The walk cannot run past the mesh's halfedges; the bound only guards a corrupt mesh.
+    const size_t guard = mesh.n_halfedges();
     for (;;) {
         star.loop.push_back(mesh.to_vertex_handle(h));
         if (star.boundary && h == h0) break;
@@ -35,9 +37,20 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     }
     const size_t d = star.loop.size();
     if (d < 3) return StarStatus::NonManifold;
-    for (size_t i = 0; i < d; ++i)
-        for (size_t j = i + 1; j < d; ++j)
-            if (star.loop[i] == star.loop[j]) return StarStatus::NonManifold;
+    // A neighbour met twice (the star wraps onto itself). Pairwise for the usual small
+    // loops; sorted for large ones, where d^2 would dominate the removal.
+    if (d <= 64) {
+        for (size_t i = 0; i < d; ++i)
+            for (size_t j = i + 1; j < d; ++j)
+                if (star.loop[i] == star.loop[j]) return StarStatus::NonManifold;
+    } else {
+        thread_local std::vector<int> ids;
+        ids.resize(d);
+        for (size_t i = 0; i < d; ++i)
+            ids[i] = star.loop[i].idx();
+        std::sort(ids.begin(), ids.end());
+        if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) return StarStatus::NonManifold;
+    }
 
     const Vec3& pv = mesh.point(v);
     star.loop2d.resize(d);

@@ -31,3 +31,9 @@ add_test(NAME bench.viewer_smoke
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench_viewer.sh $<TARGET_FILE:decimo>
                  $<TARGET_FILE:decimo-view> $<TARGET_FILE:bench_decimation> 1 --quick)
 set_tests_properties(bench.viewer_smoke PROPERTIES LABELS bench)
+
+add_executable(bench_high_degree bench_high_degree.cpp)
+target_compile_options(bench_high_degree PRIVATE ${DECIMO_WARNINGS})
+target_link_libraries(bench_high_degree PRIVATE decimo_core)
+add_test(NAME bench.high_degree_smoke COMMAND bench_high_degree --quick)
+set_tests_properties(bench.high_degree_smoke PROPERTIES LABELS bench)
