@@ -96,32 +96,41 @@ Reason VolumeRemover::check(const TetMesh& m) {
         if (V - E + F - T != 1) return Reason::CountMismatch;
     }
     // Link edges (edges of link faces): everything else the new tets use must be new.
+    // Sorted keys and binary searches, so a star of thousands of tets is not d^2.
+    auto& link_edges = link_edges_;
+    link_edges.clear();
+    for (const auto& f : star_.link_faces)
+        for (int e = 0; e < 3; ++e) {
+            int ab[2] = {f[e], f[(e + 1) % 3]};
+            link_edges.push_back(face_key(ab, 2));
+        }
+    std::sort(link_edges.begin(), link_edges.end());
     auto is_link_edge = [&](int a, int b) {
-        for (const auto& f : star_.link_faces)
-            for (int e = 0; e < 3; ++e)
-                if ((f[e] == a && f[(e + 1) % 3] == b) || (f[e] == b && f[(e + 1) % 3] == a))
-                    return true;
-        return false;
+        int ab[2] = {a, b};
+        return std::binary_search(link_edges.begin(), link_edges.end(), face_key(ab, 2));
     };
+    sorted_loop_keys_ = loop_keys_;
+    std::sort(sorted_loop_keys_.begin(), sorted_loop_keys_.end());
+    // The new tets' edges, each once.
     auto& checked = checked_edges_;
     checked.clear();
-    for (const auto& t : chosen_) {
+    for (const auto& t : chosen_)
         for (int i = 0; i < 4; ++i)
-            for (int j = i + 1; j < 4; ++j) {
-                int a = std::min(t[i], t[j]), b = std::max(t[i], t[j]);
-                if (std::find(checked.begin(), checked.end(), std::make_pair(a, b)) !=
-                    checked.end())
-                    continue;
-                checked.emplace_back(a, b);
-                if (!is_link_edge(a, b) && adjacent(m, star_.link[a], star_.link[b]))
-                    return Reason::EdgeExists;
-            }
+            for (int j = i + 1; j < 4; ++j)
+                checked.emplace_back(std::min(t[i], t[j]), std::max(t[i], t[j]));
+    std::sort(checked.begin(), checked.end());
+    checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
+    for (const auto& [a, b] : checked)
+        if (!is_link_edge(a, b) && adjacent(m, star_.link[a], star_.link[b]))
+            return Reason::EdgeExists;
+    for (const auto& t : chosen_) {
         for (int f = 0; f < 4; ++f) {
             int fv[3], n = 0;
             for (int i = 0; i < 4; ++i)
                 if (i != f) fv[n++] = t[i];
             uint64_t key = face_key(fv, 3);
-            if (std::find(loop_keys_.begin(), loop_keys_.end(), key) != loop_keys_.end()) continue;
+            if (std::binary_search(sorted_loop_keys_.begin(), sorted_loop_keys_.end(), key))
+                continue;
             if (is_link_edge(fv[0], fv[1]) && is_link_edge(fv[1], fv[2]) &&
                 is_link_edge(fv[0], fv[2]) &&
                 face_exists(m, star_.link[fv[0]], star_.link[fv[1]], star_.link[fv[2]]))
@@ -211,18 +220,23 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
             // (link faces face away from v), which orient3d decides exactly. On Delaunay input
             // this recovers the tets the thesis's seeding misses (Figure 3.10's 3D cousin).
             seeds_.clear();
+            // Link faces by key, to find the ones a local tet holds without a scan.
+            face_index_.clear();
+            for (size_t i = 0; i < star_.link_faces.size(); ++i)
+                face_index_.emplace_back(loop_keys_[i], static_cast<int>(i));
+            std::sort(face_index_.begin(), face_index_.end());
             for (size_t s = 0; s < local_.size(); ++s) {
                 const auto& t = local_[s];
-                for (const auto& f : star_.link_faces) {
-                    int x = -1, shared = 0;
-                    for (int q : t) {
-                        if (q == f[0] || q == f[1] || q == f[2])
-                            ++shared;
-                        else
-                            x = q;
-                    }
-                    if (shared == 3 && orient3d(link_pts_[f[0]], link_pts_[f[1]], link_pts_[f[2]],
-                                                link_pts_[x]) < 0) {
+                for (int x = 0; x < 4; ++x) {
+                    int fv[3], n = 0;
+                    for (int i = 0; i < 4; ++i)
+                        if (i != x) fv[n++] = t[i];
+                    auto it = std::lower_bound(face_index_.begin(), face_index_.end(),
+                                               std::make_pair(face_key(fv, 3), -1));
+                    if (it == face_index_.end() || it->first != face_key(fv, 3)) continue;
+                    const auto& f = star_.link_faces[it->second];
+                    if (orient3d(link_pts_[f[0]], link_pts_[f[1]], link_pts_[f[2]],
+                                 link_pts_[t[x]]) < 0) {
                         seeds_.push_back(static_cast<int>(s));
                         break;
                     }

@@ -63,6 +63,8 @@ class VolumeRemover {
     std::vector<uint64_t> euler_edges_; // scratch for the Euler check
     std::vector<int> euler_verts_;
     std::vector<std::pair<int, int>> checked_edges_;
+    std::vector<uint64_t> link_edges_, sorted_loop_keys_; // scratch for check()
+    std::vector<std::pair<uint64_t, int>> face_index_;    // link face key -> index
     std::vector<std::array<int, 4>> inserted_;
 };
 

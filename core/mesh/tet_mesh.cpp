@@ -154,13 +154,17 @@ bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>&
                 s.tets.push_back(n);
             }
         }
-        if (s.tets.size() > 4096) return false;
     }
+    // Global vertex -> link index, through a scratch array that is reset after use, so that
+    // a star of thousands of tets costs its size and not its size squared.
+    thread_local std::vector<int> slot;
+    if (slot.size() < m.points.size()) slot.resize(m.points.size(), -1);
     auto local = [&](int g) {
-        for (size_t i = 0; i < s.link.size(); ++i)
-            if (s.link[i] == g) return static_cast<int>(i);
-        s.link.push_back(g);
-        return static_cast<int>(s.link.size()) - 1;
+        if (slot[g] < 0) {
+            slot[g] = static_cast<int>(s.link.size());
+            s.link.push_back(g);
+        }
+        return slot[g];
     };
     for (int t : s.tets) {
         const auto& tv = m.tets[t];
@@ -177,6 +181,8 @@ bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>&
                 if (m.nb[out][q] == t) j = q;
         s.link_outside.push_back({out, j});
     }
+    for (int g : s.link)
+        slot[g] = -1;
     return true;
 }
 

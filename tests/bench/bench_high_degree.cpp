@@ -4,7 +4,9 @@
 // to 10000 and stay under 0.5 s at d = 10000 (issue 11).
 #include "decimate/polygon_fallback.hpp"
 #include "decimate/surface_removal.hpp"
+#include "decimate/volume_removal.hpp"
 #include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -68,8 +70,34 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const bool ok = triangulate_polygon(loop, ids, tris);
         const double tf = seconds_since(t0);
-        std::printf("| %d | %.4f | %s | %.4f | %s | %.4f%s |\n", d, t[0], path[0], t[1], path[1], tf,
-                    ok ? "" : " (failed)");
+        std::printf("| %d | %.4f | %s | %.4f | %s | %.4f%s |\n", d, t[0], path[0], t[1], path[1],
+                    tf, ok ? "" : " (failed)");
+    }
+    // Volumes: the centre of a ball whose other points lie on its sphere (Fibonacci), so
+    // the centre's link is the whole sphere: d link vertices, about 2d tets.
+    std::printf(
+        "\n| link vertices | tets in star | volume removal s | outcome |\n|---|---|---|---|\n");
+    for (int d : {100, 1000, 10000}) {
+        if (quick && d > 1000) break;
+        std::vector<Vec3d> pts = {{0.01, 0.02, 0.03}};
+        for (int i = 0; i < d; ++i) {
+            const double z = 1 - (2.0 * i + 1) / d, r = std::sqrt(1 - z * z), a = 2.399963 * i;
+            pts.push_back({r * std::cos(a), r * std::sin(a), z});
+        }
+        TetMesh m = tetrahedralize(pts, "ball");
+        finish_tet_mesh(m);
+        long long star = 0;
+        for (size_t t = 0; t < m.tets.size(); ++t)
+            if (m.alive[t])
+                for (int v : m.tets[t])
+                    star += v == 0;
+        VolumeRemover remover;
+        VolumeRemovalOptions opt;
+        const auto t0 = std::chrono::steady_clock::now();
+        Reason r = remover.plan(m, 0, opt, nullptr);
+        if (r == Reason::None) remover.apply(m);
+        std::printf("| %d | %lld | %.4f | %s |\n", d, star, seconds_since(t0),
+                    r == Reason::None ? "removed" : to_string(r));
     }
     return 0;
 }
