@@ -27,5 +27,7 @@ for f in bracket.off cube_with_void.poly finned_block.poly; do
   printf '| %s | %s | %s | %s | %.2f | %.2f | %s |\n' "$s" "$(get "$s.thesis.json" vertices_initial)" \
     "$(get "$s.thesis.json" interior_vertices_initial)" "$(get "$s.thesis.json" tets_initial)" "$t" "$a" \
     "$(get "$s.allow.json" tets_final)"
+  # Measured 97.2-100% (thesis) and 98.6-100% (increase allowed) on these three.
+  awk -v a="$t" 'BEGIN { exit !(a >= 95) }' || { echo "FAIL: $s removed only $t% of the interior by the thesis rules"; exit 1; }
   awk -v a="$a" 'BEGIN { exit !(a >= 97) }' || { echo "FAIL: $s removed only $a% of the interior"; exit 1; }
 done

@@ -56,22 +56,27 @@ TEST(PlanarDecimation, Disk20kPathologicalRemovesAllInterior) {
     dec.run();
     const auto& st = dec.stats();
     EXPECT_EQ(st.removed, st.interior_vertices_initial);
-    EXPECT_EQ(st.rejected[static_cast<int>(Reason::Classification)], 0);
+    // A Delaunay disk needs nothing beyond the thesis: every removal took its path.
+    EXPECT_EQ(st.paths[static_cast<int>(RemovalPath::Fallback)], 0);
+    EXPECT_EQ(st.paths[static_cast<int>(RemovalPath::Delaunay)], st.removed);
     EXPECT_EQ(count_non_delaunay_edges(m), 0);
     EXPECT_NEAR(area(m), a0, 1e-10 * a0);
     EXPECT_EQ(boundary_edge_set(m), boundary0);
     EXPECT_TRUE(check_surface(m).valid);
 }
 
-// Pathological decimation must remove >= 99.9% of the interior and keep the mesh a valid,
-// Delaunay triangulation with the same boundary.
+// Pathological decimation by the thesis's path alone (no fallback) must remove >= 99.9%
+// of the interior and keep the mesh a valid, Delaunay triangulation with the same boundary.
 void expect_nearly_all_removed(SurfaceMesh m) {
     ASSERT_EQ(count_non_delaunay_edges(m), 0);
     const auto boundary0 = boundary_edge_set(m);
-    SurfaceDecimator dec(m, {});
+    DecimateOptions thesis;
+    thesis.fallback = false;
+    SurfaceDecimator dec(m, thesis);
     dec.run();
     const auto& st = dec.stats();
     EXPECT_GE(st.removed, st.interior_vertices_initial * 999 / 1000);
+    EXPECT_EQ(st.paths[static_cast<int>(RemovalPath::Delaunay)], st.removed);
     EXPECT_TRUE(check_surface(m).valid);
     EXPECT_EQ(count_non_delaunay_edges(m), 0);
     EXPECT_EQ(boundary_edge_set(m), boundary0);
@@ -97,31 +102,46 @@ TEST(PlanarDecimation, ShuffleAndTargetStopExactly) {
     EXPECT_EQ(count_non_delaunay_edges(m), 0);
 }
 
-TEST(PlanarDecimation, NonDelaunayInputNeedsTheFallback) {
-    // Flip edges of a Delaunay mesh to make it non-Delaunay, then decimate with and
-    // without the fallback: the fallback must remove strictly more and stay valid.
+TEST(PlanarDecimation, NonDelaunayInputIsEmptiedByTheThesisPathAlone) {
+    // Flip edges of a slotted Delaunay disk to make it far from Delaunay, then decimate
+    // with and without the fallback: both stay valid and keep the area.
     auto make = [] {
-        SurfaceMesh m = from_points(generate_disk(1500, 9));
-        int flips = 0;
-        for (auto e : m.mesh.edges()) {
-            if (flips > 300) break;
-            if (e.idx() % 3 == 0 && m.mesh.is_flip_ok(e)) {
+        // A disk with a thin slot cut into it: a non-convex boundary whose long edges the
+        // local Delaunay tessellation of the last loops misses, whatever the order.
+        const std::vector<Vec3d> pts = generate_disk(1500, 9);
+        std::vector<int> tri;
+        delaunay_faces(pts, tri);
+        RawMesh raw;
+        raw.points = pts;
+        for (size_t f = 0; f < tri.size(); f += 3) {
+            const double cx = (pts[tri[f]].x + pts[tri[f + 1]].x + pts[tri[f + 2]].x) / 3;
+            const double cy = (pts[tri[f]].y + pts[tri[f + 1]].y + pts[tri[f + 2]].y) / 3;
+            if (cx > -0.2 && std::fabs(cy) < 0.04) continue;
+            raw.indices.insert(raw.indices.end(), {tri[f], tri[f + 1], tri[f + 2]});
+            raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
+        }
+        SurfaceMesh m = build_surface(raw, "slotted disk");
+        // Three sweeps of flips make it far from Delaunay; a last one makes edges between
+        // two boundary vertices (the far corners of a convex quad across the slot or the
+        // rim), which outlive every removal.
+        auto p = [&](TriMesh::VertexHandle v) {
+            auto q = m.mesh.point(v);
+            return Vec2{q[0], q[1]};
+        };
+        for (int sweep = 0; sweep < 4; ++sweep)
+            for (auto e : m.mesh.edges()) {
+                if (!m.mesh.is_flip_ok(e)) continue;
                 auto h = m.mesh.halfedge_handle(e, 0);
-                auto p = [&](TriMesh::VertexHandle v) {
-                    auto q = m.mesh.point(v);
-                    return Vec2{q[0], q[1]};
-                };
                 auto a = m.mesh.from_vertex_handle(h), b = m.mesh.to_vertex_handle(h);
                 auto c = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
                 auto d = m.mesh.to_vertex_handle(
                     m.mesh.next_halfedge_handle(m.mesh.opposite_halfedge_handle(h)));
+                const bool wanted = sweep < 3 ? (e.idx() + sweep) % 2 == 0
+                                              : m.mesh.is_boundary(c) && m.mesh.is_boundary(d);
                 // only flip convex quads, so the mesh stays a valid triangulation
-                if (orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0) {
+                if (wanted && orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0)
                     m.mesh.flip(e);
-                    ++flips;
-                }
             }
-        }
         return m;
     };
     SurfaceMesh a = make(), b = make();
@@ -137,8 +157,14 @@ TEST(PlanarDecimation, NonDelaunayInputNeedsTheFallback) {
     EXPECT_TRUE(check_surface(b).valid);
     EXPECT_NEAR(area(a), a0, 1e-10 * a0);
     EXPECT_NEAR(area(b), a0, 1e-10 * a0);
-    EXPECT_EQ(da.stats().paths[static_cast<int>(RemovalPath::Fallback)], 0);
-    EXPECT_GE(db.stats().removed, da.stats().removed);
+    // Both empty the interior: a loop edge with the whole loop on one side of it is always
+    // in the loop's Delaunay tessellation, and a vertex the thesis path refuses is
+    // re-queued until its neighbours have gone. With the fallback on, the thesis path still
+    // does most of the work (the fallback takes a refused vertex at once rather than
+    // re-queueing it; issue 13 changes that order).
+    EXPECT_EQ(da.stats().removed, da.stats().interior_vertices_initial);
+    EXPECT_GT(da.stats().rejected[static_cast<int>(Reason::Classification)], 0);
+    EXPECT_LT(10 * db.stats().paths[static_cast<int>(RemovalPath::Fallback)], db.stats().removed);
     EXPECT_EQ(db.stats().removed, db.stats().interior_vertices_initial);
 }
 

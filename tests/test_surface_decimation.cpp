@@ -54,20 +54,50 @@ double max_distance_to(const RawMesh& original, const SurfaceMesh& m) {
     return worst;
 }
 
-void expect_preserved(const RawMesh& raw, const DecimateOptions& opt,
-                      long long* removed = nullptr) {
+// Decimates step by step: topology, boundary and validity are kept; with the plane
+// criterion every removed vertex was within the tolerance of its star's average plane
+// (eq. 5.2) when it went; the removals split between the thesis path and the fallback
+// as `stats` says, the thesis path carrying at least `min_delaunay_share` of them.
+void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long* removed = nullptr,
+                      double min_delaunay_share = 0.9) {
     SurfaceMesh m = build_surface(raw, "generated");
     ASSERT_EQ(m.kind, MeshKind::Surface);
     Topology t0 = topology(m);
     auto b0 = boundary_edge_set(m);
+    const bool plane = opt.criterion.empty() || opt.criterion == "plane";
+    const double bound = (std::isnan(opt.tolerance) ? 0.001 : opt.tolerance) * diagonal(raw);
     SurfaceDecimator dec(m, opt);
-    dec.run();
+    StepRecord rec;
+    long long removals = 0, by_path[4] = {0, 0, 0, 0};
+    double worst = 0;
+    for (Outcome o; (o = dec.step(&rec)) != Outcome::Finished;) {
+        if (o != Outcome::Removed) continue;
+        ++removals;
+        ++by_path[static_cast<int>(rec.path)];
+        const Vec3d& v = rec.candidate_position;
+        const Vec3d &c = rec.plane_origin, &n = rec.plane_normal;
+        worst =
+            std::max(worst, std::fabs((v.x - c.x) * n.x + (v.y - c.y) * n.y + (v.z - c.z) * n.z));
+    }
+    if (plane) {
+        EXPECT_LE(worst, bound * (1 + 1e-9)) << "a removal beyond the plane tolerance";
+        // A tolerance meant to be used must have been (1e-9 on the bracket keeps to flats).
+        if (bound > 1e-6 * diagonal(raw)) {
+            EXPECT_GT(worst, 0.2 * bound) << "the tolerance was not used: the test shows nothing";
+        }
+    }
+    const DecimateStats& st = dec.stats();
+    EXPECT_EQ(st.removed, removals);
+    EXPECT_EQ(st.paths[int(RemovalPath::Delaunay)], by_path[int(RemovalPath::Delaunay)]);
+    EXPECT_EQ(st.paths[int(RemovalPath::Fallback)], by_path[int(RemovalPath::Fallback)]);
+    EXPECT_EQ(by_path[int(RemovalPath::None)] + by_path[int(RemovalPath::Collapse)], 0);
+    EXPECT_GE(by_path[int(RemovalPath::Delaunay)], min_delaunay_share * removals);
     CheckReport r = check_surface(m);
     EXPECT_TRUE(r.valid) << (r.problems.empty() ? "" : r.problems[0]);
     EXPECT_EQ(topology(m), t0);
     EXPECT_EQ(boundary_edge_set(m), b0);
-    EXPECT_GT(dec.stats().removed, 0);
-    if (removed) *removed = dec.stats().removed;
+    EXPECT_GT(removals, 0);
+    if (removed) *removed = removals;
 }
 
 } // namespace
@@ -89,13 +119,17 @@ TEST(SurfaceDecimation, SpherePathologicalKeepsGenusZero) {
 TEST(SurfaceDecimation, TorusKeepsGenusOne) {
     DecimateOptions o;
     o.criterion = "pathological";
-    expect_preserved(make_torus(48, 24), o);
+    long long removed = 0;
+    expect_preserved(make_torus(48, 24), o, &removed);
+    EXPECT_GT(removed, 48 * 24 / 2);
 }
 
 TEST(SurfaceDecimation, OpenSheetKeepsItsBoundary) {
     DecimateOptions o;
     o.tolerance = 0.002;
-    expect_preserved(make_sheet(60, 50, 0.2), o);
+    long long removed = 0;
+    expect_preserved(make_sheet(60, 50, 0.2), o, &removed);
+    EXPECT_GT(removed, 100);
 }
 
 TEST(SurfaceDecimation, BracketKeepsHolesAndSharpEdges) {

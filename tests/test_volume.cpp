@@ -287,7 +287,7 @@ TEST(Volume, PreviewChangesNothingAndRemoveDoesWhatItShowed) {
     EXPECT_EQ(dec.vertex_count(), 299);
     EXPECT_TRUE(check_volume(m).empty());
     EXPECT_EQ(dec.preview(v, rec), Reason::Frozen); // gone
-    EXPECT_EQ(dec.preview(0, rec), Reason::Frozen); // a cube corner: on the boundary
+    EXPECT_EQ(dec.preview(0, rec), Reason::Boundary); // a cube corner
     ASSERT_TRUE(dec.undo());
     EXPECT_EQ(canonical_tets(m), before);
 }

@@ -172,15 +172,22 @@ bool VolumeDecimator::redo() {
     return true;
 }
 
-Reason VolumeDecimator::preview(int v, StepRecord& record) {
-    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || !candidate(v))
+// Why v cannot even be planned, or None: gone or frozen, or on the boundary (which is
+// a reason of its own, not a freeze).
+Reason VolumeDecimator::not_a_candidate(int v) const {
+    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || m_.vertex_tet[v] < 0)
         return Reason::Frozen;
+    if (m_.boundary[v]) return Reason::Boundary;
+    return candidate(v) ? Reason::None : Reason::Frozen;
+}
+
+Reason VolumeDecimator::preview(int v, StepRecord& record) {
+    if (Reason r = not_a_candidate(v); r != Reason::None) return r;
     return remover_.plan(m_, v, removal_, &record);
 }
 
 Reason VolumeDecimator::remove(int v, StepRecord* record) {
-    if (v < 0 || v >= static_cast<int>(m_.vertex_tet.size()) || !candidate(v))
-        return Reason::Frozen;
+    if (Reason r = not_a_candidate(v); r != Reason::None) return r;
     Reason r = remover_.plan(m_, v, removal_, record);
     if (r != Reason::None) return r;
     ++stats_.paths[static_cast<int>(remover_.path())];

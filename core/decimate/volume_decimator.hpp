@@ -34,6 +34,7 @@ class VolumeDecimator {
     Reason remove(int v, StepRecord* record);
 
   private:
+    Reason not_a_candidate(int v) const;
     bool candidate(int v) const;
     void apply_plan(); // the last successful plan, with its bookkeeping
 
