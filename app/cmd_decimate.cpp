@@ -142,7 +142,16 @@ int run_decimate(const DecimateArgs& a) {
         error_line(a.in + ": decimation produced an invalid mesh: " + rep.problems.front());
         return kFailed;
     }
-    save_surface(mesh, a.out);
+    const std::vector<std::string> dropped = save_surface(mesh, a.out);
+    if (!a.quiet && !dropped.empty()) {
+        std::string names;
+        for (const auto& n : dropped)
+            names += (names.empty() ? "" : ", ") + n;
+        std::fprintf(stderr,
+                     "decimo: %s: note: this format cannot hold the vertex attributes %s; they "
+                     "are not written (PLY keeps them)\n",
+                     a.out.c_str(), names.c_str());
+    }
     if (!a.stats.empty()) write_atomically(a.stats, st.to_json());
     if (!a.quiet)
         std::fprintf(

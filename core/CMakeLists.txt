@@ -10,6 +10,7 @@ add_library(decimo_core STATIC
   mesh/soup_topology.cpp
   mesh/star.cpp
   mesh/tet_mesh.cpp
+  mesh/vertex_attribute.cpp
   io/path_checks.cpp
   io/raw_readers.cpp
   io/surface_io.cpp

@@ -1,4 +1,5 @@
 #include "decimate/regions.hpp"
+#include "decimate/surface_decimator.hpp"
 #include "io/input_error.hpp"
 #include "io/surface_io.hpp"
 #include "test_meshes.hpp"
@@ -7,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
+#include <sstream>
 
 using namespace decimo;
 namespace fs = std::filesystem;
@@ -123,4 +126,76 @@ TEST(IO, RegionsRoundTripThroughJson) {
     EXPECT_EQ(*again[0].tolerance, 0.002);
     EXPECT_THROW(parse_regions("{\"regions\": [{\"box\": 3}]}", "bad.json"), InputError);
     EXPECT_THROW(parse_regions("not json", "bad.json"), InputError);
+}
+
+namespace {
+
+// A wavy sheet as an ASCII PLY with colours (uchar), a float, a double and an int per
+// vertex, each a function of the vertex id, so a survivor's values can be checked.
+std::string attributed_sheet_ply(const RawMesh& sheet) {
+    std::ostringstream o;
+    o << "ply\nformat ascii 1.0\nelement vertex " << sheet.points.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\n"
+         "property uchar green\nproperty uchar blue\nproperty float quality\n"
+         "property double confidence\nproperty int label\nelement face "
+      << sheet.face_count() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    o.precision(17);
+    for (size_t i = 0; i < sheet.points.size(); ++i)
+        o << sheet.points[i].x << ' ' << sheet.points[i].y << ' ' << sheet.points[i].z << ' '
+          << i % 256 << ' ' << (7 * i) % 256 << ' ' << (13 * i) % 256 << ' ' << 0.25 * i << ' '
+          << 1.0 / (i + 1) << ' ' << -static_cast<long>(i) << '\n';
+    for (size_t f = 0; f < sheet.face_count(); ++f) {
+        o << sheet.face_offsets[f + 1] - sheet.face_offsets[f];
+        for (int k = sheet.face_offsets[f]; k < sheet.face_offsets[f + 1]; ++k)
+            o << ' ' << sheet.indices[k];
+        o << '\n';
+    }
+    return o.str();
+}
+
+} // namespace
+
+TEST(IO, VertexAttributesSurviveDecimationMatchedByPosition) {
+    const RawMesh sheet = decimo::testing::make_sheet(30, 20, 0.2);
+    const std::string in = temp_path("attr.ply"), out = temp_path("attr_out.ply"),
+                      obj = temp_path("attr_out.obj"), off = temp_path("attr_out.off");
+    std::ofstream(in) << attributed_sheet_ply(sheet);
+    SurfaceMesh m = load_surface(in);
+    ASSERT_EQ(m.attributes.size(), 6u);
+    DecimateOptions opt;
+    opt.tolerance = 0.01;
+    SurfaceDecimator dec(m, opt);
+    dec.run();
+    ASSERT_GT(dec.stats().removed, 100);
+    EXPECT_TRUE(save_surface(m, out).empty());
+    // OBJ and COFF hold the colours only; the others are reported.
+    EXPECT_EQ(save_surface(m, obj), (std::vector<std::string>{"quality", "confidence", "label"}));
+    EXPECT_EQ(save_surface(m, off).size(), 3u);
+
+    std::map<std::array<double, 3>, size_t> id_of;
+    for (size_t i = 0; i < sheet.points.size(); ++i)
+        id_of[{sheet.points[i].x, sheet.points[i].y, sheet.points[i].z}] = i;
+    auto check = [&](const std::string& path, size_t attributes, double colour_scale) {
+        RawMesh r = read_raw_surface(path);
+        ASSERT_EQ(r.attributes.size(), attributes) << path;
+        ASSERT_LT(r.points.size(), sheet.points.size());
+        for (size_t v = 0; v < r.points.size(); ++v) {
+            auto it = id_of.find({r.points[v].x, r.points[v].y, r.points[v].z});
+            ASSERT_NE(it, id_of.end()) << "a vertex that is not an input vertex";
+            const size_t i = it->second;
+            const double want[6] = {double(i % 256), double((7 * i) % 256), double((13 * i) % 256),
+                                    0.25 * i,        1.0 / (i + 1),         -double(i)};
+            for (size_t a = 0; a < attributes; ++a) {
+                const double scale = a < 3 ? colour_scale : 1.0;
+                EXPECT_NEAR(r.attributes[a].values[v] * scale, want[a],
+                            1e-6 * (1 + std::fabs(want[a])))
+                    << path << ": " << r.attributes[a].name << " of input vertex " << i;
+            }
+        }
+    };
+    check(out, 6, 1.0);
+    check(obj, 3, 255.0);
+    check(off, 3, 1.0);
+    for (const auto& p : {in, out, obj, off})
+        fs::remove(p);
 }

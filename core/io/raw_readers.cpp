@@ -60,6 +60,7 @@ RawMesh read_off(const std::string& path) {
                                    std::to_string(nf) + " faces) exceed the file size; truncated?");
     RawMesh m;
     m.points.reserve(nv);
+    std::vector<double> rgb;
     for (long long i = 0; i < nv; ++i) {
         double c[3];
         for (double& x : c) {
@@ -67,7 +68,14 @@ RawMesh read_off(const std::string& path) {
             x = parse_double(path, tok, "vertex");
         }
         m.points.push_back({c[0], c[1], c[2]});
-        // COFF/NOFF lines carry extra values; skip to the end of the line.
+        if (colours) { // r g b [a], integers 0-255 or floats 0-1
+            for (int k = 0; k < 3; ++k) {
+                if (!tk.next(tok))
+                    throw InputError(path, "truncated at vertex " + std::to_string(i));
+                rgb.push_back(parse_double(path, tok, "vertex colour"));
+            }
+        }
+        // COFF/NOFF lines may carry more values (alpha, normals); skip to the end of the line.
         if (colours || normals) {
             while (tk.pos < data.size() && data[tk.pos] != '\n')
                 ++tk.pos;
@@ -93,12 +101,24 @@ RawMesh read_off(const std::string& path) {
         while (tk.pos < data.size() && data[tk.pos] != '\n')
             ++tk.pos;
     }
+    if (colours) {
+        bool bytes = std::all_of(rgb.begin(), rgb.end(),
+                                 [](double c) { return c == std::floor(c) && c >= 0 && c <= 255; });
+        const char* names[3] = {"red", "green", "blue"};
+        for (int k = 0; k < 3; ++k) {
+            VertexAttribute a{names[k], bytes ? "uchar" : "float", std::vector<double>(nv)};
+            for (long long v = 0; v < nv; ++v)
+                a.values[v] = rgb[3 * v + k];
+            m.attributes.push_back(std::move(a));
+        }
+    }
     return m;
 }
 
 RawMesh read_obj(const std::string& path) {
     std::string data = slurp(path);
     RawMesh m;
+    std::vector<double> colours; // r, g, b per vertex; NaN where a vertex had none
     std::istringstream in(data);
     std::string line;
     size_t lineno = 0;
@@ -114,6 +134,14 @@ RawMesh read_obj(const std::string& path) {
                                  "line " + std::to_string(lineno) + ": vertex needs 3 coordinates");
             m.points.push_back({parse_double(path, a, "vertex"), parse_double(path, b, "vertex"),
                                 parse_double(path, c, "vertex")});
+            // "v x y z r g b": a vertex colour (the common extension, channels in [0, 1]).
+            std::string r, g, bl;
+            if (ls >> r >> g >> bl) {
+                colours.resize(3 * m.points.size(), NAN);
+                colours[colours.size() - 3] = parse_double(path, r, "vertex colour");
+                colours[colours.size() - 2] = parse_double(path, g, "vertex colour");
+                colours[colours.size() - 1] = parse_double(path, bl, "vertex colour");
+            }
         } else if (tag == "f") {
             std::string w;
             int k = 0;
@@ -146,6 +174,17 @@ RawMesh read_obj(const std::string& path) {
                                            ": not an OBJ file (binary data)");
             throw InputError(path, "line " + std::to_string(lineno) + ": unknown OBJ statement '" +
                                        tag.substr(0, 20) + "'");
+        }
+    }
+    colours.resize(3 * m.points.size(), NAN);
+    if (!colours.empty() &&
+        std::none_of(colours.begin(), colours.end(), [](double c) { return std::isnan(c); })) {
+        const char* names[3] = {"red", "green", "blue"};
+        for (int k = 0; k < 3; ++k) {
+            VertexAttribute a{names[k], "float", std::vector<double>(m.points.size())};
+            for (size_t i = 0; i < m.points.size(); ++i)
+                a.values[i] = colours[3 * i + k];
+            m.attributes.push_back(std::move(a));
         }
     }
     if (m.points.empty()) throw InputError(path, "no vertices");
@@ -194,6 +233,28 @@ int ply_size(PlyType t) {
         return 8;
     }
     return 1;
+}
+
+const char* ply_type_name(PlyType t) {
+    switch (t) {
+    case PlyType::I8:
+        return "char";
+    case PlyType::U8:
+        return "uchar";
+    case PlyType::I16:
+        return "short";
+    case PlyType::U16:
+        return "ushort";
+    case PlyType::I32:
+        return "int";
+    case PlyType::U32:
+        return "uint";
+    case PlyType::F32:
+        return "float";
+    case PlyType::F64:
+        return "double";
+    }
+    return "double";
 }
 
 struct PlyProperty {
@@ -354,6 +415,14 @@ RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
             else if (!scalar_property.empty())
                 throw InputError(path, "no vertex property '" + scalar_property + "'");
             m.points.reserve(e.count);
+            std::vector<int> attribute_of(e.props.size(), -1); // property -> attribute
+            for (size_t i = 0; i < e.props.size(); ++i) {
+                const auto& pr = e.props[i];
+                if (pr.list || int(i) == ix || int(i) == iy || int(i) == iz) continue;
+                attribute_of[i] = static_cast<int>(m.attributes.size());
+                m.attributes.push_back({pr.name, ply_type_name(pr.type), {}});
+                m.attributes.back().values.reserve(e.count);
+            }
             std::vector<double> vals(e.props.size());
             for (long long k = 0; k < e.count; ++k) {
                 for (size_t i = 0; i < e.props.size(); ++i) {
@@ -371,6 +440,9 @@ RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
                     throw InputError(path, "non-finite coordinate at vertex " + std::to_string(k));
                 m.points.push_back(p);
                 if (is >= 0) m.scalar.push_back(vals[is]);
+                for (size_t i = 0; i < e.props.size(); ++i)
+                    if (attribute_of[i] >= 0)
+                        m.attributes[attribute_of[i]].values.push_back(vals[i]);
             }
         } else if (e.name == "face") {
             int il = -1;

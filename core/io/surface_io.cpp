@@ -85,16 +85,24 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     std::vector<double> scalar;
     if (weld) {
         remap = weld_map(raw.points, pts);
+        // A merged vertex keeps the values of its first occurrence (the loops run backwards).
         if (!raw.scalar.empty()) {
             scalar.resize(pts.size());
             for (size_t i = raw.points.size(); i-- > 0;)
-                scalar[remap[i]] = raw.scalar[i]; // ends on the first occurrence's value
+                scalar[remap[i]] = raw.scalar[i];
+        }
+        for (const VertexAttribute& a : raw.attributes) {
+            VertexAttribute w{a.name, a.ply_type, std::vector<double>(pts.size())};
+            for (size_t i = raw.points.size(); i-- > 0;)
+                w.values[remap[i]] = a.values[i];
+            out.attributes.push_back(std::move(w));
         }
         if (pts.size() < raw.points.size())
             out.notes.push_back("merged " + std::to_string(raw.points.size() - pts.size()) +
                                 " coincident vertices");
     } else {
         pts = raw.points;
+        out.attributes = raw.attributes;
         remap.resize(pts.size());
         for (size_t i = 0; i < remap.size(); ++i)
             remap[i] = static_cast<int>(i);
@@ -297,36 +305,86 @@ void fmt(std::ostringstream& o, double v) {
     o << buf;
 }
 
+// Writes one value as the PLY type it was read as (little endian, as the header says).
+void put_ply_value(std::ostringstream& o, const std::string& type, double v) {
+    auto put = [&](auto x) { o.write(reinterpret_cast<const char*>(&x), sizeof x); };
+    if (type == "char" || type == "int8")
+        put(static_cast<int8_t>(v));
+    else if (type == "uchar" || type == "uint8")
+        put(static_cast<uint8_t>(v));
+    else if (type == "short" || type == "int16")
+        put(static_cast<int16_t>(v));
+    else if (type == "ushort" || type == "uint16")
+        put(static_cast<uint16_t>(v));
+    else if (type == "int" || type == "int32")
+        put(static_cast<int32_t>(v));
+    else if (type == "uint" || type == "uint32")
+        put(static_cast<uint32_t>(v));
+    else if (type == "float" || type == "float32")
+        put(static_cast<float>(v));
+    else
+        put(v);
+}
+
+// A colour channel as OBJ writes it, in [0, 1]: byte channels are scaled. COFF takes
+// either, so it gets the values as read.
+double obj_channel(const VertexAttribute& a, size_t i) {
+    return a.ply_type == "uchar" ? a.values[i] / 255.0 : a.values[i];
+}
+
 std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
-                   const std::vector<int>& faces) {
+                   const std::vector<int>& faces, const std::vector<VertexAttribute>& attrs,
+                   std::vector<std::string>& dropped) {
     std::ostringstream o;
     const size_t nf = faces.size() / 3;
+    const ColourChannels rgb = colour_channels(attrs);
+    // What this format keeps of the attributes; the rest is reported as dropped.
+    for (const auto& a : attrs) {
+        const bool colour = rgb && (&a == rgb.r || &a == rgb.g || &a == rgb.b);
+        if (ext == "stl" || (ext != "ply" && !colour)) dropped.push_back(a.name);
+    }
     if (ext == "off") {
-        o << "OFF\n" << pts.size() << ' ' << nf << " 0\n";
-        for (const auto& p : pts) {
-            fmt(o, p.x), o << ' ', fmt(o, p.y), o << ' ', fmt(o, p.z), o << '\n';
+        o << (rgb ? "COFF\n" : "OFF\n") << pts.size() << ' ' << nf << " 0\n";
+        for (size_t i = 0; i < pts.size(); ++i) {
+            const Vec3d& p = pts[i];
+            fmt(o, p.x), o << ' ', fmt(o, p.y), o << ' ', fmt(o, p.z);
+            if (rgb)
+                for (const VertexAttribute* c : {rgb.r, rgb.g, rgb.b})
+                    o << ' ', fmt(o, c->values[i]);
+            o << '\n';
         }
         for (size_t f = 0; f < nf; ++f)
             o << "3 " << faces[3 * f] << ' ' << faces[3 * f + 1] << ' ' << faces[3 * f + 2] << '\n';
     } else if (ext == "obj") {
-        for (const auto& p : pts) {
-            o << "v ", fmt(o, p.x), o << ' ', fmt(o, p.y), o << ' ', fmt(o, p.z), o << '\n';
+        for (size_t i = 0; i < pts.size(); ++i) {
+            const Vec3d& p = pts[i];
+            o << "v ", fmt(o, p.x), o << ' ', fmt(o, p.y), o << ' ', fmt(o, p.z);
+            if (rgb)
+                for (const VertexAttribute* c : {rgb.r, rgb.g, rgb.b})
+                    o << ' ', fmt(o, obj_channel(*c, i));
+            o << '\n';
         }
         for (size_t f = 0; f < nf; ++f)
             o << "f " << faces[3 * f] + 1 << ' ' << faces[3 * f + 1] + 1 << ' '
               << faces[3 * f + 2] + 1 << '\n';
     } else if (ext == "ply") {
         o << "ply\nformat binary_little_endian 1.0\nelement vertex " << pts.size()
-          << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << nf
-          << "\nproperty list uchar int vertex_indices\nend_header\n";
-        for (const auto& p : pts)
-            o.write(reinterpret_cast<const char*>(&p), sizeof(double) * 3);
+          << "\nproperty double x\nproperty double y\nproperty double z\n";
+        for (const auto& a : attrs)
+            o << "property " << a.ply_type << ' ' << a.name << '\n';
+        o << "element face " << nf << "\nproperty list uchar int vertex_indices\nend_header\n";
+        for (size_t i = 0; i < pts.size(); ++i) {
+            o.write(reinterpret_cast<const char*>(&pts[i]), sizeof(double) * 3);
+            for (const auto& a : attrs)
+                put_ply_value(o, a.ply_type, a.values[i]);
+        }
         for (size_t f = 0; f < nf; ++f) {
             unsigned char three = 3;
             o.write(reinterpret_cast<const char*>(&three), 1);
             o.write(reinterpret_cast<const char*>(&faces[3 * f]), sizeof(int) * 3);
         }
     } else if (ext == "stl") {
+
         std::string header(80, ' ');
         header.replace(0, 17, "decimo binary STL");
         o.write(header.data(), 80);
@@ -356,15 +414,25 @@ bool is_surface_output_path(const std::string& path) {
     return ext == "off" || ext == "obj" || ext == "ply" || ext == "stl";
 }
 
-void save_surface(const SurfaceMesh& m, const std::string& path) {
+std::vector<std::string> save_surface(const SurfaceMesh& m, const std::string& path) {
     std::string ext = lower_extension(path);
     if (!is_surface_output_path(path))
         throw InputError(path,
                          "unknown output extension '." + ext + "' (expected off, obj, ply, stl)");
     std::vector<Vec3d> pts;
-    std::vector<int> faces;
-    compact_surface(m, pts, faces);
-    write_atomically(path, encode(ext, pts, faces));
+    std::vector<int> faces, old_ids;
+    compact_surface(m, pts, faces, &old_ids);
+    // The surviving vertices' attributes, in output order.
+    std::vector<VertexAttribute> attrs = m.attributes;
+    for (auto& a : attrs) {
+        std::vector<double> kept(old_ids.size());
+        for (size_t i = 0; i < old_ids.size(); ++i)
+            kept[i] = a.values[old_ids[i]];
+        a.values = std::move(kept);
+    }
+    std::vector<std::string> dropped;
+    write_atomically(path, encode(ext, pts, faces, attrs, dropped));
+    return dropped;
 }
 
 } // namespace decimo

@@ -23,9 +23,11 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
 // Delaunay triangulation of planar points (z ignored); faces counter-clockwise.
 void delaunay_faces(const std::vector<Vec3d>& points, std::vector<int>& faces);
 
-// Writes the surviving vertices in input order and the live faces. The file appears
-// atomically (temporary file, then rename). Throws InputError on write failure.
-void save_surface(const SurfaceMesh& m, const std::string& path);
+// Writes the surviving vertices in input order, with every attribute the format can hold
+// (PLY: all, in their types; OBJ and COFF: colours), and the live faces. The file appears
+// atomically (temporary file, then rename). Returns the names of the attributes the
+// format could not hold. Throws InputError on write failure.
+std::vector<std::string> save_surface(const SurfaceMesh& m, const std::string& path);
 // Whether save_surface can write this extension (off, obj, ply, stl).
 bool is_surface_output_path(const std::string& path);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "geometry/predicates.hpp"
+#include "mesh/vertex_attribute.hpp"
 
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@ struct RawMesh {
     std::vector<Vec3d> points;
     std::vector<int> face_offsets{0}; // face i is indices[face_offsets[i] .. face_offsets[i+1])
     std::vector<int> indices;
+    std::vector<VertexAttribute> attributes; // every per-vertex value besides the position
     std::vector<double> scalar; // optional per-vertex scalar (first non-coordinate PLY property)
     std::string scalar_name;
     size_t face_count() const { return face_offsets.size() - 1; }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mesh/soup_topology.hpp"
+#include "mesh/vertex_attribute.hpp"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
@@ -53,6 +54,8 @@ struct SurfaceMesh {
     // Optional per-vertex scalar field (PLY property or side file), empty if none.
     std::vector<double> scalar;
     std::string scalar_name;
+    // Every per-vertex value the input had besides the position, by vertex id.
+    std::vector<VertexAttribute> attributes;
     std::vector<std::string> notes; // what the loader fixed (merged vertices, dropped faces)
     // Input faces OpenMesh cannot link (a third face on an edge, a duplicate): kept as they
     // are, beside the mesh, and written with its faces. Their vertices are frozen.
@@ -61,7 +64,7 @@ struct SurfaceMesh {
     // Per vertex: non-manifold in the input (a pinch, on a non-manifold edge or a side
     // face). Frozen; checks accept such a vertex as the input had it.
     std::vector<char> input_defect;
-    SoupTopology topology; // the input's, as loaded (vertex_defect left empty)
+    SoupTopology topology;    // the input's, as loaded (vertex_defect left empty)
     Reorientation reoriented; // faces the loader turned to agree with their neighbours
 
     // Whether a removal that makes the edge a-b would double an edge of a side face.
