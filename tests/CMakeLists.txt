@@ -15,6 +15,7 @@ add_executable(decimo_tests
   test_io.cpp
   test_input_defects.cpp
   test_volume.cpp
+  test_volume_attributes.cpp
   test_planar_embedding.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})

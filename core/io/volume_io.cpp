@@ -88,10 +88,15 @@ TetMesh read_tetgen(const std::string& path) {
             long long v = parse_int(ele, next_token(tk, ele, "tetrahedra"), "tetrahedron") - base;
             if (k < 4) t[k] = static_cast<int>(v);
         }
-        for (long long a = 0; a < attrs; ++a)
-            next_token(tk, ele, "tetrahedra");
+        for (long long a = 0; a < attrs; ++a) {
+            const double value = parse_double(ele, next_token(tk, ele, "tetrahedra"), "attribute");
+            if (a == 0) m.tet_region.push_back(static_cast<int>(std::lround(value)));
+        }
         m.tets.push_back(t);
     }
+    if (attrs > 1)
+        m.notes.push_back("kept the first of " + std::to_string(attrs) +
+                          " tetrahedron attributes as the region; dropped the others");
     check_tets(ele, m);
     return m;
 }
@@ -117,7 +122,8 @@ TetMesh read_medit(const std::string& path) {
                 double c[3];
                 for (double& x : c)
                     x = parse_double(path, next_token(tk, path, "Vertices"), "Vertices");
-                next_token(tk, path, "Vertices"); // reference
+                m.vertex_ref.push_back(static_cast<int>(
+                    parse_int(path, next_token(tk, path, "Vertices"), "vertex reference")));
                 m.points.push_back({c[0], c[1], c[2]});
             }
         } else if (w == "Tetrahedra") {
@@ -128,8 +134,26 @@ TetMesh read_medit(const std::string& path) {
                 for (int& v : q)
                     v = static_cast<int>(
                         parse_int(path, next_token(tk, path, "Tetrahedra"), "Tetrahedra") - 1);
-                next_token(tk, path, "Tetrahedra");
+                m.tet_region.push_back(static_cast<int>(
+                    parse_int(path, next_token(tk, path, "Tetrahedra"), "tetrahedron reference")));
                 m.tets.push_back(q);
+            }
+        } else if (w == "Triangles" || w == "Edges") {
+            const int size = w == "Triangles" ? 3 : 2;
+            long long n = parse_int(path, next_token(tk, path, w.c_str()), w.c_str());
+            check_count(path, n, data.size(), 2 * (size + 1), w.c_str());
+            for (long long i = 0; i < n; ++i) {
+                TetMesh::KeptElement e{{0, 0, 0}, size, 0};
+                for (int k = 0; k < size; ++k) {
+                    long long v = parse_int(path, next_token(tk, path, w.c_str()), w.c_str()) - 1;
+                    if (v < 0 || v >= static_cast<long long>(m.points.size()))
+                        throw InputError(path, w + " " + std::to_string(i) +
+                                                   " has a vertex index out of range");
+                    e.v[k] = static_cast<int>(v);
+                }
+                e.ref =
+                    static_cast<int>(parse_int(path, next_token(tk, path, w.c_str()), w.c_str()));
+                m.kept_elements.push_back(e);
             }
         } else if (w == "End") {
             break;
@@ -138,9 +162,7 @@ TetMesh read_medit(const std::string& path) {
         } else {
             // Other sections (Triangles, Edges, Corners, ...): "Name count" then rows whose
             // width we know for the common ones; skip them.
-            int width = w == "Triangles"                                               ? 4
-                        : w == "Edges"                                                 ? 3
-                        : w == "Quadrilaterals"                                        ? 5
+            int width = w == "Quadrilaterals"                                          ? 5
                         : w == "Hexahedra"                                             ? 9
                         : (w == "Corners" || w == "RequiredVertices" || w == "Ridges") ? 1
                                                                                        : -1;
@@ -171,6 +193,7 @@ TetMesh read_vtk(const std::string& path) {
         throw InputError(path, "expected DATASET UNSTRUCTURED_GRID");
     TetMesh m;
     std::vector<std::vector<int>> cells;
+    std::vector<long long> tet_cell; // the cell index of each tet
     std::string_view t;
     while (tk.next(t)) {
         std::string w(t);
@@ -203,15 +226,46 @@ TetMesh read_vtk(const std::string& path) {
             size_t other = 0;
             for (long long i = 0; i < n; ++i) {
                 long long type = parse_int(path, next_token(tk, path, "CELL_TYPES"), "CELL_TYPES");
-                if (type == 10 && cells[i].size() == 4)
+                if (type == 10 && cells[i].size() == 4) {
                     m.tets.push_back({cells[i][0], cells[i][1], cells[i][2], cells[i][3]});
-                else
+                    tet_cell.push_back(i);
+                } else {
                     ++other;
+                }
             }
             if (other)
                 m.notes.push_back("ignored " + std::to_string(other) + " non-tetrahedral cells");
+        } else if (w == "CELL_DATA") {
+            // The first integer SCALARS array is the region; other arrays cannot follow a
+            // retriangulation (a float per old tet means nothing on the new ones).
+            const long long n = parse_int(path, next_token(tk, path, "CELL_DATA"), "CELL_DATA");
+            if (n != static_cast<long long>(cells.size()))
+                throw InputError(path, "CELL_DATA count differs from CELLS");
+            while (tk.next(t) && t == "SCALARS") {
+                const std::string name(next_token(tk, path, "SCALARS"));
+                const std::string type(next_token(tk, path, "SCALARS"));
+                std::string_view look = next_token(tk, path, "SCALARS");
+                if (look != "LOOKUP_TABLE") look = next_token(tk, path, "SCALARS"); // components
+                if (look != "LOOKUP_TABLE")
+                    throw InputError(path, "SCALARS " + name + " without LOOKUP_TABLE");
+                next_token(tk, path, "LOOKUP_TABLE");
+                std::vector<double> values(n);
+                for (auto& v : values)
+                    v = parse_double(path, next_token(tk, path, name.c_str()), name.c_str());
+                const bool integral = type == "int" || type == "short" || type == "long" ||
+                                      type == "char" || type == "unsigned_int" ||
+                                      type == "unsigned_short" || type == "unsigned_char";
+                if (integral && m.tet_region.empty()) {
+                    for (long long c : tet_cell)
+                        m.tet_region.push_back(static_cast<int>(values[c]));
+                } else {
+                    m.notes.push_back("dropped cell data '" + name +
+                                      "': it cannot follow the retriangulation");
+                }
+            }
+            break;
         } else {
-            break; // POINT_DATA / CELL_DATA: not needed
+            break; // POINT_DATA: not read
         }
     }
     check_tets(path, m);
@@ -226,6 +280,7 @@ TetMesh read_gmsh(const std::string& path) {
     double version = 0;
     std::vector<long long> tags; // node tag per point
     std::vector<std::array<long long, 4>> raw_tets;
+    std::vector<int> raw_regions; // per tet: physical group (2.2) or volume entity (4.1)
     size_t other = 0;
     while (tk.next(t)) {
         std::string w(t);
@@ -320,8 +375,11 @@ TetMesh read_gmsh(const std::string& path) {
                 next_token(tk, path, "$Elements");
                 next_token(tk, path, "$Elements");
                 for (long long b = 0; b < blocks; ++b) {
-                    next_token(tk, path, "$Elements");
-                    next_token(tk, path, "$Elements");
+                    next_token(tk, path, "$Elements"); // entity dimension
+                    // The volume entity: Gmsh's unit of a region (physical groups are sets
+                    // of entities, named in $Entities, which is not read).
+                    const long long entity =
+                        parse_int(path, next_token(tk, path, "$Elements"), "entity tag");
                     long long type =
                         parse_int(path, next_token(tk, path, "$Elements"), "element type");
                     long long n = parse_int(path, next_token(tk, path, "$Elements"), "$Elements");
@@ -329,6 +387,7 @@ TetMesh read_gmsh(const std::string& path) {
                     for (long long i = 0; i < n; ++i) {
                         next_token(tk, path, "$Elements");
                         element_nodes(type);
+                        if (type == 4 || type == 11) raw_regions.push_back(entity);
                     }
                 }
             } else {
@@ -341,9 +400,13 @@ TetMesh read_gmsh(const std::string& path) {
                     long long ntags =
                         parse_int(path, next_token(tk, path, "$Elements"), "element tags");
                     if (ntags < 0 || ntags > 64) throw InputError(path, "bad tag count");
-                    for (long long j = 0; j < ntags; ++j)
-                        next_token(tk, path, "$Elements");
+                    long long physical = 0;
+                    for (long long j = 0; j < ntags; ++j) {
+                        long long tag = parse_int(path, next_token(tk, path, "$Elements"), "tag");
+                        if (j == 0) physical = tag;
+                    }
                     element_nodes(type);
+                    if (type == 4 || type == 11) raw_regions.push_back(physical);
                 }
             }
         }
@@ -363,6 +426,10 @@ TetMesh read_gmsh(const std::string& path) {
         }
         m.tets.push_back(tt);
     }
+    // One region everywhere says nothing; keep labels only where they tell regions apart.
+    if (std::adjacent_find(raw_regions.begin(), raw_regions.end(), std::not_equal_to<>()) !=
+        raw_regions.end())
+        m.tet_region = raw_regions;
     if (other) m.notes.push_back("ignored " + std::to_string(other) + " non-tetrahedral elements");
     check_tets(path, m);
     return m;
@@ -428,6 +495,18 @@ void save_volume(const TetMesh& m, const std::string& path) {
     std::vector<Vec3d> pts;
     std::vector<std::array<int, 4>> tets;
     compact_volume(m, pts, tets);
+    // Regions and references in output order (compact_volume keeps both orders).
+    std::vector<int> region, vref, remap(m.points.size(), -1);
+    for (size_t i = 0, k = 0; i < m.points.size(); ++i)
+        if (m.vertex_tet[i] >= 0) {
+            remap[i] = static_cast<int>(k++);
+            if (!m.vertex_ref.empty()) vref.push_back(m.vertex_ref[i]);
+        }
+    if (!m.tet_region.empty())
+        for (size_t t = 0; t < m.tets.size(); ++t)
+            if (m.alive[t]) region.push_back(m.tet_region[t]);
+    auto region_of = [&](size_t t) { return region.empty() ? 0 : region[t]; };
+    auto ref_of = [&](size_t v) { return vref.empty() ? 0 : vref[v]; };
     auto num = [](std::ostringstream& o, double v) {
         char b[32];
         std::snprintf(b, sizeof b, "%.17g", v);
@@ -435,26 +514,47 @@ void save_volume(const TetMesh& m, const std::string& path) {
     };
     if (e == "node" || e == "ele") {
         std::ostringstream n, t;
-        n << pts.size() << " 3 0 0\n";
+        n << pts.size() << " 3 0 " << (vref.empty() ? 0 : 1) << "\n";
         for (size_t i = 0; i < pts.size(); ++i) {
-            n << i << ' ', num(n, pts[i].x), n << ' ', num(n, pts[i].y), n << ' ', num(n, pts[i].z),
-                n << '\n';
+            n << i << ' ', num(n, pts[i].x), n << ' ', num(n, pts[i].y), n << ' ', num(n, pts[i].z);
+            if (!vref.empty()) n << ' ' << vref[i];
+            n << '\n';
         }
-        t << tets.size() << " 4 0\n";
-        for (size_t i = 0; i < tets.size(); ++i)
+        t << tets.size() << " 4 " << (region.empty() ? 0 : 1) << "\n";
+        for (size_t i = 0; i < tets.size(); ++i) {
             t << i << ' ' << tets[i][0] << ' ' << tets[i][1] << ' ' << tets[i][2] << ' '
-              << tets[i][3] << '\n';
+              << tets[i][3];
+            if (!region.empty()) t << ' ' << region[i];
+            t << '\n';
+        }
         std::string stem = stem_of(path);
         write_atomically(stem + ".node", n.str());
         write_atomically(stem + ".ele", t.str());
     } else if (e == "mesh") {
         std::ostringstream o;
         o << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << pts.size() << '\n';
-        for (const auto& p : pts)
-            num(o, p.x), o << ' ', num(o, p.y), o << ' ', num(o, p.z), o << " 0\n";
+        for (size_t i = 0; i < pts.size(); ++i)
+            num(o, pts[i].x), o << ' ', num(o, pts[i].y), o << ' ', num(o, pts[i].z),
+                o << ' ' << ref_of(i) << '\n';
+        for (int size : {3, 2}) {
+            long long count = 0;
+            for (const auto& k : m.kept_elements)
+                count += k.size == size;
+            if (!count) continue;
+            o << (size == 3 ? "Triangles\n" : "Edges\n") << count << '\n';
+            for (const auto& k : m.kept_elements) {
+                if (k.size != size) continue;
+                for (int j = 0; j < size; ++j)
+                    o << remap[k.v[j]] + 1 << ' ';
+                o << k.ref << '\n';
+            }
+        }
         o << "Tetrahedra\n" << tets.size() << '\n';
-        for (const auto& q : tets)
-            o << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << " 0\n";
+        for (size_t i = 0; i < tets.size(); ++i) {
+            const auto& q = tets[i];
+            o << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << ' '
+              << region_of(i) << '\n';
+        }
         o << "End\n";
         write_atomically(path, o.str());
     } else if (e == "vtk") {
@@ -469,6 +569,11 @@ void save_volume(const TetMesh& m, const std::string& path) {
         o << "CELL_TYPES " << tets.size() << '\n';
         for (size_t i = 0; i < tets.size(); ++i)
             o << "10\n";
+        if (!region.empty()) {
+            o << "CELL_DATA " << tets.size() << "\nSCALARS region int 1\nLOOKUP_TABLE default\n";
+            for (int r : region)
+                o << r << '\n';
+        }
         write_atomically(path, o.str());
     } else if (e == "msh") {
         std::ostringstream o;
@@ -479,8 +584,8 @@ void save_volume(const TetMesh& m, const std::string& path) {
         }
         o << "$EndNodes\n$Elements\n" << tets.size() << '\n';
         for (size_t i = 0; i < tets.size(); ++i)
-            o << i + 1 << " 4 0 " << tets[i][0] + 1 << ' ' << tets[i][1] + 1 << ' '
-              << tets[i][2] + 1 << ' ' << tets[i][3] + 1 << '\n';
+            o << i + 1 << " 4 2 " << region_of(i) << ' ' << region_of(i) << ' ' << tets[i][0] + 1
+              << ' ' << tets[i][1] + 1 << ' ' << tets[i][2] + 1 << ' ' << tets[i][3] + 1 << '\n';
         o << "$EndElements\n";
         write_atomically(path, o.str());
     } else {

@@ -56,6 +56,7 @@ int TetMesh::add_tet(const std::array<int, 4>& v) {
         tets.push_back(v);
         nb.push_back({-1, -1, -1, -1});
         alive.push_back(1);
+        if (!tet_region.empty()) tet_region.push_back(0);
     }
     return t;
 }
@@ -85,6 +86,25 @@ std::string finish_tet_mesh(TetMesh& m) {
     m.vertex_tet.assign(n, -1);
     m.boundary.assign(n, 0);
     m.frozen.assign(n, 0);
+    if (!m.tet_region.empty()) {
+        // Interface vertices: their tets span two regions.
+        std::vector<int> first(n, 0);
+        std::vector<char> seen(n, 0);
+        long long interface = 0;
+        for (size_t t = 0; t < m.tets.size(); ++t)
+            for (int v : m.tets[t]) {
+                if (!seen[v])
+                    seen[v] = 1, first[v] = m.tet_region[t];
+                else if (first[v] != m.tet_region[t] && !m.frozen[v])
+                    m.frozen[v] = 1, ++interface;
+            }
+        if (interface)
+            m.notes.push_back(std::to_string(interface) +
+                              " vertices on region interfaces are kept like boundary vertices");
+    }
+    for (const auto& e : m.kept_elements)
+        for (int k = 0; k < e.size; ++k)
+            m.frozen[e.v[k]] = 1;
     size_t inverted = 0, flat = 0;
     for (auto& t : m.tets) {
         int o = orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
@@ -190,6 +210,8 @@ std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
                               const std::vector<std::array<int, 4>>& insert,
                               const std::vector<OutsideFace>& outside,
                               const std::vector<int>* slots) {
+    // The star's region: one, since interface vertices are never removed.
+    const int region = !m.tet_region.empty() && !remove.empty() ? m.tet_region[remove[0]] : 0;
     for (int t : remove)
         m.remove_tet(t);
     std::vector<int> fresh;
@@ -201,6 +223,7 @@ std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
         } else {
             fresh.push_back(m.add_tet(insert[i]));
         }
+        if (!m.tet_region.empty()) m.tet_region[fresh.back()] = region;
     }
     struct Open {
         std::array<int, 3> face;

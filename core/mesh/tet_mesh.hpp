@@ -20,8 +20,23 @@ struct TetMesh {
     std::vector<int> free_slots;
     std::vector<int> vertex_tet; // one alive incident tet, -1 if none (removed or unused)
     std::vector<char> boundary;  // vertex on the boundary surface
-    std::vector<char> frozen;    // kept: zero-volume tets, regions
+    std::vector<char> frozen;    // kept: zero-volume tets, region interfaces, kept faces
     std::vector<std::string> notes;
+    // Per tet slot: its region (Medit tet reference, TetGen region attribute, Gmsh
+    // physical group); empty when the input has none. A vertex whose tets span two
+    // regions is frozen like a boundary vertex, so a removable star lies in one region
+    // and the tets that replace it take that region.
+    std::vector<int> tet_region;
+    // Per vertex: Medit vertex reference or TetGen node marker; empty when none.
+    std::vector<int> vertex_ref;
+    // Faces and edges the input lists with a reference (Medit Triangles and Edges, TetGen
+    // .face markers): written back unchanged, their vertices frozen.
+    struct KeptElement {
+        std::array<int, 3> v; // an edge uses v[0], v[1]
+        int size;             // 2 or 3
+        int ref;
+    };
+    std::vector<KeptElement> kept_elements;
 
     size_t tet_count() const { return tets.size() - free_slots.size(); }
     size_t vertex_count() const;

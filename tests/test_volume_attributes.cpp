@@ -1,0 +1,146 @@
+// Volume attributes through a decimation: tet regions (Medit references, TetGen region
+// attributes, Gmsh physical groups), vertex references and Medit's boundary Triangles
+// with their references. Regions must keep their volume and their interfaces.
+#include "decimate/volume_decimator.hpp"
+#include "io/volume_io.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "test_meshes.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <map>
+#include <set>
+
+using namespace decimo;
+
+namespace {
+
+std::string temp(const std::string& name) {
+    return (std::filesystem::temp_directory_path() /
+            ("decimo_vattr_" + std::to_string(::getpid()) + "_" + name))
+        .string();
+}
+
+// A cube of random points, Delaunay-tetrahedralized, split into two regions by the tets'
+// centroids, with a reference on every vertex and the boundary triangles listed with a
+// reference each.
+TetMesh two_region_cube() {
+    std::vector<Vec3d> pts = decimo::testing::make_cube_points(1500, 7);
+    TetMesh m = tetrahedralize(pts, "cube");
+    EXPECT_TRUE(finish_tet_mesh(m).empty());
+    m.tet_region.resize(m.tets.size());
+    for (size_t t = 0; t < m.tets.size(); ++t) {
+        double x = 0;
+        for (int v : m.tets[t])
+            x += m.points[v].x / 4;
+        m.tet_region[t] = x < 0.5 ? 1 : 2;
+    }
+    m.vertex_ref.resize(m.points.size());
+    for (size_t v = 0; v < m.points.size(); ++v)
+        m.vertex_ref[v] = static_cast<int>(v % 5);
+    std::vector<std::array<int, 3>> tri;
+    boundary_triangles(m, tri);
+    for (size_t f = 0; f < tri.size(); ++f)
+        m.kept_elements.push_back({tri[f], 3, static_cast<int>(10 + f % 3)});
+    EXPECT_TRUE(finish_tet_mesh(m).empty()); // interfaces and kept faces frozen
+    return m;
+}
+
+std::map<int, double> volume_by_region(const TetMesh& m) {
+    std::map<int, double> v;
+    for (size_t t = 0; t < m.tets.size(); ++t)
+        if (m.alive[t]) {
+            const auto& q = m.tets[t];
+            v[m.tet_region[t]] +=
+                tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+        }
+    return v;
+}
+
+using Key = std::array<double, 3>;
+Key key(const Vec3d& p) {
+    return {p.x, p.y, p.z};
+}
+
+} // namespace
+
+TEST(VolumeAttributes, RegionsReferencesAndBoundaryTrianglesSurviveAMeditRoundTrip) {
+    TetMesh src = two_region_cube();
+    const std::string in = temp("in.mesh"), out = temp("out.mesh");
+    save_volume(src, in);
+    TetMesh m = load_volume(in);
+    ASSERT_EQ(m.tet_region.size(), m.tets.size());
+    const auto before = volume_by_region(m);
+    ASSERT_EQ(before.size(), 2u);
+    std::set<Key> interface;
+    {
+        std::map<int, int> first;
+        for (size_t t = 0; t < m.tets.size(); ++t)
+            for (int v : m.tets[t]) {
+                auto [it, fresh] = first.emplace(v, m.tet_region[t]);
+                if (!fresh && it->second != m.tet_region[t]) interface.insert(key(m.points[v]));
+            }
+    }
+    ASSERT_GT(interface.size(), 20u);
+    VolumeDecimator dec(m, {});
+    dec.run();
+    ASSERT_GT(dec.stats().removed, 500);
+    save_volume(m, out);
+    TetMesh r = load_volume(out);
+
+    const auto after = volume_by_region(r);
+    ASSERT_EQ(after.size(), 2u);
+    for (const auto& [region, v] : before)
+        EXPECT_NEAR(after.at(region), v, 1e-9) << "region " << region;
+    std::set<Key> kept;
+    for (size_t v = 0; v < r.points.size(); ++v)
+        kept.insert(key(r.points[v]));
+    for (const Key& k : interface)
+        EXPECT_TRUE(kept.count(k)) << "an interface vertex was removed";
+    // Vertex references follow their vertices.
+    std::map<Key, int> ref_in;
+    for (size_t v = 0; v < src.points.size(); ++v)
+        ref_in[key(src.points[v])] = src.vertex_ref[v];
+    ASSERT_EQ(r.vertex_ref.size(), r.points.size());
+    for (size_t v = 0; v < r.points.size(); ++v)
+        EXPECT_EQ(r.vertex_ref[v], ref_in.at(key(r.points[v])));
+    // The boundary triangles come back with their references.
+    auto tri_set = [](const TetMesh& t) {
+        std::set<std::pair<std::array<Key, 3>, int>> s;
+        for (const auto& e : t.kept_elements) {
+            std::array<Key, 3> k = {key(t.points[e.v[0]]), key(t.points[e.v[1]]),
+                                    key(t.points[e.v[2]])};
+            std::sort(k.begin(), k.end());
+            s.insert({k, e.ref});
+        }
+        return s;
+    };
+    EXPECT_EQ(tri_set(r), tri_set(src));
+    std::filesystem::remove(in);
+    std::filesystem::remove(out);
+}
+
+TEST(VolumeAttributes, TetgenGmshAndVtkKeepTheRegions) {
+    TetMesh src = two_region_cube();
+    for (const char* ext : {"node", "msh", "vtk"}) {
+        const std::string in = temp(std::string("in.") + ext),
+                          out = temp(std::string("out.") + ext);
+        save_volume(src, in);
+        TetMesh m = load_volume(in);
+        ASSERT_EQ(m.tet_region.size(), m.tets.size()) << ext;
+        const auto before = volume_by_region(m);
+        VolumeDecimator dec(m, {});
+        dec.run();
+        save_volume(m, out);
+        TetMesh r = load_volume(out);
+        ASSERT_EQ(r.tet_region.size(), r.tets.size()) << ext;
+        const auto after = volume_by_region(r);
+        for (const auto& [region, v] : before)
+            EXPECT_NEAR(after.at(region), v, 1e-9) << ext << " region " << region;
+        for (const auto& p : {in, out})
+            std::filesystem::remove(p);
+        std::filesystem::remove(temp(std::string("in.ele")));
+        std::filesystem::remove(temp(std::string("out.ele")));
+    }
+}
