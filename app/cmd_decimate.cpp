@@ -54,7 +54,9 @@ int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
         error_line(a.in + ": decimation produced an invalid mesh: " + problems.front());
         return kFailed;
     }
-    save_volume(mesh, a.out);
+    for (const auto& d : save_volume(mesh, a.out))
+        if (!a.quiet)
+            std::fprintf(stderr, "decimo: %s: note: not written: %s\n", a.out.c_str(), d.c_str());
     if (!a.stats.empty()) write_atomically(a.stats, st.to_json());
     if (!a.quiet)
         std::fprintf(

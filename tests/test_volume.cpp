@@ -186,7 +186,10 @@ TEST(VolumeIO, EveryFormatRoundTrips) {
            "2 1 2 1\n1 1 2 3\n3 1 4 2\n2 1 2 3 4\n3 2 3 4 5\n$EndElements\n";
     TetMesh g = load_volume(dir + "/g41.msh");
     EXPECT_EQ(g.tet_count(), 2u);
-    EXPECT_FALSE(g.notes.empty()); // the triangle was ignored with a note
+    // The triangle is kept with its entity as reference, its vertices frozen.
+    ASSERT_EQ(g.kept_elements.size(), 1u);
+    EXPECT_EQ(g.kept_elements[0].ref, 1);
+    EXPECT_TRUE(g.frozen[0] && g.frozen[1] && g.frozen[2]);
     fs::remove_all(dir);
 }
 

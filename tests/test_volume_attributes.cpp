@@ -144,3 +144,47 @@ TEST(VolumeAttributes, TetgenGmshAndVtkKeepTheRegions) {
         std::filesystem::remove(temp(std::string("out.ele")));
     }
 }
+
+TEST(VolumeAttributes, HexahedraOfAMixedMeshAreKeptUnchanged) {
+    // A tetrahedralized unit cube with a hexahedron and a pyramid on its x = 1 face.
+    TetMesh m = tetrahedralize(decimo::testing::make_cube_points(800, 3), "cube");
+    ASSERT_TRUE(finish_tet_mesh(m).empty());
+    auto corner = [&](double y, double z) {
+        for (size_t v = 0; v < m.points.size(); ++v)
+            if (m.points[v].x == 1 && m.points[v].y == y && m.points[v].z == z)
+                return static_cast<int>(v);
+        return -1;
+    };
+    const int a = corner(0, 0), b = corner(1, 0), c = corner(1, 1), d = corner(0, 1);
+    ASSERT_TRUE(a >= 0 && b >= 0 && c >= 0 && d >= 0);
+    const int base = static_cast<int>(m.points.size());
+    for (Vec3d p :
+         {Vec3d{2, 0, 0}, Vec3d{2, 1, 0}, Vec3d{2, 1, 1}, Vec3d{2, 0, 1}, Vec3d{3, 0.5, 0.5}})
+        m.points.push_back(p);
+    m.other_cells.push_back({12, {a, b, c, d, base, base + 1, base + 2, base + 3}, 0});
+    m.other_cells.push_back({14, {base, base + 1, base + 2, base + 3, base + 4}, 0});
+    ASSERT_TRUE(finish_tet_mesh(m).empty());
+    for (const char* ext : {"vtk", "msh", "mesh"}) {
+        const std::string in = temp(std::string("mixed_in.") + ext),
+                          out = temp(std::string("mixed_out.") + ext);
+        save_volume(m, in);
+        TetMesh r = load_volume(in);
+        ASSERT_EQ(r.other_cells.size(), 2u) << ext;
+        VolumeDecimator dec(r, {});
+        dec.run();
+        EXPECT_GT(dec.stats().removed, 100) << ext;
+        save_volume(r, out);
+        TetMesh back = load_volume(out);
+        ASSERT_EQ(back.other_cells.size(), 2u) << ext;
+        for (size_t k = 0; k < 2; ++k) {
+            ASSERT_EQ(back.other_cells[k].vtk_type, m.other_cells[k].vtk_type);
+            for (size_t j = 0; j < m.other_cells[k].v.size(); ++j) {
+                const Vec3d &p = back.points[back.other_cells[k].v[j]],
+                            &q = m.points[m.other_cells[k].v[j]];
+                EXPECT_TRUE(p.x == q.x && p.y == q.y && p.z == q.z) << ext << " cell " << k;
+            }
+        }
+        std::filesystem::remove(in);
+        std::filesystem::remove(out);
+    }
+}

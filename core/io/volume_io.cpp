@@ -155,6 +155,24 @@ TetMesh read_medit(const std::string& path) {
                     static_cast<int>(parse_int(path, next_token(tk, path, w.c_str()), w.c_str()));
                 m.kept_elements.push_back(e);
             }
+        } else if (w == "Hexahedra" || w == "Prisms" || w == "Pyramids") {
+            const int size = w == "Hexahedra" ? 8 : w == "Prisms" ? 6 : 5;
+            const int type = w == "Hexahedra" ? 12 : w == "Prisms" ? 13 : 14;
+            long long n = parse_int(path, next_token(tk, path, w.c_str()), w.c_str());
+            check_count(path, n, data.size(), 2 * (size + 1), w.c_str());
+            for (long long i = 0; i < n; ++i) {
+                TetMesh::OtherCell c{type, std::vector<int>(size), 0};
+                for (int& v : c.v) {
+                    long long id = parse_int(path, next_token(tk, path, w.c_str()), w.c_str()) - 1;
+                    if (id < 0 || id >= static_cast<long long>(m.points.size()))
+                        throw InputError(path, w + " " + std::to_string(i) +
+                                                   " has a vertex index out of range");
+                    v = static_cast<int>(id);
+                }
+                c.region =
+                    static_cast<int>(parse_int(path, next_token(tk, path, w.c_str()), w.c_str()));
+                m.other_cells.push_back(std::move(c));
+            }
         } else if (w == "End") {
             break;
         } else if (!saw_header) {
@@ -163,7 +181,6 @@ TetMesh read_medit(const std::string& path) {
             // Other sections (Triangles, Edges, Corners, ...): "Name count" then rows whose
             // width we know for the common ones; skip them.
             int width = w == "Quadrilaterals"                                          ? 5
-                        : w == "Hexahedra"                                             ? 9
                         : (w == "Corners" || w == "RequiredVertices" || w == "Ridges") ? 1
                                                                                        : -1;
             if (width < 0) continue; // a keyword without a count we know
@@ -193,7 +210,7 @@ TetMesh read_vtk(const std::string& path) {
         throw InputError(path, "expected DATASET UNSTRUCTURED_GRID");
     TetMesh m;
     std::vector<std::vector<int>> cells;
-    std::vector<long long> tet_cell; // the cell index of each tet
+    std::vector<long long> tet_cell, other_cell; // the cell index of each tet, other cell
     std::string_view t;
     while (tk.next(t)) {
         std::string w(t);
@@ -226,15 +243,24 @@ TetMesh read_vtk(const std::string& path) {
             size_t other = 0;
             for (long long i = 0; i < n; ++i) {
                 long long type = parse_int(path, next_token(tk, path, "CELL_TYPES"), "CELL_TYPES");
+                const size_t want = type == 12 ? 8 : type == 13 ? 6 : type == 14 ? 5 : 0;
                 if (type == 10 && cells[i].size() == 4) {
                     m.tets.push_back({cells[i][0], cells[i][1], cells[i][2], cells[i][3]});
                     tet_cell.push_back(i);
+                } else if (want && cells[i].size() == want) {
+                    for (int v : cells[i])
+                        if (v < 0 || v >= static_cast<int>(m.points.size()))
+                            throw InputError(path, "cell " + std::to_string(i) +
+                                                       " has a point index out of range");
+                    m.other_cells.push_back({static_cast<int>(type), cells[i], 0});
+                    other_cell.push_back(i);
                 } else {
                     ++other;
                 }
             }
             if (other)
-                m.notes.push_back("ignored " + std::to_string(other) + " non-tetrahedral cells");
+                m.notes.push_back("ignored " + std::to_string(other) +
+                                  " cells that are neither tets, hexahedra, prisms nor pyramids");
         } else if (w == "CELL_DATA") {
             // The first integer SCALARS array is the region; other arrays cannot follow a
             // retriangulation (a float per old tet means nothing on the new ones).
@@ -258,6 +284,8 @@ TetMesh read_vtk(const std::string& path) {
                 if (integral && m.tet_region.empty()) {
                     for (long long c : tet_cell)
                         m.tet_region.push_back(static_cast<int>(values[c]));
+                    for (size_t k = 0; k < other_cell.size(); ++k)
+                        m.other_cells[k].region = static_cast<int>(values[other_cell[k]]);
                 } else {
                     m.notes.push_back("dropped cell data '" + name +
                                       "': it cannot follow the retriangulation");
@@ -281,6 +309,12 @@ TetMesh read_gmsh(const std::string& path) {
     std::vector<long long> tags; // node tag per point
     std::vector<std::array<long long, 4>> raw_tets;
     std::vector<int> raw_regions; // per tet: physical group (2.2) or volume entity (4.1)
+    struct RawElement {
+        long long type;
+        std::vector<long long> nodes;
+        long long tag = -1; // physical group (2.2) or entity (4.1), set after the nodes
+    };
+    std::vector<RawElement> raw_others; // lines, triangles, hexahedra, prisms, pyramids
     size_t other = 0;
     while (tk.next(t)) {
         std::string w(t);
@@ -359,13 +393,13 @@ TetMesh read_gmsh(const std::string& path) {
                 int k = nodes_of(type);
                 if (k < 0)
                     throw InputError(path, "unsupported Gmsh element type " + std::to_string(type));
-                std::array<long long, 4> q{};
-                for (int j = 0; j < k; ++j) {
-                    long long v = parse_int(path, next_token(tk, path, "$Elements"), "element");
-                    if (j < 4) q[j] = v;
-                }
+                std::vector<long long> q(k);
+                for (int j = 0; j < k; ++j)
+                    q[j] = parse_int(path, next_token(tk, path, "$Elements"), "element");
                 if (type == 4 || type == 11)
-                    raw_tets.push_back(q);
+                    raw_tets.push_back({q[0], q[1], q[2], q[3]});
+                else if (type == 1 || type == 2 || type == 5 || type == 6 || type == 7)
+                    raw_others.push_back({type, std::move(q)});
                 else
                     ++other;
             };
@@ -387,7 +421,10 @@ TetMesh read_gmsh(const std::string& path) {
                     for (long long i = 0; i < n; ++i) {
                         next_token(tk, path, "$Elements");
                         element_nodes(type);
-                        if (type == 4 || type == 11) raw_regions.push_back(entity);
+                        if (type == 4 || type == 11)
+                            raw_regions.push_back(entity);
+                        else if (!raw_others.empty() && raw_others.back().tag < 0)
+                            raw_others.back().tag = entity;
                     }
                 }
             } else {
@@ -406,7 +443,10 @@ TetMesh read_gmsh(const std::string& path) {
                         if (j == 0) physical = tag;
                     }
                     element_nodes(type);
-                    if (type == 4 || type == 11) raw_regions.push_back(physical);
+                    if (type == 4 || type == 11)
+                        raw_regions.push_back(physical);
+                    else if (!raw_others.empty() && raw_others.back().tag < 0)
+                        raw_others.back().tag = physical;
                 }
             }
         }
@@ -426,11 +466,27 @@ TetMesh read_gmsh(const std::string& path) {
         }
         m.tets.push_back(tt);
     }
+    for (const RawElement& e : raw_others) {
+        std::vector<int> v;
+        for (long long tag : e.nodes) {
+            auto it = index.find(tag);
+            if (it == index.end())
+                throw InputError(path, "element refers to unknown node " + std::to_string(tag));
+            v.push_back(it->second);
+        }
+        const int ref = static_cast<int>(std::max<long long>(e.tag, 0));
+        if (e.type == 1 || e.type == 2)
+            m.kept_elements.push_back({{v[0], v[1], e.type == 2 ? v[2] : 0}, int(e.type) + 1, ref});
+        else
+            m.other_cells.push_back({e.type == 5 ? 12 : e.type == 6 ? 13 : 14, v, ref});
+    }
     // One region everywhere says nothing; keep labels only where they tell regions apart.
     if (std::adjacent_find(raw_regions.begin(), raw_regions.end(), std::not_equal_to<>()) !=
         raw_regions.end())
         m.tet_region = raw_regions;
-    if (other) m.notes.push_back("ignored " + std::to_string(other) + " non-tetrahedral elements");
+    if (other)
+        m.notes.push_back("ignored " + std::to_string(other) +
+                          " elements of other kinds (points, quadrangles, high order)");
     check_tets(path, m);
     return m;
 }
@@ -482,7 +538,7 @@ void compact_volume(const TetMesh& m, std::vector<Vec3d>& pts,
     pts.clear();
     tets.clear();
     for (size_t i = 0; i < m.points.size(); ++i)
-        if (m.vertex_tet[i] >= 0)
+        if (m.survives(static_cast<int>(i)))
             remap[i] = static_cast<int>(pts.size()), pts.push_back(m.points[i]);
     for (size_t t = 0; t < m.tets.size(); ++t)
         if (m.alive[t])
@@ -490,15 +546,22 @@ void compact_volume(const TetMesh& m, std::vector<Vec3d>& pts,
                             remap[m.tets[t][3]]});
 }
 
-void save_volume(const TetMesh& m, const std::string& path) {
+std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) {
     std::string e = lower_extension(path);
+    std::vector<std::string> dropped;
+    if ((e == "node" || e == "ele") && !m.other_cells.empty())
+        dropped.push_back(std::to_string(m.other_cells.size()) +
+                          " hexahedra, prisms and pyramids (TetGen holds tets only)");
+    if ((e == "node" || e == "ele" || e == "vtk") && !m.kept_elements.empty())
+        dropped.push_back(std::to_string(m.kept_elements.size()) +
+                          " referenced triangles and edges (write .mesh or .msh to keep them)");
     std::vector<Vec3d> pts;
     std::vector<std::array<int, 4>> tets;
     compact_volume(m, pts, tets);
     // Regions and references in output order (compact_volume keeps both orders).
     std::vector<int> region, vref, remap(m.points.size(), -1);
     for (size_t i = 0, k = 0; i < m.points.size(); ++i)
-        if (m.vertex_tet[i] >= 0) {
+        if (m.survives(static_cast<int>(i))) {
             remap[i] = static_cast<int>(k++);
             if (!m.vertex_ref.empty()) vref.push_back(m.vertex_ref[i]);
         }
@@ -549,6 +612,23 @@ void save_volume(const TetMesh& m, const std::string& path) {
                 o << k.ref << '\n';
             }
         }
+        // Medit's names for the other cells, with the same vertex order as VTK's.
+        for (int type : {12, 13, 14}) {
+            long long count = 0;
+            for (const auto& c : m.other_cells)
+                count += c.vtk_type == type;
+            if (!count) continue;
+            o << (type == 12   ? "Hexahedra\n"
+                  : type == 13 ? "Prisms\n"
+                               : "Pyramids\n")
+              << count << '\n';
+            for (const auto& c : m.other_cells) {
+                if (c.vtk_type != type) continue;
+                for (int v : c.v)
+                    o << remap[v] + 1 << ' ';
+                o << c.region << '\n';
+            }
+        }
         o << "Tetrahedra\n" << tets.size() << '\n';
         for (size_t i = 0; i < tets.size(); ++i) {
             const auto& q = tets[i];
@@ -563,16 +643,31 @@ void save_volume(const TetMesh& m, const std::string& path) {
           << pts.size() << " double\n";
         for (const auto& p : pts)
             num(o, p.x), o << ' ', num(o, p.y), o << ' ', num(o, p.z), o << '\n';
-        o << "CELLS " << tets.size() << ' ' << tets.size() * 5 << '\n';
+        // Tets first, then the other cells of a mixed mesh, unchanged.
+        const size_t cells = tets.size() + m.other_cells.size();
+        size_t ints = tets.size() * 5;
+        for (const auto& c : m.other_cells)
+            ints += c.v.size() + 1;
+        o << "CELLS " << cells << ' ' << ints << '\n';
         for (const auto& q : tets)
             o << "4 " << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
-        o << "CELL_TYPES " << tets.size() << '\n';
+        for (const auto& c : m.other_cells) {
+            o << c.v.size();
+            for (int v : c.v)
+                o << ' ' << remap[v];
+            o << '\n';
+        }
+        o << "CELL_TYPES " << cells << '\n';
         for (size_t i = 0; i < tets.size(); ++i)
             o << "10\n";
+        for (const auto& c : m.other_cells)
+            o << c.vtk_type << '\n';
         if (!region.empty()) {
-            o << "CELL_DATA " << tets.size() << "\nSCALARS region int 1\nLOOKUP_TABLE default\n";
+            o << "CELL_DATA " << cells << "\nSCALARS region int 1\nLOOKUP_TABLE default\n";
             for (int r : region)
                 o << r << '\n';
+            for (const auto& c : m.other_cells)
+                o << c.region << '\n';
         }
         write_atomically(path, o.str());
     } else if (e == "msh") {
@@ -582,9 +677,28 @@ void save_volume(const TetMesh& m, const std::string& path) {
             o << i + 1 << ' ', num(o, pts[i].x), o << ' ', num(o, pts[i].y), o << ' ',
                 num(o, pts[i].z), o << '\n';
         }
-        o << "$EndNodes\n$Elements\n" << tets.size() << '\n';
+        o << "$EndNodes\n$Elements\n"
+          << m.kept_elements.size() + m.other_cells.size() + tets.size() << '\n';
+        size_t id = 0;
+        // Lines and triangles with their physical groups, the other cells, then the tets.
+        for (const auto& k : m.kept_elements) {
+            o << ++id << (k.size == 3 ? " 2 2 " : " 1 2 ") << k.ref << ' ' << k.ref;
+            for (int j = 0; j < k.size; ++j)
+                o << ' ' << remap[k.v[j]] + 1;
+            o << '\n';
+        }
+        for (const auto& c : m.other_cells) {
+            o << ++id << ' '
+              << (c.vtk_type == 12   ? 5
+                  : c.vtk_type == 13 ? 6
+                                     : 7)
+              << " 2 " << c.region << ' ' << c.region;
+            for (int v : c.v)
+                o << ' ' << remap[v] + 1;
+            o << '\n';
+        }
         for (size_t i = 0; i < tets.size(); ++i)
-            o << i + 1 << " 4 2 " << region_of(i) << ' ' << region_of(i) << ' ' << tets[i][0] + 1
+            o << ++id << " 4 2 " << region_of(i) << ' ' << region_of(i) << ' ' << tets[i][0] + 1
               << ' ' << tets[i][1] + 1 << ' ' << tets[i][2] + 1 << ' ' << tets[i][3] + 1 << '\n';
         o << "$EndElements\n";
         write_atomically(path, o.str());
@@ -592,6 +706,7 @@ void save_volume(const TetMesh& m, const std::string& path) {
         throw InputError(path, "unknown volume output extension '." + e +
                                    "' (node, ele, mesh, vtk, msh)");
     }
+    return dropped;
 }
 
 } // namespace decimo

@@ -12,7 +12,8 @@ namespace decimo {
 bool is_volume_path(const std::string& path); // by extension
 TetMesh load_volume(const std::string& path);
 // OUT as X.ele or X.node writes both X.node and X.ele. Atomic per file.
-void save_volume(const TetMesh& m, const std::string& path);
+// Returns what the format could not hold (one phrase each), so the caller can say so.
+std::vector<std::string> save_volume(const TetMesh& m, const std::string& path);
 // Delaunay tetrahedralization of a point set (Bowyer-Watson, Morton order).
 TetMesh tetrahedralize(const std::vector<Vec3d>& points, const std::string& path);
 // Surviving vertices in input order and alive tets, renumbered.

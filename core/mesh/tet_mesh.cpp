@@ -102,9 +102,13 @@ std::string finish_tet_mesh(TetMesh& m) {
             m.notes.push_back(std::to_string(interface) +
                               " vertices on region interfaces are kept like boundary vertices");
     }
+    m.held.assign(n, 0);
     for (const auto& e : m.kept_elements)
         for (int k = 0; k < e.size; ++k)
-            m.frozen[e.v[k]] = 1;
+            m.frozen[e.v[k]] = m.held[e.v[k]] = 1;
+    for (const auto& c : m.other_cells)
+        for (int v : c.v)
+            m.frozen[v] = m.held[v] = 1;
     size_t inverted = 0, flat = 0;
     for (auto& t : m.tets) {
         int o = orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);

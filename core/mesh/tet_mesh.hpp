@@ -21,6 +21,7 @@ struct TetMesh {
     std::vector<int> vertex_tet; // one alive incident tet, -1 if none (removed or unused)
     std::vector<char> boundary;  // vertex on the boundary surface
     std::vector<char> frozen;    // kept: zero-volume tets, region interfaces, kept faces
+    std::vector<char> held;      // used by a kept element or another cell (see below)
     std::vector<std::string> notes;
     // Per tet slot: its region (Medit tet reference, TetGen region attribute, Gmsh
     // physical group); empty when the input has none. A vertex whose tets span two
@@ -37,6 +38,16 @@ struct TetMesh {
         int ref;
     };
     std::vector<KeptElement> kept_elements;
+    // Cells other than tets (hexahedra, prisms, pyramids) of a mixed mesh: kept unchanged
+    // with their vertices frozen; the tets beside them see their shared faces as boundary.
+    struct OtherCell {
+        int vtk_type; // 12 hexahedron, 13 wedge (prism), 14 pyramid
+        std::vector<int> v;
+        int region;
+    };
+    std::vector<OtherCell> other_cells;
+    // Whether vertex v is in the output: used by a tet, or by a kept element or cell.
+    bool survives(int v) const { return vertex_tet[v] >= 0 || held[v]; }
 
     size_t tet_count() const { return tets.size() - free_slots.size(); }
     size_t vertex_count() const;
