@@ -138,6 +138,14 @@ TEST(VolumeAttributes, TetgenGmshAndVtkKeepTheRegions) {
         const auto after = volume_by_region(r);
         for (const auto& [region, v] : before)
             EXPECT_NEAR(after.at(region), v, 1e-9) << ext << " region " << region;
+        if (std::string(ext) == "node") { // node markers follow their vertices
+            std::map<Key, int> marker;
+            for (size_t v = 0; v < src.points.size(); ++v)
+                marker[key(src.points[v])] = src.vertex_ref[v];
+            ASSERT_EQ(r.vertex_ref.size(), r.points.size());
+            for (size_t v = 0; v < r.points.size(); ++v)
+                EXPECT_EQ(r.vertex_ref[v], marker.at(key(r.points[v])));
+        }
         for (const auto& p : {in, out})
             std::filesystem::remove(p);
         std::filesystem::remove(temp(std::string("in.ele")));

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace decimo {
@@ -119,6 +120,7 @@ RawMesh read_obj(const std::string& path) {
     std::string data = slurp(path);
     RawMesh m;
     std::vector<double> colours; // r, g, b per vertex; NaN where a vertex had none
+    std::map<std::string, long long> ignored;
     std::istringstream in(data);
     std::string line;
     size_t lineno = 0;
@@ -137,7 +139,15 @@ RawMesh read_obj(const std::string& path) {
             // "v x y z r g b": a vertex colour (the common extension, channels in [0, 1]).
             std::string r, g, bl;
             if (ls >> r >> g >> bl) {
-                colours.resize(3 * m.points.size(), NAN);
+                // Said, not silently lost: texture coordinates, normals, materials and groups are
+    // not carried to the output yet.
+    std::string skipped;
+    for (const auto& [tag, n] : ignored)
+        if (tag != "s" && tag != "o")
+            skipped += (skipped.empty() ? "" : ", ") + std::to_string(n) + " '" + tag + "'";
+    if (!skipped.empty())
+        m.notes.push_back("not carried to the output: " + skipped + " statements");
+    colours.resize(3 * m.points.size(), NAN);
                 colours[colours.size() - 3] = parse_double(path, r, "vertex colour");
                 colours[colours.size() - 2] = parse_double(path, g, "vertex colour");
                 colours[colours.size() - 1] = parse_double(path, bl, "vertex colour");
@@ -165,6 +175,7 @@ RawMesh read_obj(const std::string& path) {
             m.face_offsets.push_back(static_cast<int>(m.indices.size()));
         } else if (tag == "vn" || tag == "vt" || tag == "vp" || tag == "o" || tag == "g" ||
                    tag == "s" || tag == "usemtl" || tag == "mtllib" || tag == "l") {
+            ++ignored[tag];
             continue;
         } else {
             bool printable = std::all_of(tag.begin(), tag.end(),
@@ -176,6 +187,14 @@ RawMesh read_obj(const std::string& path) {
                                        tag.substr(0, 20) + "'");
         }
     }
+    // Said, not silently lost: texture coordinates, normals, materials and groups are
+    // not carried to the output yet.
+    std::string skipped;
+    for (const auto& [tag, n] : ignored)
+        if (tag != "s" && tag != "o")
+            skipped += (skipped.empty() ? "" : ", ") + std::to_string(n) + " '" + tag + "'";
+    if (!skipped.empty())
+        m.notes.push_back("not carried to the output: " + skipped + " statements");
     colours.resize(3 * m.points.size(), NAN);
     if (!colours.empty() &&
         std::none_of(colours.begin(), colours.end(), [](double c) { return std::isnan(c); })) {

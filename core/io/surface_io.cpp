@@ -75,6 +75,7 @@ std::string plural(long long n, const char* one, const char* many) {
 SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld) {
     SurfaceMesh out;
     TriMesh& mesh = out.mesh;
+    out.notes = raw.notes;
     // A point set has no faces to keep apart, and an STL file is a soup whose every
     // triangle has its own corners: both are welded. Indexed formats keep their vertices
     // (seams and their attributes survive) unless the user asks.

@@ -42,7 +42,10 @@ std::string next_token(Tokens& tk, const std::string& path, const char* what) {
     return std::string(t);
 }
 
-std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long long>& ids_out) {
+// The nodes, their ids, and their boundary markers (empty if the file has none). Node
+// attributes are skipped (they are floats, which cannot follow a vertex that goes).
+std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long long>& ids_out,
+                                    std::vector<int>& markers_out) {
     std::string data = slurp(path);
     Tokens tk{data};
     long long n = parse_int(path, next_token(tk, path, "header"), "header");
@@ -59,8 +62,11 @@ std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long lo
         for (double& x : c)
             x = parse_double(path, next_token(tk, path, "nodes"), "node");
         pts.push_back({c[0], c[1], c[2]});
-        for (long long a = 0; a < attrs + (markers ? 1 : 0); ++a)
+        for (long long a = 0; a < attrs; ++a)
             next_token(tk, path, "nodes");
+        if (markers)
+            markers_out.push_back(
+                static_cast<int>(parse_int(path, next_token(tk, path, "nodes"), "node marker")));
     }
     return pts;
 }
@@ -68,7 +74,8 @@ std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long lo
 TetMesh read_tetgen(const std::string& path) {
     std::string stem = stem_of(path);
     std::vector<long long> node_ids;
-    std::vector<Vec3d> pts = read_node_points(stem + ".node", node_ids);
+    std::vector<int> markers;
+    std::vector<Vec3d> pts = read_node_points(stem + ".node", node_ids, markers);
     if (!std::filesystem::exists(stem + ".ele")) return tetrahedralize(pts, stem + ".node");
     long long base = node_ids.empty() ? 0 : node_ids.front(); // 0- or 1-based from the first id
     std::string ele = stem + ".ele";
@@ -81,6 +88,7 @@ TetMesh read_tetgen(const std::string& path) {
     check_count(ele, n, data.size(), 8, "tetrahedron");
     TetMesh m;
     m.points = std::move(pts);
+    m.vertex_ref = std::move(markers);
     for (long long i = 0; i < n; ++i) {
         next_token(tk, ele, "tetrahedra");
         std::array<int, 4> t;

@@ -17,6 +17,7 @@ struct RawMesh {
     std::vector<VertexAttribute> attributes; // every per-vertex value besides the position
     std::vector<double> scalar; // optional per-vertex scalar (first non-coordinate PLY property)
     std::string scalar_name;
+    std::vector<std::string> notes; // what the reader read but cannot carry through
     size_t face_count() const { return face_offsets.size() - 1; }
 };
 
