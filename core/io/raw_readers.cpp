@@ -140,14 +140,15 @@ RawMesh read_obj(const std::string& path) {
             std::string r, g, bl;
             if (ls >> r >> g >> bl) {
                 // Said, not silently lost: texture coordinates, normals, materials and groups are
-    // not carried to the output yet.
-    std::string skipped;
-    for (const auto& [tag, n] : ignored)
-        if (tag != "s" && tag != "o")
-            skipped += (skipped.empty() ? "" : ", ") + std::to_string(n) + " '" + tag + "'";
-    if (!skipped.empty())
-        m.notes.push_back("not carried to the output: " + skipped + " statements");
-    colours.resize(3 * m.points.size(), NAN);
+                // not carried to the output yet.
+                std::string skipped;
+                for (const auto& [tag, n] : ignored)
+                    if (tag != "s" && tag != "o")
+                        skipped +=
+                            (skipped.empty() ? "" : ", ") + std::to_string(n) + " '" + tag + "'";
+                if (!skipped.empty())
+                    m.notes.push_back("not carried to the output: " + skipped + " statements");
+                colours.resize(3 * m.points.size(), NAN);
                 colours[colours.size() - 3] = parse_double(path, r, "vertex colour");
                 colours[colours.size() - 2] = parse_double(path, g, "vertex colour");
                 colours[colours.size() - 1] = parse_double(path, bl, "vertex colour");
@@ -214,26 +215,24 @@ namespace {
 
 enum class PlyType { I8, U8, I16, U16, I32, U32, F32, F64 };
 
+// Each type's name as written, and the sized alias some writers use.
+struct PlyTypeName {
+    PlyType type;
+    const char *name, *alias;
+};
+constexpr PlyTypeName kPlyTypes[] = {
+    {PlyType::I8, "char", "int8"},      {PlyType::U8, "uchar", "uint8"},
+    {PlyType::I16, "short", "int16"},   {PlyType::U16, "ushort", "uint16"},
+    {PlyType::I32, "int", "int32"},     {PlyType::U32, "uint", "uint32"},
+    {PlyType::F32, "float", "float32"}, {PlyType::F64, "double", "float64"}};
+
 bool ply_type(const std::string& s, PlyType& t) {
-    if (s == "char" || s == "int8")
-        t = PlyType::I8;
-    else if (s == "uchar" || s == "uint8")
-        t = PlyType::U8;
-    else if (s == "short" || s == "int16")
-        t = PlyType::I16;
-    else if (s == "ushort" || s == "uint16")
-        t = PlyType::U16;
-    else if (s == "int" || s == "int32")
-        t = PlyType::I32;
-    else if (s == "uint" || s == "uint32")
-        t = PlyType::U32;
-    else if (s == "float" || s == "float32")
-        t = PlyType::F32;
-    else if (s == "double" || s == "float64")
-        t = PlyType::F64;
-    else
-        return false;
-    return true;
+    for (const auto& e : kPlyTypes)
+        if (s == e.name || s == e.alias) {
+            t = e.type;
+            return true;
+        }
+    return false;
 }
 
 int ply_size(PlyType t) {
@@ -255,24 +254,8 @@ int ply_size(PlyType t) {
 }
 
 const char* ply_type_name(PlyType t) {
-    switch (t) {
-    case PlyType::I8:
-        return "char";
-    case PlyType::U8:
-        return "uchar";
-    case PlyType::I16:
-        return "short";
-    case PlyType::U16:
-        return "ushort";
-    case PlyType::I32:
-        return "int";
-    case PlyType::U32:
-        return "uint";
-    case PlyType::F32:
-        return "float";
-    case PlyType::F64:
-        return "double";
-    }
+    for (const auto& e : kPlyTypes)
+        if (e.type == t) return e.name;
     return "double";
 }
 

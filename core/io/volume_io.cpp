@@ -109,6 +109,27 @@ TetMesh read_tetgen(const std::string& path) {
     return m;
 }
 
+// A Medit element section: a count, then rows of `size` 1-based vertex ids and a
+// reference; calls row(0-based ids, reference) for each.
+template <class Row>
+void read_medit_rows(Tokens& tk, const std::string& path, const std::string& section, size_t bytes,
+                     size_t points, int size, Row&& row) {
+    const char* what = section.c_str();
+    long long n = parse_int(path, next_token(tk, path, what), what);
+    check_count(path, n, bytes, 2 * (size + 1), what);
+    std::vector<int> v(size);
+    for (long long i = 0; i < n; ++i) {
+        for (int& id : v) {
+            long long k = parse_int(path, next_token(tk, path, what), what) - 1;
+            if (k < 0 || k >= static_cast<long long>(points))
+                throw InputError(path, section + " " + std::to_string(i) +
+                                           " has a vertex index out of range");
+            id = static_cast<int>(k);
+        }
+        row(v, static_cast<int>(parse_int(path, next_token(tk, path, what), what)));
+    }
+}
+
 TetMesh read_medit(const std::string& path) {
     std::string data = slurp(path);
     Tokens tk{data};
@@ -148,39 +169,18 @@ TetMesh read_medit(const std::string& path) {
             }
         } else if (w == "Triangles" || w == "Edges") {
             const int size = w == "Triangles" ? 3 : 2;
-            long long n = parse_int(path, next_token(tk, path, w.c_str()), w.c_str());
-            check_count(path, n, data.size(), 2 * (size + 1), w.c_str());
-            for (long long i = 0; i < n; ++i) {
-                TetMesh::KeptElement e{{0, 0, 0}, size, 0};
-                for (int k = 0; k < size; ++k) {
-                    long long v = parse_int(path, next_token(tk, path, w.c_str()), w.c_str()) - 1;
-                    if (v < 0 || v >= static_cast<long long>(m.points.size()))
-                        throw InputError(path, w + " " + std::to_string(i) +
-                                                   " has a vertex index out of range");
-                    e.v[k] = static_cast<int>(v);
-                }
-                e.ref =
-                    static_cast<int>(parse_int(path, next_token(tk, path, w.c_str()), w.c_str()));
-                m.kept_elements.push_back(e);
-            }
+            read_medit_rows(
+                tk, path, w, data.size(), m.points.size(), size,
+                [&](const std::vector<int>& v, int ref) {
+                    m.kept_elements.push_back({{v[0], v[1], size == 3 ? v[2] : 0}, size, ref});
+                });
         } else if (w == "Hexahedra" || w == "Prisms" || w == "Pyramids") {
             const int size = w == "Hexahedra" ? 8 : w == "Prisms" ? 6 : 5;
             const int type = w == "Hexahedra" ? 12 : w == "Prisms" ? 13 : 14;
-            long long n = parse_int(path, next_token(tk, path, w.c_str()), w.c_str());
-            check_count(path, n, data.size(), 2 * (size + 1), w.c_str());
-            for (long long i = 0; i < n; ++i) {
-                TetMesh::OtherCell c{type, std::vector<int>(size), 0};
-                for (int& v : c.v) {
-                    long long id = parse_int(path, next_token(tk, path, w.c_str()), w.c_str()) - 1;
-                    if (id < 0 || id >= static_cast<long long>(m.points.size()))
-                        throw InputError(path, w + " " + std::to_string(i) +
-                                                   " has a vertex index out of range");
-                    v = static_cast<int>(id);
-                }
-                c.region =
-                    static_cast<int>(parse_int(path, next_token(tk, path, w.c_str()), w.c_str()));
-                m.other_cells.push_back(std::move(c));
-            }
+            read_medit_rows(tk, path, w, data.size(), m.points.size(), size,
+                            [&](const std::vector<int>& v, int ref) {
+                                m.other_cells.push_back({type, v, ref});
+                            });
         } else if (w == "End") {
             break;
         } else if (!saw_header) {
