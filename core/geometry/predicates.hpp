@@ -82,7 +82,7 @@ inline bool filter_safe(double d) {
     return m == 0 || (m >= 0x1p-150 && m <= 0x1p150);
 }
 template <class... D> inline bool filter_safe(double d, D... rest) {
-    return filter_safe(d) & filter_safe(rest...);
+    return filter_safe(d) && filter_safe(rest...);
 }
 } // namespace detail
 

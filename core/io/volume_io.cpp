@@ -278,7 +278,7 @@ TetMesh read_vtk(const std::string& path) {
             while (tk.next(t) && t == "SCALARS") {
                 const std::string name(next_token(tk, path, "SCALARS"));
                 const std::string type(next_token(tk, path, "SCALARS"));
-                std::string_view look = next_token(tk, path, "SCALARS");
+                std::string look = next_token(tk, path, "SCALARS");
                 if (look != "LOOKUP_TABLE") look = next_token(tk, path, "SCALARS"); // components
                 if (look != "LOOKUP_TABLE")
                     throw InputError(path, "SCALARS " + name + " without LOOKUP_TABLE");
