@@ -150,7 +150,7 @@ int run_decimate(const DecimateArgs& a) {
         for (const auto& n : dropped)
             names += (names.empty() ? "" : ", ") + n;
         std::fprintf(stderr,
-                     "decimo: %s: note: this format cannot hold the vertex attributes %s; they "
+                     "decimo: %s: note: this format cannot hold the attributes %s; they "
                      "are not written (PLY keeps them)\n",
                      a.out.c_str(), names.c_str());
     }

@@ -199,3 +199,80 @@ TEST(IO, VertexAttributesSurviveDecimationMatchedByPosition) {
     for (const auto& p : {in, out, obj, off})
         fs::remove(p);
 }
+
+TEST(IO, FaceMaterialsAndPropertiesFollowTheFaces) {
+    // A sheet whose left half (x < 15) has material "steel" and group "left", the right
+    // half "glass"/"right"; as OBJ, and as PLY with an int and a float face property.
+    const RawMesh sheet = decimo::testing::make_sheet(30, 20, 0.2);
+    auto left = [&](size_t f) {
+        double x = 0;
+        for (int k = sheet.face_offsets[f]; k < sheet.face_offsets[f + 1]; ++k)
+            x += sheet.points[sheet.indices[k]].x;
+        return x / (sheet.face_offsets[f + 1] - sheet.face_offsets[f]) <
+               0.5 * (sheet.points.front().x + sheet.points.back().x);
+    };
+    const std::string obj = temp_path("mat.obj"), ply = temp_path("mat.ply"),
+                      obj_out = temp_path("mat_out.obj"), ply_out = temp_path("mat_out.ply");
+    {
+        std::ofstream o(obj);
+        o.precision(17);
+        o << "mtllib parts.mtl\n";
+        for (const auto& p : sheet.points)
+            o << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+        for (size_t f = 0; f < sheet.face_count(); ++f) {
+            o << (left(f) ? "usemtl steel\ng left\nf" : "usemtl glass\ng right\nf");
+            for (int k = sheet.face_offsets[f]; k < sheet.face_offsets[f + 1]; ++k)
+                o << ' ' << sheet.indices[k] + 1;
+            o << '\n';
+        }
+        std::ofstream q(ply);
+        q.precision(17);
+        q << "ply\nformat ascii 1.0\nelement vertex " << sheet.points.size()
+          << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
+          << sheet.face_count()
+          << "\nproperty list uchar int vertex_indices\nproperty int label\nproperty float weight\n"
+             "end_header\n";
+        for (const auto& p : sheet.points)
+            q << p.x << ' ' << p.y << ' ' << p.z << '\n';
+        for (size_t f = 0; f < sheet.face_count(); ++f) {
+            q << sheet.face_offsets[f + 1] - sheet.face_offsets[f];
+            for (int k = sheet.face_offsets[f]; k < sheet.face_offsets[f + 1]; ++k)
+                q << ' ' << sheet.indices[k];
+            q << ' ' << (left(f) ? 7 : 9) << ' ' << (left(f) ? 0.5 : 2.5) << '\n';
+        }
+    }
+    for (const auto& [in, out] : {std::pair{obj, obj_out}, std::pair{ply, ply_out}}) {
+        SurfaceMesh m = load_surface(in);
+        ASSERT_EQ(m.face_attributes.size(), 2u) << in;
+        DecimateOptions opt;
+        opt.tolerance = 0.01;
+        SurfaceDecimator dec(m, opt);
+        dec.run();
+        ASSERT_GT(dec.stats().removed, 100) << in;
+        EXPECT_TRUE(save_surface(m, out).empty()) << out;
+        RawMesh r = read_raw_surface(out);
+        ASSERT_EQ(r.face_attributes.size(), 2u) << out;
+        ASSERT_LT(r.face_count(), sheet.face_count());
+        if (in == obj) {
+            EXPECT_EQ(r.mtllib, "parts.mtl");
+        }
+        const double mid = 0.5 * (sheet.points.front().x + sheet.points.back().x);
+        for (size_t f = 0; f < r.face_count(); ++f) {
+            double x = 0;
+            for (int k = r.face_offsets[f]; k < r.face_offsets[f + 1]; ++k)
+                x += r.points[r.indices[k]].x / 3;
+            const bool on_left = x < mid;
+            const auto& a = r.face_attributes[0];
+            if (in == obj) {
+                EXPECT_EQ(a.labels[size_t(a.values[f])], on_left ? "steel" : "glass") << f;
+                EXPECT_EQ(r.face_attributes[1].labels[size_t(r.face_attributes[1].values[f])],
+                          on_left ? "left" : "right");
+            } else {
+                EXPECT_EQ(a.values[f], on_left ? 7 : 9) << f;
+                EXPECT_EQ(r.face_attributes[1].values[f], on_left ? 0.5 : 2.5) << f;
+            }
+        }
+    }
+    for (const auto& p : {obj, ply, obj_out, ply_out})
+        fs::remove(p);
+}

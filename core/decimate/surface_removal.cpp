@@ -103,8 +103,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     }
     // Scanning every triangle to locate a point is fastest for the usual loops of a few
     // dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk short.
-    bool have_dt = dt_.build(star_.loop2d, ids_,
-                             d > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
+    bool have_dt =
+        dt_.build(star_.loop2d, ids_, d > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
     if (have_dt) {
         dt_.finite_triangles(local_);
         flat_.clear();
@@ -205,9 +205,23 @@ Reason SurfaceRemover::check(const SurfaceMesh& m) {
     return Reason::None;
 }
 
+// The faces a removal (or its undo) made take the one value their star had.
+void label_new_faces(SurfaceMesh& m, const std::vector<double>& star_values,
+                     const std::vector<TriMesh::FaceHandle>& fresh) {
+    for (size_t k = 0; k < m.face_attributes.size(); ++k) {
+        std::vector<double>& v = m.face_attributes[k].values;
+        if (v.size() < m.mesh.n_faces()) v.resize(m.mesh.n_faces(), star_values[k]);
+        for (auto f : fresh)
+            v[f.idx()] = star_values[k];
+    }
+}
+
 void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
     TriMesh& mesh = m.mesh;
     fresh_.clear();
+    star_values_.clear();
+    for (const FaceAttribute& a : m.face_attributes)
+        star_values_.push_back(a.values[star_.faces.front().idx()]);
     if (star_.boundary) {
         // Rare (boundary decimation): the simple path through OpenMesh.
         mesh.delete_vertex(star_.v, false);
@@ -219,6 +233,7 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
     } else {
         rewire_interior(mesh);
     }
+    label_new_faces(m, star_values_, fresh_);
     if (criterion) criterion->removed(m, star_, fresh_);
 }
 
@@ -367,16 +382,21 @@ int undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
             if (g.is_valid() && std::find(inside.begin(), inside.end(), g) == inside.end())
                 inside.push_back(g);
         }
+    std::vector<double> values;
+    for (const FaceAttribute& a : m.face_attributes)
+        values.push_back(inside.empty() ? 0.0 : a.values[inside.front().idx()]);
     for (auto f : inside)
         mesh.delete_face(f, false);
     TriMesh::VertexHandle v(undo.vertex);
     mesh.status(v).set_deleted(false);
     mesh.set_halfedge_handle(v, TriMesh::HalfedgeHandle());
     std::vector<TriMesh::VertexHandle> f(3);
+    std::vector<TriMesh::FaceHandle> added;
     for (int i = 0; i < old_count; ++i) {
         f = {v, vh(i), vh(next_in_loop(i, d))};
-        mesh.add_face(f);
+        added.push_back(mesh.add_face(f));
     }
+    label_new_faces(m, values, added);
     return old_count - static_cast<int>(inside.size());
 }
 

@@ -64,6 +64,7 @@ class SurfaceRemover {
     std::vector<std::array<int, 3>> planned_; // global ids
     std::vector<TriMesh::VertexHandle> fvh_;
     std::vector<TriMesh::FaceHandle> fresh_;
+    std::vector<double> star_values_; // the star's face attribute values
     std::vector<TriMesh::HalfedgeHandle> spokes_, loop_he_;
     struct Diagonal {
         int i, j;
@@ -77,5 +78,9 @@ class SurfaceRemover {
 // and re-adds the old star. Exact, because positions never change. Returns the change in
 // the number of faces.
 int undo_removal(SurfaceMesh& m, const RemovalUndo& undo);
+
+// Gives the faces a removal or an undo made the value their star had, per face attribute.
+void label_new_faces(SurfaceMesh& m, const std::vector<double>& star_values,
+                     const std::vector<TriMesh::FaceHandle>& fresh);
 
 } // namespace decimo

@@ -121,6 +121,8 @@ RawMesh read_obj(const std::string& path) {
     RawMesh m;
     std::vector<double> colours; // r, g, b per vertex; NaN where a vertex had none
     std::map<std::string, long long> ignored;
+    FaceAttribute material{"material", "", {}, {}, {}}, group{"group", "", {}, {}, {}};
+    double current_material = -1, current_group = -1;
     std::istringstream in(data);
     std::string line;
     size_t lineno = 0;
@@ -174,8 +176,20 @@ RawMesh read_obj(const std::string& path) {
                 throw InputError(path, "line " + std::to_string(lineno) +
                                            ": face with fewer than 3 vertices");
             m.face_offsets.push_back(static_cast<int>(m.indices.size()));
-        } else if (tag == "vn" || tag == "vt" || tag == "vp" || tag == "o" || tag == "g" ||
-                   tag == "s" || tag == "usemtl" || tag == "mtllib" || tag == "l") {
+            material.values.push_back(current_material);
+            group.values.push_back(current_group);
+        } else if (tag == "usemtl" || tag == "g") {
+            // A label for the faces that follow: an index into the names seen so far.
+            std::string name;
+            std::getline(ls >> std::ws, name);
+            FaceAttribute& a = tag == "usemtl" ? material : group;
+            auto it = std::find(a.labels.begin(), a.labels.end(), name);
+            if (it == a.labels.end()) it = a.labels.insert(a.labels.end(), name);
+            (tag == "usemtl" ? current_material : current_group) = double(it - a.labels.begin());
+        } else if (tag == "mtllib") {
+            std::getline(ls >> std::ws, m.mtllib);
+        } else if (tag == "vn" || tag == "vt" || tag == "vp" || tag == "o" || tag == "s" ||
+                   tag == "l") {
             ++ignored[tag];
             continue;
         } else {
@@ -188,8 +202,9 @@ RawMesh read_obj(const std::string& path) {
                                        tag.substr(0, 20) + "'");
         }
     }
-    // Said, not silently lost: texture coordinates, normals, materials and groups are
-    // not carried to the output yet.
+    for (FaceAttribute* a : {&material, &group})
+        if (!a->labels.empty()) m.face_attributes.push_back(std::move(*a));
+    // Said, not silently lost: texture coordinates and normals are not carried yet.
     std::string skipped;
     for (const auto& [tag, n] : ignored)
         if (tag != "s" && tag != "o")
@@ -453,6 +468,13 @@ RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
                     (e.props[i].name == "vertex_indices" || e.props[i].name == "vertex_index"))
                     il = static_cast<int>(i);
             if (il < 0) throw InputError(path, "face element lacks a vertex_indices list");
+            std::vector<int> attribute_of(e.props.size(), -1);
+            for (size_t i = 0; i < e.props.size(); ++i)
+                if (!e.props[i].list) {
+                    attribute_of[i] = static_cast<int>(m.face_attributes.size());
+                    m.face_attributes.push_back(
+                        {e.props[i].name, ply_type_name(e.props[i].type), {}, {}, {}});
+                }
             for (long long k = 0; k < e.count; ++k) {
                 for (size_t i = 0; i < e.props.size(); ++i) {
                     if (e.props[i].list) {
@@ -477,7 +499,8 @@ RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
                             m.face_offsets.push_back(static_cast<int>(m.indices.size()));
                         }
                     } else {
-                        r.read(e.props[i].type);
+                        const double v = r.read(e.props[i].type);
+                        m.face_attributes[attribute_of[i]].values.push_back(v);
                     }
                 }
             }

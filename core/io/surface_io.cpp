@@ -114,6 +114,7 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
         planar = planar && p.z == pts[0].z;
 
     std::vector<Triangle> faces;
+    std::vector<int> source; // the input polygon of each triangle
     if (point_set) {
         if (!planar) throw InputError(path, "point set is not planar; cannot triangulate it");
         std::vector<int> flat;
@@ -146,6 +147,7 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
                     continue;
                 }
                 faces.push_back({poly[0], poly[k], poly[k + 1]});
+                source.push_back(static_cast<int>(f));
             }
         }
         if (dropped)
@@ -170,6 +172,9 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     for (const auto& p : pts)
         mesh.add_vertex(Vec3(p.x, p.y, p.z));
     out.frozen.assign(pts.size(), 0);
+    out.mtllib = raw.mtllib;
+    for (const FaceAttribute& a : raw.face_attributes)
+        out.face_attributes.push_back({a.name, a.ply_type, a.labels, {}, {}});
     out.input_defect = topo.vertex_defect;
     out.kind = planar ? MeshKind::Planar : MeshKind::Surface;
     std::vector<TriMesh::VertexHandle> fv(3);
@@ -197,12 +202,44 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
             ++degenerate;
             out.frozen[a] = out.frozen[b] = out.frozen[c] = 1;
         }
-        if (!mesh.add_face(fv).is_valid()) {
+        const bool linked = mesh.add_face(fv).is_valid();
+        if (!linked) {
             out.side_faces.push_back(t);
             out.input_defect[a] = out.input_defect[b] = out.input_defect[c] = 1;
         }
+        for (size_t k = 0; k < out.face_attributes.size(); ++k) {
+            const double v = raw.face_attributes[k].values[source[&t - faces.data()]];
+            (linked ? out.face_attributes[k].values : out.face_attributes[k].side_values)
+                .push_back(v);
+        }
     }
     omerr().enable();
+    // A vertex whose faces disagree on a face attribute is a seam of it: kept, so that a
+    // removal's star always has one value for its new faces to take.
+    long long seams = 0;
+    for (const FaceAttribute& fa : out.face_attributes) {
+        std::vector<double> first(pts.size(), NAN);
+        auto visit = [&](const Triangle& t, double v) {
+            for (int x : t) {
+                if (std::isnan(first[x]))
+                    first[x] = v;
+                else if (first[x] != v && !out.frozen[x])
+                    out.frozen[x] = 1, ++seams;
+            }
+        };
+        for (auto f : mesh.faces()) {
+            Triangle t;
+            int q = 0;
+            for (auto v : mesh.fv_range(f))
+                t[q++] = v.idx();
+            visit(t, fa.values[f.idx()]);
+        }
+        for (size_t k = 0; k < out.side_faces.size(); ++k)
+            visit(out.side_faces[k], fa.side_values[k]);
+    }
+    if (seams)
+        out.notes.push_back(plural(seams, "vertex lies", "vertices lie") +
+                            " on a seam of a face attribute (material, group) and stays");
     if (mesh.n_faces() == 0) throw InputError(path, "no face could be added (not a manifold mesh)");
     // Pinches OpenMesh did link are non-manifold vertices in its mesh too.
     for (auto v : mesh.vertices())
@@ -333,9 +370,20 @@ double obj_channel(const VertexAttribute& a, size_t i) {
     return a.ply_type == "uchar" ? a.values[i] / 255.0 : a.values[i];
 }
 
-std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
-                   const std::vector<int>& faces, const std::vector<VertexAttribute>& attrs,
-                   std::vector<std::string>& dropped) {
+// The surface as it is written: compacted vertices and faces with their attributes in
+// output order, and what the format could not hold.
+struct Encoded {
+    std::vector<Vec3d> pts;
+    std::vector<int> faces;
+    std::vector<VertexAttribute> attrs;
+    std::vector<FaceAttribute> face_attrs; // values in output face order
+    std::string mtllib;
+};
+
+std::string encode(const std::string& ext, const Encoded& in, std::vector<std::string>& dropped) {
+    const std::vector<Vec3d>& pts = in.pts;
+    const std::vector<int>& faces = in.faces;
+    const std::vector<VertexAttribute>& attrs = in.attrs;
     std::ostringstream o;
     const size_t nf = faces.size() / 3;
     const ColourChannels rgb = colour_channels(attrs);
@@ -343,6 +391,17 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
     for (const auto& a : attrs) {
         const bool colour = rgb && (&a == rgb.r || &a == rgb.g || &a == rgb.b);
         if (ext == "stl" || (ext != "ply" && !colour)) dropped.push_back(a.name);
+    }
+    // Face values: PLY holds numeric ones, OBJ named ones (materials, groups).
+    std::vector<const FaceAttribute*> ply_faces, obj_faces;
+    for (const auto& a : in.face_attrs) {
+        const bool named = a.ply_type.empty();
+        if (ext == "ply" && !named)
+            ply_faces.push_back(&a);
+        else if (ext == "obj" && named)
+            obj_faces.push_back(&a);
+        else
+            dropped.push_back("face " + a.name);
     }
     if (ext == "off") {
         o << (rgb ? "COFF\n" : "OFF\n") << pts.size() << ' ' << nf << " 0\n";
@@ -357,6 +416,7 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
         for (size_t f = 0; f < nf; ++f)
             o << "3 " << faces[3 * f] << ' ' << faces[3 * f + 1] << ' ' << faces[3 * f + 2] << '\n';
     } else if (ext == "obj") {
+        if (!in.mtllib.empty()) o << "mtllib " << in.mtllib << '\n';
         for (size_t i = 0; i < pts.size(); ++i) {
             const Vec3d& p = pts[i];
             o << "v ", fmt(o, p.x), o << ' ', fmt(o, p.y), o << ' ', fmt(o, p.z);
@@ -365,15 +425,27 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
                     o << ' ', fmt(o, obj_channel(*c, i));
             o << '\n';
         }
-        for (size_t f = 0; f < nf; ++f)
+        std::vector<double> current(obj_faces.size(), -1);
+        for (size_t f = 0; f < nf; ++f) {
+            for (size_t k = 0; k < obj_faces.size(); ++k) {
+                const FaceAttribute& a = *obj_faces[k];
+                const double v = a.values[f];
+                if (v == current[k] || v < 0) continue;
+                current[k] = v;
+                o << (a.name == "material" ? "usemtl " : "g ") << a.labels[size_t(v)] << '\n';
+            }
             o << "f " << faces[3 * f] + 1 << ' ' << faces[3 * f + 1] + 1 << ' '
               << faces[3 * f + 2] + 1 << '\n';
+        }
     } else if (ext == "ply") {
         o << "ply\nformat binary_little_endian 1.0\nelement vertex " << pts.size()
           << "\nproperty double x\nproperty double y\nproperty double z\n";
         for (const auto& a : attrs)
             o << "property " << a.ply_type << ' ' << a.name << '\n';
-        o << "element face " << nf << "\nproperty list uchar int vertex_indices\nend_header\n";
+        o << "element face " << nf << "\nproperty list uchar int vertex_indices\n";
+        for (const FaceAttribute* a : ply_faces)
+            o << "property " << a->ply_type << ' ' << a->name << '\n';
+        o << "end_header\n";
         for (size_t i = 0; i < pts.size(); ++i) {
             o.write(reinterpret_cast<const char*>(&pts[i]), sizeof(double) * 3);
             for (const auto& a : attrs)
@@ -383,6 +455,8 @@ std::string encode(const std::string& ext, const std::vector<Vec3d>& pts,
             unsigned char three = 3;
             o.write(reinterpret_cast<const char*>(&three), 1);
             o.write(reinterpret_cast<const char*>(&faces[3 * f]), sizeof(int) * 3);
+            for (const FaceAttribute* a : ply_faces)
+                put_ply_value(o, a->ply_type, a->values[f]);
         }
     } else if (ext == "stl") {
 
@@ -420,19 +494,28 @@ std::vector<std::string> save_surface(const SurfaceMesh& m, const std::string& p
     if (!is_surface_output_path(path))
         throw InputError(path,
                          "unknown output extension '." + ext + "' (expected off, obj, ply, stl)");
-    std::vector<Vec3d> pts;
-    std::vector<int> faces, old_ids;
-    compact_surface(m, pts, faces, &old_ids);
+    Encoded e;
+    std::vector<int> old_ids;
+    compact_surface(m, e.pts, e.faces, &old_ids);
     // The surviving vertices' attributes, in output order.
-    std::vector<VertexAttribute> attrs = m.attributes;
-    for (auto& a : attrs) {
+    e.attrs = m.attributes;
+    for (auto& a : e.attrs) {
         std::vector<double> kept(old_ids.size());
         for (size_t i = 0; i < old_ids.size(); ++i)
             kept[i] = a.values[old_ids[i]];
         a.values = std::move(kept);
     }
+    // Face values in compact_surface's order: live faces by id, then the side faces.
+    for (const FaceAttribute& a : m.face_attributes) {
+        FaceAttribute w{a.name, a.ply_type, a.labels, {}, {}};
+        for (auto f : m.mesh.faces())
+            if (!m.mesh.status(f).deleted()) w.values.push_back(a.values[f.idx()]);
+        w.values.insert(w.values.end(), a.side_values.begin(), a.side_values.end());
+        e.face_attrs.push_back(std::move(w));
+    }
+    e.mtllib = m.mtllib;
     std::vector<std::string> dropped;
-    write_atomically(path, encode(ext, pts, faces, attrs, dropped));
+    write_atomically(path, encode(ext, e, dropped));
     return dropped;
 }
 

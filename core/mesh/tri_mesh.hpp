@@ -3,6 +3,7 @@
 // place during a run and their ids (the input order) stay stable.
 #pragma once
 
+#include "mesh/face_attribute.hpp"
 #include "mesh/soup_topology.hpp"
 #include "mesh/vertex_attribute.hpp"
 
@@ -56,6 +57,9 @@ struct SurfaceMesh {
     std::string scalar_name;
     // Every per-vertex value the input had besides the position, by vertex id.
     std::vector<VertexAttribute> attributes;
+    // Per-face values by face id (side faces apart); see face_attribute.hpp.
+    std::vector<FaceAttribute> face_attributes;
+    std::string mtllib;
     std::vector<std::string> notes; // what the loader fixed (merged vertices, dropped faces)
     // Input faces OpenMesh cannot link (a third face on an edge, a duplicate): kept as they
     // are, beside the mesh, and written with its faces. Their vertices are frozen.
