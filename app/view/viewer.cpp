@@ -601,6 +601,9 @@ bool Viewer::capture_surface() {
             shown_faces_.resize(shown_faces_.size() + 3);
             ids_of(static_cast<int>(f), &shown_faces_[shown_faces_.size() - 3]);
         }
+        // Faces kept beside the mesh (non-manifold input) never change: drawn after the rest.
+        for (const auto& t : mesh_->side_faces)
+            shown_faces_.insert(shown_faces_.end(), t.begin(), t.end());
         slots_alive_ = shown_faces_.size() / 3;
         std::fill(face_dirty_.begin(), face_dirty_.end(), 0);
         mesh_full_dirty_ = false;
