@@ -51,7 +51,7 @@ endforeach()
 # Its own binary: it replaces operator new to count allocations.
 add_executable(allocation_tests test_no_allocation.cpp)
 target_compile_options(allocation_tests PRIVATE ${DECIMO_WARNINGS})
-target_link_libraries(allocation_tests PRIVATE decimo_core GTest::gtest_main)
+target_link_libraries(allocation_tests PRIVATE decimo_test_meshes GTest::gtest_main)
 gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(render_tests test_render.cpp)

@@ -1,7 +1,10 @@
 // The local tessellation and classification allocate nothing per call once warm (the
 // brief's "scratch buffers reused across removals"). Counted by replacing operator new.
 #include "decimate/classify.hpp"
+#include "decimate/volume_removal.hpp"
 #include "geometry/delaunay_2d.hpp"
+#include "io/volume_io.hpp"
+#include "test_meshes.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -59,4 +62,27 @@ TEST(NoAllocation, LocalDelaunayAndClassificationOnceWarm) {
     for (int k = 0; k < 200; ++k)
         run(5 + k % 8, 0.37 * k + 0.001);
     EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(NoAllocation, VolumePlanOnceWarm) {
+    // Planning removals (link, local 3D Delaunay, classification, checks, collapse) on a
+    // random Delaunay cube: after two warm-up passes over the same vertices, planning
+    // makes no C++ allocation. (The 3D exact predicates' GMP fallback still mallocs; this
+    // hook does not see it.)
+    std::vector<Vec3d> pts = decimo::testing::make_cube_points(600, 9);
+    TetMesh m = tetrahedralize(pts, "cube");
+    ASSERT_TRUE(finish_tet_mesh(m).empty());
+    VolumeRemover remover;
+    VolumeRemovalOptions opt;
+    std::vector<int> interior;
+    for (int v = 0; v < static_cast<int>(m.points.size()); ++v)
+        if (!m.boundary[v]) interior.push_back(v);
+    for (int pass = 0; pass < 2; ++pass)
+        for (int v : interior)
+            remover.plan(m, v, opt, nullptr);
+    const long before = g_allocations.load();
+    for (int v : interior)
+        remover.plan(m, v, opt, nullptr);
+    EXPECT_EQ(g_allocations.load() - before, 0)
+        << "allocations while planning " << interior.size() << " volume removals";
 }

@@ -144,7 +144,9 @@ bool VolumeRemover::try_collapse(const TetMesh& m) {
     // Half-edge collapse v -> u: every star tet not containing u, with v replaced by u.
     const int k = static_cast<int>(star_.link.size());
     double best = 0;
-    std::vector<std::array<int, 4>> candidate, best_tets;
+    auto& candidate = collapse_candidate_;
+    auto& best_tets = collapse_best_;
+    best_tets.clear();
     for (int u = 0; u < k; ++u) {
         candidate.clear();
         double worst = 1;
@@ -177,7 +179,11 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
     path_ = RemovalPath::None;
     chosen_.clear();
     local_.clear();
-    classification_ = {};
+    // Cleared, not reassigned: the vectors keep their capacity from one plan to the next.
+    classification_.failure = ClassifyFailure::None;
+    classification_.phase1.clear();
+    classification_.phase2.clear();
+    classification_.valid.clear();
     auto finish = [&](Reason r) {
         if (record) {
             fill_record(m, *record);

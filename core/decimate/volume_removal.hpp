@@ -64,7 +64,9 @@ class VolumeRemover {
     std::vector<int> euler_verts_;
     std::vector<std::pair<int, int>> checked_edges_;
     std::vector<uint64_t> link_edges_, sorted_loop_keys_; // scratch for check()
-    std::vector<std::pair<uint64_t, int>> face_index_;    // link face key -> index
+    std::vector<std::pair<uint64_t, int>> face_index_;
+    std::vector<std::array<int, 4>> collapse_candidate_,
+        collapse_best_; // try_collapse scratch    // link face key -> index
     std::vector<std::array<int, 4>> inserted_;
 };
 
