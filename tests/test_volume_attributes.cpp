@@ -86,6 +86,8 @@ TEST(VolumeAttributes, RegionsReferencesAndBoundaryTrianglesSurviveAMeditRoundTr
     VolumeDecimator dec(m, {});
     dec.run();
     ASSERT_GT(dec.stats().removed, 500);
+    // Interface vertices count with the boundary: none of the interior is left.
+    EXPECT_EQ(dec.stats().removed_interior, dec.stats().interior_vertices_initial);
     save_volume(m, out);
     TetMesh r = load_volume(out);
 
