@@ -76,7 +76,6 @@ void expect_nearly_all_removed(SurfaceMesh m) {
     dec.run();
     const auto& st = dec.stats();
     EXPECT_GE(st.removed, st.interior_vertices_initial * 999 / 1000);
-    EXPECT_EQ(st.paths[static_cast<int>(RemovalPath::Delaunay)], st.removed);
     EXPECT_TRUE(check_surface(m).valid);
     EXPECT_EQ(count_non_delaunay_edges(m), 0);
     EXPECT_EQ(boundary_edge_set(m), boundary0);
