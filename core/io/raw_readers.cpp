@@ -414,6 +414,7 @@ RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
     PlyReader r{path, data, body, format, Tokens{data, body}};
     for (const auto& e : elements) {
         if (e.name == "vertex") {
+            if (!m.points.empty()) throw InputError(path, "more than one 'vertex' element");
             int ix = -1, iy = -1, iz = -1, is = -1;
             for (size_t i = 0; i < e.props.size(); ++i) {
                 const auto& n = e.props[i].name;
@@ -462,6 +463,7 @@ RawMesh read_ply(const std::string& path, const std::string& scalar_property) {
                         m.attributes[attribute_of[i]].values.push_back(vals[i]);
             }
         } else if (e.name == "face") {
+            if (m.face_count() > 0) throw InputError(path, "more than one 'face' element");
             int il = -1;
             for (size_t i = 0; i < e.props.size(); ++i)
                 if (e.props[i].list &&

@@ -79,6 +79,22 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     // A point set has no faces to keep apart, and an STL file is a soup whose every
     // triangle has its own corners: both are welded. Indexed formats keep their vertices
     // (seams and their attributes survive) unless the user asks.
+    // Readers fill these per element; a file that lists an element twice (or a reader's
+    // slip) must not index past them.
+    for (const VertexAttribute& a : raw.attributes)
+        if (a.values.size() != raw.points.size())
+            throw InputError(path, "vertex property '" + a.name + "' has " +
+                                       std::to_string(a.values.size()) + " values for " +
+                                       std::to_string(raw.points.size()) + " vertices");
+    for (const FaceAttribute& a : raw.face_attributes)
+        if (a.values.size() != raw.face_count())
+            throw InputError(path, "face property '" + a.name + "' has " +
+                                       std::to_string(a.values.size()) + " values for " +
+                                       std::to_string(raw.face_count()) + " faces");
+    if (!raw.scalar.empty() && raw.scalar.size() != raw.points.size())
+        throw InputError(path, "the scalar field has " + std::to_string(raw.scalar.size()) +
+                                   " values for " + std::to_string(raw.points.size()) +
+                                   " vertices");
     const bool point_set = raw.face_count() == 0;
     weld = weld || point_set || lower_extension(path) == "stl";
     std::vector<Vec3d> pts;
