@@ -275,7 +275,8 @@ TetMesh read_vtk(const std::string& path) {
             const long long n = parse_int(path, next_token(tk, path, "CELL_DATA"), "CELL_DATA");
             if (n != static_cast<long long>(cells.size()))
                 throw InputError(path, "CELL_DATA count differs from CELLS");
-            while (tk.next(t) && t == "SCALARS") {
+            bool more = false;
+            while ((more = tk.next(t)) && t == "SCALARS") {
                 const std::string name(next_token(tk, path, "SCALARS"));
                 const std::string type(next_token(tk, path, "SCALARS"));
                 std::string look = next_token(tk, path, "SCALARS");
@@ -299,9 +300,14 @@ TetMesh read_vtk(const std::string& path) {
                                       "': it cannot follow the retriangulation");
                 }
             }
+            if (more)
+                m.notes.push_back("not carried: the VTK " + std::string(t) +
+                                  " section and what follows it");
             break;
         } else {
-            break; // POINT_DATA: not read
+            // POINT_DATA and anything after it: not read, and said so.
+            m.notes.push_back("not carried: the VTK " + w + " section and what follows it");
+            break;
         }
     }
     check_tets(path, m);
