@@ -30,15 +30,8 @@ bool on_side_edge(const SurfaceMesh& m, int a, int b) {
 }
 
 bool doubles_side_face(const SurfaceMesh& m, int a, int b, int c) {
-    if (m.side_faces.empty() || !m.input_defect[a] || !m.input_defect[b] || !m.input_defect[c])
-        return false;
-    std::array<int, 3> t = {a, b, c};
-    std::sort(t.begin(), t.end());
-    for (auto s : m.side_faces) {
-        std::sort(s.begin(), s.end());
-        if (s == t) return true;
-    }
-    return false;
+    return !m.side_faces.empty() && m.input_defect[a] && m.input_defect[b] && m.input_defect[c] &&
+           m.side_face(a, b, c);
 }
 
 double area2(const Vec2& a, const Vec2& b, const Vec2& c) {

@@ -28,24 +28,16 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
             region_frozen_[v] = opt_.regions[winner[v]].frozen;
             ++stats_.region_vertices[winner[v]];
         }
-    std::vector<int> incident(n, 0), region(n, 0);
-    // Region interfaces count with the boundary: like it, they are kept.
-    std::vector<char> interface(n, 0);
+    std::vector<int> incident(n, 0);
     for (size_t t = 0; t < m_.tets.size(); ++t)
         if (m_.alive[t])
-            for (int v : m_.tets[t]) {
-                if (!m_.tet_region.empty()) {
-                    if (incident[v] == 0)
-                        region[v] = m_.tet_region[t];
-                    else if (region[v] != m_.tet_region[t])
-                        interface[v] = 1;
-                }
+            for (int v : m_.tets[t])
                 ++incident[v];
-            }
     for (int v = 0; v < n; ++v) {
         if (m_.vertex_tet[v] < 0) continue;
         ++alive_;
-        if (m_.boundary[v] || interface[v])
+        // Region interfaces count with the boundary: like it, they are kept.
+        if (m_.boundary[v] || m_.interface[v])
             ++stats_.boundary_vertices;
         else
             ++stats_.interior_vertices_initial;

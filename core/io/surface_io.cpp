@@ -175,7 +175,8 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     }
     if (faces.empty()) throw InputError(path, "no usable faces");
 
-    const Reorientation turned = orient_consistently(faces);
+    Reorientation turned;
+    const SoupTopology topo = orient_and_measure(pts.size(), faces, turned);
     if (turned.flipped)
         out.notes.push_back("reoriented " + plural(turned.flipped, "face", "faces") +
                             " to agree with their neighbours");
@@ -183,7 +184,6 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
         out.notes.push_back(
             plural(turned.unorientable_components, "component is", "components are") +
             " not orientable; their faces keep the input's winding");
-    const SoupTopology topo = soup_topology(pts.size(), faces);
 
     for (const auto& p : pts)
         mesh.add_vertex(Vec3(p.x, p.y, p.z));
@@ -270,6 +270,11 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
                                            : (uint64_t(b) << 32 | uint32_t(a)));
         }
     std::sort(out.side_edges.begin(), out.side_edges.end());
+    for (auto t : out.side_faces) {
+        std::sort(t.begin(), t.end());
+        out.side_triangles.push_back(t);
+    }
+    std::sort(out.side_triangles.begin(), out.side_triangles.end());
     if (topo.non_manifold_edges || topo.pinch_vertices || topo.duplicate_faces)
         out.notes.push_back(
             "non-manifold input kept as it is: " +
@@ -301,6 +306,12 @@ bool SurfaceMesh::side_edge(int a, int b) const {
     const uint64_t k =
         a < b ? (uint64_t(a) << 32 | uint32_t(b)) : (uint64_t(b) << 32 | uint32_t(a));
     return std::binary_search(side_edges.begin(), side_edges.end(), k);
+}
+
+bool SurfaceMesh::side_face(int a, int b, int c) const {
+    std::array<int, 3> t = {a, b, c};
+    std::sort(t.begin(), t.end());
+    return std::binary_search(side_triangles.begin(), side_triangles.end(), t);
 }
 
 SurfaceMesh load_surface(const std::string& path, const std::string& scalar_property, bool weld) {

@@ -63,12 +63,10 @@ int corner_of(const Triangle& t, int v) {
     return t[0] == v ? 0 : t[1] == v ? 1 : 2;
 }
 
-} // namespace
-
-SoupTopology soup_topology(size_t vertex_count, const std::vector<Triangle>& faces) {
+SoupTopology measure(size_t vertex_count, const std::vector<Triangle>& faces,
+                     const std::vector<EdgeUse>& uses) {
     SoupTopology out;
     out.vertex_defect.assign(vertex_count, 0);
-    const std::vector<EdgeUse> uses = sorted_edge_uses(faces);
     // Corners (face, vertex) joined across the edges at that vertex: a vertex whose corners
     // fall into two or more sets has two or more fans.
     UnionFind corners(faces.size() * 3), comps(faces.size());
@@ -112,9 +110,8 @@ SoupTopology soup_topology(size_t vertex_count, const std::vector<Triangle>& fac
     return out;
 }
 
-Reorientation orient_consistently(std::vector<Triangle>& faces) {
+Reorientation orient(const std::vector<EdgeUse>& uses, std::vector<Triangle>& faces) {
     Reorientation out;
-    const std::vector<EdgeUse> uses = sorted_edge_uses(faces);
     // Neighbours across edges with exactly two faces; `same` when both run the edge the
     // same way, i.e. when one of them must turn for the two to agree.
     struct Link {
@@ -166,6 +163,17 @@ Reorientation orient_consistently(std::vector<Triangle>& faces) {
             }
     }
     return out;
+}
+
+} // namespace
+
+SoupTopology orient_and_measure(size_t vertex_count, std::vector<Triangle>& faces,
+                                Reorientation& turned) {
+    // One sort of the edge uses serves both: turning a face changes no edge's key, and
+    // the orientation reads the directions from before any face turned.
+    const std::vector<EdgeUse> uses = sorted_edge_uses(faces);
+    turned = orient(uses, faces);
+    return measure(vertex_count, faces, uses);
 }
 
 } // namespace decimo

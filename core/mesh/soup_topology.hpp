@@ -23,8 +23,6 @@ struct SoupTopology {
     std::vector<char> vertex_defect;     // per vertex: pinch or on a non-manifold edge
 };
 
-SoupTopology soup_topology(size_t vertex_count, const std::vector<Triangle>& faces);
-
 struct Reorientation {
     long long flipped = 0;                 // faces turned to agree with their neighbours
     long long unorientable_components = 0; // left as they were: no consistent winding exists
@@ -33,7 +31,8 @@ struct Reorientation {
 // Makes the winding agree across every edge with exactly two faces, component by
 // component (components joined through such edges); in each, the winding of the majority
 // of faces is kept. A component whose faces cannot all agree (a Moebius strip) is left as
-// it was.
-Reorientation orient_consistently(std::vector<Triangle>& faces);
+// it was. Then measures the topology of the result.
+SoupTopology orient_and_measure(size_t vertex_count, std::vector<Triangle>& faces,
+                                Reorientation& turned);
 
 } // namespace decimo

@@ -86,6 +86,7 @@ std::string finish_tet_mesh(TetMesh& m) {
     m.vertex_tet.assign(n, -1);
     m.boundary.assign(n, 0);
     m.frozen.assign(n, 0);
+    m.interface.assign(n, 0);
     if (!m.tet_region.empty()) {
         // Interface vertices: their tets span two regions.
         std::vector<int> first(n, 0);
@@ -95,8 +96,8 @@ std::string finish_tet_mesh(TetMesh& m) {
             for (int v : m.tets[t]) {
                 if (!seen[v])
                     seen[v] = 1, first[v] = m.tet_region[t];
-                else if (first[v] != m.tet_region[t] && !m.frozen[v])
-                    m.frozen[v] = 1, ++interface;
+                else if (first[v] != m.tet_region[t] && !m.interface[v])
+                    m.frozen[v] = m.interface[v] = 1, ++interface;
             }
         if (interface)
             m.notes.push_back(std::to_string(interface) +

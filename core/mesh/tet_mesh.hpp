@@ -22,6 +22,7 @@ struct TetMesh {
     std::vector<char> boundary;  // vertex on the boundary surface
     std::vector<char> frozen;    // kept: zero-volume tets, region interfaces, kept faces
     std::vector<char> held;      // used by a kept element or another cell (see below)
+    std::vector<char> interface; // on a region interface (frozen; counted with the boundary)
     std::vector<std::string> notes;
     // Per tet slot: its region (Medit tet reference, TetGen region attribute, Gmsh
     // physical group); empty when the input has none. A vertex whose tets span two

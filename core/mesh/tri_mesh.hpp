@@ -64,7 +64,8 @@ struct SurfaceMesh {
     // Input faces OpenMesh cannot link (a third face on an edge, a duplicate): kept as they
     // are, beside the mesh, and written with its faces. Their vertices are frozen.
     std::vector<std::array<int, 3>> side_faces;
-    std::vector<uint64_t> side_edges; // their edges, sorted keys (lo << 32 | hi)
+    std::vector<uint64_t> side_edges;               // their edges, sorted keys (lo << 32 | hi)
+    std::vector<std::array<int, 3>> side_triangles; // their vertex sets, sorted, for lookups
     // Per vertex: non-manifold in the input (a pinch, on a non-manifold edge or a side
     // face). Frozen; checks accept such a vertex as the input had it.
     std::vector<char> input_defect;
@@ -73,6 +74,8 @@ struct SurfaceMesh {
 
     // Whether a removal that makes the edge a-b would double an edge of a side face.
     bool side_edge(int a, int b) const;
+    // Whether a triangle on these three vertices is a side face already.
+    bool side_face(int a, int b, int c) const;
 };
 
 } // namespace decimo
