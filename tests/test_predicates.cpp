@@ -1,7 +1,7 @@
 #include "geometry/predicates.hpp"
+#include "gmp_reference.hpp"
 
 #include <cmath>
-#include <gmpxx.h>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -95,29 +95,6 @@ TEST(Predicates, PerturbationBreaksEveryTieConsistently) {
     EXPECT_EQ(-u, insphere_sos(c[1], c[0], c[2], c[3], c[4], 1, 0, 2, 3, 4));
 }
 
-namespace {
-
-// Independent references: GMP rationals, exact for any doubles.
-int rational_orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
-    mpq_class acx = mpq_class(a.x) - c.x, bcx = mpq_class(b.x) - c.x;
-    mpq_class acy = mpq_class(a.y) - c.y, bcy = mpq_class(b.y) - c.y;
-    return sgn(mpq_class(acx * bcy - acy * bcx));
-}
-
-int rational_incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-    auto lift = [&](const Vec2& p, mpq_class& x, mpq_class& y) {
-        x = mpq_class(p.x) - d.x;
-        y = mpq_class(p.y) - d.y;
-        return mpq_class(x * x + y * y);
-    };
-    mpq_class ax, ay, bx, by, cx, cy;
-    mpq_class al = lift(a, ax, ay), bl = lift(b, bx, by), cl = lift(c, cx, cy);
-    return sgn(
-        mpq_class(al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay)));
-}
-
-} // namespace
-
 TEST(Predicates, ExactPlanarPredicatesMatchRationalArithmetic) {
     // Inputs where the double filter gives up: grid cells (co-circular), the same cells
     // moved by a few ulps, points on a computed circle, all at several scales and offsets,
@@ -146,10 +123,12 @@ TEST(Predicates, ExactPlanarPredicatesMatchRationalArithmetic) {
                     }
                 }
                 ASSERT_EQ(exact::incircle(p[0], p[1], p[2], p[3]),
-                          rational_incircle(p[0], p[1], p[2], p[3]))
+                          decimo::testing::sign_incircle(p[0], p[1], p[2], p[3]))
                     << "scale " << scale << " offset " << offset << " case " << k;
-                ASSERT_EQ(exact::orient2d(p[0], p[1], p[2]), rational_orient2d(p[0], p[1], p[2]));
-                ASSERT_EQ(exact::orient2d(p[0], p[2], p[3]), rational_orient2d(p[0], p[2], p[3]));
+                ASSERT_EQ(exact::orient2d(p[0], p[1], p[2]),
+                          decimo::testing::sign_orient2d(p[0], p[1], p[2]));
+                ASSERT_EQ(exact::orient2d(p[0], p[2], p[3]),
+                          decimo::testing::sign_orient2d(p[0], p[2], p[3]));
                 nonzero += exact::incircle(p[0], p[1], p[2], p[3]) != 0;
                 ++compared;
             }
