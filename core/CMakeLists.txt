@@ -16,6 +16,7 @@ add_library(decimo_core STATIC
   io/surface_io.cpp
   io/text_reader.cpp
   io/volume_io.cpp
+  io/vtk_arrays.cpp
   decimate/classify.cpp
   decimate/criteria.cpp
   decimate/decimate_stats.cpp

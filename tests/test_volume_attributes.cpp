@@ -7,9 +7,12 @@
 #include "test_meshes.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace decimo;
@@ -197,4 +200,103 @@ TEST(VolumeAttributes, HexahedraOfAMixedMeshAreKeptUnchanged) {
         std::filesystem::remove(in);
         std::filesystem::remove(out);
     }
+}
+
+// Point data is a function of the vertex alone, so every surviving vertex must come out
+// with its own values, through VTK (each array form) and through TetGen node attributes.
+TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
+    // Shuffled, so the surviving (boundary) vertices are not a prefix of the input.
+    std::vector<Vec3d> pts = decimo::testing::make_cube_points(900, 5);
+    std::shuffle(pts.begin(), pts.end(), std::mt19937(3));
+    TetMesh src = tetrahedralize(pts, "cube");
+    ASSERT_TRUE(finish_tet_mesh(src).empty());
+    const size_t n = src.points.size();
+    auto field = [&](const char* kind, const char* name, const char* type, int comps) {
+        PointField f{kind, name, type, comps, {}};
+        for (size_t v = 0; v < n; ++v)
+            for (int c = 0; c < comps; ++c)
+                f.values.push_back(src.points[v].x * (c + 1) + 0.25 * src.points[v].z + c);
+        return f;
+    };
+    src.point_fields = {field("SCALARS", "temperature", "double", 1),
+                        field("VECTORS", "velocity", "double", 3),
+                        field("FIELD", "stress6", "double", 6)};
+    for (const char* ext : {"vtk", "node"}) {
+        const std::string in = temp(std::string("pd_in.") + ext),
+                          out = temp(std::string("pd_out.") + ext);
+        save_volume(src, in);
+        TetMesh m = load_volume(in);
+        ASSERT_FALSE(m.point_fields.empty()) << ext;
+        VolumeDecimator dec(m, {});
+        dec.run();
+        ASSERT_GT(dec.stats().removed, 100) << ext;
+        save_volume(m, out);
+        TetMesh r = load_volume(out);
+        std::map<Key, size_t> index;
+        for (size_t v = 0; v < n; ++v)
+            index[key(src.points[v])] = v;
+        // VTK keeps the arrays by name; TetGen flattens them into 10 numbered attributes.
+        std::vector<double> want_row, got_row;
+        for (size_t v = 0; v < r.points.size(); ++v) {
+            const size_t s = index.at(key(r.points[v]));
+            want_row.clear(), got_row.clear();
+            for (const auto& f : src.point_fields)
+                for (int c = 0; c < f.components; ++c)
+                    want_row.push_back(f.values[s * f.components + c]);
+            for (const auto& f : r.point_fields)
+                for (int c = 0; c < f.components; ++c)
+                    got_row.push_back(f.values[v * f.components + c]);
+            ASSERT_EQ(got_row, want_row) << ext << " vertex " << v;
+        }
+        if (std::string(ext) == "vtk") {
+            ASSERT_EQ(r.point_fields.size(), 3u);
+            EXPECT_EQ(r.point_fields[0].name, "temperature");
+            EXPECT_EQ(r.point_fields[1].kind, "VECTORS");
+            EXPECT_EQ(r.point_fields[2].components, 6);
+        }
+        for (const auto& p : {in, out})
+            std::filesystem::remove(p);
+        std::filesystem::remove(temp("pd_in.ele"));
+        std::filesystem::remove(temp("pd_out.ele"));
+    }
+}
+
+// TetGen .face markers: the marked faces come back with their markers; the unmarked
+// interior faces `tetgen -f` lists are not frozen (the interior still decimates).
+TEST(VolumeAttributes, TetgenFaceMarkersAreKept) {
+    TetMesh src = tetrahedralize(decimo::testing::make_cube_points(700, 9), "cube");
+    ASSERT_TRUE(finish_tet_mesh(src).empty());
+    std::vector<std::array<int, 3>> tri;
+    boundary_triangles(src, tri);
+    const std::string stem = temp("faces");
+    save_volume(src, stem + ".ele");
+    {
+        std::ofstream f(stem + ".face");
+        f << tri.size() + 1 << " 1\n";
+        for (size_t k = 0; k < tri.size(); ++k)
+            f << k + 1 << ' ' << tri[k][0] << ' ' << tri[k][1] << ' ' << tri[k][2] << ' '
+              << 1 + k % 4 << '\n';
+        const auto& q = src.tets[0]; // an interior-ish face, unmarked
+        f << tri.size() + 1 << ' ' << q[0] << ' ' << q[1] << ' ' << q[2] << " 0\n";
+    }
+    TetMesh m = load_volume(stem + ".ele");
+    ASSERT_EQ(m.kept_elements.size(), tri.size());
+    VolumeDecimator dec(m, {});
+    dec.run();
+    EXPECT_GT(dec.stats().removed, 100);
+    save_volume(m, stem + "_out.ele");
+    TetMesh r = load_volume(stem + "_out.ele");
+    std::map<std::array<Key, 3>, int> want, got;
+    auto sorted_key = [](const TetMesh& mm, const std::array<int, 3>& v) {
+        std::array<Key, 3> k{key(mm.points[v[0]]), key(mm.points[v[1]]), key(mm.points[v[2]])};
+        std::sort(k.begin(), k.end());
+        return k;
+    };
+    for (size_t k = 0; k < tri.size(); ++k)
+        want[sorted_key(src, tri[k])] = 1 + static_cast<int>(k % 4);
+    for (const auto& e : r.kept_elements)
+        got[sorted_key(r, e.v)] = e.ref;
+    EXPECT_EQ(got, want);
+    for (const char* suffix : {".node", ".ele", ".face", "_out.node", "_out.ele", "_out.face"})
+        std::filesystem::remove(stem + suffix);
 }

@@ -4,6 +4,7 @@
 #include "io/input_error.hpp"
 #include "io/surface_io.hpp"
 #include "io/text_reader.hpp"
+#include "io/vtk_arrays.hpp"
 #include "mesh/raw_mesh.hpp"
 
 #include <cstdio>
@@ -42,10 +43,11 @@ std::string next_token(Tokens& tk, const std::string& path, const char* what) {
     return std::string(t);
 }
 
-// The nodes, their ids, and their boundary markers (empty if the file has none). Node
-// attributes are skipped (they are floats, which cannot follow a vertex that goes).
+// The nodes, their ids, their attributes (one FIELD per attribute column) and their
+// boundary markers (empty if the file has none).
 std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long long>& ids_out,
-                                    std::vector<int>& markers_out) {
+                                    std::vector<int>& markers_out,
+                                    std::vector<PointField>& attributes_out) {
     std::string data = slurp(path);
     Tokens tk{data};
     long long n = parse_int(path, next_token(tk, path, "header"), "header");
@@ -54,6 +56,14 @@ std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long lo
     long long markers = parse_int(path, next_token(tk, path, "header"), "header");
     if (dim != 3) throw InputError(path, "expected 3D nodes, got dimension " + std::to_string(dim));
     check_count(path, n, data.size(), 8, "node");
+    if (attrs < 0 || attrs > 64) throw InputError(path, "bad attribute count");
+    attributes_out.assign(attrs, PointField{});
+    for (long long a = 0; a < attrs; ++a) {
+        attributes_out[a].kind = "FIELD";
+        attributes_out[a].name = "attribute_" + std::to_string(a + 1);
+        attributes_out[a].type = "double";
+        attributes_out[a].values.reserve(n);
+    }
     std::vector<Vec3d> pts;
     pts.reserve(n);
     for (long long i = 0; i < n; ++i) {
@@ -63,7 +73,8 @@ std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long lo
             x = parse_double(path, next_token(tk, path, "nodes"), "node");
         pts.push_back({c[0], c[1], c[2]});
         for (long long a = 0; a < attrs; ++a)
-            next_token(tk, path, "nodes");
+            attributes_out[a].values.push_back(
+                parse_double(path, next_token(tk, path, "nodes"), "node attribute"));
         if (markers)
             markers_out.push_back(
                 static_cast<int>(parse_int(path, next_token(tk, path, "nodes"), "node marker")));
@@ -71,12 +82,70 @@ std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long lo
     return pts;
 }
 
+// TetGen's .face: "count markers" then "id a b c [marker] [adjacent tets]" per line.
+// Faces with a nonzero marker are kept (boundary facets, internal facets) and their
+// vertices frozen; marker 0 is what `tetgen -f` gives every interior face, which the
+// tessellation rebuilds, so those are not kept and the note says how many.
+void read_face_markers(const std::string& path, long long base, TetMesh& m) {
+    const std::string data = slurp(path);
+    size_t pos = 0;
+    bool header = true;
+    long long count = 0, with_markers = 0, unmarked = 0, seen = 0;
+    while (pos < data.size() && (header || seen < count)) {
+        size_t end = data.find('\n', pos);
+        if (end == std::string::npos) end = data.size();
+        std::string line = data.substr(pos, end - pos);
+        pos = end + 1;
+        line = line.substr(0, line.find('#'));
+        Tokens tk{line};
+        std::vector<std::string_view> f;
+        std::string_view t;
+        while (tk.next(t))
+            f.push_back(t);
+        if (f.empty()) continue;
+        if (header) {
+            count = parse_int(path, f[0], "header");
+            with_markers = f.size() > 1 ? parse_int(path, f[1], "header") : 0;
+            check_count(path, count, data.size(), 8, "face");
+            header = false;
+            continue;
+        }
+        ++seen;
+        if (f.size() < 4) throw InputError(path, "face line " + std::to_string(seen) + " is short");
+        std::array<int, 3> v;
+        for (int k = 0; k < 3; ++k) {
+            const long long id = parse_int(path, f[1 + k], "face") - base;
+            if (id < 0 || id >= static_cast<long long>(m.points.size()))
+                throw InputError(path, "face " + std::to_string(seen) + " has a vertex out of range");
+            v[k] = static_cast<int>(id);
+        }
+        const int marker =
+            with_markers && f.size() > 4 ? static_cast<int>(parse_int(path, f[4], "face marker")) : 1;
+        if (marker == 0) {
+            ++unmarked;
+            continue;
+        }
+        m.kept_elements.push_back({v, 3, marker});
+    }
+    if (seen < count) throw InputError(path, "truncated: " + std::to_string(seen) + " of " +
+                                             std::to_string(count) + " faces");
+    if (unmarked)
+        m.notes.push_back("not kept: " + std::to_string(unmarked) +
+                          " faces with marker 0 (interior faces; the tessellation rebuilds them)");
+}
+
 TetMesh read_tetgen(const std::string& path) {
     std::string stem = stem_of(path);
     std::vector<long long> node_ids;
     std::vector<int> markers;
-    std::vector<Vec3d> pts = read_node_points(stem + ".node", node_ids, markers);
-    if (!std::filesystem::exists(stem + ".ele")) return tetrahedralize(pts, stem + ".node");
+    std::vector<PointField> attributes;
+    std::vector<Vec3d> pts = read_node_points(stem + ".node", node_ids, markers, attributes);
+    if (!std::filesystem::exists(stem + ".ele")) {
+        TetMesh m = tetrahedralize(pts, stem + ".node");
+        m.vertex_ref = std::move(markers);
+        m.point_fields = std::move(attributes);
+        return m;
+    }
     long long base = node_ids.empty() ? 0 : node_ids.front(); // 0- or 1-based from the first id
     std::string ele = stem + ".ele";
     std::string data = slurp(ele);
@@ -89,6 +158,7 @@ TetMesh read_tetgen(const std::string& path) {
     TetMesh m;
     m.points = std::move(pts);
     m.vertex_ref = std::move(markers);
+    m.point_fields = std::move(attributes);
     for (long long i = 0; i < n; ++i) {
         next_token(tk, ele, "tetrahedra");
         std::array<int, 4> t;
@@ -106,6 +176,7 @@ TetMesh read_tetgen(const std::string& path) {
         m.notes.push_back("kept the first of " + std::to_string(attrs) +
                           " tetrahedron attributes as the region; dropped the others");
     check_tets(ele, m);
+    if (std::filesystem::exists(stem + ".face")) read_face_markers(stem + ".face", base, m);
     return m;
 }
 
@@ -220,8 +291,10 @@ TetMesh read_vtk(const std::string& path) {
     std::vector<std::vector<int>> cells;
     std::vector<long long> tet_cell, other_cell; // the cell index of each tet, other cell
     std::string_view t;
-    while (tk.next(t)) {
-        std::string w(t);
+    std::string pending; // a section keyword a data section read past
+    while (!pending.empty() || tk.next(t)) {
+        std::string w = pending.empty() ? std::string(t) : std::move(pending);
+        pending.clear();
         if (w == "POINTS") {
             long long n = parse_int(path, next_token(tk, path, "POINTS"), "POINTS");
             next_token(tk, path, "POINTS");
@@ -269,43 +342,56 @@ TetMesh read_vtk(const std::string& path) {
             if (other)
                 m.notes.push_back("ignored " + std::to_string(other) +
                                   " cells that are neither tets, hexahedra, prisms nor pyramids");
-        } else if (w == "CELL_DATA") {
-            // The first integer SCALARS array is the region; other arrays cannot follow a
-            // retriangulation (a float per old tet means nothing on the new ones).
-            const long long n = parse_int(path, next_token(tk, path, "CELL_DATA"), "CELL_DATA");
-            if (n != static_cast<long long>(cells.size()))
-                throw InputError(path, "CELL_DATA count differs from CELLS");
-            bool more = false;
-            while ((more = tk.next(t)) && t == "SCALARS") {
-                const std::string name(next_token(tk, path, "SCALARS"));
-                const std::string type(next_token(tk, path, "SCALARS"));
-                std::string look = next_token(tk, path, "SCALARS");
-                if (look != "LOOKUP_TABLE") look = next_token(tk, path, "SCALARS"); // components
-                if (look != "LOOKUP_TABLE")
-                    throw InputError(path, "SCALARS " + name + " without LOOKUP_TABLE");
-                next_token(tk, path, "LOOKUP_TABLE");
-                std::vector<double> values(n);
-                for (auto& v : values)
-                    v = parse_double(path, next_token(tk, path, name.c_str()), name.c_str());
+        } else if (w == "CELL_DATA" || w == "POINT_DATA") {
+            const bool cell = w == "CELL_DATA";
+            const long long n = parse_int(path, next_token(tk, path, w.c_str()), w.c_str());
+            const long long want = cell ? static_cast<long long>(cells.size())
+                                        : static_cast<long long>(m.points.size());
+            if (n != want)
+                throw InputError(path, w + " count " + std::to_string(n) + " differs from " +
+                                           (cell ? "CELLS" : "POINTS"));
+            std::vector<PointField> arrays = read_vtk_arrays(tk, path, n, pending);
+            if (!cell) {
+                m.point_fields = std::move(arrays);
+                continue;
+            }
+            // The first integer one-component array is the region; other cell arrays
+            // cannot follow a retriangulation (a value per old tet means nothing on new ones).
+            for (const PointField& f : arrays) {
+                const std::string& type = f.type;
                 const bool integral = type == "int" || type == "short" || type == "long" ||
                                       type == "char" || type == "unsigned_int" ||
-                                      type == "unsigned_short" || type == "unsigned_char";
-                if (integral && m.tet_region.empty()) {
+                                      type == "unsigned_short" || type == "unsigned_char" ||
+                                      type == "unsigned_long" || type == "vtkIdType";
+                if (integral && f.components == 1 && m.tet_region.empty()) {
                     for (long long c : tet_cell)
-                        m.tet_region.push_back(static_cast<int>(values[c]));
+                        m.tet_region.push_back(static_cast<int>(f.values[c]));
                     for (size_t k = 0; k < other_cell.size(); ++k)
-                        m.other_cells[k].region = static_cast<int>(values[other_cell[k]]);
+                        m.other_cells[k].region = static_cast<int>(f.values[other_cell[k]]);
                 } else {
-                    m.notes.push_back("dropped cell data '" + name +
+                    m.notes.push_back("dropped cell data '" + f.name +
                                       "': it cannot follow the retriangulation");
                 }
             }
-            if (more)
-                m.notes.push_back("not carried: the VTK " + std::string(t) +
-                                  " section and what follows it");
-            break;
+        } else if (w == "FIELD") {
+            // Dataset-level field data (TIME, CYCLE, ...): one tuple count per array of
+            // its own, not per point or cell; not carried, and said so.
+            next_token(tk, path, "FIELD");
+            const long long arrays = parse_int(path, next_token(tk, path, "FIELD"), "FIELD");
+            if (arrays < 0 || arrays > 4096) throw InputError(path, "bad FIELD array count");
+            for (long long a = 0; a < arrays; ++a) {
+                const std::string name = next_token(tk, path, "FIELD");
+                const long long comps = parse_int(path, next_token(tk, path, "FIELD"), "FIELD");
+                const long long tuples = parse_int(path, next_token(tk, path, "FIELD"), "FIELD");
+                next_token(tk, path, "FIELD");
+                if (comps < 0 || tuples < 0 || comps * tuples > static_cast<long long>(data.size()))
+                    throw InputError(path, "bad FIELD array " + name);
+                for (long long i = 0; i < comps * tuples; ++i)
+                    next_token(tk, path, "FIELD");
+                m.notes.push_back("not carried: dataset field data '" + name + "'");
+            }
         } else {
-            // POINT_DATA and anything after it: not read, and said so.
+            // METADATA and anything this reader does not know: not read, and said so.
             m.notes.push_back("not carried: the VTK " + w + " section and what follows it");
             break;
         }
@@ -566,16 +652,27 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
     if ((e == "node" || e == "ele") && !m.other_cells.empty())
         dropped.push_back(std::to_string(m.other_cells.size()) +
                           " hexahedra, prisms and pyramids (TetGen holds tets only)");
-    if ((e == "node" || e == "ele" || e == "vtk") && !m.kept_elements.empty())
+    const bool tetgen = e == "node" || e == "ele";
+    size_t kept_edges = 0;
+    for (const auto& k : m.kept_elements)
+        kept_edges += k.size == 2;
+    if (e == "vtk" && !m.kept_elements.empty())
         dropped.push_back(std::to_string(m.kept_elements.size()) +
                           " referenced triangles and edges (write .mesh or .msh to keep them)");
+    if (tetgen && kept_edges)
+        dropped.push_back(std::to_string(kept_edges) +
+                          " referenced edges (write .mesh or .msh to keep them)");
+    if ((e == "mesh" || e == "msh") && !m.point_fields.empty())
+        dropped.push_back(std::to_string(m.point_fields.size()) +
+                          " point data arrays (write .vtk or .node to keep them)");
     std::vector<Vec3d> pts;
     std::vector<std::array<int, 4>> tets;
     compact_volume(m, pts, tets);
     // Regions and references in output order (compact_volume keeps both orders).
-    std::vector<int> region, vref, remap(m.points.size(), -1);
+    std::vector<int> region, vref, remap(m.points.size(), -1), kept_ids;
     for (size_t i = 0, k = 0; i < m.points.size(); ++i)
         if (m.survives(static_cast<int>(i))) {
+            kept_ids.push_back(static_cast<int>(i));
             remap[i] = static_cast<int>(k++);
             if (!m.vertex_ref.empty()) vref.push_back(m.vertex_ref[i]);
         }
@@ -591,9 +688,16 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
     };
     if (e == "node" || e == "ele") {
         std::ostringstream n, t;
-        n << pts.size() << " 3 0 " << (vref.empty() ? 0 : 1) << "\n";
+        // Node attributes are plain numbers: every component of every point array, in order.
+        size_t attributes = 0;
+        for (const auto& f : m.point_fields)
+            attributes += f.components;
+        n << pts.size() << " 3 " << attributes << ' ' << (vref.empty() ? 0 : 1) << "\n";
         for (size_t i = 0; i < pts.size(); ++i) {
             n << i << ' ', num(n, pts[i].x), n << ' ', num(n, pts[i].y), n << ' ', num(n, pts[i].z);
+            for (const auto& f : m.point_fields)
+                for (int c = 0; c < f.components; ++c)
+                    n << ' ', num(n, f.values[static_cast<size_t>(kept_ids[i]) * f.components + c]);
             if (!vref.empty()) n << ' ' << vref[i];
             n << '\n';
         }
@@ -607,6 +711,16 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
         std::string stem = stem_of(path);
         write_atomically(stem + ".node", n.str());
         write_atomically(stem + ".ele", t.str());
+        if (m.kept_elements.size() > kept_edges) {
+            std::ostringstream f;
+            f << m.kept_elements.size() - kept_edges << " 1\n";
+            size_t id = 0;
+            for (const auto& k : m.kept_elements)
+                if (k.size == 3)
+                    f << id++ << ' ' << remap[k.v[0]] << ' ' << remap[k.v[1]] << ' '
+                      << remap[k.v[2]] << ' ' << k.ref << '\n';
+            write_atomically(stem + ".face", f.str());
+        }
     } else if (e == "mesh") {
         std::ostringstream o;
         o << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << pts.size() << '\n';
@@ -682,6 +796,10 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
                 o << r << '\n';
             for (const auto& c : m.other_cells)
                 o << c.region << '\n';
+        }
+        if (!m.point_fields.empty()) {
+            o << "POINT_DATA " << pts.size() << '\n';
+            write_vtk_arrays(o, m.point_fields, kept_ids);
         }
         write_atomically(path, o.str());
     } else if (e == "msh") {

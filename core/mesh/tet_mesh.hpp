@@ -5,6 +5,7 @@
 #pragma once
 
 #include "geometry/predicates.hpp"
+#include "mesh/point_field.hpp"
 
 #include <array>
 #include <string>
@@ -31,6 +32,8 @@ struct TetMesh {
     std::vector<int> tet_region;
     // Per vertex: Medit vertex reference or TetGen node marker; empty when none.
     std::vector<int> vertex_ref;
+    // Per-vertex arrays (VTK POINT_DATA, TetGen node attributes), indexed like points.
+    std::vector<PointField> point_fields;
     // Faces and edges the input lists with a reference (Medit Triangles and Edges, TetGen
     // .face markers): written back unchanged, their vertices frozen.
     struct KeptElement {

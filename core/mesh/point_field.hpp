@@ -1,0 +1,20 @@
+// Per-vertex data of a volume mesh (VTK POINT_DATA arrays, TetGen node attributes): a
+// value per surviving vertex does not depend on the tets around it, so it follows the
+// vertex to the output unchanged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace decimo {
+
+struct PointField {
+    std::string kind; // VTK attribute keyword it came as: SCALARS, VECTORS, NORMALS,
+                      // TENSORS or FIELD (anything else is written as a FIELD array)
+    std::string name;
+    std::string type; // VTK data type name: "float", "double", "int", ...
+    int components = 1;
+    std::vector<double> values; // components per vertex, vertex-major
+};
+
+} // namespace decimo
