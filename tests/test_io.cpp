@@ -276,3 +276,94 @@ TEST(IO, FaceMaterialsAndPropertiesFollowTheFaces) {
     for (const auto& p : {obj, ply, obj_out, ply_out})
         fs::remove(p);
 }
+
+TEST(IO, TextureCoordinatesAndNormalsFollowTheCornersAndTheSeamStays) {
+    // A 31 x 21 sheet with two UV charts cut along the column x = 0.5: a vertex's
+    // texture coordinate is (x, y) in the left chart and (x + 100, y) in the right one, so
+    // the seam's vertices have two. Normals are one per vertex ("x y 7"), no seam.
+    const int nx = 31, ny = 21;
+    const RawMesh sheet = decimo::testing::make_sheet(nx, ny, 0.2);
+    const size_t n = sheet.points.size();
+    const std::string obj = temp_path("uv.obj"), out = temp_path("uv_out.obj");
+    {
+        std::ofstream o(obj);
+        o.precision(17);
+        for (const auto& p : sheet.points)
+            o << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+        for (int chart = 0; chart < 2; ++chart)
+            for (const auto& p : sheet.points)
+                o << "vt " << p.x + 100 * chart << ' ' << p.y << '\n';
+        for (const auto& p : sheet.points)
+            o << "vn " << p.x << ' ' << p.y << " 7\n";
+        for (size_t f = 0; f < sheet.face_count(); ++f) {
+            const int k0 = sheet.face_offsets[f];
+            int column = nx;
+            for (int k = k0; k < k0 + 3; ++k)
+                column = std::min(column, sheet.indices[k] % nx);
+            const size_t chart = column < 15 ? 0 : 1;
+            o << 'f';
+            for (int k = k0; k < k0 + 3; ++k) {
+                const int v = sheet.indices[k];
+                o << ' ' << v + 1 << '/' << chart * n + v + 1 << '/' << v + 1;
+            }
+            o << '\n';
+        }
+    }
+    SurfaceMesh m = load_surface(obj);
+    ASSERT_EQ(m.corner_attributes.size(), 2u);
+    DecimateOptions opt;
+    opt.criterion = "pathological";
+    opt.keep_history = true;
+    SurfaceDecimator dec(m, opt);
+    dec.run();
+    ASSERT_GT(dec.stats().removed, 300);
+    for (int i = 0; i < 60; ++i) // the restored faces must get their corners back too
+        ASSERT_TRUE(dec.undo());
+    EXPECT_TRUE(save_surface(m, out).empty());
+    // Read the output's corners back as text: every corner names its own vertex's values
+    // in the chart of its face, and every seam vertex is still there.
+    std::ifstream in(out);
+    std::vector<Vec3d> v;
+    std::vector<std::array<double, 2>> vt, vn;
+    std::string line;
+    size_t seam_left = 0, faces = 0;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        std::string tag;
+        ls >> tag;
+        if (tag == "v") {
+            Vec3d p;
+            ls >> p.x >> p.y >> p.z;
+            v.push_back(p);
+            seam_left += p.x == 0.5;
+        } else if (tag == "vt" || tag == "vn") {
+            double a, b;
+            ls >> a >> b;
+            (tag == "vt" ? vt : vn).push_back({a, b});
+        } else if (tag == "f") {
+            ++faces;
+            std::string w;
+            std::vector<std::array<int, 3>> c;
+            while (ls >> w) {
+                int a, b, d;
+                ASSERT_EQ(std::sscanf(w.c_str(), "%d/%d/%d", &a, &b, &d), 3) << w;
+                c.push_back({a - 1, b - 1, d - 1});
+            }
+            ASSERT_EQ(c.size(), 3u);
+            double cx = 0;
+            for (const auto& k : c)
+                cx += v[k[0]].x / 3;
+            const double shift = cx < 0.5 ? 0 : 100;
+            for (const auto& k : c) {
+                EXPECT_EQ(vt[k[1]][0], v[k[0]].x + shift) << line;
+                EXPECT_EQ(vt[k[1]][1], v[k[0]].y) << line;
+                EXPECT_EQ(vn[k[2]][0], v[k[0]].x) << line;
+                EXPECT_EQ(vn[k[2]][1], v[k[0]].y) << line;
+            }
+        }
+    }
+    EXPECT_EQ(seam_left, static_cast<size_t>(ny));
+    EXPECT_GT(faces, 0u);
+    fs::remove(obj);
+    fs::remove(out);
+}

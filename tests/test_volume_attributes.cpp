@@ -6,8 +6,8 @@
 #include "mesh/tet_mesh.hpp"
 #include "test_meshes.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>

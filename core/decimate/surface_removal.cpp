@@ -3,6 +3,7 @@
 #include "decimate/polygon_fallback.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace decimo {
@@ -209,12 +210,41 @@ void label_new_faces(SurfaceMesh& m, const std::vector<double>& star_values,
     }
 }
 
+// The entry each corner attribute uses at each vertex of `faces` (one per vertex: a
+// removable star has no seam), keyed (attribute << 32 | vertex) and sorted for lookup.
+void gather_corner_entries(const SurfaceMesh& m, const std::vector<TriMesh::FaceHandle>& faces,
+                           std::vector<std::pair<uint64_t, int>>& out) {
+    out.clear();
+    for (size_t k = 0; k < m.corner_attributes.size(); ++k)
+        for (auto f : faces)
+            for (auto h : m.mesh.fh_range(f))
+                out.push_back({uint64_t(k) << 32 | uint32_t(m.mesh.to_vertex_handle(h).idx()),
+                               m.corner_attributes[k].halfedge_entry[h.idx()]});
+    std::sort(out.begin(), out.end());
+}
+
+// The corners of faces a removal (or its undo) made take the entries gathered before.
+void label_new_corners(SurfaceMesh& m, const std::vector<std::pair<uint64_t, int>>& entries,
+                       const std::vector<TriMesh::FaceHandle>& fresh) {
+    for (size_t k = 0; k < m.corner_attributes.size(); ++k) {
+        std::vector<int>& e = m.corner_attributes[k].halfedge_entry;
+        e.resize(m.mesh.n_halfedges(), -1);
+        for (auto f : fresh)
+            for (auto h : m.mesh.fh_range(f)) {
+                const uint64_t key = uint64_t(k) << 32 | uint32_t(m.mesh.to_vertex_handle(h).idx());
+                auto it = std::lower_bound(entries.begin(), entries.end(), std::pair{key, INT_MIN});
+                e[h.idx()] = it != entries.end() && it->first == key ? it->second : -1;
+            }
+    }
+}
+
 void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
     TriMesh& mesh = m.mesh;
     fresh_.clear();
     star_values_.clear();
     for (const FaceAttribute& a : m.face_attributes)
         star_values_.push_back(a.values[star_.faces.front().idx()]);
+    if (!m.corner_attributes.empty()) gather_corner_entries(m, star_.faces, star_corners_);
     if (star_.boundary) {
         // Rare (boundary decimation): the simple path through OpenMesh.
         mesh.delete_vertex(star_.v, false);
@@ -227,6 +257,7 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
         rewire_interior(mesh);
     }
     label_new_faces(m, star_values_, fresh_);
+    if (!m.corner_attributes.empty()) label_new_corners(m, star_corners_, fresh_);
     if (criterion) criterion->removed(m, star_, fresh_);
 }
 
@@ -378,6 +409,14 @@ int undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
     std::vector<double> values;
     for (const FaceAttribute& a : m.face_attributes)
         values.push_back(inside.empty() ? 0.0 : a.values[inside.front().idx()]);
+    std::vector<std::pair<uint64_t, int>> corners;
+    if (!m.corner_attributes.empty()) {
+        gather_corner_entries(m, inside, corners);
+        for (size_t k = 0; k < m.corner_attributes.size(); ++k) // the vertex coming back
+            corners.push_back({uint64_t(k) << 32 | uint32_t(undo.vertex),
+                               m.corner_attributes[k].vertex_entry[undo.vertex]});
+        std::sort(corners.begin(), corners.end());
+    }
     for (auto f : inside)
         mesh.delete_face(f, false);
     TriMesh::VertexHandle v(undo.vertex);
@@ -390,6 +429,7 @@ int undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
         added.push_back(mesh.add_face(f));
     }
     label_new_faces(m, values, added);
+    if (!m.corner_attributes.empty()) label_new_corners(m, corners, added);
     return old_count - static_cast<int>(inside.size());
 }
 

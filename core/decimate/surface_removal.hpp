@@ -64,7 +64,8 @@ class SurfaceRemover {
     std::vector<std::array<int, 3>> planned_; // global ids
     std::vector<TriMesh::VertexHandle> fvh_;
     std::vector<TriMesh::FaceHandle> fresh_;
-    std::vector<double> star_values_; // the star's face attribute values
+    std::vector<double> star_values_;                    // the star's face attribute values
+    std::vector<std::pair<uint64_t, int>> star_corners_; // (attribute, vertex) key -> entry
     std::vector<TriMesh::HalfedgeHandle> spokes_, loop_he_;
     struct Diagonal {
         int i, j;

@@ -31,8 +31,7 @@ void require_input_file(const std::string& path) {
     struct stat st;
     if (stat(path.c_str(), &st) != 0)
         throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
-    if (!S_ISREG(st.st_mode))
-        throw InputError(path, std::string("is ") + kind_of(st.st_mode));
+    if (!S_ISREG(st.st_mode)) throw InputError(path, std::string("is ") + kind_of(st.st_mode));
     if (access(path.c_str(), R_OK) != 0)
         throw InputError(path, std::string("cannot read: ") + std::strerror(errno));
 }

@@ -122,6 +122,7 @@ RawMesh read_obj(const std::string& path) {
     std::vector<double> colours; // r, g, b per vertex; NaN where a vertex had none
     std::map<std::string, long long> ignored;
     FaceAttribute material{"material", "", {}, {}, {}}, group{"group", "", {}, {}, {}};
+    CornerAttribute texcoord{"texcoord", {}, {}, {}, {}, {}}, normal{"normal", {}, {}, {}, {}, {}};
     double current_material = -1, current_group = -1;
     std::istringstream in(data);
     std::string line;
@@ -141,15 +142,6 @@ RawMesh read_obj(const std::string& path) {
             // "v x y z r g b": a vertex colour (the common extension, channels in [0, 1]).
             std::string r, g, bl;
             if (ls >> r >> g >> bl) {
-                // Said, not silently lost: texture coordinates, normals, materials and groups are
-                // not carried to the output yet.
-                std::string skipped;
-                for (const auto& [tag, n] : ignored)
-                    if (tag != "s" && tag != "o")
-                        skipped +=
-                            (skipped.empty() ? "" : ", ") + std::to_string(n) + " '" + tag + "'";
-                if (!skipped.empty())
-                    m.notes.push_back("not carried to the output: " + skipped + " statements");
                 colours.resize(3 * m.points.size(), NAN);
                 colours[colours.size() - 3] = parse_double(path, r, "vertex colour");
                 colours[colours.size() - 2] = parse_double(path, g, "vertex colour");
@@ -158,18 +150,25 @@ RawMesh read_obj(const std::string& path) {
         } else if (tag == "f") {
             std::string w;
             int k = 0;
+            // "v", "v/vt", "v//vn" or "v/vt/vn"; OBJ is 1-based, negatives count back.
+            auto index = [&](const std::string& text, size_t n, const char* what) {
+                long long idx = parse_int(path, text, what);
+                idx = idx < 0 ? static_cast<long long>(n) + idx : idx - 1;
+                if (idx < 0 || idx >= static_cast<long long>(n))
+                    throw InputError(path, "line " + std::to_string(lineno) + ": " + what +
+                                               " index out of range");
+                return static_cast<int>(idx);
+            };
             while (ls >> w) {
-                std::string head = w.substr(0, w.find('/'));
-                long long idx = parse_int(path, head, "face");
-                long long n = static_cast<long long>(m.points.size());
-                if (idx < 0)
-                    idx = n + idx;
-                else
-                    idx -= 1; // OBJ is 1-based, negatives relative
-                if (idx < 0 || idx >= n)
-                    throw InputError(path, "line " + std::to_string(lineno) +
-                                               ": vertex index out of range");
-                m.indices.push_back(static_cast<int>(idx));
+                const size_t s1 = w.find('/');
+                m.indices.push_back(index(w.substr(0, s1), m.points.size(), "vertex"));
+                const size_t s2 = s1 == std::string::npos ? s1 : w.find('/', s1 + 1);
+                const std::string vt = s1 == std::string::npos ? "" : w.substr(s1 + 1, s2 - s1 - 1);
+                const std::string vn = s2 == std::string::npos ? "" : w.substr(s2 + 1);
+                texcoord.corner_entry.push_back(
+                    vt.empty() ? -1 : index(vt, texcoord.table.size(), "texture coordinate"));
+                normal.corner_entry.push_back(
+                    vn.empty() ? -1 : index(vn, normal.table.size(), "normal"));
                 ++k;
             }
             if (k < 3)
@@ -188,8 +187,11 @@ RawMesh read_obj(const std::string& path) {
             (tag == "usemtl" ? current_material : current_group) = double(it - a.labels.begin());
         } else if (tag == "mtllib") {
             std::getline(ls >> std::ws, m.mtllib);
-        } else if (tag == "vn" || tag == "vt" || tag == "vp" || tag == "o" || tag == "s" ||
-                   tag == "l") {
+        } else if (tag == "vt" || tag == "vn") {
+            std::string rest;
+            std::getline(ls >> std::ws, rest);
+            (tag == "vt" ? texcoord : normal).table.push_back(rest);
+        } else if (tag == "vp" || tag == "o" || tag == "s" || tag == "l") {
             ++ignored[tag];
             continue;
         } else {
@@ -204,7 +206,11 @@ RawMesh read_obj(const std::string& path) {
     }
     for (FaceAttribute* a : {&material, &group})
         if (!a->labels.empty()) m.face_attributes.push_back(std::move(*a));
-    // Said, not silently lost: texture coordinates and normals are not carried yet.
+    for (CornerAttribute* a : {&texcoord, &normal})
+        if (std::any_of(a->corner_entry.begin(), a->corner_entry.end(),
+                        [](int e) { return e >= 0; }))
+            m.corner_attributes.push_back(std::move(*a));
+    // Said, not silently lost: what OBJ statements this reader does not carry.
     std::string skipped;
     for (const auto& [tag, n] : ignored)
         if (tag != "s" && tag != "o")

@@ -70,6 +70,32 @@ std::string plural(long long n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+// An edge is a seam of a corner attribute where its two faces use different entries at
+// one of its ends; both ends are frozen. Off seams, a vertex's corners share one entry,
+// which is recorded for undo. Returns the number of vertices newly frozen.
+long long freeze_corner_seams(SurfaceMesh& out) {
+    const TriMesh& mesh = out.mesh;
+    long long frozen = 0;
+    for (CornerAttribute& ca : out.corner_attributes) {
+        ca.halfedge_entry.resize(mesh.n_halfedges(), -1);
+        const std::vector<int>& e = ca.halfedge_entry;
+        for (auto edge : mesh.edges()) {
+            const auto h = mesh.halfedge_handle(edge, 0), g = mesh.halfedge_handle(edge, 1);
+            if (mesh.is_boundary(h) || mesh.is_boundary(g)) continue;
+            // h's face has the corner at to(h) on h and at from(h) on prev(h); g's likewise.
+            if (e[h.idx()] == e[mesh.prev_halfedge_handle(g).idx()] &&
+                e[g.idx()] == e[mesh.prev_halfedge_handle(h).idx()])
+                continue;
+            for (auto v : {mesh.to_vertex_handle(h), mesh.from_vertex_handle(h)})
+                if (!out.frozen[v.idx()]) out.frozen[v.idx()] = 1, ++frozen;
+        }
+        ca.vertex_entry.assign(mesh.n_vertices(), -1);
+        for (auto h : mesh.halfedges())
+            if (!mesh.is_boundary(h)) ca.vertex_entry[mesh.to_vertex_handle(h).idx()] = e[h.idx()];
+    }
+    return frozen;
+}
+
 } // namespace
 
 SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld) {
@@ -130,7 +156,8 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
         planar = planar && p.z == pts[0].z;
 
     std::vector<Triangle> faces;
-    std::vector<int> source; // the input polygon of each triangle
+    std::vector<int> source;                 // the input polygon of each triangle
+    std::vector<std::array<int, 3>> corners; // the raw corner of each triangle vertex
     if (point_set) {
         if (!planar) throw InputError(path, "point set is not planar; cannot triangulate it");
         std::vector<int> flat;
@@ -143,15 +170,16 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
         out.notes.push_back("triangulated " + std::to_string(pts.size()) + " points (Delaunay)");
     } else {
         long long dropped = 0, dropped_fans = 0;
-        std::vector<int> poly;
+        std::vector<int> poly, poly_corner;
         for (size_t f = 0; f < raw.face_count(); ++f) {
             poly.clear();
+            poly_corner.clear();
             for (int k = raw.face_offsets[f]; k < raw.face_offsets[f + 1]; ++k) {
                 int v = remap[raw.indices[k]];
-                if (poly.empty() || (poly.back() != v)) poly.push_back(v);
+                if (poly.empty() || (poly.back() != v)) poly.push_back(v), poly_corner.push_back(k);
             }
             while (poly.size() > 1 && poly.back() == poly.front())
-                poly.pop_back();
+                poly.pop_back(), poly_corner.pop_back();
             if (poly.size() < 3) {
                 ++dropped;
                 continue;
@@ -163,6 +191,7 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
                     continue;
                 }
                 faces.push_back({poly[0], poly[k], poly[k + 1]});
+                corners.push_back({poly_corner[0], poly_corner[k], poly_corner[k + 1]});
                 source.push_back(static_cast<int>(f));
             }
         }
@@ -176,7 +205,18 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     if (faces.empty()) throw InputError(path, "no usable faces");
 
     Reorientation turned;
+    const std::vector<Triangle> as_read =
+        raw.corner_attributes.empty() ? std::vector<Triangle>{} : faces;
     const SoupTopology topo = orient_and_measure(pts.size(), faces, turned);
+    // A turned triangle lists its vertices in another order; its corners follow them.
+    for (size_t i = 0; i < as_read.size(); ++i)
+        if (as_read[i] != faces[i]) {
+            std::array<int, 3> c;
+            for (int k = 0; k < 3; ++k)
+                for (int j = 0; j < 3; ++j)
+                    if (faces[i][k] == as_read[i][j]) c[k] = corners[i][j];
+            corners[i] = c;
+        }
     if (turned.flipped)
         out.notes.push_back("reoriented " + plural(turned.flipped, "face", "faces") +
                             " to agree with their neighbours");
@@ -191,6 +231,8 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     out.mtllib = raw.mtllib;
     for (const FaceAttribute& a : raw.face_attributes)
         out.face_attributes.push_back({a.name, a.ply_type, a.labels, {}, {}});
+    for (const CornerAttribute& a : raw.corner_attributes)
+        out.corner_attributes.push_back({a.name, a.table, {}, {}, {}, {}});
     out.input_defect = topo.vertex_defect;
     out.kind = planar ? MeshKind::Planar : MeshKind::Surface;
     std::vector<TriMesh::VertexHandle> fv(3);
@@ -218,10 +260,26 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
             ++degenerate;
             out.frozen[a] = out.frozen[b] = out.frozen[c] = 1;
         }
-        const bool linked = mesh.add_face(fv).is_valid();
+        const TriMesh::FaceHandle added = mesh.add_face(fv);
+        const bool linked = added.is_valid();
         if (!linked) {
             out.side_faces.push_back(t);
             out.input_defect[a] = out.input_defect[b] = out.input_defect[c] = 1;
+        }
+        const size_t i = &t - faces.data();
+        for (size_t k = 0; k < out.corner_attributes.size(); ++k) {
+            const std::vector<int>& entry = raw.corner_attributes[k].corner_entry;
+            CornerAttribute& ca = out.corner_attributes[k];
+            if (!linked) {
+                ca.side_entries.push_back(
+                    {entry[corners[i][0]], entry[corners[i][1]], entry[corners[i][2]]});
+                continue;
+            }
+            ca.halfedge_entry.resize(mesh.n_halfedges(), -1);
+            for (auto h : mesh.fh_range(added)) {
+                const int to = mesh.to_vertex_handle(h).idx();
+                ca.halfedge_entry[h.idx()] = entry[corners[i][to == t[0] ? 0 : to == t[1] ? 1 : 2]];
+            }
         }
         for (size_t k = 0; k < out.face_attributes.size(); ++k) {
             const double v = raw.face_attributes[k].values[source[&t - faces.data()]];
@@ -256,6 +314,10 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     if (seams)
         out.notes.push_back(plural(seams, "vertex lies", "vertices lie") +
                             " on a seam of a face attribute (material, group) and stays");
+    const long long corner_seams = freeze_corner_seams(out);
+    if (corner_seams)
+        out.notes.push_back(plural(corner_seams, "vertex lies", "vertices lie") +
+                            " on a seam of the texture coordinates or normals and stays");
     if (mesh.n_faces() == 0) throw InputError(path, "no face could be added (not a manifold mesh)");
     // Pinches OpenMesh did link are non-manifold vertices in its mesh too.
     for (auto v : mesh.vertices())
@@ -404,6 +466,9 @@ struct Encoded {
     std::vector<int> faces;
     std::vector<VertexAttribute> attrs;
     std::vector<FaceAttribute> face_attrs; // values in output face order
+    // Corner attributes: the tables, and per output face corner the entry (-1 none).
+    std::vector<const CornerAttribute*> corner_attrs;
+    std::vector<std::vector<int>> corner_entries;
     std::string mtllib;
 };
 
@@ -430,6 +495,11 @@ std::string encode(const std::string& ext, const Encoded& in, std::vector<std::s
         else
             dropped.push_back("face " + a.name);
     }
+    if (ext != "obj")
+        for (const CornerAttribute* a : in.corner_attrs)
+            dropped.push_back(std::string("per-corner ") +
+                              (a->name == "normal" ? "normals" : "texture coordinates") +
+                              " (write .obj to keep them)");
     if (ext == "off") {
         o << (rgb ? "COFF\n" : "OFF\n") << pts.size() << ' ' << nf << " 0\n";
         for (size_t i = 0; i < pts.size(); ++i) {
@@ -452,6 +522,22 @@ std::string encode(const std::string& ext, const Encoded& in, std::vector<std::s
                     o << ' ', fmt(o, obj_channel(*c, i));
             o << '\n';
         }
+        // The tables as read (entries no face uses any more stay, so indices hold).
+        const CornerAttribute *vt = nullptr, *vn = nullptr;
+        const std::vector<int>*vt_entry = nullptr, *vn_entry = nullptr;
+        for (size_t k = 0; k < in.corner_attrs.size(); ++k) {
+            const bool normal = in.corner_attrs[k]->name == "normal";
+            (normal ? vn : vt) = in.corner_attrs[k];
+            (normal ? vn_entry : vt_entry) = &in.corner_entries[k];
+        }
+        for (const CornerAttribute* a : {vt, vn})
+            if (a)
+                for (const std::string& row : a->table)
+                    o << (a == vt ? "vt " : "vn ") << row << '\n';
+        // A face names an attribute's entries only if all three of its corners have one.
+        auto has_all = [&](const std::vector<int>* e, size_t f) {
+            return e && (*e)[3 * f] >= 0 && (*e)[3 * f + 1] >= 0 && (*e)[3 * f + 2] >= 0;
+        };
         std::vector<double> current(obj_faces.size(), -1);
         for (size_t f = 0; f < nf; ++f) {
             for (size_t k = 0; k < obj_faces.size(); ++k) {
@@ -461,8 +547,15 @@ std::string encode(const std::string& ext, const Encoded& in, std::vector<std::s
                 current[k] = v;
                 o << (a.name == "material" ? "usemtl " : "g ") << a.labels[size_t(v)] << '\n';
             }
-            o << "f " << faces[3 * f] + 1 << ' ' << faces[3 * f + 1] + 1 << ' '
-              << faces[3 * f + 2] + 1 << '\n';
+            const bool t = has_all(vt_entry, f), n = has_all(vn_entry, f);
+            o << 'f';
+            for (int c = 0; c < 3; ++c) {
+                o << ' ' << faces[3 * f + c] + 1;
+                if (t || n) o << '/';
+                if (t) o << (*vt_entry)[3 * f + c] + 1;
+                if (n) o << '/' << (*vn_entry)[3 * f + c] + 1;
+            }
+            o << '\n';
         }
     } else if (ext == "ply") {
         o << "ply\nformat binary_little_endian 1.0\nelement vertex " << pts.size()
@@ -539,6 +632,18 @@ std::vector<std::string> save_surface(const SurfaceMesh& m, const std::string& p
             if (!m.mesh.status(f).deleted()) w.values.push_back(a.values[f.idx()]);
         w.values.insert(w.values.end(), a.side_values.begin(), a.side_values.end());
         e.face_attrs.push_back(std::move(w));
+    }
+    // Corner entries in compact_surface's order (its fv_range is to-vertices of fh_range).
+    for (const CornerAttribute& a : m.corner_attributes) {
+        std::vector<int> entries;
+        for (auto f : m.mesh.faces())
+            if (!m.mesh.status(f).deleted())
+                for (auto h : m.mesh.fh_range(f))
+                    entries.push_back(a.halfedge_entry[h.idx()]);
+        for (const auto& t : a.side_entries)
+            entries.insert(entries.end(), t.begin(), t.end());
+        e.corner_attrs.push_back(&a);
+        e.corner_entries.push_back(std::move(entries));
     }
     e.mtllib = m.mtllib;
     std::vector<std::string> dropped;

@@ -116,19 +116,22 @@ void read_face_markers(const std::string& path, long long base, TetMesh& m) {
         for (int k = 0; k < 3; ++k) {
             const long long id = parse_int(path, f[1 + k], "face") - base;
             if (id < 0 || id >= static_cast<long long>(m.points.size()))
-                throw InputError(path, "face " + std::to_string(seen) + " has a vertex out of range");
+                throw InputError(path,
+                                 "face " + std::to_string(seen) + " has a vertex out of range");
             v[k] = static_cast<int>(id);
         }
-        const int marker =
-            with_markers && f.size() > 4 ? static_cast<int>(parse_int(path, f[4], "face marker")) : 1;
+        const int marker = with_markers && f.size() > 4
+                               ? static_cast<int>(parse_int(path, f[4], "face marker"))
+                               : 1;
         if (marker == 0) {
             ++unmarked;
             continue;
         }
         m.kept_elements.push_back({v, 3, marker});
     }
-    if (seen < count) throw InputError(path, "truncated: " + std::to_string(seen) + " of " +
-                                             std::to_string(count) + " faces");
+    if (seen < count)
+        throw InputError(path, "truncated: " + std::to_string(seen) + " of " +
+                                   std::to_string(count) + " faces");
     if (unmarked)
         m.notes.push_back("not kept: " + std::to_string(unmarked) +
                           " faces with marker 0 (interior faces; the tessellation rebuilds them)");

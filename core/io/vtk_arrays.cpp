@@ -106,7 +106,8 @@ void write_vtk_arrays(std::ostringstream& o, const std::vector<PointField>& fiel
         char b[32];
         for (int v : keep) {
             for (int c = 0; c < f.components; ++c) {
-                std::snprintf(b, sizeof b, "%.17g", f.values[static_cast<size_t>(v) * f.components + c]);
+                std::snprintf(b, sizeof b, "%.17g",
+                              f.values[static_cast<size_t>(v) * f.components + c]);
                 o << (c ? " " : "") << b;
             }
             o << '\n';

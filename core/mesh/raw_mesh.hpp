@@ -3,6 +3,7 @@
 #pragma once
 
 #include "geometry/predicates.hpp"
+#include "mesh/corner_attribute.hpp"
 #include "mesh/face_attribute.hpp"
 #include "mesh/vertex_attribute.hpp"
 
@@ -15,9 +16,10 @@ struct RawMesh {
     std::vector<Vec3d> points;
     std::vector<int> face_offsets{0}; // face i is indices[face_offsets[i] .. face_offsets[i+1])
     std::vector<int> indices;
-    std::vector<VertexAttribute> attributes; // every per-vertex value besides the position
-    std::vector<FaceAttribute> face_attributes; // per polygon
-    std::string mtllib; // OBJ: the material library the materials name
+    std::vector<VertexAttribute> attributes;        // every per-vertex value besides the position
+    std::vector<FaceAttribute> face_attributes;     // per polygon
+    std::vector<CornerAttribute> corner_attributes; // per polygon corner (OBJ vt, vn)
+    std::string mtllib;                             // OBJ: the material library the materials name
     std::vector<double> scalar; // optional per-vertex scalar (first non-coordinate PLY property)
     std::string scalar_name;
     std::vector<std::string> notes; // what the reader read but cannot carry through

@@ -3,6 +3,7 @@
 // place during a run and their ids (the input order) stay stable.
 #pragma once
 
+#include "mesh/corner_attribute.hpp"
 #include "mesh/face_attribute.hpp"
 #include "mesh/soup_topology.hpp"
 #include "mesh/vertex_attribute.hpp"
@@ -59,6 +60,8 @@ struct SurfaceMesh {
     std::vector<VertexAttribute> attributes;
     // Per-face values by face id (side faces apart); see face_attribute.hpp.
     std::vector<FaceAttribute> face_attributes;
+    // Per-corner values by halfedge (side faces apart); see corner_attribute.hpp.
+    std::vector<CornerAttribute> corner_attributes;
     std::string mtllib;
     std::vector<std::string> notes; // what the loader fixed (merged vertices, dropped faces)
     // Input faces OpenMesh cannot link (a third face on an edge, a duplicate): kept as they
