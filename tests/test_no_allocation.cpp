@@ -67,8 +67,8 @@ TEST(NoAllocation, LocalDelaunayAndClassificationOnceWarm) {
 TEST(NoAllocation, VolumePlanOnceWarm) {
     // Planning removals (link, local 3D Delaunay, classification, checks, collapse) on a
     // random Delaunay cube: after two warm-up passes over the same vertices, planning
-    // makes no C++ allocation. (The 3D exact predicates' GMP fallback still mallocs; this
-    // hook does not see it.)
+    // makes no C++ allocation. (The 3D exact predicates are expansions with per-thread
+    // buffers made once; only coordinates beyond [1e-20, 1e20] reach GMP, which mallocs.)
     std::vector<Vec3d> pts = decimo::testing::make_cube_points(600, 9);
     TetMesh m = tetrahedralize(pts, "cube");
     ASSERT_TRUE(finish_tet_mesh(m).empty());

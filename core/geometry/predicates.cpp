@@ -7,6 +7,7 @@
 #include <cmath>
 #include <gmpxx.h>
 #include <initializer_list>
+#include <vector>
 
 namespace decimo {
 
@@ -79,8 +80,86 @@ int incircle_exact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
     return sum(sum(product(alift, bc), product(blift, ca)), product(clift, ab)).sign();
 }
 
+// The 3D determinants multiply up to five differences (insphere's lift times a 3x3 minor);
+// inputs within [1e-20, 1e20] keep every component of every product, the smallest error
+// terms included, inside the normal range.
+bool in_expansion_range_3d(const Vec3d* const* p, int n) {
+    for (int i = 0; i < n; ++i)
+        for (double c : {p[i]->x, p[i]->y, p[i]->z}) {
+            const double m = std::fabs(c);
+            if (m != 0 && !(m >= 1e-20 && m <= 1e20)) return false;
+        }
+    return true;
+}
+
+using Diff = expansion::Expansion<2>;
+
+// p*q - r*s, exactly.
+expansion::Expansion<16> minor2(const Diff& p, const Diff& q, const Diff& r, const Diff& s) {
+    return expansion::difference(expansion::product(p, q), expansion::product(r, s));
+}
+
+// The 3x3 determinant of rows (x, y, z), expanded along the first row.
+expansion::Expansion<192> det3(const std::array<Diff, 3>& r0, const std::array<Diff, 3>& r1,
+                               const std::array<Diff, 3>& r2) {
+    using namespace expansion;
+    return sum(difference(product(minor2(r1[1], r2[2], r1[2], r2[1]), r0[0]),
+                          product(minor2(r1[0], r2[2], r1[2], r2[0]), r0[1])),
+               product(minor2(r1[0], r2[1], r1[1], r2[0]), r0[2]));
+}
+
+std::array<Diff, 3> differences(const Vec3d& p, const Vec3d& o) {
+    return {expansion::difference(p.x, o.x), expansion::difference(p.y, o.y),
+            expansion::difference(p.z, o.z)};
+}
+
+int orient3d_expansion(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
+    return det3(differences(a, d), differences(b, d), differences(c, d)).sign();
+}
+
+// Four lift-times-minor products of up to 9216 components each do not fit a stack frame
+// comfortably; they live in per-thread buffers, allocated once.
+struct InsphereScratch {
+    std::vector<double> term[4], spare, part[2], total, small;
+    InsphereScratch() {
+        for (auto& t : term)
+            t.resize(9216);
+        spare.resize(9216);
+        part[0].resize(2 * 9216);
+        part[1].resize(2 * 9216);
+        total.resize(4 * 9216);
+        small.resize(2 * 192);
+    }
+};
+
+int insphere_expansion(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d,
+                       const Vec3d& e) {
+    using namespace expansion;
+    thread_local InsphereScratch s;
+    const std::array<std::array<Diff, 3>, 4> r = {differences(a, e), differences(b, e),
+                                                  differences(c, e), differences(d, e)};
+    // det = -L0 D(1,2,3) + L1 D(0,2,3) - L2 D(0,1,3) + L3 D(0,1,2), rows relative to e.
+    static constexpr int rows[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+    int n[4];
+    for (int i = 0; i < 4; ++i) {
+        const auto lift = sum(sum(product(r[i][0], r[i][0]), product(r[i][1], r[i][1])),
+                              product(r[i][2], r[i][2]));
+        auto minor = det3(r[rows[i][0]], r[rows[i][1]], r[rows[i][2]]);
+        if (i % 2 == 0) minor = negated(minor);
+        n[i] = product_into(lift.v, lift.n, minor.v, minor.n, s.term[i].data(), s.spare.data(),
+                            s.small.data());
+    }
+    const int n01 = sum_into(s.term[0].data(), n[0], s.term[1].data(), n[1], s.part[0].data());
+    const int n23 = sum_into(s.term[2].data(), n[2], s.term[3].data(), n[3], s.part[1].data());
+    const int nt = sum_into(s.part[0].data(), n01, s.part[1].data(), n23, s.total.data());
+    const double top = s.total[nt - 1];
+    return (top > 0) - (top < 0);
+}
+
 int orient3d_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
     ++counters.exact_orient3d;
+    const Vec3d* p[4] = {&a, &b, &c, &d};
+    if (in_expansion_range_3d(p, 4)) return orient3d_expansion(a, b, c, d);
     mpq_class adx = mpq_class(a.x) - d.x, ady = mpq_class(a.y) - d.y, adz = mpq_class(a.z) - d.z;
     mpq_class bdx = mpq_class(b.x) - d.x, bdy = mpq_class(b.y) - d.y, bdz = mpq_class(b.z) - d.z;
     mpq_class cdx = mpq_class(c.x) - d.x, cdy = mpq_class(c.y) - d.y, cdz = mpq_class(c.z) - d.z;
@@ -91,6 +170,8 @@ int orient3d_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& 
 
 int insphere_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& e) {
     ++counters.exact_insphere;
+    const Vec3d* q[5] = {&a, &b, &c, &d, &e};
+    if (in_expansion_range_3d(q, 5)) return insphere_expansion(a, b, c, d, e);
     std::array<const Vec3d*, 4> p = {&a, &b, &c, &d};
     std::array<std::array<mpq_class, 4>, 4> m;
     for (int i = 0; i < 4; ++i) {
