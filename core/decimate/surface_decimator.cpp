@@ -88,8 +88,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
             ++stats_.interior_vertices_initial;
     }
     stats_.vertices_initial = alive_;
-    stats_.elements_initial = static_cast<long long>(tm.n_faces());
-    faces_alive_ = 0;
+    // Side faces (input OpenMesh cannot link) are elements of the output too.
+    const auto side = static_cast<long long>(m_.side_faces.size());
+    stats_.elements_initial = static_cast<long long>(tm.n_faces()) + side;
+    faces_alive_ = side;
     for (auto f : tm.faces())
         if (!tm.status(f).deleted()) ++faces_alive_;
     if (opt_.target_vertices >= 0)
