@@ -26,7 +26,7 @@ cd ..
 # Fuzzing: seed corpora from the bad-input files and the bundled meshes (first byte picks
 # the reader), and from the regions files the tests use.
 rm -rf build-sanitize/fuzz && mkdir -p build-sanitize/fuzz/readers build-sanitize/fuzz/regions build-sanitize/fuzz/out
-for f in tests/data/bad/* assets/*.off assets/*.mesh; do
+for f in tests/data/bad/* tests/data/seeds/* assets/*.off assets/*.mesh; do
   case "$f" in *.off) b=0;; *.obj) b=1;; *.ply) b=2;; *.stl) b=3;; *.mesh) b=4;; *.vtk) b=5;; *.msh) b=6;; *.node) b=7;; *) b=0;; esac
   { printf "\\$(printf '%03o' "$b")"; head -c 4096 "$f"; } > "build-sanitize/fuzz/readers/$(basename "$f")"
 done

@@ -313,11 +313,11 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     }
     if (seams)
         out.notes.push_back(plural(seams, "vertex lies", "vertices lie") +
-                            " on a seam of a face attribute (material, group) and stays");
+                            " on a seam of a face attribute (material, group); kept");
     const long long corner_seams = freeze_corner_seams(out);
     if (corner_seams)
         out.notes.push_back(plural(corner_seams, "vertex lies", "vertices lie") +
-                            " on a seam of the texture coordinates or normals and stays");
+                            " on a seam of the texture coordinates or normals; kept");
     if (mesh.n_faces() == 0) throw InputError(path, "no face could be added (not a manifold mesh)");
     // Pinches OpenMesh did link are non-manifold vertices in its mesh too.
     for (auto v : mesh.vertices())
