@@ -2,6 +2,7 @@ add_executable(decimo
   decimo_main.cpp
   cli_common.cpp
   cmd_decimate.cpp
+  cmd_distance.cpp
   cmd_check.cpp
   cmd_generate.cpp
   cmd_info.cpp

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     add(add_generate);
     add(add_info);
     add(add_snapshot);
+    add(add_distance);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

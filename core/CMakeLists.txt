@@ -5,6 +5,8 @@ add_library(decimo_core STATIC
   geometry/planar_embedding.cpp
   geometry/predicates.cpp
   geometry/simple_polygon.cpp
+  geometry/surface_distance.cpp
+  geometry/triangle_bvh.cpp
   mesh/generate.cpp
   mesh/mesh_check.cpp
   mesh/soup_topology.cpp
@@ -31,4 +33,4 @@ add_library(decimo_core STATIC
 target_include_directories(decimo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_core PRIVATE ${DECIMO_WARNINGS})
 target_compile_definitions(decimo_core PUBLIC _USE_MATH_DEFINES)
-target_link_libraries(decimo_core PUBLIC OpenMeshCore PRIVATE PkgConfig::GMP nlohmann_json::nlohmann_json)
+target_link_libraries(decimo_core PUBLIC OpenMeshCore PRIVATE PkgConfig::GMP nlohmann_json::nlohmann_json TBB::tbb)

@@ -17,9 +17,10 @@ add_executable(decimo_tests
   test_volume.cpp
   test_volume_attributes.cpp
   test_planar_embedding.cpp
+  test_surface_distance.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
-target_link_libraries(decimo_tests PRIVATE decimo_test_meshes PkgConfig::GMP GTest::gtest_main)
+target_link_libraries(decimo_tests PRIVATE decimo_test_meshes PkgConfig::GMP TBB::tbb GTest::gtest_main)
 gtest_discover_tests(decimo_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end: the CLI contract, bad input, exit codes, atomic writes.

@@ -1,5 +1,7 @@
 #include "decimate/criteria.hpp"
 
+#include "geometry/triangle_bvh.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -109,34 +111,8 @@ std::unique_ptr<Criterion> make_scalar(double t, std::vector<double> f) {
 }
 
 double point_triangle_distance2(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    // Ericson, Real-Time Collision Detection 5.1.5: closest point by Voronoi regions.
-    Vec3 ab = b - a, ac = c - a, ap = p - a;
-    double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
-    if (d1 <= 0 && d2 <= 0) return ap.sqrnorm();
-    Vec3 bp = p - b;
-    double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
-    if (d3 >= 0 && d4 <= d3) return bp.sqrnorm();
-    double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-        double v = d1 / (d1 - d3);
-        return (p - (a + v * ab)).sqrnorm();
-    }
-    Vec3 cp = p - c;
-    double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
-    if (d6 >= 0 && d5 <= d6) return cp.sqrnorm();
-    double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-        double w = d2 / (d2 - d6);
-        return (p - (a + w * ac)).sqrnorm();
-    }
-    double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-        double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return (p - (b + w * (c - b))).sqrnorm();
-    }
-    double denom = 1.0 / (va + vb + vc);
-    double v = vb * denom, w = vc * denom;
-    return (p - (a + ab * v + ac * w)).sqrnorm();
+    auto d = [](const Vec3& q) { return Vec3d{q[0], q[1], q[2]}; };
+    return point_triangle_distance2(d(p), d(a), d(b), d(c));
 }
 
 } // namespace decimo

@@ -1,0 +1,128 @@
+#include "geometry/triangle_bvh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace decimo {
+
+namespace {
+
+Vec3d sub(const Vec3d& a, const Vec3d& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+double dot(const Vec3d& a, const Vec3d& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+Vec3d axpy(const Vec3d& a, double s, const Vec3d& d) { // a + s d
+    return {a.x + s * d.x, a.y + s * d.y, a.z + s * d.z};
+}
+double norm2(const Vec3d& a) {
+    return dot(a, a);
+}
+
+// Squared distance from p to the box [lo, hi]; 0 inside.
+double box_distance2(const Vec3d& p, const Vec3d& lo, const Vec3d& hi) {
+    auto axis = [](double x, double l, double h) { return x < l ? l - x : x > h ? x - h : 0.0; };
+    const double dx = axis(p.x, lo.x, hi.x), dy = axis(p.y, lo.y, hi.y), dz = axis(p.z, lo.z, hi.z);
+    return dx * dx + dy * dy + dz * dz;
+}
+
+constexpr int kLeafSize = 4;
+
+} // namespace
+
+double point_triangle_distance2(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+    // Ericson, Real-Time Collision Detection 5.1.5: closest point by Voronoi regions.
+    const Vec3d ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) return norm2(ap);
+    const Vec3d bp = sub(p, b);
+    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return norm2(bp);
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return norm2(sub(p, axpy(a, d1 / (d1 - d3), ab)));
+    const Vec3d cp = sub(p, c);
+    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return norm2(cp);
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return norm2(sub(p, axpy(a, d2 / (d2 - d6), ac)));
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return norm2(sub(p, axpy(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), sub(c, b))));
+    const double denom = 1.0 / (va + vb + vc);
+    return norm2(sub(p, axpy(axpy(a, vb * denom, ab), vc * denom, ac)));
+}
+
+TriangleBvh::TriangleBvh(std::vector<Vec3d> points, std::vector<std::array<int, 3>> triangles)
+    : points_(std::move(points)), triangles_(std::move(triangles)) {
+    if (triangles_.empty()) return;
+    nodes_.reserve(2 * triangles_.size() / kLeafSize + 2);
+    build(0, static_cast<int>(triangles_.size()));
+}
+
+int TriangleBvh::build(int first, int count) {
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back({});
+    Vec3d lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+    for (int t = first; t < first + count; ++t)
+        for (int v : triangles_[t]) {
+            const Vec3d& p = points_[v];
+            lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+            hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+        }
+    nodes_[id].lo = lo;
+    nodes_[id].hi = hi;
+    if (count <= kLeafSize) {
+        nodes_[id].first = first;
+        nodes_[id].count = count;
+        return id;
+    }
+    // Median split of the centroids along the box's longest axis.
+    const Vec3d ext = sub(hi, lo);
+    const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
+    auto key = [&](const std::array<int, 3>& t) {
+        double s = 0;
+        for (int v : t)
+            s += axis == 0 ? points_[v].x : axis == 1 ? points_[v].y : points_[v].z;
+        return s;
+    };
+    const int half = count / 2;
+    std::nth_element(triangles_.begin() + first, triangles_.begin() + first + half,
+                     triangles_.begin() + first + count,
+                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    const int left = build(first, half);
+    const int right = build(first + half, count - half);
+    nodes_[id].count = 0;
+    nodes_[id].left = left;
+    nodes_[id].right = right;
+    return id;
+}
+
+double TriangleBvh::nearest2(const Vec3d& p, double bound2) const {
+    if (nodes_.empty()) return bound2;
+    double best = bound2;
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top) {
+        const Node& n = nodes_[stack[--top]];
+        if (box_distance2(p, n.lo, n.hi) >= best) continue;
+        if (n.count) {
+            for (int t = n.first; t < n.first + n.count; ++t) {
+                const auto& q = triangles_[t];
+                best = std::min(
+                    best, point_triangle_distance2(p, points_[q[0]], points_[q[1]], points_[q[2]]));
+            }
+            continue;
+        }
+        // Nearer child last, so it is popped first and tightens the bound sooner.
+        const Node &l = nodes_[n.left], &r = nodes_[n.right];
+        const bool left_first = box_distance2(p, l.lo, l.hi) <= box_distance2(p, r.lo, r.hi);
+        stack[top++] = left_first ? n.right : n.left;
+        stack[top++] = left_first ? n.left : n.right;
+    }
+    return best;
+}
+
+} // namespace decimo

@@ -1,0 +1,39 @@
+// A static bounding-volume hierarchy over triangles for nearest-point queries: the
+// original surface that the two-sided error bound measures against, and both surfaces of
+// `decimo distance`. Built once (median splits on the longest axis), queried from any
+// number of threads (queries only read).
+#pragma once
+
+#include "geometry/predicates.hpp"
+
+#include <array>
+#include <vector>
+
+namespace decimo {
+
+class TriangleBvh {
+  public:
+    TriangleBvh() = default;
+    TriangleBvh(std::vector<Vec3d> points, std::vector<std::array<int, 3>> triangles);
+
+    bool empty() const { return triangles_.empty(); }
+    // Squared distance from p to the nearest triangle, or `bound2` if none is nearer than
+    // that (a bound lets a query stop early; pass infinity for the exact nearest).
+    double nearest2(const Vec3d& p, double bound2) const;
+
+  private:
+    struct Node {
+        Vec3d lo, hi;
+        int first, count; // leaf: triangles [first, first + count); inner: count = 0
+        int left, right;
+    };
+    int build(int first, int count);
+    std::vector<Vec3d> points_;
+    std::vector<std::array<int, 3>> triangles_;
+    std::vector<Node> nodes_;
+};
+
+// Squared distance from p to triangle abc (closest point on the closed triangle).
+double point_triangle_distance2(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c);
+
+} // namespace decimo
