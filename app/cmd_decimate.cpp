@@ -21,6 +21,8 @@ namespace {
 struct DecimateArgs {
     std::string in, out, criterion, order = "queue", regions, stats, scalar_property;
     double tolerance = NAN, boundary_tolerance = NAN, target_ratio = -1, scalar_threshold = NAN;
+    double feature_angle = NAN, min_angle = NAN, max_normal_change = NAN;
+    std::string fill;
     long long target_vertices = -1;
     uint64_t seed = 1;
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
@@ -29,9 +31,17 @@ struct DecimateArgs {
 
 // One line after the run: counts, and where the removals came from.
 std::string summary_tail(const DecimateStats& st, const std::vector<Region>& regions) {
-    std::string s = "; paths: delaunay " + std::to_string(st.paths[int(RemovalPath::Delaunay)]) +
-                    ", fallback " + std::to_string(st.paths[int(RemovalPath::Fallback)]) +
-                    ", collapse " + std::to_string(st.paths[int(RemovalPath::Collapse)]);
+    std::string s = "; paths:";
+    for (int p = 1; p < kPathCount; ++p)
+        if (st.paths[p] || p <= int(RemovalPath::Collapse))
+            s += std::string(p == 1 ? " " : ", ") + to_string(RemovalPath(p)) + " " +
+                 std::to_string(st.paths[p]);
+    if (st.has_error) {
+        char e[96];
+        std::snprintf(e, sizeof e, "; error max %.4g%% mean %.4g%% of the diagonal",
+                      100 * st.max_error, 100 * st.mean_error);
+        s += e;
+    }
     for (size_t r = 0; r < regions.size() && r < st.region_vertices.size(); ++r)
         s += (r == 0 ? "; regions: " : ", ") + regions[r].name + " " +
              std::to_string(st.region_vertices[r]) + " vertices";
@@ -85,6 +95,10 @@ DecimateOptions options_from(const DecimateArgs& a) {
     opt.fallback = !a.no_fallback;
     opt.allow_element_increase = a.allow_increase;
     opt.scalar_threshold = a.scalar_threshold;
+    opt.feature_angle = a.feature_angle;
+    if (!a.fill.empty()) opt.fill = a.fill == "delaunay" ? Fill::Delaunay : Fill::Best;
+    if (!std::isnan(a.min_angle)) opt.min_angle = a.min_angle;
+    if (!std::isnan(a.max_normal_change)) opt.max_normal_change = a.max_normal_change;
     if (!a.regions.empty()) opt.regions = load_regions(a.regions);
     return opt;
 }
@@ -110,6 +124,10 @@ void check_before_work(const DecimateArgs& a) {
         if (!a.scalar_property.empty()) refuse("--scalar-property");
         if (!std::isnan(a.scalar_threshold)) refuse("--scalar-threshold");
         if (a.weld) refuse("--weld");
+        if (!std::isnan(a.feature_angle)) refuse("--feature-angle");
+        if (!a.fill.empty()) refuse("--fill");
+        if (!std::isnan(a.min_angle)) refuse("--min-angle");
+        if (!std::isnan(a.max_normal_change)) refuse("--max-normal-change");
     } else {
         if (!is_surface_output_path(a.out))
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
@@ -201,6 +219,21 @@ std::function<int()> add_decimate(CLI::App& app) {
     c->add_flag("--allow-element-increase", a->allow_increase,
                 "Volumes: accept removals that add tets");
     c->add_flag("--no-fallback", a->no_fallback, "Reproduce the thesis: no constrained fallback");
+    c->add_option("--feature-angle", a->feature_angle,
+                  "Surfaces: edges whose faces turn by more than this many degrees are features "
+                  "(kept as lines; corners stay). Default 30; 180 turns features off")
+        ->check(CLI::Range(0.0, 180.0));
+    c->add_option("--fill", a->fill,
+                  "delaunay (the thesis's fill only) | best (also fans and the best-shaped "
+                  "fill; least error wins). Default best")
+        ->check(CLI::IsMember({"delaunay", "best"}));
+    c->add_option("--min-angle", a->min_angle,
+                  "Surfaces: no new angle below min(DEG, the replaced star's smallest)")
+        ->check(CLI::Range(0.0, 60.0));
+    c->add_option("--max-normal-change", a->max_normal_change,
+                  "Surfaces: no new face turns more than DEG against the face it replaces "
+                  "(default 90)")
+        ->check(CLI::Range(0.0, 180.0));
     c->add_option("--stats", a->stats, "Write run statistics as JSON");
     c->add_option("--scalar-property", a->scalar_property,
                   "PLY vertex property for --criterion scalar");

@@ -22,7 +22,8 @@ namespace {
 struct SnapshotArgs {
     std::string in, out, view = "both", overlay, camera, criterion, clip = "x";
     int width = 800, height = 600, steps = 0, phase = 2;
-    double tolerance = NAN;
+    double tolerance = NAN, feature_angle = NAN;
+    std::string fill;
     bool quiet = false;
 };
 
@@ -101,6 +102,8 @@ int run_snapshot(const SnapshotArgs& a) {
         DecimateOptions opt;
         opt.criterion = a.criterion;
         opt.tolerance = a.tolerance;
+        opt.feature_angle = a.feature_angle;
+        if (!a.fill.empty()) opt.fill = a.fill == "delaunay" ? Fill::Delaunay : Fill::Best;
         SurfaceDecimator dec(mesh, opt);
         StepRecord r;
         for (int k = 0; k < a.steps; ++k) {
@@ -138,6 +141,10 @@ std::function<int()> add_snapshot(CLI::App& app) {
     c->add_option("--criterion", a->criterion, "Criterion for --steps")
         ->check(CLI::IsMember({"pathological", "plane", "original"}));
     c->add_option("--tolerance", a->tolerance, "Tolerance for --steps");
+    c->add_option("--feature-angle", a->feature_angle, "Feature angle for --steps (see decimate)")
+        ->check(CLI::Range(0.0, 180.0));
+    c->add_option("--fill", a->fill, "delaunay | best, for --steps (see decimate)")
+        ->check(CLI::IsMember({"delaunay", "best"}));
     c->add_option("--clip", a->clip, "Volumes: cut open across x, y or z at the middle, or none")
         ->check(CLI::IsMember({"x", "y", "z", "none"}));
     c->add_flag("--quiet", a->quiet, "No summary line");

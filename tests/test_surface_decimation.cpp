@@ -2,6 +2,7 @@
 // within tolerance (measured); regions freeze what they cover.
 #include "decimate/criteria.hpp"
 #include "decimate/surface_decimator.hpp"
+#include "geometry/triangle_bvh.hpp"
 #include "io/surface_io.hpp"
 #include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
@@ -55,9 +56,10 @@ double max_distance_to(const RawMesh& original, const SurfaceMesh& m) {
 }
 
 // Decimates step by step: topology, boundary and validity are kept; with the plane
-// criterion every removed vertex was within the tolerance of its star's average plane
-// (eq. 5.2) when it went; the removals split between the thesis path and the fallback
-// as `stats` says, the thesis path carrying at least `min_delaunay_share` of them.
+// criterion every removed vertex was within the tolerance when it went: of its star's
+// average plane (eq. 5.2), or for a vertex on a feature line of the segment that replaced
+// its two feature edges. The removals split by fill as `stats` says; with the thesis's
+// fill the thesis path carries at least `min_delaunay_share` of them.
 void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long* removed = nullptr,
                       double min_delaunay_share = 0.9) {
     SurfaceMesh m = build_surface(raw, "generated");
@@ -68,16 +70,24 @@ void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long*
     const double bound = (std::isnan(opt.tolerance) ? 0.001 : opt.tolerance) * diagonal(raw);
     SurfaceDecimator dec(m, opt);
     StepRecord rec;
-    long long removals = 0, by_path[4] = {0, 0, 0, 0};
+    long long removals = 0, by_path[kPathCount] = {}, on_features = 0;
     double worst = 0;
     for (Outcome o; (o = dec.step(&rec)) != Outcome::Finished;) {
         if (o != Outcome::Removed) continue;
         ++removals;
         ++by_path[static_cast<int>(rec.path)];
         const Vec3d& v = rec.candidate_position;
-        const Vec3d &c = rec.plane_origin, &n = rec.plane_normal;
-        worst =
-            std::max(worst, std::fabs((v.x - c.x) * n.x + (v.y - c.y) * n.y + (v.z - c.z) * n.z));
+        double distance;
+        if (rec.feature_ends[0] >= 0) {
+            ++on_features;
+            const Vec3d &a = rec.loop_positions[rec.feature_ends[0]],
+                        &b = rec.loop_positions[rec.feature_ends[1]];
+            distance = std::sqrt(point_triangle_distance2(v, a, b, b));
+        } else {
+            const Vec3d &c = rec.plane_origin, &n = rec.plane_normal;
+            distance = std::fabs((v.x - c.x) * n.x + (v.y - c.y) * n.y + (v.z - c.z) * n.z);
+        }
+        worst = std::max(worst, distance);
     }
     if (plane) {
         EXPECT_LE(worst, bound * (1 + 1e-9)) << "a removal beyond the plane tolerance";
@@ -88,10 +98,15 @@ void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long*
     }
     const DecimateStats& st = dec.stats();
     EXPECT_EQ(st.removed, removals);
-    EXPECT_EQ(st.paths[int(RemovalPath::Delaunay)], by_path[int(RemovalPath::Delaunay)]);
-    EXPECT_EQ(st.paths[int(RemovalPath::Fallback)], by_path[int(RemovalPath::Fallback)]);
+    for (int p = 0; p < kPathCount; ++p)
+        EXPECT_EQ(st.paths[p], by_path[p]) << to_string(RemovalPath(p));
     EXPECT_EQ(by_path[int(RemovalPath::None)] + by_path[int(RemovalPath::Collapse)], 0);
-    EXPECT_GE(by_path[int(RemovalPath::Delaunay)], min_delaunay_share * removals);
+    if (opt.fill == Fill::Delaunay) {
+        EXPECT_GE(by_path[int(RemovalPath::Delaunay)], min_delaunay_share * removals);
+    }
+    if (opt.feature_angle >= 180) {
+        EXPECT_EQ(on_features, 0);
+    }
     CheckReport r = check_surface(m);
     EXPECT_TRUE(r.valid) << (r.problems.empty() ? "" : r.problems[0]);
     EXPECT_EQ(topology(m), t0);

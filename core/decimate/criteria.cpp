@@ -9,6 +9,13 @@ namespace decimo {
 
 namespace {
 
+// The distance a star's removal moves the surface by at v, from the star alone: to the
+// average plane (eq. 5.2), or for a vertex on a feature line to the segment that will
+// replace its two feature edges (Schroeder's edge distance).
+double star_distance(const Star& s) {
+    return s.feature ? s.feature_distance : s.plane_distance;
+}
+
 class Pathological final : public Criterion {
   public:
     std::string name() const override { return "pathological"; }
@@ -20,26 +27,47 @@ class PlaneDistance final : public Criterion {
   public:
     explicit PlaneDistance(double tol) : tol_(tol) {}
     std::string name() const override { return "plane"; }
-    double value(const SurfaceMesh&, const Star& s) const override { return s.plane_distance; }
+    double value(const SurfaceMesh&, const Star& s) const override { return star_distance(s); }
     bool accepts(const SurfaceMesh&, const Star& s) const override {
-        return s.plane_distance <= tol_;
+        return star_distance(s) <= tol_;
     }
+    double tolerance() const override { return tol_; }
 
   private:
     double tol_;
 };
 
+Vec3d to3d(const Vec3& p) {
+    return {p[0], p[1], p[2]};
+}
+
 class OriginalDistance final : public Criterion {
   public:
-    OriginalDistance(double tol, const SurfaceMesh& m)
-        : tol2_(tol * tol), carried_(m.mesh.n_faces()) {}
-    std::string name() const override { return "original"; }
-    double value(const SurfaceMesh&, const Star& s) const override { return s.plane_distance; }
-    bool accepts(const SurfaceMesh&, const Star& s) const override {
-        return s.plane_distance * s.plane_distance <= tol2_;
+    OriginalDistance(double tol, const SurfaceMesh& m) : tol_(tol), carried_(m.mesh.n_faces()) {
+        std::vector<Vec3d> pts;
+        std::vector<std::array<int, 3>> tris;
+        for (auto v : m.mesh.vertices())
+            pts.push_back(to3d(m.mesh.point(v)));
+        for (auto f : m.mesh.faces()) {
+            if (m.mesh.status(f).deleted()) continue;
+            std::array<int, 3> t;
+            int k = 0;
+            for (auto v : m.mesh.fv_range(f))
+                t[k++] = v.idx();
+            tris.push_back(t);
+        }
+        tris.insert(tris.end(), m.side_faces.begin(), m.side_faces.end());
+        original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
+    std::string name() const override { return "original"; }
+    double value(const SurfaceMesh&, const Star& s) const override { return star_distance(s); }
+    bool accepts(const SurfaceMesh&, const Star& s) const override {
+        return star_distance(s) <= tol_;
+    }
+    double tolerance() const override { return tol_; }
 
-    bool accepts_result(const SurfaceMesh& m, const Star& s, NewTriangles tris) override {
+    double cost(const SurfaceMesh& m, const Star& s, NewTriangles tris, double bound) override {
+        // Side 1: the carried original points (and v) to the new triangles.
         points_.clear();
         points_.push_back(s.v.idx());
         for (auto f : s.faces) {
@@ -47,19 +75,41 @@ class OriginalDistance final : public Criterion {
             points_.insert(points_.end(), c.begin(), c.end());
         }
         owner_.resize(points_.size());
+        corners_.clear();
+        for (const auto& t : tris)
+            corners_.push_back({to3d(m.mesh.point(TriMesh::VertexHandle(t[0]))),
+                                to3d(m.mesh.point(TriMesh::VertexHandle(t[1]))),
+                                to3d(m.mesh.point(TriMesh::VertexHandle(t[2])))});
+        double worst2 = 0;
         for (size_t i = 0; i < points_.size(); ++i) {
-            const Vec3& p = m.mesh.point(TriMesh::VertexHandle(points_[i]));
+            const Vec3d p = to3d(m.mesh.point(TriMesh::VertexHandle(points_[i])));
             double best = kUnlimited;
-            for (size_t t = 0; t < tris.size(); ++t) {
-                double d2 =
-                    point_triangle_distance2(p, m.mesh.point(TriMesh::VertexHandle(tris[t][0])),
-                                             m.mesh.point(TriMesh::VertexHandle(tris[t][1])),
-                                             m.mesh.point(TriMesh::VertexHandle(tris[t][2])));
+            for (size_t t = 0; t < corners_.size(); ++t) {
+                const auto& c = corners_[t];
+                const double d2 = point_triangle_distance2(p, c[0], c[1], c[2]);
                 if (d2 < best) best = d2, owner_[i] = static_cast<int>(t);
             }
-            if (best > tol2_) return false;
+            worst2 = std::max(worst2, best);
         }
-        return true;
+        if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
+        // Side 2: points of the new triangles to the original surface. A sample with some
+        // original triangle nearer than the worst so far cannot raise it.
+        static constexpr double kSamples[7][3] = {{0.5, 0.5, 0},
+                                                  {0, 0.5, 0.5},
+                                                  {0.5, 0, 0.5},
+                                                  {1 / 3.0, 1 / 3.0, 1 / 3.0},
+                                                  {2 / 3.0, 1 / 6.0, 1 / 6.0},
+                                                  {1 / 6.0, 2 / 3.0, 1 / 6.0},
+                                                  {1 / 6.0, 1 / 6.0, 2 / 3.0}};
+        for (const auto& c : corners_)
+            for (const auto& w : kSamples) {
+                const Vec3d p{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
+                              w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y,
+                              w[0] * c[0].z + w[1] * c[1].z + w[2] * c[2].z};
+                worst2 = std::max(worst2, original_.nearest2(p, kUnlimited, worst2));
+                if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
+            }
+        return std::sqrt(worst2);
     }
 
     void removed(const SurfaceMesh&, const Star& s,
@@ -75,9 +125,11 @@ class OriginalDistance final : public Criterion {
     }
 
   private:
-    double tol2_;
+    double tol_;
+    TriangleBvh original_;
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
-    std::vector<int> points_, owner_;
+    std::vector<int> points_, owner_;       // of the last cost() call
+    std::vector<std::array<Vec3d, 3>> corners_;
 };
 
 class ScalarField final : public Criterion {
@@ -89,6 +141,7 @@ class ScalarField final : public Criterion {
     bool accepts(const SurfaceMesh&, const Star& s) const override {
         return field_[s.v.idx()] <= threshold_;
     }
+    double tolerance() const override { return threshold_; }
 
   private:
     double threshold_;

@@ -1,6 +1,8 @@
-// Decimation criteria: small types behind one interface. A criterion ranks a candidate
-// (value, smaller goes first in priority order), says whether it may go (accepts), and may
-// veto the planned replacement (accepts_result) before the mesh changes.
+// Decimation criteria: small types behind one interface. A criterion screens a candidate
+// before any fill is built (accepts), and prices a planned fill (cost: the error the
+// removal would make, in the units of its tolerance). The decimator refuses a fill whose
+// cost exceeds the tolerance, picks the cheapest of the candidate fills, and orders the
+// priority queue by the cost of the fill each vertex would get.
 #pragma once
 
 #include "mesh/star.hpp"
@@ -15,27 +17,38 @@
 
 namespace decimo {
 
-using NewTriangles = std::span<const std::array<int, 3>>;
+using NewTriangles = std::span<const std::array<int, 3>>; // global vertex ids
+
+constexpr double kUnlimited = std::numeric_limits<double>::infinity();
 
 class Criterion {
   public:
     virtual ~Criterion() = default;
     virtual std::string name() const = 0;
+    // A quick rank from the star alone (eq. 5.2 for plane), and whether v may be tried.
     virtual double value(const SurfaceMesh& m, const Star& s) const = 0;
     virtual bool accepts(const SurfaceMesh& m, const Star& s) const = 0;
-    virtual bool accepts_result(const SurfaceMesh&, const Star&, NewTriangles) { return true; }
+    // The error of removing s.v with these triangles. May stop early and return anything
+    // >= bound once the cost is known to reach it. The last call before removed() must be
+    // for the fill that is applied (criteria that carry points keep its assignment).
+    virtual double cost(const SurfaceMesh& m, const Star& s, NewTriangles, double bound) {
+        (void)bound;
+        return value(m, s);
+    }
+    virtual double tolerance() const { return kUnlimited; }
     // After a removal was applied: the new faces, in the order of the planned triangles.
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}
 };
-
-constexpr double kUnlimited = std::numeric_limits<double>::infinity();
 
 // Every interior vertex is a candidate [2, Pathological].
 std::unique_ptr<Criterion> make_pathological();
 // Distance to the average plane, eq. 5.2; tolerance absolute (already scaled by the caller).
 std::unique_ptr<Criterion> make_plane(double tolerance);
-// Every original vertex removed so far stays within tolerance of the current surface.
-// Each face carries the original points it now stands for; they move to the new faces.
+// A two-sided bound on the distance to the original surface: every original vertex
+// removed so far stays within tolerance of the current surface (each face carries the
+// original points it now stands for; they move to the new faces), and every new triangle
+// stays within tolerance of the original surface (checked at 7 points per triangle: edge
+// midpoints, centroid and three inner points, against a BVH of the input).
 std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m);
 // A per-vertex scalar from the input; vertices with field <= threshold may go, lowest first.
 std::unique_ptr<Criterion> make_scalar(double threshold, std::vector<double> field);

@@ -11,6 +11,9 @@
 namespace decimo {
 
 enum class Order { Queue, Shuffle, Priority };
+// delaunay: the thesis's fill only (then the fallback); best: also fans and the best-shaped
+// triangulation, the one of least cost wins.
+enum class Fill { Delaunay, Best };
 
 struct DecimateOptions {
     std::string criterion;           // empty: pathological (planar), plane (surface)
@@ -25,6 +28,12 @@ struct DecimateOptions {
     bool allow_element_increase = false; // volumes
     double scalar_threshold = NAN;       // `scalar` criterion
     bool keep_history = false;           // undo/redo (the GUI)
+    // Surfaces: an edge whose faces' normals differ by more than this is a feature; 180
+    // turns features off (the thesis). NaN: 30 for surfaces.
+    double feature_angle = NAN;
+    Fill fill = Fill::Best;
+    double min_angle = 0;          // degrees; 0 off
+    double max_normal_change = 90; // degrees
 };
 
 } // namespace decimo

@@ -26,9 +26,13 @@ std::string DecimateStats::to_json() const {
     j["seconds"] = seconds;
     j["removals_per_second"] = removals_per_second();
     nlohmann::json paths_j = nlohmann::json::object();
-    for (int p = 1; p < 4; ++p)
+    for (int p = 1; p < kPathCount; ++p)
         paths_j[to_string(static_cast<RemovalPath>(p))] = paths[p];
     j["paths"] = paths_j;
+    if (has_error) {
+        j["max_error"] = max_error;
+        j["mean_error"] = mean_error;
+    }
     j["region_vertices"] = region_vertices;
     j["attempts"] = attempts;
     j["mean_local_simplices"] = attempts ? double(local_simplices_total) / attempts : 0.0;

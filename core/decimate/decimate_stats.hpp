@@ -17,7 +17,7 @@ struct DecimateStats {
     long long elements_initial = 0, elements_final = 0;
     long long removed = 0, removed_interior = 0, attempts = 0;
     std::array<long long, kReasonCount> rejected{};
-    std::array<long long, 4> paths{}; // by RemovalPath
+    std::array<long long, kPathCount> paths{}; // by RemovalPath
     long long passes = 0;
     std::vector<long long> region_vertices; // per region of the options: vertices it holds
     int max_incident_initial = 0;
@@ -26,6 +26,10 @@ struct DecimateStats {
     std::vector<double> block_rates;     // removals per second for each block of 500 removals
     long long local_simplices_total = 0; // summed local tessellation sizes (mean = / attempts)
     long long loop_vertices_total = 0;   // summed loop / link sizes (mean = / attempts)
+    // Surfaces with a distance criterion: the achieved error, as fractions of the
+    // bounding-box diagonal (max over the removals, mean over the removed vertices).
+    double max_error = 0, mean_error = 0;
+    bool has_error = false;
     // Volumes (Tables 6.1-6.3)
     std::vector<long long> element_increase_per_pass;
 

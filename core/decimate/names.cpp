@@ -44,6 +44,10 @@ const char* to_string(Reason r) {
         return "original_distance";
     case Reason::ElementIncrease:
         return "element_increase";
+    case Reason::Feature:
+        return "feature";
+    case Reason::Quality:
+        return "quality";
     }
     return "unknown";
 }
@@ -58,6 +62,10 @@ const char* to_string(RemovalPath p) {
         return "fallback";
     case RemovalPath::Collapse:
         return "collapse";
+    case RemovalPath::Fan:
+        return "fan";
+    case RemovalPath::Shape:
+        return "shape";
     }
     return "unknown";
 }

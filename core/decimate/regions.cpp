@@ -74,11 +74,12 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
             g.name = where;
         }
         // A misspelt key would otherwise be ignored and the region silently do less.
-        require_keys(r, {"name", "box", "sphere", "vertices", "frozen", "hidden", "criterion",
-                         "tolerance"},
-                     path, where);
+        require_keys(
+            r, {"name", "box", "sphere", "vertices", "frozen", "hidden", "criterion", "tolerance"},
+            path, where);
         if (r.contains("box") + r.contains("sphere") + r.contains("vertices") > 1)
-            throw InputError(path, where + " has more than one of \"box\", \"sphere\", \"vertices\"");
+            throw InputError(path,
+                             where + " has more than one of \"box\", \"sphere\", \"vertices\"");
         if (r.contains("box")) {
             g.shape = Region::Shape::Box;
             const auto& b = r["box"];
@@ -98,8 +99,7 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
             const auto& sp = r["sphere"];
             if (!sp.is_object()) throw InputError(path, where + ": sphere must be an object");
             require_keys(sp, {"center", "radius"}, path, where + ": sphere");
-            g.centre = vec3(sp.value("center", nlohmann::json()), path,
-                            where + ": sphere.center");
+            g.centre = vec3(sp.value("center", nlohmann::json()), path, where + ": sphere.center");
             if (!sp.contains("radius") || !sp["radius"].is_number())
                 throw InputError(path, where + ": sphere.radius must be a number");
             g.radius = sp["radius"].get<double>();
@@ -164,8 +164,7 @@ void validate_regions(const std::vector<Region>& regions, size_t vertex_count, b
             throw InputError(path, where + ": vertex id " + std::to_string(g.vertices.back()) +
                                        " is out of range (the mesh has " +
                                        std::to_string(vertex_count) + " vertices)");
-        if (volume && !g.frozen &&
-            !(g.criterion.empty() || g.criterion == "pathological"))
+        if (volume && !g.frozen && !(g.criterion.empty() || g.criterion == "pathological"))
             throw InputError(path, where + ": criterion '" + g.criterion +
                                        "' does not apply to tetrahedral meshes");
         if (volume && !g.frozen && g.tolerance)

@@ -28,11 +28,17 @@ enum class Reason : uint8_t {
     MeasureChanged,       // area (volume) of the hole not conserved
     OriginalDistance,     // the `original` criterion: a removed point would be too far
     ElementIncrease,      // volumes: more tets than before, not allowed
+    Feature, // a corner (one or 3+ feature edges), or a feature line that cannot be kept
+    Quality, // no fill meets --min-angle / --max-normal-change
 };
 const char* to_string(Reason r);
-constexpr int kReasonCount = 13;
+constexpr int kReasonCount = 15;
 
-enum class RemovalPath : uint8_t { None, Delaunay, Fallback, Collapse };
+// How the hole was filled: the thesis's local Delaunay + stacks, the constrained fallback
+// (ear clipping + flips), a collapse (volumes), a fan from one loop vertex (a half-edge
+// collapse onto it) or the loop's best-shaped triangulation (dynamic programming).
+enum class RemovalPath : uint8_t { None, Delaunay, Fallback, Collapse, Fan, Shape };
+constexpr int kPathCount = 6;
 const char* to_string(RemovalPath p);
 
 struct Circle {
@@ -67,6 +73,11 @@ struct StepRecord {
     Reason reason = Reason::None;
     ClassifyFailure classify_failure = ClassifyFailure::None;
     RemovalPath path = RemovalPath::None;
+    // A vertex on a feature line: the loop indices of its two feature neighbours (the new
+    // edge between them is the feature line), which split the loop into two halves, each
+    // filled on its own plane; -1 when the loop is not split.
+    int feature_ends[2] = {-1, -1};
+    double cost = 0; // the chosen fill's error by the criterion (0 without one)
 
     void clear() {
         loop.clear(), loop_positions.clear(), loop_projected.clear();
@@ -78,6 +89,8 @@ struct StepRecord {
         reason = Reason::None;
         classify_failure = ClassifyFailure::None;
         path = RemovalPath::None;
+        feature_ends[0] = feature_ends[1] = -1;
+        cost = 0;
     }
 };
 

@@ -30,6 +30,13 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     removal_.fallback = opt_.fallback;
     removal_.boundary_tolerance =
         std::isnan(opt_.boundary_tolerance) ? -1.0 : opt_.boundary_tolerance * diag;
+    removal_.feature_angle = std::isnan(opt_.feature_angle)
+                                 ? (m_.kind == MeshKind::Surface ? 30.0 : 180.0)
+                                 : opt_.feature_angle;
+    removal_.best_fill = opt_.fill == Fill::Best;
+    removal_.min_angle = opt_.min_angle;
+    removal_.max_normal_change = opt_.max_normal_change;
+    diagonal_ = diag;
 
     auto make = [&](const std::string& name, std::optional<double> tol) {
         std::string n =
@@ -50,6 +57,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     std::optional<double> gtol;
     if (!std::isnan(opt_.tolerance)) gtol = opt_.tolerance;
     criteria_.push_back(make(opt_.criterion, gtol));
+    measures_error_ = criteria_[0]->name() == "plane" || criteria_[0]->name() == "original";
     stats_.kind = to_string(m_.kind);
 
     const int n = static_cast<int>(tm.n_vertices());
@@ -134,10 +142,14 @@ Criterion* SurfaceDecimator::criterion_for(int v) {
     return criteria_[r < 0 ? 0 : r].get();
 }
 
+// The key is the cost of the fill v would get now (a true greedy order); a vertex that
+// cannot go now is not queued, and comes back when a neighbour's removal changes its star.
 void SurfaceDecimator::push_priority(int v) {
-    if (gather_star(m_, TriMesh::VertexHandle(v), scratch_star_) != StarStatus::Ok) return;
-    double value = scratch_star_.boundary ? 0.0 : criterion_for(v)->value(m_, scratch_star_);
-    heap_.push({value, v, ++version_[v]});
+    ++version_[v];
+    if (evaluator_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr) !=
+        Reason::None)
+        return;
+    heap_.push({evaluator_.cost(), v, version_[v]});
 }
 
 bool SurfaceDecimator::next_candidate(int& v) {
@@ -226,6 +238,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         if (!was_boundary) ++stats_.removed_interior;
         ++removed_in_pass_;
         ++stats_.paths[static_cast<int>(remover_.path())];
+        note_error();
         requeue_neighbours();
         out = Outcome::Removed;
         if (stats_.removed % 500 == 0) {
@@ -358,6 +371,7 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
     ++stats_.removed;
     if (!remover_.star().boundary) ++stats_.removed_interior;
     ++stats_.paths[static_cast<int>(remover_.path())];
+    note_error();
     requeue_neighbours();
     if (record) record->step = ++step_count_;
     return Reason::None;
@@ -370,10 +384,20 @@ bool SurfaceDecimator::redo() {
     return remove_now(v, nullptr) == Reason::None;
 }
 
+// The criterion's error of the removal just applied, for the run's max and mean.
+void SurfaceDecimator::note_error() {
+    if (!measures_error_) return;
+    const double e = diagonal_ > 0 ? remover_.cost() / diagonal_ : 0;
+    stats_.max_error = std::max(stats_.max_error, e);
+    error_sum_ += e;
+}
+
 const DecimateStats& SurfaceDecimator::stats() {
     stats_.vertices_final = alive_;
     stats_.elements_final = faces_alive_;
     stats_.seconds = busy_seconds_;
+    stats_.has_error = measures_error_;
+    stats_.mean_error = stats_.removed ? error_sum_ / static_cast<double>(stats_.removed) : 0;
     return stats_;
 }
 

@@ -92,7 +92,10 @@ class SurfaceDecimator {
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
     std::vector<uint32_t> version_;
-    Star scratch_star_;
+    SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
+    void note_error();
+    double diagonal_ = 0, error_sum_ = 0;
+    bool measures_error_ = false;
 
     // Undo history as one flat sequence of ints, so recording costs a few appends and no
     // allocation per removal: each removal appends its loop, then {vertex, d, boundary},

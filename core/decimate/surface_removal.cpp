@@ -1,5 +1,6 @@
 #include "decimate/surface_removal.hpp"
 
+#include "decimate/loop_fills.hpp"
 #include "decimate/polygon_fallback.hpp"
 
 #include <algorithm>
@@ -44,12 +45,16 @@ double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
 Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                             const RemovalOptions& opt, Criterion* criterion, StepRecord* record) {
     path_ = RemovalPath::None;
+    cost_ = 0;
     classification_.failure = ClassifyFailure::None;
     classification_.phase1.clear();
     classification_.phase2.clear();
     classification_.valid.clear();
     local_.clear();
     planned_.clear();
+    chosen_.clear();
+    loop_keys_.clear();
+    patch_count_ = 0;
     if (record) {
         record->clear();
         record->candidate = v.idx();
@@ -57,6 +62,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         record->candidate_position = {p[0], p[1], p[2]};
     }
     auto finish = [&](Reason r) {
+        if (r != Reason::None) planned_.clear(), path_ = RemovalPath::None;
         if (record) {
             fill_record(m, *record);
             record->outcome = r == Reason::None ? Outcome::Removed : Outcome::Rejected;
@@ -72,6 +78,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     if (st == StarStatus::Degenerate) return finish(Reason::ProjectionDegenerate);
     const int d = static_cast<int>(star_.loop.size());
 
+    if (patches_.size() < 2) patches_.resize(2), candidates_.resize(2), candidate_count_.resize(2);
+    Reason reason = Reason::None;
     if (star_.boundary) {
         // Boundary decimation: distance to the edge through the two boundary neighbours.
         if (opt.boundary_tolerance < 0) return finish(Reason::Boundary);
@@ -82,120 +90,350 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         // Only convex (or straight) boundary corners: the chord must cut into the star.
         if (orient2d(star_.loop2d.back(), star_.loop2d.front(), star_.v2d) > 0)
             return finish(Reason::Boundary);
-    } else if (criterion && !criterion->accepts(m, star_)) {
-        return finish(Reason::Criterion);
+    } else if (m.kind == MeshKind::Surface && opt.feature_angle < 180 &&
+               split_at_feature(m, opt, reason)) {
+        if (reason != Reason::None) return finish(reason);
     }
+    if (!star_.boundary && criterion && !criterion->accepts(m, star_))
+        return finish(Reason::Criterion);
+    if (patch_count_ == 0) { // the whole loop
+        Patch& p = patches_[0];
+        p.idx.resize(d);
+        for (int i = 0; i < d; ++i)
+            p.idx[i] = i;
+        p.p2d.assign(star_.loop2d.begin(), star_.loop2d.end());
+        p.normal = star_.normal;
+        p.open = star_.boundary;
+        patch_count_ = 1;
+    }
+    if (opt.min_angle > 0) {
+        star_min_angle_ = 180;
+        const Vec3& pv = m.mesh.point(v);
+        for (int i = 0; i < star_.face_count(); ++i)
+            star_min_angle_ = std::min(
+                star_min_angle_, smallest_angle_deg(pv, m.mesh.point(star_.loop[i]),
+                                                    m.mesh.point(star_.loop[next_in_loop(i, d)])));
+    }
+    // The candidate fills of each patch, every one already checked.
+    for (size_t k = 0; k < patch_count_; ++k) {
+        reason = gather_candidates(m, opt, k);
+        if (reason != Reason::None) return finish(reason);
+    }
+    reason = choose(m, criterion);
+    return finish(reason);
+}
 
-    // Local unconstrained Delaunay tessellation of the projected loop.
-    ids_.resize(d);
-    for (int i = 0; i < d; ++i)
-        ids_[i] = star_.loop[i].idx();
-    loop_keys_.clear();
+// A vertex on exactly two feature edges is split along them into two halves; a corner (one
+// feature edge, or three or more) stays. Returns true when the vertex is on a feature, with
+// `reason` set if it cannot go.
+bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt,
+                                      Reason& reason) {
+    const TriMesh& mesh = m.mesh;
+    const int d = static_cast<int>(star_.loop.size());
+    const Vec3& pv = mesh.point(star_.v);
+    const double limit = std::cos(opt.feature_angle * M_PI / 180);
+    auto normal = [&](int i) {
+        return OpenMesh::cross(mesh.point(star_.loop[i]) - pv,
+                               mesh.point(star_.loop[next_in_loop(i, d)]) - pv);
+    };
+    int ends[3], count = 0;
+    Vec3 prev = normal(d - 1);
     for (int i = 0; i < d; ++i) {
-        int e[2] = {i, next_in_loop(i, d)};
-        loop_keys_.push_back(face_key(e, 2)); // for boundary vertices the last is the chord
+        // Spoke i lies between faces i - 1 and i.
+        const Vec3 cur = normal(i);
+        const double l = prev.norm() * cur.norm();
+        if (l > 0 && OpenMesh::dot(prev, cur) < limit * l) {
+            if (count < 3) ends[count] = i;
+            ++count;
+        }
+        prev = cur;
+    }
+    if (count == 0) return false;
+    reason = Reason::None;
+    if (count != 2) {
+        reason = Reason::Feature;
+        return true;
+    }
+    const int a = ends[0], b = ends[1];
+    // Each half needs a triangle: two feature spokes on one face would fold the line onto it.
+    if (b - a < 2 || d - (b - a) < 2) {
+        reason = Reason::Feature;
+        return true;
+    }
+    star_.feature = true;
+    star_.feature_ends[0] = a;
+    star_.feature_ends[1] = b;
+    const Vec3 &pa = mesh.point(star_.loop[a]), &pb = mesh.point(star_.loop[b]);
+    star_.feature_distance = std::sqrt(point_triangle_distance2(pv, pa, pb, pb));
+    make_half(m, a, b, patches_[0]);
+    make_half(m, b, a, patches_[1]);
+    patch_count_ = 2;
+    if (!(patches_[0].normal.sqrnorm() > 0) || !(patches_[1].normal.sqrnorm() > 0))
+        reason = Reason::ProjectionDegenerate;
+    return true;
+}
+
+// The half of the loop from loop index `from` counter-clockwise to `to`, projected on the
+// area-weighted plane of the star faces it replaces (eq. 5.1 on that half alone).
+void SurfaceRemover::make_half(const SurfaceMesh& m, int from, int to, Patch& p) {
+    const TriMesh& mesh = m.mesh;
+    const int d = static_cast<int>(star_.loop.size());
+    p.idx.clear();
+    for (int i = from;; i = next_in_loop(i, d)) {
+        p.idx.push_back(i);
+        if (i == to) break;
+    }
+    p.open = true;
+    const Vec3& pv = mesh.point(star_.v);
+    Vec3 n(0, 0, 0), c(0, 0, 0);
+    double area = 0;
+    for (size_t k = 0; k + 1 < p.idx.size(); ++k) {
+        const Vec3& a = mesh.point(star_.loop[p.idx[k]]);
+        const Vec3& b = mesh.point(star_.loop[p.idx[k + 1]]);
+        const Vec3 cr = OpenMesh::cross(a - pv, b - pv);
+        const double ai = 0.5 * cr.norm();
+        n += 0.5 * cr;
+        c += ai * (pv + a + b) / 3.0;
+        area += ai;
+    }
+    p.p2d.clear();
+    const double nl = n.norm();
+    if (!(nl > 0) || !(area > 0)) {
+        p.normal = Vec3(0, 0, 0);
+        return;
+    }
+    p.normal = n / nl;
+    c /= area;
+    Vec3 ax = mesh.point(star_.loop[p.idx[0]]) - pv;
+    ax -= OpenMesh::dot(ax, p.normal) * p.normal;
+    if (!(ax.norm() > 0)) {
+        p.normal = Vec3(0, 0, 0);
+        return;
+    }
+    ax.normalize();
+    const Vec3 ay = OpenMesh::cross(p.normal, ax);
+    for (int i : p.idx) {
+        const Vec3 q = mesh.point(star_.loop[i]) - c;
+        p.p2d.push_back({OpenMesh::dot(q, ax), OpenMesh::dot(q, ay)});
+    }
+}
+
+// The fills of patch `which` that pass every check: the thesis's local Delaunay + stacks
+// first, then (best fill, surfaces) the fans and the best-shaped triangulation, and the
+// constrained fallback when nothing else is valid. Planar input keeps the Delaunay fill
+// whenever it is valid, so a Delaunay mesh stays Delaunay.
+Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt,
+                                         size_t which) {
+    const Patch& p = patches_[which];
+    const int n = static_cast<int>(p.idx.size());
+    std::vector<Candidate>& out = candidates_[which];
+    size_t& count = candidate_count_[which];
+    count = 0;
+    auto add = [&](std::span<const std::array<int, 3>> tris, RemovalPath path) {
+        double angle = 0;
+        Reason r = check(m, opt, p, tris, angle);
+        if (r != Reason::None) return r;
+        if (out.size() <= count) out.resize(count + 1);
+        out[count].tris.assign(tris.begin(), tris.end());
+        out[count].path = path;
+        out[count].min_angle = angle;
+        ++count;
+        return Reason::None;
+    };
+    ids_.resize(n);
+    for (int i = 0; i < n; ++i)
+        ids_[i] = star_.loop[p.idx[i]].idx();
+    // Loop faces in patch-local indices; for an open patch the last is the chord.
+    patch_keys_.clear();
+    for (int i = 0; i < n; ++i) {
+        int e[2] = {i, next_in_loop(i, n)};
+        patch_keys_.push_back(face_key(e, 2));
     }
     // Scanning every triangle to locate a point is fastest for the usual loops of a few
     // dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk short.
-    bool have_dt =
-        dt_.build(star_.loop2d, ids_, d > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
+    Reason first = Reason::None;
+    const bool have_dt =
+        dt_.build(p.p2d, ids_, n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
+    // The record shows the first patch's tessellation and stacks (the whole loop unless
+    // the loop is split at a feature).
+    std::vector<std::array<int, 3>>& local = which == 0 ? local_ : scratch_tris_;
+    Classification& cls = which == 0 ? classification_ : classification2_;
+    local.clear();
     if (have_dt) {
-        dt_.finite_triangles(local_);
+        dt_.finite_triangles(local);
         flat_.clear();
-        for (auto& t : local_)
+        for (auto& t : local)
             flat_.insert(flat_.end(), t.begin(), t.end());
-        classifier_.classify(3, flat_, loop_keys_, classification_);
+        classifier_.classify(3, flat_, patch_keys_, cls);
+        if (which == 0) loop_keys_ = patch_keys_;
     } else {
-        classification_.failure = ClassifyFailure::LoopFaceMissing;
+        cls.failure = ClassifyFailure::LoopFaceMissing;
     }
-
-    Reason reason = Reason::None;
-    if (have_dt && classification_.ok()) {
+    if (have_dt && cls.ok()) {
         chosen_.clear();
-        for (int s : classification_.valid)
-            chosen_.push_back(local_[s]);
-        path_ = RemovalPath::Delaunay;
-        reason = check(m);
+        for (int s : cls.valid)
+            chosen_.push_back(local[s]);
+        first = add(chosen_, RemovalPath::Delaunay);
     } else {
-        reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
+        first = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
     }
-    if (reason != Reason::None && opt.fallback) {
-        // Beyond the thesis: a simple projected loop can always be triangulated.
-        if (triangulate_polygon(star_.loop2d, ids_, chosen_)) {
-            path_ = RemovalPath::Fallback;
-            reason = check(m);
+    const bool surface = m.kind == MeshKind::Surface;
+    if (opt.best_fill && surface && n <= 16) {
+        for (int apex = 0; apex < n; ++apex) {
+            fan_fill(n, apex, chosen_);
+            add(chosen_, RemovalPath::Fan);
+        }
+        if (n <= 12) {
+            patch_points_.clear();
+            for (int i : p.idx)
+                patch_points_.push_back(m.mesh.point(star_.loop[i]));
+            best_shape_fill(patch_points_, chosen_, shape_scratch_);
+            add(chosen_, RemovalPath::Shape);
         }
     }
-    if (reason != Reason::None) {
-        path_ = RemovalPath::None;
-        planned_.clear();
-        return finish(reason);
+    if (count == 0 && opt.fallback) {
+        // Beyond the thesis: a simple projected loop can always be triangulated.
+        if (triangulate_polygon(p.p2d, ids_, chosen_)) {
+            Reason r = add(chosen_, RemovalPath::Fallback);
+            if (first == Reason::None || first == Reason::Classification ||
+                first == Reason::ProjectionDegenerate)
+                first = r;
+        }
     }
-    if (criterion && !star_.boundary && !criterion->accepts_result(m, star_, planned_)) {
-        planned_.clear();
-        return finish(Reason::OriginalDistance);
-    }
-    return finish(Reason::None);
+    return count ? Reason::None : (first == Reason::None ? Reason::Classification : first);
 }
 
-Reason SurfaceRemover::check(const SurfaceMesh& m) {
-    const int d = static_cast<int>(star_.loop.size());
+// Picks one candidate per patch: the least cost by the criterion, and among equal costs
+// the largest smallest angle. With two patches each is varied with the other's best held.
+Reason SurfaceRemover::choose(const SurfaceMesh& m, Criterion* criterion) {
+    pick_.assign(patch_count_, 0);
+    auto smallest = [&] {
+        double a = 180;
+        for (size_t k = 0; k < patch_count_; ++k)
+            a = std::min(a, candidates_[k][pick_[k]].min_angle);
+        return a;
+    };
+    auto evaluate = [&](double bound) {
+        assemble(pick_);
+        return criterion ? criterion->cost(m, star_, planned_, bound) : 0.0;
+    };
+    double best_cost = evaluate(kUnlimited), best_angle = smallest();
+    best_pick_ = pick_;
+    for (size_t k = 0; k < patch_count_; ++k)
+        for (size_t c = 1; c < candidate_count_[k]; ++c) {
+            pick_ = best_pick_;
+            pick_[k] = c;
+            const double angle = smallest();
+            const double slack = 1e-9 * best_cost;
+            // A fill no better-shaped need only be priced until it cannot win.
+            const double cost =
+                evaluate(angle > best_angle ? best_cost + slack : best_cost - slack);
+            const bool cheaper = cost < best_cost - slack;
+            const bool tie = !cheaper && cost <= best_cost + slack;
+            if (cheaper || (tie && angle > best_angle))
+                best_cost = cost, best_angle = angle, best_pick_ = pick_;
+        }
+    pick_ = best_pick_;
+    // Priced once more, exactly, so that the criterion's state is this fill's.
+    cost_ = evaluate(kUnlimited);
+    path_ = RemovalPath::Delaunay;
+    for (size_t k = 0; k < patch_count_; ++k) {
+        const RemovalPath p = candidates_[k][pick_[k]].path;
+        if (p == RemovalPath::Fallback ||
+            (p != RemovalPath::Delaunay && path_ == RemovalPath::Delaunay))
+            path_ = p;
+    }
+    if (criterion && cost_ > criterion->tolerance())
+        return criterion->name() == "original" ? Reason::OriginalDistance : Reason::Criterion;
+    return Reason::None;
+}
+
+// chosen_ (loop-local) and planned_ (global ids) for one candidate per patch.
+void SurfaceRemover::assemble(const std::vector<size_t>& pick) {
+    chosen_.clear();
     planned_.clear();
-    if (static_cast<int>(chosen_.size()) != d - 2) return Reason::CountMismatch;
+    for (size_t k = 0; k < patch_count_; ++k) {
+        const Patch& p = patches_[k];
+        for (const auto& t : candidates_[k][pick[k]].tris) {
+            chosen_.push_back({p.idx[t[0]], p.idx[t[1]], p.idx[t[2]]});
+            planned_.push_back({star_.loop[p.idx[t[0]]].idx(), star_.loop[p.idx[t[1]]].idx(),
+                                star_.loop[p.idx[t[2]]].idx()});
+        }
+    }
+}
+
+Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
+                             std::span<const std::array<int, 3>> tris, double& min_angle) {
+    const int n = static_cast<int>(p.idx.size());
+    min_angle = 180;
+    if (static_cast<int>(tris.size()) != n - 2) return Reason::CountMismatch;
     double new_area = 0;
     // In a verified planar embedding the new triangles tile the old star, so a diagonal
     // cannot be an edge outside it; the searches below would only touch memory.
     const bool search_edges = !(m.planar_embedding && !star_.boundary);
-    for (const auto& t : chosen_) {
-        const Vec2 &a = star_.loop2d[t[0]], &b = star_.loop2d[t[1]], &c = star_.loop2d[t[2]];
+    const bool surface = m.kind == MeshKind::Surface;
+    const double normal_cos = std::cos(opt.max_normal_change * M_PI / 180);
+    const double angle_floor = std::min(opt.min_angle, star_min_angle_);
+    const Vec3& pv = m.mesh.point(star_.v);
+    auto vh = [&](int i) { return star_.loop[p.idx[i]]; };
+    for (const auto& t : tris) {
+        const Vec2 &a = p.p2d[t[0]], &b = p.p2d[t[1]], &c = p.p2d[t[2]];
         if (orient2d(a, b, c) <= 0) return Reason::Flipped;
-        if (doubles_side_face(m, star_.loop[t[0]].idx(), star_.loop[t[1]].idx(),
-                              star_.loop[t[2]].idx()))
+        if (doubles_side_face(m, vh(t[0]).idx(), vh(t[1]).idx(), vh(t[2]).idx()))
             return Reason::EdgeExists;
         new_area += area2(a, b, c);
-        if (m.kind == MeshKind::Surface) {
-            // The 3D triangle must face the same way as the average plane.
-            const Vec3& pa = m.mesh.point(star_.loop[t[0]]);
-            Vec3 n = OpenMesh::cross(m.mesh.point(star_.loop[t[1]]) - pa,
-                                     m.mesh.point(star_.loop[t[2]]) - pa);
-            if (!(OpenMesh::dot(n, star_.normal) > 0)) return Reason::Flipped;
+        if (surface) {
+            // The 3D triangle must face the same way as the (half's) average plane, and
+            // turn no more than allowed against the old face on each of its loop edges.
+            const Vec3 &pa = m.mesh.point(vh(t[0])), &pb = m.mesh.point(vh(t[1])),
+                       &pc = m.mesh.point(vh(t[2]));
+            const Vec3 nn = OpenMesh::cross(pb - pa, pc - pa);
+            if (!(OpenMesh::dot(nn, p.normal) > 0)) return Reason::Flipped;
+            for (int e = 0; e < 3 && opt.max_normal_change < 180; ++e) {
+                const int i = t[e], j = t[(e + 1) % 3];
+                if (j != next_in_loop(i, n) || (p.open && i == n - 1)) continue;
+                const Vec3 no = OpenMesh::cross(m.mesh.point(vh(i)) - pv, m.mesh.point(vh(j)) - pv);
+                if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
+                    return Reason::Quality;
+            }
+            const double angle = smallest_angle_deg(pa, pb, pc);
+            min_angle = std::min(min_angle, angle);
+            if (opt.min_angle > 0 && angle < angle_floor) return Reason::Quality;
         }
         // A new edge between non-consecutive loop vertices must not exist already,
         // or OpenMesh would have to make it non-manifold.
         for (int e = 0; e < 3 && search_edges; ++e) {
             int i = t[e], j = t[(e + 1) % 3];
-            bool loop_edge = j == next_in_loop(i, d) || i == next_in_loop(j, d);
-            bool chord = star_.boundary && ((i == 0 && j == d - 1) || (j == 0 && i == d - 1));
+            bool loop_edge = j == next_in_loop(i, n) || i == next_in_loop(j, n);
+            bool chord = p.open && ((i == 0 && j == n - 1) || (j == 0 && i == n - 1));
             if (chord) loop_edge = false; // the closing chord is new
             // A diagonal is shared by two new triangles, once in each direction; the chord
             // has one.
             if (!loop_edge && (i < j || chord) &&
-                (halfedge_between(m.mesh, star_.loop[i], star_.loop[j]).is_valid() ||
-                 on_side_edge(m, star_.loop[i].idx(), star_.loop[j].idx())))
+                (halfedge_between(m.mesh, vh(i), vh(j)).is_valid() ||
+                 on_side_edge(m, vh(i).idx(), vh(j).idx())))
                 return Reason::EdgeExists;
-            if (loop_edge && d == 3) {
+            if (loop_edge && n == 3 && !p.open) {
                 // The face across this loop edge must not be the new triangle reversed
                 // (a degree-3 vertex on a tetrahedron-like part of a closed surface).
                 // For d > 3 every new triangle has a diagonal, checked above.
-                auto h = halfedge_between(m.mesh, star_.loop[j], star_.loop[i]);
+                auto h = halfedge_between(m.mesh, vh(j), vh(i));
                 if (h.is_valid() && !m.mesh.is_boundary(h)) {
                     auto far = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
-                    if (far == star_.loop[t[(e + 2) % 3]]) return Reason::EdgeExists;
+                    if (far == vh(t[(e + 2) % 3])) return Reason::EdgeExists;
                 }
             }
         }
     }
-    if (!star_.boundary) {
+    if (!p.open) {
         // The hole's area is conserved: the new triangles tile the same polygon.
         double old_area = 0;
-        for (int i = 0; i < d; ++i)
-            old_area += area2(star_.v2d, star_.loop2d[i], star_.loop2d[next_in_loop(i, d)]);
+        for (int i = 0; i < n; ++i)
+            old_area += area2(star_.v2d, p.p2d[i], p.p2d[next_in_loop(i, n)]);
         if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area))
             return Reason::MeasureChanged;
     }
-    for (const auto& t : chosen_)
-        planned_.push_back(
-            {star_.loop[t[0]].idx(), star_.loop[t[1]].idx(), star_.loop[t[2]].idx()});
+    if (!surface) min_angle = 0;
     return Reason::None;
 }
 
@@ -351,7 +589,13 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
     r.vertices_per_simplex = 3;
     r.local_simplices.clear();
     r.circles.clear();
-    for (const auto& t : local_) {
+    // The first patch's tessellation, in loop indices (a split loop's first half is
+    // drawn in the star's plane; it was tessellated in its own).
+    const bool split = star_.feature && patch_count_ == 2;
+    for (auto t : local_) {
+        if (split)
+            for (int& i : t)
+                i = patches_[0].idx[i];
         r.local_simplices.insert(r.local_simplices.end(), t.begin(), t.end());
         const Vec2 &a = star_.loop2d[t[0]], &b = star_.loop2d[t[1]], &c = star_.loop2d[t[2]];
         // Circumcentre relative to a, for accuracy.
@@ -370,6 +614,9 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
         r.circles.push_back(circle);
     }
     r.loop_faces = loop_keys_;
+    r.feature_ends[0] = split ? star_.feature_ends[0] : -1;
+    r.feature_ends[1] = split ? star_.feature_ends[1] : -1;
+    r.cost = cost_;
     r.classification = classification_;
     r.classify_failure = classification_.failure;
     r.inserted.clear();

@@ -10,6 +10,7 @@
 #include "mesh/star.hpp"
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace decimo {
@@ -17,6 +18,12 @@ namespace decimo {
 struct RemovalOptions {
     bool fallback = true;           // constrained fallback when the thesis path fails
     double boundary_tolerance = -1; // absolute; < 0 keeps every boundary vertex
+    // Surfaces: an edge is a feature when its faces' normals differ by more than the
+    // feature angle; 180 (or more) turns features off, the thesis's behaviour.
+    double feature_angle = 180;
+    bool best_fill = false;        // also the fans and the best-shaped fill; least cost wins
+    double min_angle = 0;          // degrees: no new angle below min(this, the star's smallest)
+    double max_normal_change = 90; // degrees: a new face against the old face on its loop edge
 };
 
 // Enough to put a removed vertex back exactly: the vertex and its loop. The old faces are
@@ -41,6 +48,7 @@ class SurfaceRemover {
     void apply(SurfaceMesh& m, Criterion* criterion);
 
     RemovalPath path() const { return path_; }
+    double cost() const { return cost_; } // the planned fill's error by the criterion
     ClassifyFailure classify_failure() const { return classification_.failure; }
     const Star& star() const { return star_; }
     size_t local_triangle_count() const { return local_.size(); }
@@ -48,14 +56,32 @@ class SurfaceRemover {
     const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
 
   private:
-    Reason check(const SurfaceMesh& m);
+    // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
+    struct Patch {
+        std::vector<int> idx; // loop indices, counter-clockwise
+        std::vector<Vec2> p2d;
+        Vec3 normal{0, 0, 0};
+        bool open = false; // closed by the chord idx.back() -> idx.front()
+    };
+    struct Candidate {
+        std::vector<std::array<int, 3>> tris; // patch-local
+        RemovalPath path;
+        double min_angle;
+    };
+    bool split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt, Reason& reason);
+    void make_half(const SurfaceMesh& m, int from, int to, Patch& p);
+    Reason gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt, size_t which);
+    Reason check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
+                 std::span<const std::array<int, 3>> tris, double& min_angle);
+    Reason choose(const SurfaceMesh& m, Criterion* criterion);
+    void assemble(const std::vector<size_t>& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void rewire_interior(TriMesh& mesh);
 
     Star star_;
     Delaunay2D dt_;
     Classifier classifier_;
-    Classification classification_;
+    Classification classification_, classification2_; // the first patch's, the second's
     std::vector<int64_t> ids_;
     std::vector<std::array<int, 3>> local_; // local Delaunay triangles, loop-local
     std::vector<int> flat_;                 // same, flattened for the classifier
@@ -73,6 +99,17 @@ class SurfaceRemover {
     };
     std::vector<Diagonal> diagonals_;
     RemovalPath path_ = RemovalPath::None;
+    double cost_ = 0;
+    double star_min_angle_ = 0;
+    std::vector<Patch> patches_; // 1, or 2 at a feature line
+    size_t patch_count_ = 0;
+    std::vector<std::vector<Candidate>> candidates_; // per patch, valid fills
+    std::vector<size_t> candidate_count_;
+    std::vector<std::array<int, 3>> scratch_tris_;
+    std::vector<double> shape_scratch_;
+    std::vector<Vec3> patch_points_;
+    std::vector<uint64_t> patch_keys_;
+    std::vector<size_t> pick_, best_pick_;
 };
 
 // Puts a removed vertex back: deletes the faces inside its loop (those its removal made)

@@ -99,7 +99,7 @@ int TriangleBvh::build(int first, int count) {
     return id;
 }
 
-double TriangleBvh::nearest2(const Vec3d& p, double bound2) const {
+double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2) const {
     if (nodes_.empty()) return bound2;
     double best = bound2;
     int stack[128];

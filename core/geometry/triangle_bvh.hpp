@@ -18,8 +18,10 @@ class TriangleBvh {
 
     bool empty() const { return triangles_.empty(); }
     // Squared distance from p to the nearest triangle, or `bound2` if none is nearer than
-    // that (a bound lets a query stop early; pass infinity for the exact nearest).
-    double nearest2(const Vec3d& p, double bound2) const;
+    // that (a bound lets a query stop early; pass infinity for the exact nearest). Stops
+    // as soon as a triangle within `enough2` is found and returns its distance: a caller
+    // taking the largest of many nearest distances needs no more for that point.
+    double nearest2(const Vec3d& p, double bound2, double enough2 = -1) const;
 
   private:
     struct Node {

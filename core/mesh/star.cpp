@@ -14,6 +14,7 @@ Vec2 project(const Star& s, const Vec3& p, MeshKind kind, int planar_orientation
 StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star) {
     const TriMesh& mesh = m.mesh;
     star.v = v;
+    star.feature = false;
     star.loop.clear();
     star.faces.clear();
     star.loop2d.clear();

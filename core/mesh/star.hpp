@@ -23,6 +23,11 @@ struct Star {
     Vec3 axis_x{1, 0, 0}, axis_y{0, 1, 0};
     std::vector<Vec2> loop2d;
     Vec2 v2d;
+    // Set by the remover for a vertex on a feature line (two feature edges): the loop
+    // indices of the two feature neighbours, and v's distance to the segment between them.
+    bool feature = false;
+    int feature_ends[2] = {-1, -1};
+    double feature_distance = 0;
 
     // Triangles (v, loop[i], loop[i+1]) of the star: d round an interior vertex, d - 1 for
     // a boundary vertex, whose loop is open.

@@ -1,0 +1,69 @@
+#include "decimate/loop_fills.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace decimo {
+
+void fan_fill(int n, int apex, std::vector<std::array<int, 3>>& out) {
+    out.clear();
+    for (int k = 1; k + 1 < n; ++k)
+        out.push_back({apex, (apex + k) % n, (apex + k + 1) % n});
+}
+
+double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+    // The smallest angle is opposite the shortest side; the law of cosines gives it.
+    const double ab = (b - a).sqrnorm(), bc = (c - b).sqrnorm(), ca = (a - c).sqrnorm();
+    double opposite = ab, s1 = bc, s2 = ca;
+    if (bc < opposite) opposite = bc, s1 = ab, s2 = ca;
+    if (ca < opposite) opposite = ca, s1 = ab, s2 = bc;
+    const double den = 2 * std::sqrt(s1 * s2);
+    if (!(den > 0)) return 0;
+    const double c0 = std::clamp((s1 + s2 - opposite) / den, -1.0, 1.0);
+    const double area2 = OpenMesh::cross(b - a, c - a).sqrnorm();
+    if (!(area2 > 0)) return 0;
+    return std::acos(c0) * (180.0 / M_PI);
+}
+
+void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& out,
+                     std::vector<double>& scratch) {
+    const int n = static_cast<int>(p.size());
+    out.clear();
+    if (n < 3 || n > kMaxShapeLoop) return;
+    // For the sub-polygon i..j (j > i + 1, closed by the chord i-j): the best smallest
+    // angle, the sum that breaks ties, and the apex k of the triangle (i, k, j).
+    scratch.assign(static_cast<size_t>(3) * n * n, 0.0);
+    auto worst = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3]; };
+    auto total = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 1]; };
+    auto apex = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 2]; };
+    for (int i = 0; i + 1 < n; ++i)
+        worst(i, i + 1) = 180, total(i, i + 1) = 0;
+    for (int len = 2; len < n; ++len)
+        for (int i = 0; i + len < n; ++i) {
+            const int j = i + len;
+            double best_w = -1, best_s = -1;
+            int best_k = i + 1;
+            for (int k = i + 1; k < j; ++k) {
+                const double q = smallest_angle_deg(p[i], p[k], p[j]);
+                const double w = std::min({worst(i, k), worst(k, j), q});
+                const double s = total(i, k) + total(k, j) + q;
+                if (w > best_w || (w == best_w && s > best_s)) best_w = w, best_s = s, best_k = k;
+            }
+            worst(i, j) = best_w, total(i, j) = best_s, apex(i, j) = best_k;
+        }
+    // Unwind from the whole polygon 0..n-1.
+    // Unwind from the whole polygon 0..n-1; each sub-polygon pushes at most two.
+    std::array<int, 2> todo[2 * kMaxShapeLoop];
+    int top = 0;
+    todo[top++] = {0, n - 1};
+    while (top) {
+        const auto [i, j] = todo[--top];
+        if (j - i < 2) continue;
+        const int k = static_cast<int>(apex(i, j));
+        out.push_back({i, k, j});
+        todo[top++] = {i, k};
+        todo[top++] = {k, j};
+    }
+}
+
+} // namespace decimo
