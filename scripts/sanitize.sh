@@ -6,8 +6,15 @@ set -eu
 cd "$(dirname "$0")/.."
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 ./scripts/setup-deps.sh --sanitize
+# Absolute compiler paths: given as bare names, CMake sees them differ from the cached
+# absolute ones on a second run, deletes the cache and configures again without the -D
+# options below, which silently built an uninstrumented suite.
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDECIMO_SANITIZE=ON -DDECIMO_FUZZ=ON
+  -DCMAKE_C_COMPILER="$(command -v clang)" -DCMAKE_CXX_COMPILER="$(command -v clang++)" \
+  -DDECIMO_SANITIZE=ON -DDECIMO_FUZZ=ON
+# Refuse to go on with an uninstrumented build whatever the cause.
+grep -q '^DECIMO_SANITIZE:BOOL=ON' build-sanitize/CMakeCache.txt ||
+  { echo "sanitize.sh: build-sanitize is not configured with DECIMO_SANITIZE=ON" >&2; exit 1; }
 cmake --build build-sanitize -j "$(nproc)"
 
 SUPP="$(pwd)/tests/sanitizer/lsan.supp"
