@@ -2,6 +2,7 @@
 // within tolerance (measured); regions freeze what they cover.
 #include "decimate/criteria.hpp"
 #include "decimate/surface_decimator.hpp"
+#include "geometry/surface_distance.hpp"
 #include "geometry/triangle_bvh.hpp"
 #include "io/surface_io.hpp"
 #include "mesh/mesh_check.hpp"
@@ -285,4 +286,82 @@ TEST(SurfaceDecimation, BlockRatesCountBusyTimeNotPauses) {
     ASSERT_GE(dec.stats().block_rates.size(), 2u);
     for (double rate : dec.stats().block_rates)
         EXPECT_GT(rate, 500 / 0.3);
+}
+
+namespace {
+
+// The two-sided distance between the input and the result, Metro-style (vertices and
+// 50k area samples per side).
+double hausdorff(const RawMesh& raw, const SurfaceMesh& m) {
+    TriangleSurface a, b;
+    a.points = raw.points;
+    for (size_t f = 0; f < raw.face_count(); ++f)
+        a.triangles.push_back({raw.indices[raw.face_offsets[f]],
+                               raw.indices[raw.face_offsets[f] + 1],
+                               raw.indices[raw.face_offsets[f] + 2]});
+    std::vector<int> faces;
+    compact_surface(m, b.points, faces);
+    for (size_t f = 0; f < faces.size(); f += 3)
+        b.triangles.push_back({faces[f], faces[f + 1], faces[f + 2]});
+    return surface_distance(a, b, 50000, 3).hausdorff();
+}
+
+// A bumpy sphere: smooth, curved everywhere, with detail at two scales.
+RawMesh bumpy_sphere() {
+    RawMesh r = make_sphere(5);
+    for (auto& p : r.points) {
+        const double k =
+            1 + 0.08 * std::sin(4 * p.x) * std::cos(5 * p.y) + 0.02 * std::sin(13 * p.z);
+        p = {p.x * k, p.y * k, p.z * k};
+    }
+    return r;
+}
+
+} // namespace
+
+// The greedy order is greedy: run to a vertex count in cost order, the error matches a
+// tolerance run that lands on the same count (issue 12: Hausdorff within 1.2x of it).
+TEST(SurfaceDecimation, TargetRunMatchesToleranceRunAtTheSameCount) {
+    for (const RawMesh& raw : {bumpy_sphere(), make_sheet(80, 80, 0.3)}) {
+        SurfaceMesh tol_mesh = build_surface(raw, "in");
+        DecimateOptions t;
+        t.criterion = "original";
+        t.tolerance = 0.002;
+        SurfaceDecimator by_tolerance(tol_mesh, t);
+        by_tolerance.run();
+        const long long count = by_tolerance.vertex_count();
+        ASSERT_LT(count, static_cast<long long>(raw.points.size()) / 3);
+
+        SurfaceMesh target_mesh = build_surface(raw, "in");
+        DecimateOptions g;
+        g.criterion = "original";
+        g.order = Order::Priority;
+        g.target_vertices = count;
+        SurfaceDecimator greedy(target_mesh, g);
+        greedy.run();
+        ASSERT_EQ(greedy.vertex_count(), count);
+        const double h_tol = hausdorff(raw, tol_mesh), h_target = hausdorff(raw, target_mesh);
+        EXPECT_LE(h_target, 1.2 * h_tol)
+            << "target run " << h_target << ", tolerance run " << h_tol;
+        EXPECT_TRUE(check_surface(target_mesh).valid);
+    }
+}
+
+// `original` with --boundary-tolerance: boundary vertices carry and bound their points like
+// any other (issue 12, item 6: the bound broke and the points were lost).
+TEST(SurfaceDecimation, OriginalBoundHoldsWithBoundaryDecimation) {
+    const RawMesh raw = make_sheet(40, 40, 0.2);
+    SurfaceMesh m = build_surface(raw, "sheet");
+    DecimateOptions o;
+    o.criterion = "original";
+    o.tolerance = 0.002;
+    o.boundary_tolerance = 0.001;
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    const double diag = diagonal(raw);
+    EXPECT_GT(dec.stats().removed, 400);
+    EXPECT_GT(dec.stats().removed, dec.stats().removed_interior); // boundary vertices went too
+    EXPECT_LE(max_distance_to(raw, m), 0.002 * diag * (1 + 1e-9));
+    // Both sides, sampled: the 7-point check per new triangle leaves a small slack.
+    EXPECT_LE(hausdorff(raw, m), 0.002 * diag * 1.25);
 }

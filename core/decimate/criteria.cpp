@@ -1,5 +1,6 @@
 #include "decimate/criteria.hpp"
 
+#include "geometry/surface_distance.hpp"
 #include "geometry/triangle_bvh.hpp"
 
 #include <algorithm>
@@ -57,6 +58,10 @@ class OriginalDistance final : public Criterion {
             tris.push_back(t);
         }
         tris.insert(tris.end(), m.side_faces.begin(), m.side_faces.end());
+        // Distances below a millionth of the diagonal are noise to this bound; a side-2
+        // query may stop at any original triangle that near.
+        const double floor = 1e-6 * bounding_box_diagonal(pts);
+        floor2_ = floor * floor;
         original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
     std::string name() const override { return "original"; }
@@ -106,7 +111,8 @@ class OriginalDistance final : public Criterion {
                 const Vec3d p{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
                               w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y,
                               w[0] * c[0].z + w[1] * c[1].z + w[2] * c[2].z};
-                worst2 = std::max(worst2, original_.nearest2(p, kUnlimited, worst2));
+                worst2 = std::max(
+                    worst2, original_.nearest2(p, kUnlimited, std::max(worst2, floor2_), &hint_));
                 if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
             }
         return std::sqrt(worst2);
@@ -130,6 +136,8 @@ class OriginalDistance final : public Criterion {
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
     std::vector<int> points_, owner_;       // of the last cost() call
     std::vector<std::array<Vec3d, 3>> corners_;
+    int hint_ = -1; // the original triangle the last side-2 query found
+    double floor2_ = 0;
 };
 
 class ScalarField final : public Criterion {

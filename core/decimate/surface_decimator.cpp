@@ -112,6 +112,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     dirty_.assign(n, 0);
     waiting_flag_.assign(n, 0);
     version_.assign(n, 0);
+    cost_.assign(n, 0.0);
     std::vector<int> order;
     for (int v = 0; v < n; ++v)
         if (candidate(v)) order.push_back(v);
@@ -149,15 +150,28 @@ void SurfaceDecimator::push_priority(int v) {
     if (evaluator_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr) !=
         Reason::None)
         return;
-    heap_.push({evaluator_.cost(), v, version_[v]});
+    cost_[v] = evaluator_.cost();
+    heap_.push({cost_[v], v, version_[v], false});
 }
 
+// After a neighbour's removal v's cost is stale. Pricing it again at once would plan every
+// loop vertex of every removal; instead it is queued under its old cost, marked stale, and
+// priced when it comes to the top (lazy re-evaluation: costs here mostly grow as points
+// accumulate, so the old cost is a good lower bound and the order stays greedy).
+void SurfaceDecimator::mark_stale(int v) {
+    ++version_[v];
+    heap_.push({cost_[v], v, version_[v], true});
+}
 bool SurfaceDecimator::next_candidate(int& v) {
     if (opt_.order == Order::Priority) {
         while (!heap_.empty()) {
             Entry e = heap_.top();
             heap_.pop();
             if (e.version != version_[e.v] || !candidate(e.v)) continue;
+            if (e.stale) {
+                push_priority(e.v);
+                continue;
+            }
             v = e.v;
             ++version_[e.v]; // consumed; a neighbour's removal pushes it again
             return true;
@@ -198,7 +212,7 @@ void SurfaceDecimator::requeue_neighbours() {
     for (auto h : remover_.star().loop) {
         int w = h.idx();
         dirty_[w] = 1;
-        if (opt_.order == Order::Priority && candidate(w)) push_priority(w);
+        if (opt_.order == Order::Priority && candidate(w)) mark_stale(w);
     }
 }
 

@@ -86,12 +86,15 @@ class SurfaceDecimator {
         double value;
         int v;
         uint32_t version;
+        bool stale; // the cost before a neighbour changed the star: price again when popped
         bool operator>(const Entry& o) const {
             return value > o.value || (value == o.value && v > o.v);
         }
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
     std::vector<uint32_t> version_;
+    std::vector<double> cost_; // the last price of each vertex
+    void mark_stale(int v);
     SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
     void note_error();
     double diagonal_ = 0, error_sum_ = 0;

@@ -317,25 +317,40 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, Criterion* criterion) {
         assemble(pick_);
         return criterion ? criterion->cost(m, star_, planned_, bound) : 0.0;
     };
-    double best_cost = evaluate(kUnlimited), best_angle = smallest();
+    double best_cost = kUnlimited, best_angle = -1;
     best_pick_ = pick_;
-    for (size_t k = 0; k < patch_count_; ++k)
-        for (size_t c = 1; c < candidate_count_[k]; ++c) {
+    for (size_t k = 0; k < patch_count_; ++k) {
+        // Cheapest first by a lower bound (what the criterion prices before its costly
+        // part: bound 0), so that most fills are dropped on that bound alone.
+        order_.clear();
+        for (size_t c = 0; c < candidate_count_[k]; ++c) {
+            pick_ = best_pick_;
+            pick_[k] = c;
+            order_.push_back({criterion ? evaluate(0) : 0.0, c});
+        }
+        std::sort(order_.begin(), order_.end());
+        for (const auto& [low, c] : order_) {
             pick_ = best_pick_;
             pick_[k] = c;
             const double angle = smallest();
-            const double slack = 1e-9 * best_cost;
+            const bool first = best_angle < 0;
+            const double slack = first ? 0 : 1e-9 * best_cost;
+            if (!first && low > best_cost + slack) break; // neither cheaper nor a tie
             // A fill no better-shaped need only be priced until it cannot win.
-            const double cost =
-                evaluate(angle > best_angle ? best_cost + slack : best_cost - slack);
-            const bool cheaper = cost < best_cost - slack;
+            const double cost = evaluate(first                ? kUnlimited
+                                         : angle > best_angle ? best_cost + slack
+                                                              : best_cost - slack);
+            const bool cheaper = first || cost < best_cost - slack;
             const bool tie = !cheaper && cost <= best_cost + slack;
             if (cheaper || (tie && angle > best_angle))
                 best_cost = cost, best_angle = angle, best_pick_ = pick_;
         }
+    }
     pick_ = best_pick_;
-    // Priced once more, exactly, so that the criterion's state is this fill's.
-    cost_ = evaluate(kUnlimited);
+    // Priced once more (only as far as it takes: bound 0) so that the criterion's state is
+    // this fill's; its cost was exact when it became the best.
+    evaluate(0);
+    cost_ = best_cost;
     path_ = RemovalPath::Delaunay;
     for (size_t k = 0; k < patch_count_; ++k) {
         const RemovalPath p = candidates_[k][pick_[k]].path;
@@ -425,14 +440,16 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
             }
         }
     }
-    if (!p.open) {
-        // The hole's area is conserved: the new triangles tile the same polygon.
-        double old_area = 0;
-        for (int i = 0; i < n; ++i)
-            old_area += area2(star_.v2d, p.p2d[i], p.p2d[next_in_loop(i, n)]);
-        if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area))
-            return Reason::MeasureChanged;
-    }
+    // The hole's area is conserved: the new triangles tile the same polygon. An open
+    // polygon (closed by its chord) must also turn counter-clockwise: where the chord runs
+    // outside the star (a reflex boundary corner, a feature half bent past 180 degrees)
+    // ccw triangles would tile it reversed.
+    double old_area = 0;
+    const Vec2 origin = p.open ? p.p2d[0] : star_.v2d;
+    for (int i = 0; i < n; ++i)
+        old_area += area2(origin, p.p2d[i], p.p2d[next_in_loop(i, n)]);
+    if (p.open && !(old_area > 0)) return Reason::Flipped;
+    if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area)) return Reason::MeasureChanged;
     if (!surface) min_angle = 0;
     return Reason::None;
 }

@@ -110,6 +110,7 @@ class SurfaceRemover {
     std::vector<Vec3> patch_points_;
     std::vector<uint64_t> patch_keys_;
     std::vector<size_t> pick_, best_pick_;
+    std::vector<std::pair<double, size_t>> order_; // (lower bound of cost, candidate)
 };
 
 // Puts a removed vertex back: deletes the faces inside its loop (those its removal made)

@@ -99,9 +99,19 @@ int TriangleBvh::build(int first, int count) {
     return id;
 }
 
-double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2) const {
+double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2, int* hint) const {
     if (nodes_.empty()) return bound2;
     double best = bound2;
+    int best_t = -1;
+    auto visit = [&](int t) {
+        const auto& q = triangles_[t];
+        const double d2 = point_triangle_distance2(p, points_[q[0]], points_[q[1]], points_[q[2]]);
+        if (d2 < best) best = d2, best_t = t;
+    };
+    if (hint && *hint >= 0 && *hint < static_cast<int>(triangles_.size())) {
+        visit(*hint);
+        if (best <= enough2) return best;
+    }
     int stack[128];
     int top = 0;
     stack[top++] = 0;
@@ -109,11 +119,9 @@ double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2) cons
         const Node& n = nodes_[stack[--top]];
         if (box_distance2(p, n.lo, n.hi) >= best) continue;
         if (n.count) {
-            for (int t = n.first; t < n.first + n.count; ++t) {
-                const auto& q = triangles_[t];
-                best = std::min(
-                    best, point_triangle_distance2(p, points_[q[0]], points_[q[1]], points_[q[2]]));
-            }
+            for (int t = n.first; t < n.first + n.count; ++t)
+                visit(t);
+            if (best <= enough2) break;
             continue;
         }
         // Nearer child last, so it is popped first and tightens the bound sooner.
@@ -122,6 +130,7 @@ double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2) cons
         stack[top++] = left_first ? n.right : n.left;
         stack[top++] = left_first ? n.left : n.right;
     }
+    if (hint && best_t >= 0) *hint = best_t;
     return best;
 }
 

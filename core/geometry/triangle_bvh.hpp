@@ -21,7 +21,9 @@ class TriangleBvh {
     // that (a bound lets a query stop early; pass infinity for the exact nearest). Stops
     // as soon as a triangle within `enough2` is found and returns its distance: a caller
     // taking the largest of many nearest distances needs no more for that point.
-    double nearest2(const Vec3d& p, double bound2, double enough2 = -1) const;
+    // `hint` (optional) holds the triangle a previous, nearby query found; it is tried
+    // first (often it answers at once) and updated.
+    double nearest2(const Vec3d& p, double bound2, double enough2 = -1, int* hint = nullptr) const;
 
   private:
     struct Node {
