@@ -212,7 +212,17 @@ void SurfaceDecimator::requeue_neighbours() {
     for (auto h : remover_.star().loop) {
         int w = h.idx();
         dirty_[w] = 1;
-        if (opt_.order == Order::Priority && candidate(w)) mark_stale(w);
+        // With the thesis's fill alone a plan is cheap and costs move both ways, so the
+        // loop is priced again at once; with the best fill pricing is dearer and lazily
+        // deferred. Measured on fandisk to 15% (original): the thesis fill's Hausdorff
+        // is 0.05% priced at once, 0.21% deferred; the best fill's 0.017% either way, in
+        // 0.40 s deferred against 1.4 s at once.
+        if (opt_.order == Order::Priority && candidate(w)) {
+            if (removal_.best_fill)
+                mark_stale(w);
+            else
+                push_priority(w);
+        }
     }
 }
 

@@ -1,0 +1,63 @@
+#!/bin/sh
+# Surface decimation against the peers users would pick instead (issue 12), side by side
+# in one run: for each mesh and vertex reduction, Decimo (thesis fill without features,
+# best fill without features, best fill with features: the default) and, when Debian's
+# python3-vtk9 is installed, vtkDecimatePro (PreserveTopology on) and vtkQuadricDecimation.
+# Each output is measured by `decimo distance` (two-sided, 200k samples per side) and
+# `decimo info` (genus, boundary loops, non-manifold edges against the input's).
+#
+# Usage: tests/bench/surface_peers.sh build/app/decimo MESH.off... (REDUCTIONS="0.85 0.95")
+# CGAL's demo meshes: tar xzf /usr/share/doc/libcgal-dev/data.tar.gz (package libcgal-demo).
+set -eu
+DECIMO=$1
+shift
+HERE=$(cd "$(dirname "$0")" && pwd)
+REDUCTIONS=${REDUCTIONS:-"0.85 0.95"}
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+have_vtk=0
+if /usr/bin/python3 -c "import vtk" 2>/dev/null; then have_vtk=1; fi
+
+topology() { # genus/boundary loops/non-manifold edges of a surface file
+  "$DECIMO" info "$1" | awk '/^genus:/{g=$2} /^boundary_loops:/{b=$2} /^non_manifold_edges:/{n=$2} /^vertices:/{v=$2}
+    END{printf "%s %s/%s/%s", v, g, b, n}'
+}
+measure() { # IN OUT -> hausdorff% mean%
+  "$DECIMO" distance "$1" "$2" --samples 200000 --json |
+    /usr/bin/python3 -c 'import json,sys; j=json.load(sys.stdin); print("%.4f %.5f" % (j["hausdorff_pct"], j["mean_pct"]))'
+}
+
+printf '| mesh | reduction | method | vertices | seconds | Hausdorff %% diag | mean %% diag | topology (genus/loops/non-manifold) kept |\n'
+printf '|---|---|---|---|---|---|---|---|\n'
+for mesh in "$@"; do
+  name=$(basename "$mesh" .off)
+  in_topo=$(topology "$mesh" | cut -d' ' -f2)
+  for r in $REDUCTIONS; do
+    keep=$(/usr/bin/python3 -c "print(round(1 - $r, 6))")
+    row() { # method out seconds
+      set -- "$1" "$2" "$3" "$(topology "$2")"
+      v=${4%% *}
+      t=${4#* }
+      kept=no
+      [ "$t" = "$in_topo" ] && kept=yes
+      m=$(measure "$mesh" "$2")
+      printf '| %s | %s | %s | %s | %s | %s | %s | %s (%s) |\n' "$name" "$r" "$1" "$v" "$3" \
+        "${m%% *}" "${m#* }" "$kept" "$t"
+    }
+    for variant in "thesis:--fill delaunay --feature-angle 180" "best:--fill best --feature-angle 180" \
+                   "best+features:--fill best"; do
+      label=${variant%%:*}
+      # shellcheck disable=SC2086
+      secs=$("$DECIMO" decimate "$mesh" "$TMP/d.off" --criterion original --order priority \
+              --target-ratio "$keep" ${variant#*:} 2>&1 | sed -n 's/.* in \([0-9.]*\) s.*/\1/p' | tail -1)
+      row "decimo $label" "$TMP/d.off" "$secs"
+    done
+    if [ $have_vtk = 1 ]; then
+      for kind in pro quadric; do
+        out=$(/usr/bin/python3 "$HERE/vtk_decimate.py" $kind "$mesh" "$TMP/p.ply" "$r")
+        row "vtk $kind" "$TMP/p.ply" "${out%% *}"
+      done
+    fi
+  done
+done
+[ $have_vtk = 1 ] || echo "(python3-vtk9 not installed: peers skipped)"
