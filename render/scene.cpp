@@ -10,6 +10,8 @@ namespace {
 
 const Color kBlack = {0, 0, 0, 1};
 const Color kLoop = {0.05f, 0.2f, 0.85f, 1};
+const Color kSecondHalf = {0.0f, 0.6f, 0.55f, 1};   // the other half of a loop split at a feature
+const Color kFeatureLine = {0.95f, 0.55f, 0.0f, 1}; // the feature line across a split loop
 const Color kCircle = {0.45f, 0.45f, 0.45f, 1};
 const Color kHolds = {0.85f, 0.1f, 0.1f, 1};
 const Color kCandidate = {0.9f, 0.1f, 0.1f, 1};
@@ -63,8 +65,15 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
         }
     }
     if (o.overlays.loop) {
-        for (int i = 0; i < n; ++i)
-            s.lines.push_back({pos(i), pos((i + 1) % n), kLoop, 4.0f});
+        // A loop split at a feature line: its two halves in two colours, and the feature
+        // line (the new edge between the two feature neighbours) across it.
+        const int fa = r.feature_ends[0], fb = r.feature_ends[1];
+        const bool split = fa >= 0 && fb >= 0 && fa < n && fb < n;
+        for (int i = 0; i < n; ++i) {
+            const bool second = split && !(i >= fa && i < fb);
+            s.lines.push_back({pos(i), pos((i + 1) % n), second ? kSecondHalf : kLoop, 4.0f});
+        }
+        if (split) s.lines.push_back({pos(fa), pos(fb), kFeatureLine, 3.0f});
         for (int i = 0; i < n; ++i)
             s.points.push_back({pos(i), kLoop, 4.5f});
     }
@@ -131,9 +140,10 @@ Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& face
     s.labels.push_back({buf, 10, 10, kBlack, 2.0f});
     if (record && record->candidate >= 0) {
         if (record->outcome == Outcome::Removed)
-            std::snprintf(buf, sizeof buf, "step %llu: vertex %d removed, loop of %zu, %s path",
+            std::snprintf(buf, sizeof buf, "step %llu: vertex %d removed, loop of %zu, %s path%s",
                           static_cast<unsigned long long>(record->step), record->candidate,
-                          record->loop.size(), to_string(record->path));
+                          record->loop.size(), to_string(record->path),
+                          record->feature_ends[0] >= 0 ? ", feature split" : "");
         else
             std::snprintf(buf, sizeof buf, "step %llu: vertex %d kept, loop of %zu: %s (%s)",
                           static_cast<unsigned long long>(record->step), record->candidate,
