@@ -23,6 +23,7 @@ add_library(decimo_core STATIC
   decimate/criteria.cpp
   decimate/decimate_stats.cpp
   decimate/names.cpp
+  decimate/feature_edges.cpp
   decimate/loop_fills.cpp
   decimate/polygon_fallback.cpp
   decimate/regions.cpp

@@ -365,3 +365,34 @@ TEST(SurfaceDecimation, OriginalBoundHoldsWithBoundaryDecimation) {
     // Both sides, sampled: the 7-point check per new triangle leaves a small slack.
     EXPECT_LE(hausdorff(raw, m), 0.002 * diag * 1.25);
 }
+
+// Feature lines and corners (Schroeder 1992): on a plate with square holes every edge is
+// straight and every corner has three feature edges, so removing every vertex that may go
+// (pathological) must keep the geometry exactly with features on, and changes it with
+// features off. Feature vertices do go, along their lines, with their loops split.
+TEST(SurfaceDecimation, FeaturesKeepCornersAndCreaseLines) {
+    const RawMesh raw = make_bracket(2, 4);
+    const double diag = diagonal(raw);
+    for (double angle : {30.0, 180.0}) {
+        SurfaceMesh m = build_surface(raw, "bracket");
+        DecimateOptions o;
+        o.criterion = "pathological";
+        o.feature_angle = angle;
+        SurfaceDecimator dec(m, o);
+        StepRecord r;
+        long long split = 0, removed = 0;
+        for (Outcome out; (out = dec.step(&r)) != Outcome::Finished;)
+            if (out == Outcome::Removed) ++removed, split += r.feature_ends[0] >= 0;
+        EXPECT_TRUE(check_surface(m).valid);
+        EXPECT_GT(removed, static_cast<long long>(raw.points.size()) / 2);
+        const double h = hausdorff(raw, m);
+        if (angle < 180) {
+            EXPECT_LT(h, 1e-9 * diag) << "features on: the plate changed shape";
+            EXPECT_GT(split, 20) << "no vertex went along a feature line";
+            EXPECT_GT(dec.stats().rejected[int(Reason::Feature)], 0);
+        } else {
+            EXPECT_GT(h, 0.01 * diag) << "features off should round the plate off";
+            EXPECT_EQ(split, 0);
+        }
+    }
+}

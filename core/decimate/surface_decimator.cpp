@@ -30,9 +30,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     removal_.fallback = opt_.fallback;
     removal_.boundary_tolerance =
         std::isnan(opt_.boundary_tolerance) ? -1.0 : opt_.boundary_tolerance * diag;
-    removal_.feature_angle = std::isnan(opt_.feature_angle)
-                                 ? (m_.kind == MeshKind::Surface ? 30.0 : 180.0)
-                                 : opt_.feature_angle;
+    if (m_.kind == MeshKind::Surface) {
+        features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
+        removal_.features = &features_;
+    }
     removal_.best_fill = opt_.fill == Fill::Best;
     removal_.min_angle = opt_.min_angle;
     removal_.max_normal_change = opt_.max_normal_change;
@@ -263,6 +264,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         ++removed_in_pass_;
         ++stats_.paths[static_cast<int>(remover_.path())];
         note_error();
+        note_feature_line();
         requeue_neighbours();
         out = Outcome::Removed;
         if (stats_.removed % 500 == 0) {
@@ -396,6 +398,7 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
     if (!remover_.star().boundary) ++stats_.removed_interior;
     ++stats_.paths[static_cast<int>(remover_.path())];
     note_error();
+    note_feature_line();
     requeue_neighbours();
     if (record) record->step = ++step_count_;
     return Reason::None;
@@ -406,6 +409,12 @@ bool SurfaceDecimator::redo() {
     int v = redo_.back();
     redo_.pop_back();
     return remove_now(v, nullptr) == Reason::None;
+}
+
+// A feature vertex's two feature edges were replaced by one: that edge carries the line.
+void SurfaceDecimator::note_feature_line() {
+    const Star& s = remover_.star();
+    if (s.feature) features_.add(s.loop[s.feature_ends[0]].idx(), s.loop[s.feature_ends[1]].idx());
 }
 
 // The criterion's error of the removal just applied, for the run's max and mean.

@@ -97,6 +97,8 @@ class SurfaceDecimator {
     void mark_stale(int v);
     SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
     void note_error();
+    void note_feature_line();
+    FeatureEdges features_;
     double diagonal_ = 0, error_sum_ = 0;
     bool measures_error_ = false;
 

@@ -90,7 +90,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         // Only convex (or straight) boundary corners: the chord must cut into the star.
         if (orient2d(star_.loop2d.back(), star_.loop2d.front(), star_.v2d) > 0)
             return finish(Reason::Boundary);
-    } else if (m.kind == MeshKind::Surface && opt.feature_angle < 180 &&
+    } else if (m.kind == MeshKind::Surface && opt.features && opt.features->size() &&
                split_at_feature(m, opt, reason)) {
         if (reason != Reason::None) return finish(reason);
     }
@@ -131,23 +131,12 @@ bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions
     const TriMesh& mesh = m.mesh;
     const int d = static_cast<int>(star_.loop.size());
     const Vec3& pv = mesh.point(star_.v);
-    const double limit = std::cos(opt.feature_angle * M_PI / 180);
-    auto normal = [&](int i) {
-        return OpenMesh::cross(mesh.point(star_.loop[i]) - pv,
-                               mesh.point(star_.loop[next_in_loop(i, d)]) - pv);
-    };
     int ends[3], count = 0;
-    Vec3 prev = normal(d - 1);
-    for (int i = 0; i < d; ++i) {
-        // Spoke i lies between faces i - 1 and i.
-        const Vec3 cur = normal(i);
-        const double l = prev.norm() * cur.norm();
-        if (l > 0 && OpenMesh::dot(prev, cur) < limit * l) {
+    for (int i = 0; i < d; ++i)
+        if (opt.features->contains(star_.v.idx(), star_.loop[i].idx())) {
             if (count < 3) ends[count] = i;
             ++count;
         }
-        prev = cur;
-    }
     if (count == 0) return false;
     reason = Reason::None;
     if (count != 2) {

@@ -5,6 +5,7 @@
 
 #include "decimate/classify.hpp"
 #include "decimate/criteria.hpp"
+#include "decimate/feature_edges.hpp"
 #include "decimate/step_record.hpp"
 #include "geometry/delaunay_2d.hpp"
 #include "mesh/star.hpp"
@@ -18,9 +19,9 @@ namespace decimo {
 struct RemovalOptions {
     bool fallback = true;           // constrained fallback when the thesis path fails
     double boundary_tolerance = -1; // absolute; < 0 keeps every boundary vertex
-    // Surfaces: an edge is a feature when its faces' normals differ by more than the
-    // feature angle; 180 (or more) turns features off, the thesis's behaviour.
-    double feature_angle = 180;
+    // Surfaces: the feature edges (see feature_edges.hpp); null turns features off, the
+    // thesis's behaviour.
+    const FeatureEdges* features = nullptr;
     bool best_fill = false;        // also the fans and the best-shaped fill; least cost wins
     double min_angle = 0;          // degrees: no new angle below min(this, the star's smallest)
     double max_normal_change = 90; // degrees: a new face against the old face on its loop edge
