@@ -62,5 +62,26 @@ set +e
 env -u DISPLAY "$DECIMO" snapshot "$W/disk.off" "$W/b.png" --camera "$W/badcam.json" --quiet 2> /dev/null; rc=$?
 set -e
 [ "$rc" -eq 2 ] && [ ! -e "$W/b.png" ] || fail "bad camera: exit $rc"
-for sub in decimate check generate info snapshot; do "$DECIMO" $sub --help > /dev/null || fail "--help $sub"; done
+for sub in decimate check generate info snapshot distance; do "$DECIMO" $sub --help > /dev/null || fail "--help $sub"; done
+
+
+# distance: zero from a mesh to itself; a surface decimated with `original` stays within its
+# tolerance (and the summary and --stats report the error); bad input is exit 2
+self=$("$DECIMO" distance "$W/disk.off" "$W/disk.off" --json --samples 20000 |
+  sed -n 's/.*"hausdorff_pct": \([0-9.e+-]*\).*/\1/p')
+awk -v h="$self" 'BEGIN { exit !(h < 1e-9) }' || fail "distance of a mesh to itself is $self%"
+ASSETS=$(dirname "$0")/../assets
+"$DECIMO" decimate "$ASSETS/torus-1600.off" "$W/torus.off" --criterion original --tolerance 0.01 \
+  --stats "$W/ts.json" 2> "$W/summary.txt"
+grep -q "error max" "$W/summary.txt" || fail "no error in the summary"
+grep -q '"max_error"' "$W/ts.json" || fail "no max_error in --stats"
+h=$("$DECIMO" distance "$ASSETS/torus-1600.off" "$W/torus.off" --json --samples 100000 |
+  sed -n 's/.*"hausdorff_pct": \([0-9.e-]*\).*/\1/p')
+awk -v h="$h" 'BEGIN { exit !(h > 0 && h <= 1.25) }' || fail "distance $h% beyond the 1% tolerance"
+"$DECIMO" distance "$W/torus.off" "$W/torus.off" --colors "$W/c.ply" > /dev/null
+grep -aq "property float distance" "$W/c.ply" || fail "--colors without a distance property"
+set +e
+"$DECIMO" distance "$W" "$W/torus.off" 2> "$W/err.txt"; rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "is a directory" "$W/err.txt" || fail "distance on a directory exited $rc"
 echo "cli end-to-end ok"
