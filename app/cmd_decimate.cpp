@@ -9,6 +9,8 @@
 #include "io/volume_io.hpp"
 #include "mesh/mesh_check.hpp"
 
+#include <cstdlib>
+
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -23,6 +25,7 @@ struct DecimateArgs {
     double tolerance = NAN, boundary_tolerance = NAN, target_ratio = -1, scalar_threshold = NAN;
     double feature_angle = NAN, min_angle = NAN, max_normal_change = NAN;
     std::string fill;
+    std::vector<std::string> attribute_weights; // NAME=W
     long long target_vertices = -1;
     uint64_t seed = 1;
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
@@ -99,6 +102,15 @@ DecimateOptions options_from(const DecimateArgs& a) {
     if (!a.fill.empty()) opt.fill = a.fill == "delaunay" ? Fill::Delaunay : Fill::Best;
     if (!std::isnan(a.min_angle)) opt.min_angle = a.min_angle;
     if (!std::isnan(a.max_normal_change)) opt.max_normal_change = a.max_normal_change;
+    for (const std::string& aw : a.attribute_weights) {
+        const size_t eq = aw.find('=');
+        char* end = nullptr;
+        const double w = eq == std::string::npos ? NAN : std::strtod(aw.c_str() + eq + 1, &end);
+        if (eq == 0 || eq == std::string::npos || !end || *end || !(w >= 0) || !std::isfinite(w))
+            throw InputError(a.in, "--attribute-weight '" + aw +
+                                       "': expected NAME=W with W a number >= 0");
+        opt.attribute_weights.push_back({aw.substr(0, eq), w});
+    }
     if (!a.regions.empty()) opt.regions = load_regions(a.regions);
     return opt;
 }
@@ -128,6 +140,7 @@ void check_before_work(const DecimateArgs& a) {
         if (!a.fill.empty()) refuse("--fill");
         if (!std::isnan(a.min_angle)) refuse("--min-angle");
         if (!std::isnan(a.max_normal_change)) refuse("--max-normal-change");
+        if (!a.attribute_weights.empty()) refuse("--attribute-weight");
     } else {
         if (!is_surface_output_path(a.out))
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
@@ -230,6 +243,10 @@ std::function<int()> add_decimate(CLI::App& app) {
     c->add_option("--min-angle", a->min_angle,
                   "Surfaces: no new angle below min(DEG, the replaced star's smallest)")
         ->check(CLI::Range(0.0, 60.0));
+    c->add_option("--attribute-weight", a->attribute_weights,
+                  "Surfaces, repeatable: NAME=W adds W times the interpolation error of vertex "
+                  "attribute NAME (a PLY property, red/green/blue, ...) at a removed vertex to "
+                  "its cost");
     c->add_option("--max-normal-change", a->max_normal_change,
                   "Surfaces: no new face turns more than DEG against the face it replaces "
                   "(default 90)")

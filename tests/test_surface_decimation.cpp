@@ -396,3 +396,34 @@ TEST(SurfaceDecimation, FeaturesKeepCornersAndCreaseLines) {
         }
     }
 }
+
+// --attribute-weight: red dots on a flat sheet (no coarser mesh can carry them) survive when
+// their interpolation error is priced, and go when only the geometry is.
+TEST(SurfaceDecimation, AttributeWeightKeepsColourDetail) {
+    RawMesh raw = make_sheet(40, 40, 0.001);
+    VertexAttribute red{"red", "uchar", {}};
+    for (size_t v = 0; v < raw.points.size(); ++v)
+        red.values.push_back((v % 40 * 3 + v / 40 * 5) % 11 == 0 ? 255 : 0);
+    raw.attributes.push_back(red);
+    long long dots_left[2] = {0, 0};
+    for (int weighted = 0; weighted < 2; ++weighted) {
+        SurfaceMesh m = build_surface(raw, "sheet");
+        DecimateOptions o;
+        o.criterion = "plane";
+        o.tolerance = 0.01;
+        if (weighted) o.attribute_weights.push_back({"red", 1.0});
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        EXPECT_GT(dec.stats().removed, 300);
+        for (auto v : m.mesh.vertices())
+            if (!m.mesh.status(v).deleted() && m.attributes[0].values[v.idx()] == 255 &&
+                !m.mesh.is_boundary(v))
+                ++dots_left[weighted];
+    }
+    EXPECT_GT(dots_left[1], 3 * dots_left[0] + 20)
+        << "weighted " << dots_left[1] << ", unweighted " << dots_left[0];
+    DecimateOptions bad;
+    bad.attribute_weights.push_back({"no_such", 1.0});
+    SurfaceMesh m = build_surface(raw, "sheet");
+    EXPECT_THROW(SurfaceDecimator(m, bad), std::invalid_argument);
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace decimo {
@@ -34,6 +35,8 @@ struct DecimateOptions {
     Fill fill = Fill::Best;
     double min_angle = 0;          // degrees; 0 off
     double max_normal_change = 90; // degrees
+    // Surfaces: (vertex attribute name, weight); see RemovalOptions::attribute_weights.
+    std::vector<std::pair<std::string, double>> attribute_weights;
 };
 
 } // namespace decimo

@@ -35,6 +35,14 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         removal_.features = &features_;
     }
     removal_.best_fill = opt_.fill == Fill::Best;
+    for (const auto& [name, weight] : opt_.attribute_weights) {
+        auto it = std::find_if(m_.attributes.begin(), m_.attributes.end(),
+                               [&](const VertexAttribute& a) { return a.name == name; });
+        if (it == m_.attributes.end())
+            throw std::invalid_argument("--attribute-weight: the mesh has no vertex attribute '" +
+                                        name + "'");
+        removal_.attribute_weights.push_back({&it->values, weight});
+    }
     removal_.min_angle = opt_.min_angle;
     removal_.max_normal_change = opt_.max_normal_change;
     diagonal_ = diag;

@@ -119,7 +119,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         reason = gather_candidates(m, opt, k);
         if (reason != Reason::None) return finish(reason);
     }
-    reason = choose(m, criterion);
+    reason = choose(m, opt, criterion);
     return finish(reason);
 }
 
@@ -294,7 +294,8 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
 
 // Picks one candidate per patch: the least cost by the criterion, and among equal costs
 // the largest smallest angle. With two patches each is varied with the other's best held.
-Reason SurfaceRemover::choose(const SurfaceMesh& m, Criterion* criterion) {
+Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
+                              Criterion* criterion) {
     pick_.assign(patch_count_, 0);
     auto smallest = [&] {
         double a = 180;
@@ -304,7 +305,8 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, Criterion* criterion) {
     };
     auto evaluate = [&](double bound) {
         assemble(pick_);
-        return criterion ? criterion->cost(m, star_, planned_, bound) : 0.0;
+        const double extra = opt.attribute_weights.empty() ? 0.0 : attribute_error(m, opt);
+        return (criterion ? criterion->cost(m, star_, planned_, bound - extra) : 0.0) + extra;
     };
     double best_cost = kUnlimited, best_angle = -1;
     best_pick_ = pick_;
@@ -350,6 +352,47 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, Criterion* criterion) {
     if (criterion && cost_ > criterion->tolerance())
         return criterion->name() == "original" ? Reason::OriginalDistance : Reason::Criterion;
     return Reason::None;
+}
+
+// The weighted attribute error of the planned fill at the removed vertex: its values
+// against those interpolated at its nearest point on the new triangles (barycentric, as
+// meshoptimizer's simplifyWithAttributes prices attributes).
+double SurfaceRemover::attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const {
+    const Vec3& p = m.mesh.point(star_.v);
+    double best = kUnlimited;
+    size_t nearest = 0;
+    for (size_t t = 0; t < planned_.size(); ++t) {
+        const auto& q = planned_[t];
+        const double d2 = point_triangle_distance2(p, m.mesh.point(TriMesh::VertexHandle(q[0])),
+                                                   m.mesh.point(TriMesh::VertexHandle(q[1])),
+                                                   m.mesh.point(TriMesh::VertexHandle(q[2])));
+        if (d2 < best) best = d2, nearest = t;
+    }
+    const auto& q = planned_[nearest];
+    const Vec3 &a = m.mesh.point(TriMesh::VertexHandle(q[0])),
+               &b = m.mesh.point(TriMesh::VertexHandle(q[1])),
+               &c = m.mesh.point(TriMesh::VertexHandle(q[2]));
+    // Barycentrics of p's projection, clamped into the triangle.
+    const Vec3 n = OpenMesh::cross(b - a, c - a);
+    const double n2 = n.sqrnorm();
+    double w[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+    if (n2 > 0) {
+        w[0] = OpenMesh::dot(OpenMesh::cross(c - b, p - b), n) / n2;
+        w[1] = OpenMesh::dot(OpenMesh::cross(a - c, p - c), n) / n2;
+        w[2] = 1 - w[0] - w[1];
+        double sum = 0;
+        for (double& x : w)
+            sum += (x = std::max(x, 0.0));
+        for (double& x : w)
+            x = sum > 0 ? x / sum : 1.0 / 3;
+    }
+    double error = 0;
+    for (const auto& aw : opt.attribute_weights) {
+        const std::vector<double>& f = *aw.values;
+        const double at = w[0] * f[q[0]] + w[1] * f[q[1]] + w[2] * f[q[2]];
+        error += aw.weight * std::fabs(f[star_.v.idx()] - at);
+    }
+    return error;
 }
 
 // chosen_ (loop-local) and planned_ (global ids) for one candidate per patch.

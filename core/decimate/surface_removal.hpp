@@ -25,6 +25,13 @@ struct RemovalOptions {
     bool best_fill = false;        // also the fans and the best-shaped fill; least cost wins
     double min_angle = 0;          // degrees: no new angle below min(this, the star's smallest)
     double max_normal_change = 90; // degrees: a new face against the old face on its loop edge
+    // Per-vertex attributes whose interpolation error at the removed vertex, times the
+    // weight, adds to a fill's cost (--attribute-weight NAME=W).
+    struct AttributeWeight {
+        const std::vector<double>* values; // per vertex id
+        double weight;
+    };
+    std::vector<AttributeWeight> attribute_weights;
 };
 
 // Enough to put a removed vertex back exactly: the vertex and its loop. The old faces are
@@ -74,7 +81,8 @@ class SurfaceRemover {
     Reason gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt, size_t which);
     Reason check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
                  std::span<const std::array<int, 3>> tris, double& min_angle);
-    Reason choose(const SurfaceMesh& m, Criterion* criterion);
+    Reason choose(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
+    double attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const;
     void assemble(const std::vector<size_t>& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void rewire_interior(TriMesh& mesh);
