@@ -35,7 +35,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         removal_.features = &features_;
     }
     removal_.best_fill = opt_.fill == Fill::Best;
-    for (const auto& [name, weight] : opt_.attribute_weights) {
+    for (const auto& aw : opt_.attribute_weights) {
+        const std::string& name = aw.first;
+        const double weight = aw.second;
         auto it = std::find_if(m_.attributes.begin(), m_.attributes.end(),
                                [&](const VertexAttribute& a) { return a.name == name; });
         if (it == m_.attributes.end())
