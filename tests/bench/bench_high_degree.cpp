@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
             SurfaceMesh m = build_surface(fan(d, bent), "fan");
             SurfaceRemover remover;
             RemovalOptions opt;
+            // The ear-clipped fill of the bent 10000-gon has slivers turned past 90 degrees
+            // against their old faces, which the default check refuses; this times the
+            // removal itself.
+            opt.max_normal_change = 180;
             const auto t0 = std::chrono::steady_clock::now();
             Reason r = remover.plan(m, TriMesh::VertexHandle(0), opt, nullptr, nullptr);
             if (r == Reason::None) remover.apply(m, nullptr);
