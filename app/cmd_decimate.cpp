@@ -39,6 +39,9 @@ std::string summary_tail(const DecimateStats& st, const std::vector<Region>& reg
         if (st.paths[p] || p <= int(RemovalPath::Collapse))
             s += std::string(p == 1 ? " " : ", ") + to_string(RemovalPath(p)) + " " +
                  std::to_string(st.paths[p]);
+    if (st.features_relaxed_at >= 0)
+        s += "; features let go at " + std::to_string(st.features_relaxed_at) +
+             " vertices to reach the target";
     if (st.has_error) {
         char e[96];
         std::snprintf(e, sizeof e, "; error max %.4g%% mean %.4g%% of the diagonal",

@@ -427,3 +427,29 @@ TEST(SurfaceDecimation, AttributeWeightKeepsColourDetail) {
     SurfaceMesh m = build_surface(raw, "sheet");
     EXPECT_THROW(SurfaceDecimator(m, bad), std::invalid_argument);
 }
+
+// A run to a target that features hold back lets them go rather than stop short; a run
+// to a tolerance keeps them.
+TEST(SurfaceDecimation, FeaturesAreLetGoOnlyToReachATarget) {
+    const RawMesh raw = make_bracket(2, 4);
+    for (int to_target = 0; to_target < 2; ++to_target) {
+        SurfaceMesh m = build_surface(raw, "bracket");
+        DecimateOptions o;
+        o.criterion = "original";
+        o.order = Order::Priority;
+        if (to_target)
+            o.target_vertices = 20;
+        else
+            o.tolerance = 0.05;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        EXPECT_TRUE(check_surface(m).valid);
+        if (to_target) {
+            EXPECT_EQ(dec.vertex_count(), 20);
+            EXPECT_GT(dec.stats().features_relaxed_at, 20);
+        } else {
+            EXPECT_EQ(dec.stats().features_relaxed_at, -1);
+            EXPECT_EQ(dec.vertex_count(), 24); // the plate's and the holes' corners stay
+        }
+    }
+}

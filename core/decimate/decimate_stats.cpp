@@ -29,6 +29,7 @@ std::string DecimateStats::to_json() const {
     for (int p = 1; p < kPathCount; ++p)
         paths_j[to_string(static_cast<RemovalPath>(p))] = paths[p];
     j["paths"] = paths_j;
+    if (features_relaxed_at >= 0) j["features_relaxed_at_vertices"] = features_relaxed_at;
     if (has_error) {
         j["max_error"] = max_error;
         j["mean_error"] = mean_error;

@@ -30,6 +30,9 @@ struct DecimateStats {
     // bounding-box diagonal (max over the removals, mean over the removed vertices).
     double max_error = 0, mean_error = 0;
     bool has_error = false;
+    // Surfaces run to a target: the vertex count at which features were let go because
+    // nothing else could be removed (-1: never).
+    long long features_relaxed_at = -1;
     // Volumes (Tables 6.1-6.3)
     std::vector<long long> element_increase_per_pass;
 

@@ -188,6 +188,11 @@ bool SurfaceDecimator::next_candidate(int& v) {
             return true;
         }
         if (stats_.passes == 0) stats_.passes = 1;
+        if (relax_features()) {
+            for (int w = 0; w < static_cast<int>(m_.mesh.n_vertices()); ++w)
+                if (candidate(w)) push_priority(w);
+            return next_candidate(v);
+        }
         return false;
     }
     for (;;) {
@@ -197,7 +202,15 @@ bool SurfaceDecimator::next_candidate(int& v) {
             if (candidate(v)) return true;
         }
         ++stats_.passes;
-        if (removed_in_pass_ == 0) return false;
+        if (removed_in_pass_ == 0) {
+            if (!relax_features()) return false;
+            // Everything waiting gets another pass without the features.
+            for (int w : waiting_)
+                waiting_flag_[w] = 0, dirty_[w] = 0, current_.push_back(w);
+            waiting_.clear();
+            if (current_.empty()) return false;
+            continue;
+        }
         removed_in_pass_ = 0;
         // Next pass: only the rejected vertices whose neighbourhood changed since; the
         // others keep waiting.
@@ -419,6 +432,18 @@ bool SurfaceDecimator::redo() {
     int v = redo_.back();
     redo_.pop_back();
     return remove_now(v, nullptr) == Reason::None;
+}
+
+// A run to a target that runs out of candidates while features hold it back goes on
+// without them: corners and feature lines then go too, cheapest first, rather than the run
+// stopping short of what the user asked for (features on a scan can pin it at twice the
+// target). Returns true if the features were on and are now off.
+bool SurfaceDecimator::relax_features() {
+    const bool has_target = opt_.target_vertices >= 0 || opt_.target_ratio >= 0;
+    if (!has_target || !removal_.features || alive_ <= target_) return false;
+    removal_.features = nullptr;
+    stats_.features_relaxed_at = alive_;
+    return true;
 }
 
 // A feature vertex's two feature edges were replaced by one: that edge carries the line.

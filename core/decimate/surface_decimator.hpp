@@ -98,6 +98,7 @@ class SurfaceDecimator {
     SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
     void note_error();
     void note_feature_line();
+    bool relax_features();
     FeatureEdges features_;
     double diagonal_ = 0, error_sum_ = 0;
     bool measures_error_ = false;
