@@ -112,12 +112,18 @@ double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2, int*
         visit(*hint);
         if (best <= enough2) return best;
     }
-    int stack[128];
+    // Each entry keeps its box's distance, computed once when its parent ordered it.
+    struct Pending {
+        int node;
+        double d2;
+    };
+    Pending stack[128];
     int top = 0;
-    stack[top++] = 0;
+    stack[top++] = {0, box_distance2(p, nodes_[0].lo, nodes_[0].hi)};
     while (top) {
-        const Node& n = nodes_[stack[--top]];
-        if (box_distance2(p, n.lo, n.hi) >= best) continue;
+        const Pending e = stack[--top];
+        if (e.d2 >= best) continue;
+        const Node& n = nodes_[e.node];
         if (n.count) {
             for (int t = n.first; t < n.first + n.count; ++t)
                 visit(t);
@@ -126,9 +132,14 @@ double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2, int*
         }
         // Nearer child last, so it is popped first and tightens the bound sooner.
         const Node &l = nodes_[n.left], &r = nodes_[n.right];
-        const bool left_first = box_distance2(p, l.lo, l.hi) <= box_distance2(p, r.lo, r.hi);
-        stack[top++] = left_first ? n.right : n.left;
-        stack[top++] = left_first ? n.left : n.right;
+        const double dl = box_distance2(p, l.lo, l.hi), dr = box_distance2(p, r.lo, r.hi);
+        if (dl <= dr) {
+            if (dr < best) stack[top++] = {n.right, dr};
+            if (dl < best) stack[top++] = {n.left, dl};
+        } else {
+            if (dl < best) stack[top++] = {n.left, dl};
+            if (dr < best) stack[top++] = {n.right, dr};
+        }
     }
     if (hint && best_t >= 0) *hint = best_t;
     return best;
