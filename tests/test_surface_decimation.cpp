@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <random>
 #include <thread>
 
 using namespace decimo;
@@ -428,8 +429,8 @@ TEST(SurfaceDecimation, AttributeWeightKeepsColourDetail) {
     EXPECT_THROW(SurfaceDecimator(m, bad), std::invalid_argument);
 }
 
-// A run to a target that features hold back lets them go rather than stop short; a run
-// to a tolerance keeps them.
+// A run to a target goes past the corners (priced as if featureless, then doubled, or at
+// last with the features let go) rather than stop short; a run to a tolerance keeps them.
 TEST(SurfaceDecimation, FeaturesAreLetGoOnlyToReachATarget) {
     const RawMesh raw = make_bracket(2, 4);
     for (int to_target = 0; to_target < 2; ++to_target) {
@@ -445,8 +446,7 @@ TEST(SurfaceDecimation, FeaturesAreLetGoOnlyToReachATarget) {
         dec.run();
         EXPECT_TRUE(check_surface(m).valid);
         if (to_target) {
-            EXPECT_EQ(dec.vertex_count(), 20);
-            EXPECT_GT(dec.stats().features_relaxed_at, 20);
+            EXPECT_EQ(dec.vertex_count(), 20); // below the 24 corners: corners went too
         } else {
             EXPECT_EQ(dec.stats().features_relaxed_at, -1);
             EXPECT_EQ(dec.vertex_count(), 24); // the plate's and the holes' corners stay

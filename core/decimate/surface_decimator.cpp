@@ -124,6 +124,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     waiting_flag_.assign(n, 0);
     version_.assign(n, 0);
     cost_.assign(n, 0.0);
+    corner_.assign(n, 0);
+    unfeatured_ = removal_;
+    unfeatured_.features = nullptr;
+    soft_corners_ = removal_.features && has_target && std::isnan(opt_.tolerance);
     std::vector<int> order;
     for (int v = 0; v < n; ++v)
         if (candidate(v)) order.push_back(v);
@@ -158,9 +162,23 @@ Criterion* SurfaceDecimator::criterion_for(int v) {
 // cannot go now is not queued, and comes back when a neighbour's removal changes its star.
 void SurfaceDecimator::push_priority(int v) {
     ++version_[v];
-    if (evaluator_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr) !=
-        Reason::None)
+    corner_[v] = 0;
+    const Reason r =
+        evaluator_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
+    if (r == Reason::Feature && soft_corners_) {
+        // A run to a target with no tolerance: a corner may go too, priced as if there
+        // were no features and then made dearer, so that it goes only where the features'
+        // own removals cost more (kCornerPenalty). Hard corners pinned a scan, whose
+        // noise the feature angle marks as features, at dear removals along the lines.
+        if (evaluator_.plan(m_, TriMesh::VertexHandle(v), unfeatured_, criterion_for(v), nullptr) !=
+            Reason::None)
+            return;
+        corner_[v] = 1;
+        cost_[v] = kCornerPenalty * evaluator_.cost();
+        heap_.push({cost_[v], v, version_[v], false});
         return;
+    }
+    if (r != Reason::None) return;
     cost_[v] = evaluator_.cost();
     heap_.push({cost_[v], v, version_[v], false});
 }
@@ -267,7 +285,8 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     ++stats_.attempts;
     TriMesh::VertexHandle h(v);
     Criterion* crit = criterion_for(v);
-    Reason r = remover_.plan(m_, h, removal_, crit, record);
+    const bool corner = opt_.order == Order::Priority && corner_[v];
+    Reason r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
     stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
     if (record) record->step = ++step_count_;
