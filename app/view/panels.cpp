@@ -83,11 +83,18 @@ void decimation_section(Viewer& v, PanelState& p) {
     changed |= ImGui::Checkbox("boundary", &p.boundary);
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##btol", &p.boundary_tolerance, 0, 0, "%.5f");
+    // Surfaces: the thesis exactly is fill "delaunay" with features off.
+    changed |= ImGui::Combo("fill", &p.fill, "delaunay (thesis)\0best\0");
+    changed |= ImGui::Checkbox("features", &p.features);
+    ImGui::SameLine();
+    changed |= ImGui::InputFloat("##fangle", &p.feature_angle, 0, 0, "%.0f deg");
     if (changed) {
         v.options.criterion = kCriteria[p.criterion];
         v.options.tolerance = p.use_tolerance ? p.tolerance : NAN;
         v.options.order = static_cast<Order>(p.order);
         v.options.boundary_tolerance = p.boundary ? p.boundary_tolerance : NAN;
+        v.options.fill = p.fill == 0 ? Fill::Delaunay : Fill::Best;
+        v.options.feature_angle = p.features ? std::clamp(p.feature_angle, 0.0f, 180.0f) : 180.0;
         v.apply_options();
         v.status = "options applied (undo history starts again)";
     }
@@ -291,8 +298,8 @@ void stats_window(Viewer& v, PanelState& p) {
                     v.initial_vertices());
         ImGui::Text("%lld elements, %lld removed, %lld passes", s.elements_final, s.removed,
                     s.passes);
-        ImGui::Text("paths: delaunay %lld, fallback %lld, collapse %lld", s.paths[1], s.paths[2],
-                    s.paths[3]);
+        ImGui::Text("paths: delaunay %lld, fallback %lld, collapse %lld, fan %lld, shape %lld",
+                    s.paths[1], s.paths[2], s.paths[3], s.paths[4], s.paths[5]);
         for (int r = 1; r < kReasonCount; ++r)
             if (s.rejected[r])
                 ImGui::Text("  rejected %s: %lld", to_string(static_cast<Reason>(r)),

@@ -30,6 +30,9 @@ struct PanelState {
     bool use_tolerance = false;
     bool boundary = false;
     float boundary_tolerance = 0.0001f;
+    bool features = true; // surfaces: feature lines and corners (--feature-angle)
+    float feature_angle = 30;
+    int fill = 1;                              // 0 delaunay (the thesis), 1 best
     std::map<std::string, ButtonRect> buttons; // for scripts and xdotool tests
     std::string request_screenshot;
 };
