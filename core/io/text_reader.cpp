@@ -23,6 +23,12 @@ std::string slurp(const std::string& path) {
     return data;
 }
 
+std::string next_token(Tokens& tk, const std::string& path, const char* what) {
+    std::string_view t;
+    if (!tk.next(t)) throw InputError(path, std::string("truncated in ") + what);
+    return std::string(t);
+}
+
 // A tokenizer over text that skips whitespace and '#' comments.
 bool Tokens::next(std::string_view& tok) {
     for (;;) {

@@ -16,6 +16,9 @@ struct Tokens {
     bool next(std::string_view& tok);
 };
 
+// The next token, or InputError "truncated in <what>" naming the file.
+std::string next_token(Tokens& tk, const std::string& path, const char* what);
+
 // Throw InputError naming the file and `what` on malformed or non-finite numbers.
 double parse_double(const std::string& path, std::string_view tok, const char* what);
 long long parse_int(const std::string& path, std::string_view tok, const char* what);

@@ -37,12 +37,6 @@ void check_count(const std::string& path, long long n, size_t bytes, int min_byt
                                    " exceeds the file size; truncated?");
 }
 
-std::string next_token(Tokens& tk, const std::string& path, const char* what) {
-    std::string_view t;
-    if (!tk.next(t)) throw InputError(path, std::string("truncated in ") + what);
-    return std::string(t);
-}
-
 // The nodes, their ids, their attributes (one FIELD per attribute column) and their
 // boundary markers (empty if the file has none).
 std::vector<Vec3d> read_node_points(const std::string& path, std::vector<long long>& ids_out,

@@ -8,19 +8,13 @@ namespace decimo {
 
 namespace {
 
-std::string token(Tokens& tk, const std::string& path, const char* what) {
-    std::string_view t;
-    if (!tk.next(t)) throw InputError(path, std::string("truncated in ") + what);
-    return std::string(t);
-}
-
 void read_values(Tokens& tk, const std::string& path, PointField& f, long long tuples) {
     if (f.components < 1 || f.components > 64)
         throw InputError(path, "VTK array " + f.name + " has " + std::to_string(f.components) +
                                    " components");
     f.values.resize(static_cast<size_t>(tuples) * f.components);
     for (double& v : f.values)
-        v = parse_double(path, token(tk, path, f.name.c_str()), f.name.c_str());
+        v = parse_double(path, next_token(tk, path, f.name.c_str()), f.name.c_str());
 }
 
 int parse_count(const std::string& path, const std::string& t, const char* what) {
@@ -39,51 +33,51 @@ std::vector<PointField> read_vtk_arrays(Tokens& tk, const std::string& path, lon
         PointField f;
         f.kind = w;
         if (w == "SCALARS") {
-            f.name = token(tk, path, "SCALARS");
-            f.type = token(tk, path, "SCALARS");
-            std::string look = token(tk, path, "SCALARS");
+            f.name = next_token(tk, path, "SCALARS");
+            f.type = next_token(tk, path, "SCALARS");
+            std::string look = next_token(tk, path, "SCALARS");
             if (look != "LOOKUP_TABLE") {
                 f.components = parse_count(path, look, "SCALARS components");
-                look = token(tk, path, "SCALARS");
+                look = next_token(tk, path, "SCALARS");
             }
             if (look != "LOOKUP_TABLE")
                 throw InputError(path, "SCALARS " + f.name + " without LOOKUP_TABLE");
-            token(tk, path, "LOOKUP_TABLE");
+            next_token(tk, path, "LOOKUP_TABLE");
             read_values(tk, path, f, tuples);
         } else if (w == "VECTORS" || w == "NORMALS" || w == "TENSORS") {
-            f.name = token(tk, path, w.c_str());
-            f.type = token(tk, path, w.c_str());
+            f.name = next_token(tk, path, w.c_str());
+            f.type = next_token(tk, path, w.c_str());
             f.components = w == "TENSORS" ? 9 : 3;
             read_values(tk, path, f, tuples);
         } else if (w == "TEXTURE_COORDINATES") {
-            f.name = token(tk, path, w.c_str());
-            f.components = parse_count(path, token(tk, path, w.c_str()), "dimension");
-            f.type = token(tk, path, w.c_str());
+            f.name = next_token(tk, path, w.c_str());
+            f.components = parse_count(path, next_token(tk, path, w.c_str()), "dimension");
+            f.type = next_token(tk, path, w.c_str());
             read_values(tk, path, f, tuples);
         } else if (w == "COLOR_SCALARS") {
-            f.name = token(tk, path, w.c_str());
+            f.name = next_token(tk, path, w.c_str());
             f.type = "float";
-            f.components = parse_count(path, token(tk, path, w.c_str()), "COLOR_SCALARS");
+            f.components = parse_count(path, next_token(tk, path, w.c_str()), "COLOR_SCALARS");
             read_values(tk, path, f, tuples);
         } else if (w == "LOOKUP_TABLE") {
             // A colour table of its own (size rows of RGBA): not per tuple, skip it.
-            token(tk, path, w.c_str());
-            const long long size = parse_int(path, token(tk, path, w.c_str()), "LOOKUP_TABLE");
+            next_token(tk, path, w.c_str());
+            const long long size = parse_int(path, next_token(tk, path, w.c_str()), "LOOKUP_TABLE");
             if (size < 0 || size > (1 << 24)) throw InputError(path, "bad LOOKUP_TABLE size");
             for (long long i = 0; i < 4 * size; ++i)
-                token(tk, path, w.c_str());
+                next_token(tk, path, w.c_str());
             continue;
         } else if (w == "FIELD") {
-            token(tk, path, "FIELD");
-            const long long arrays = parse_int(path, token(tk, path, "FIELD"), "FIELD");
+            next_token(tk, path, "FIELD");
+            const long long arrays = parse_int(path, next_token(tk, path, "FIELD"), "FIELD");
             if (arrays < 0 || arrays > 4096) throw InputError(path, "bad FIELD array count");
             for (long long a = 0; a < arrays; ++a) {
                 PointField g;
                 g.kind = "FIELD";
-                g.name = token(tk, path, "FIELD");
-                g.components = parse_count(path, token(tk, path, "FIELD"), "FIELD components");
-                const long long n = parse_int(path, token(tk, path, "FIELD"), "FIELD tuples");
-                g.type = token(tk, path, "FIELD");
+                g.name = next_token(tk, path, "FIELD");
+                g.components = parse_count(path, next_token(tk, path, "FIELD"), "FIELD components");
+                const long long n = parse_int(path, next_token(tk, path, "FIELD"), "FIELD tuples");
+                g.type = next_token(tk, path, "FIELD");
                 if (n != tuples)
                     throw InputError(path, "FIELD array " + g.name + " has " + std::to_string(n) +
                                                " tuples, expected " + std::to_string(tuples));
