@@ -240,7 +240,7 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     }
     // Scanning every triangle to locate a point is fastest for the usual loops of a few
     // dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk short.
-    Reason first = Reason::None;
+    Reason reason = Reason::None;
     const bool have_dt =
         dt_.build(p.p2d, ids_, n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
     // The record shows the first patch's tessellation and stacks (the whole loop unless
@@ -262,9 +262,9 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         chosen_.clear();
         for (int s : cls.valid)
             chosen_.push_back(local[s]);
-        first = add(chosen_, RemovalPath::Delaunay);
+        reason = add(chosen_, RemovalPath::Delaunay);
     } else {
-        first = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
+        reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
     }
     const bool surface = m.kind == MeshKind::Surface;
     if (opt.best_fill && surface && n <= 16) {
@@ -282,14 +282,10 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     }
     if (count == 0 && opt.fallback) {
         // Beyond the thesis: a simple projected loop can always be triangulated.
-        if (triangulate_polygon(p.p2d, ids_, chosen_)) {
-            Reason r = add(chosen_, RemovalPath::Fallback);
-            if (first == Reason::None || first == Reason::Classification ||
-                first == Reason::ProjectionDegenerate)
-                first = r;
-        }
+        if (triangulate_polygon(p.p2d, ids_, chosen_)) reason = add(chosen_, RemovalPath::Fallback);
     }
-    return count ? Reason::None : (first == Reason::None ? Reason::Classification : first);
+    // Without a candidate, why the last path tried could not fill the hole.
+    return count ? Reason::None : reason;
 }
 
 // Picks one candidate per patch: the least cost by the criterion, and among equal costs
@@ -310,16 +306,19 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
     };
     double best_cost = kUnlimited, best_angle = -1;
     best_pick_ = pick_;
+    bool state_is_best = false; // the last evaluate() was the best fill's, so it stands
     for (size_t k = 0; k < patch_count_; ++k) {
         // Cheapest first by a lower bound (what the criterion prices before its costly
-        // part: bound 0), so that most fills are dropped on that bound alone.
+        // part: bound 0), so that most fills are dropped on that bound alone. A single
+        // candidate (planar input, the thesis's fill) needs no order.
+        const bool rank = criterion && candidate_count_[k] > 1;
         order_.clear();
         for (size_t c = 0; c < candidate_count_[k]; ++c) {
             pick_ = best_pick_;
             pick_[k] = c;
-            order_.push_back({criterion ? evaluate(0) : 0.0, c});
+            order_.push_back({rank ? evaluate(0) : 0.0, c});
         }
-        std::sort(order_.begin(), order_.end());
+        if (rank) std::sort(order_.begin(), order_.end());
         for (const auto& [low, c] : order_) {
             pick_ = best_pick_;
             pick_[k] = c;
@@ -333,14 +332,15 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
                                                               : best_cost - slack);
             const bool cheaper = first || cost < best_cost - slack;
             const bool tie = !cheaper && cost <= best_cost + slack;
-            if (cheaper || (tie && angle > best_angle))
-                best_cost = cost, best_angle = angle, best_pick_ = pick_;
+            state_is_best = cheaper || (tie && angle > best_angle);
+            if (state_is_best) best_cost = cost, best_angle = angle, best_pick_ = pick_;
         }
     }
     pick_ = best_pick_;
-    // Priced once more (only as far as it takes: bound 0) so that the criterion's state is
-    // this fill's; its cost was exact when it became the best.
-    evaluate(0);
+    // Otherwise priced once more (only as far as it takes: bound 0), so that chosen_,
+    // planned_ and the criterion's state are this fill's; its cost was exact when it
+    // became the best.
+    if (!state_is_best) evaluate(0);
     cost_ = best_cost;
     path_ = RemovalPath::Delaunay;
     for (size_t k = 0; k < patch_count_; ++k) {
