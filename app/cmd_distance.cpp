@@ -23,15 +23,6 @@ struct DistanceArgs {
     bool json = false;
 };
 
-TriangleSurface surface_of(const SurfaceMesh& m) {
-    TriangleSurface s;
-    std::vector<int> faces;
-    compact_surface(m, s.points, faces);
-    for (size_t f = 0; f + 2 < faces.size(); f += 3)
-        s.triangles.push_back({faces[f], faces[f + 1], faces[f + 2]});
-    return s;
-}
-
 // Blue (0) through green to red (the largest distance), the usual error ramp.
 void ramp(double t, double rgb[3]) {
     t = std::clamp(t, 0.0, 1.0);
@@ -53,7 +44,7 @@ int run_distance(const DistanceArgs& a) {
             throw InputError(a.colors, "--colors would overwrite an input");
     }
     const SurfaceMesh ma = load_surface(a.a), mb = load_surface(a.b);
-    const TriangleSurface sa = surface_of(ma), sb = surface_of(mb);
+    const TriangleSurface sa = triangle_surface(ma), sb = triangle_surface(mb);
     std::vector<double> per_vertex;
     const DistanceReport r =
         surface_distance(sa, sb, a.samples, a.seed, a.colors.empty() ? nullptr : &per_vertex);

@@ -294,17 +294,13 @@ namespace {
 // The two-sided distance between the input and the result, Metro-style (vertices and
 // 50k area samples per side).
 double hausdorff(const RawMesh& raw, const SurfaceMesh& m) {
-    TriangleSurface a, b;
+    TriangleSurface a;
     a.points = raw.points;
     for (size_t f = 0; f < raw.face_count(); ++f)
         a.triangles.push_back({raw.indices[raw.face_offsets[f]],
                                raw.indices[raw.face_offsets[f] + 1],
                                raw.indices[raw.face_offsets[f] + 2]});
-    std::vector<int> faces;
-    compact_surface(m, b.points, faces);
-    for (size_t f = 0; f < faces.size(); f += 3)
-        b.triangles.push_back({faces[f], faces[f + 1], faces[f + 2]});
-    return surface_distance(a, b, 50000, 3).hausdorff();
+    return surface_distance(a, triangle_surface(m), 50000, 3).hausdorff();
 }
 
 // A bumpy sphere: smooth, curved everywhere, with detail at two scales.

@@ -406,6 +406,15 @@ void compact_surface(const SurfaceMesh& m, std::vector<Vec3d>& points, std::vect
             faces.push_back(remap[v]);
 }
 
+TriangleSurface triangle_surface(const SurfaceMesh& m) {
+    TriangleSurface s;
+    std::vector<int> faces;
+    compact_surface(m, s.points, faces);
+    for (size_t f = 0; f + 2 < faces.size(); f += 3)
+        s.triangles.push_back({faces[f], faces[f + 1], faces[f + 2]});
+    return s;
+}
+
 void write_atomically(const std::string& path, const std::string& contents) {
     std::string tmp = path + ".tmp." + std::to_string(::getpid());
     {

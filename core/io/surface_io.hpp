@@ -1,6 +1,7 @@
 // Loading and saving triangle meshes: raw soup -> cleaned OpenMesh mesh and back.
 #pragma once
 
+#include "geometry/surface_distance.hpp"
 #include "mesh/raw_mesh.hpp"
 #include "mesh/tri_mesh.hpp"
 
@@ -34,6 +35,8 @@ bool is_surface_output_path(const std::string& path);
 // The same compaction, as plain arrays (for tests, snapshots, the GUI).
 void compact_surface(const SurfaceMesh& m, std::vector<Vec3d>& points, std::vector<int>& faces,
                      std::vector<int>* old_ids = nullptr);
+// The same, as the triangle list `surface_distance` measures.
+TriangleSurface triangle_surface(const SurfaceMesh& m);
 
 // Writes to path via a temporary file in the same directory and renames it into place.
 void write_atomically(const std::string& path, const std::string& contents);
