@@ -304,8 +304,8 @@ double hausdorff(const RawMesh& raw, const SurfaceMesh& m) {
 }
 
 // A bumpy sphere: smooth, curved everywhere, with detail at two scales.
-RawMesh bumpy_sphere() {
-    RawMesh r = make_sphere(5);
+RawMesh bumpy_sphere(int subdivisions = 5) {
+    RawMesh r = make_sphere(subdivisions);
     for (auto& p : r.points) {
         const double k =
             1 + 0.08 * std::sin(4 * p.x) * std::cos(5 * p.y) + 0.02 * std::sin(13 * p.z);
@@ -447,5 +447,72 @@ TEST(SurfaceDecimation, FeaturesAreLetGoOnlyToReachATarget) {
             EXPECT_EQ(dec.stats().features_relaxed_at, -1);
             EXPECT_EQ(dec.vertex_count(), 24); // the plate's and the holes' corners stay
         }
+    }
+}
+
+// The `original` cost of a fill, priced in any order and again, is the two-sided distance
+// computed by brute force: v to the new triangles, and the 7 points of each new triangle
+// (edge midpoints, centroid, three inner points) to every original triangle. Guards the
+// per-triangle memo of the second side as well as the BVH.
+TEST(SurfaceDecimation, OriginalCostIsTheTwoSidedDistanceInAnyOrder) {
+    const RawMesh raw = bumpy_sphere(3);
+    SurfaceMesh m = build_surface(raw, "bumpy");
+    auto criterion = make_original(kUnlimited, m);
+    auto brute = [&](const Star& s, const std::vector<std::array<int, 3>>& tris) {
+        auto at = [&](int v) { return raw.points[v]; };
+        double worst2 = 0, to_fill = kUnlimited;
+        for (const auto& t : tris)
+            to_fill = std::min(
+                to_fill, point_triangle_distance2(at(s.v.idx()), at(t[0]), at(t[1]), at(t[2])));
+        worst2 = to_fill;
+        const double w[7][3] = {{.5, .5, 0},
+                                {0, .5, .5},
+                                {.5, 0, .5},
+                                {1. / 3, 1. / 3, 1. / 3},
+                                {2. / 3, 1. / 6, 1. / 6},
+                                {1. / 6, 2. / 3, 1. / 6},
+                                {1. / 6, 1. / 6, 2. / 3}};
+        for (const auto& t : tris)
+            for (const auto& k : w) {
+                const Vec3d a = at(t[0]), b = at(t[1]), c = at(t[2]);
+                const Vec3d p{k[0] * a.x + k[1] * b.x + k[2] * c.x,
+                              k[0] * a.y + k[1] * b.y + k[2] * c.y,
+                              k[0] * a.z + k[1] * b.z + k[2] * c.z};
+                double nearest = kUnlimited;
+                for (size_t f = 0; f < raw.face_count(); ++f) {
+                    const int* q = &raw.indices[raw.face_offsets[f]];
+                    nearest = std::min(nearest,
+                                       point_triangle_distance2(p, at(q[0]), at(q[1]), at(q[2])));
+                }
+                worst2 = std::max(worst2, nearest);
+            }
+        return std::sqrt(worst2);
+    };
+    // Every fan of 40 stars: fans of neighbouring stars share triangles.
+    struct Case {
+        Star star;
+        std::vector<std::array<int, 3>> tris;
+        double expected;
+    };
+    std::vector<Case> cases;
+    for (int v = 0; v < 400; v += 10) {
+        Star s;
+        ASSERT_EQ(gather_star(m, TriMesh::VertexHandle(v), s), StarStatus::Ok);
+        const int d = static_cast<int>(s.loop.size());
+        for (int apex = 0; apex < d; ++apex) {
+            std::vector<std::array<int, 3>> tris;
+            for (int i = 1; i + 1 < d; ++i)
+                tris.push_back({s.loop[apex].idx(), s.loop[(apex + i) % d].idx(),
+                                s.loop[(apex + i + 1) % d].idx()});
+            const double e = brute(s, tris);
+            cases.push_back({s, std::move(tris), e});
+        }
+    }
+    const double slack = 2e-6 * diagonal(raw); // samples nearer than 1e-6 of it stop early
+    std::mt19937 rng(7);
+    for (int round = 0; round < 2; ++round) {
+        std::shuffle(cases.begin(), cases.end(), rng);
+        for (const Case& c : cases)
+            EXPECT_NEAR(criterion->cost(m, c.star, c.tris, kUnlimited), c.expected, slack);
     }
 }

@@ -4,7 +4,9 @@
 #include "geometry/triangle_bvh.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace decimo {
 
@@ -62,6 +64,7 @@ class OriginalDistance final : public Criterion {
         // query may stop at any original triangle that near.
         const double floor = 1e-6 * bounding_box_diagonal(pts);
         floor2_ = floor * floor;
+        side2_.resize(std::bit_ceil(std::clamp<size_t>(4 * tris.size(), 1024, size_t(1) << 21)));
         original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
     std::string name() const override { return "original"; }
@@ -70,7 +73,6 @@ class OriginalDistance final : public Criterion {
         return star_distance(s) <= tol_;
     }
     double tolerance() const override { return tol_; }
-
     double cost(const SurfaceMesh& m, const Star& s, NewTriangles tris, double bound) override {
         // Side 1: the carried original points (and v) to the new triangles.
         points_.clear();
@@ -97,24 +99,11 @@ class OriginalDistance final : public Criterion {
             worst2 = std::max(worst2, best);
         }
         if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
-        // Side 2: points of the new triangles to the original surface. A sample with some
-        // original triangle nearer than the worst so far cannot raise it.
-        static constexpr double kSamples[7][3] = {{0.5, 0.5, 0},
-                                                  {0, 0.5, 0.5},
-                                                  {0.5, 0, 0.5},
-                                                  {1 / 3.0, 1 / 3.0, 1 / 3.0},
-                                                  {2 / 3.0, 1 / 6.0, 1 / 6.0},
-                                                  {1 / 6.0, 2 / 3.0, 1 / 6.0},
-                                                  {1 / 6.0, 1 / 6.0, 2 / 3.0}};
-        for (const auto& c : corners_)
-            for (const auto& w : kSamples) {
-                const Vec3d p{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
-                              w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y,
-                              w[0] * c[0].z + w[1] * c[1].z + w[2] * c[2].z};
-                worst2 = std::max(
-                    worst2, original_.nearest2(p, kUnlimited, std::max(worst2, floor2_), &hint_));
-                if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
-            }
+        // Side 2: points of the new triangles to the original surface.
+        for (size_t t = 0; t < corners_.size(); ++t) {
+            worst2 = std::max(worst2, side2(tris[t], corners_[t]));
+            if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
+        }
         return std::sqrt(worst2);
     }
 
@@ -131,6 +120,44 @@ class OriginalDistance final : public Criterion {
     }
 
   private:
+    // The largest squared distance from the samples of new triangle t (corners c) to the
+    // original surface. Vertices never move, so it depends on t alone: kept per triangle,
+    // since the fills of one star share triangles and so do the pricings of a vertex
+    // before and after its neighbours go.
+    double side2(std::array<int, 3> t, const std::array<Vec3d, 3>& c) {
+        std::sort(t.begin(), t.end());
+        Side2Entry& e = side2_[side2_slot(t)];
+        if (e.t == t) return e.d2;
+        static constexpr double kSamples[7][3] = {{0.5, 0.5, 0},
+                                                  {0, 0.5, 0.5},
+                                                  {0.5, 0, 0.5},
+                                                  {1 / 3.0, 1 / 3.0, 1 / 3.0},
+                                                  {2 / 3.0, 1 / 6.0, 1 / 6.0},
+                                                  {1 / 6.0, 2 / 3.0, 1 / 6.0},
+                                                  {1 / 6.0, 1 / 6.0, 2 / 3.0}};
+        double worst2 = 0;
+        for (const auto& w : kSamples) {
+            const Vec3d p{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
+                          w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y,
+                          w[0] * c[0].z + w[1] * c[1].z + w[2] * c[2].z};
+            worst2 = std::max(worst2, original_.nearest2(p, kUnlimited, floor2_, &hint_));
+        }
+        e = {t, worst2};
+        return worst2;
+    }
+    // Direct-mapped, a slot overwritten on collision: memory stays a few times the
+    // input's face count however long the run, and a lost entry costs only a recount.
+    struct Side2Entry {
+        std::array<int, 3> t{-1, -1, -1};
+        double d2 = 0;
+    };
+    size_t side2_slot(const std::array<int, 3>& t) const {
+        const uint64_t h = static_cast<uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull ^
+                           static_cast<uint64_t>(t[1]) * 0xC2B2AE3D27D4EB4Full ^
+                           static_cast<uint64_t>(t[2]) * 0x165667B19E3779F9ull;
+        return (h >> 20) & (side2_.size() - 1);
+    }
+    std::vector<Side2Entry> side2_;
     double tol_;
     TriangleBvh original_;
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices

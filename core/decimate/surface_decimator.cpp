@@ -24,6 +24,8 @@ double bbox_diagonal(const TriMesh& mesh) {
 
 SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& options)
     : m_(mesh), opt_(options) {
+    // The setup (features, the criterion's BVH, the first queue) is part of the run's time.
+    const auto t0 = std::chrono::steady_clock::now();
     const TriMesh& tm = m_.mesh;
     const double diag = bbox_diagonal(tm);
     const bool has_target = opt_.target_vertices >= 0 || opt_.target_ratio >= 0;
@@ -141,6 +143,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     } else {
         current_.assign(order.begin(), order.end());
     }
+    // The rates per block of removals (figures 7.2/7.3) time removals alone.
+    busy_seconds_ = block_busy_start_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 bool SurfaceDecimator::candidate(int v) const {
