@@ -6,6 +6,7 @@
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/mesh_check.hpp"
+#include "mesh/tet_quality.hpp"
 
 #include <cmath>
 
@@ -30,12 +31,24 @@ int run_check_volume(const CheckArgs& a) {
             problems.push_back("volume " + std::to_string(v1) + " differs from the reference's " +
                                std::to_string(v0));
     }
-    if (a.delaunay)
-        if (long long bad = count_non_delaunay_faces(m))
-            problems.push_back(std::to_string(bad) + " faces are not locally Delaunay");
+    const long long non_delaunay = count_non_delaunay_faces(m);
+    if (a.delaunay && non_delaunay)
+        problems.push_back(std::to_string(non_delaunay) + " faces are not locally Delaunay");
     if (!a.quiet) {
         std::printf("%s: volume, %zu vertices, %zu tets\n", a.in.c_str(), m.vertex_count(),
                     m.tet_count());
+        if (non_delaunay)
+            std::printf("  delaunay: no (%lld faces not locally Delaunay)\n", non_delaunay);
+        else
+            std::printf("  delaunay: yes\n");
+        const TetQuality q = tet_quality(m);
+        std::printf("  dihedral angles: min %.4g, max %.4g degrees; radius ratio: min %.4g, "
+                    "mean %.4g\n  radius ratio deciles (0-0.1 ... 0.9-1):",
+                    q.min_dihedral_deg, q.max_dihedral_deg, q.min_radius_ratio,
+                    q.mean_radius_ratio);
+        for (long long c : q.radius_ratio_deciles)
+            std::printf(" %lld", c);
+        std::printf("\n");
         for (const auto& p : problems)
             std::printf("  problem: %s\n", p.c_str());
         std::printf("%s\n", problems.empty() ? "valid" : "INVALID");

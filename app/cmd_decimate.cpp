@@ -24,6 +24,7 @@ struct DecimateArgs {
     std::string in, out, criterion, order = "queue", regions, stats, scalar_property;
     double tolerance = NAN, boundary_tolerance = NAN, target_ratio = -1, scalar_threshold = NAN;
     double feature_angle = NAN, min_angle = NAN, max_normal_change = NAN;
+    double min_dihedral = NAN, min_radius_ratio = NAN, scalar_tolerance = NAN;
     std::string fill;
     std::vector<std::string> attribute_weights; // NAME=W
     long long target_vertices = -1;
@@ -33,6 +34,17 @@ struct DecimateArgs {
 };
 
 // One line after the run: counts, and where the removals came from.
+std::vector<std::string> criteria_of(const std::string& list) {
+    std::vector<std::string> out;
+    for (size_t start = 0; start < list.size();) {
+        size_t comma = list.find(',', start);
+        if (comma == std::string::npos) comma = list.size();
+        out.push_back(list.substr(start, comma - start));
+        start = comma + 1;
+    }
+    return out;
+}
+
 std::string summary_tail(const DecimateStats& st, const std::vector<Region>& regions) {
     std::string s = "; paths:";
     for (int p = 1; p < kPathCount; ++p)
@@ -64,7 +76,8 @@ int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
     Progress bar(a.quiet);
     dec.run([&](long long done, long long total) { bar.update(done, total); });
     bar.finish();
-    const DecimateStats& st = dec.stats();
+    DecimateStats st = dec.stats();
+    st.quality_final = tet_quality(mesh);
     auto problems = check_volume(mesh);
     if (!problems.empty()) {
         error_line(a.in + ": decimation produced an invalid mesh: " + problems.front());
@@ -101,6 +114,10 @@ DecimateOptions options_from(const DecimateArgs& a) {
     opt.fallback = !a.no_fallback;
     opt.allow_element_increase = a.allow_increase;
     opt.scalar_threshold = a.scalar_threshold;
+    opt.min_dihedral = a.min_dihedral;
+    if (!std::isnan(a.min_radius_ratio)) opt.min_radius_ratio = a.min_radius_ratio;
+    opt.scalar_property = a.scalar_property;
+    opt.scalar_tolerance = a.scalar_tolerance;
     opt.feature_angle = a.feature_angle;
     if (!a.fill.empty()) opt.fill = a.fill == "delaunay" ? Fill::Delaunay : Fill::Best;
     if (!std::isnan(a.min_angle)) opt.min_angle = a.min_angle;
@@ -132,11 +149,22 @@ void check_before_work(const DecimateArgs& a) {
         auto refuse = [&](const std::string& option) {
             throw InputError(a.in, option + " does not apply to a tetrahedral mesh");
         };
-        if (!a.criterion.empty() && a.criterion != "pathological")
-            refuse("--criterion " + a.criterion);
-        if (!std::isnan(a.tolerance)) refuse("--tolerance");
+        bool quality = false, scalar = false;
+        for (const std::string& c : criteria_of(a.criterion)) {
+            if (c == "plane" || c == "original") refuse("--criterion " + c);
+            quality |= c == "quality", scalar |= c == "scalar";
+        }
+        if (!quality && !std::isnan(a.min_dihedral))
+            throw InputError(a.in, "--min-dihedral needs --criterion quality");
+        if (!quality && !std::isnan(a.min_radius_ratio))
+            throw InputError(a.in, "--min-radius-ratio needs --criterion quality");
+        if (!scalar && !std::isnan(a.tolerance))
+            throw InputError(a.in, "--tolerance applies to tets with --criterion scalar only");
+        if (!scalar && !std::isnan(a.scalar_tolerance))
+            throw InputError(a.in, "--scalar-tolerance needs --criterion scalar");
+        if (!scalar && !a.scalar_property.empty())
+            throw InputError(a.in, "--scalar-property needs --criterion scalar");
         if (!std::isnan(a.boundary_tolerance)) refuse("--boundary-tolerance");
-        if (!a.scalar_property.empty()) refuse("--scalar-property");
         if (!std::isnan(a.scalar_threshold)) refuse("--scalar-threshold");
         if (a.weld) refuse("--weld");
         if (!std::isnan(a.feature_angle)) refuse("--feature-angle");
@@ -147,6 +175,17 @@ void check_before_work(const DecimateArgs& a) {
     } else {
         if (!is_surface_output_path(a.out))
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
+        if (criteria_of(a.criterion).size() > 1 || a.criterion.find("quality") != std::string::npos)
+            throw InputError(a.in, "--criterion " + a.criterion +
+                                       ": surfaces take one of pathological, plane, original, "
+                                       "scalar");
+        auto volume_only = [&](double value, const char* option) {
+            if (!std::isnan(value))
+                throw InputError(a.in, std::string(option) + " applies to tetrahedral meshes only");
+        };
+        volume_only(a.min_dihedral, "--min-dihedral");
+        volume_only(a.min_radius_ratio, "--min-radius-ratio");
+        volume_only(a.scalar_tolerance, "--scalar-tolerance");
         if (a.allow_increase)
             throw InputError(a.in, "--allow-element-increase applies to tetrahedral meshes only");
         if (a.criterion == "pathological" && !std::isnan(a.tolerance))
@@ -214,8 +253,21 @@ std::function<int()> add_decimate(CLI::App& app) {
     c->add_option("OUT", a->out,
                   "Output mesh (off, obj, ply, stl; node/ele, mesh, vtk, msh for volumes)")
         ->required();
-    c->add_option("--criterion", a->criterion, "pathological | plane | original | scalar")
-        ->check(CLI::IsMember({"pathological", "plane", "original", "scalar"}));
+    c->add_option("--criterion", a->criterion,
+                  "pathological | plane | original | scalar; tets: pathological | quality | "
+                  "scalar, or a comma list (all must hold)")
+        ->check(
+            [](const std::string& list) -> std::string {
+                const auto names = criteria_of(list);
+                for (const std::string& n : names)
+                    if (n != "pathological" && n != "plane" && n != "original" && n != "scalar" &&
+                        n != "quality")
+                        return "'" + n +
+                               "' is not a criterion (pathological, plane, original, scalar, "
+                               "quality)";
+                return names.empty() ? "empty criterion list" : "";
+            },
+            "CRITERIA");
     c->add_option("--tolerance", a->tolerance, "Tolerance, fraction of the bounding-box diagonal")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--boundary-tolerance", a->boundary_tolerance,
@@ -254,9 +306,22 @@ std::function<int()> add_decimate(CLI::App& app) {
                   "Surfaces: no new face turns more than DEG against the face it replaces "
                   "(default 90)")
         ->check(CLI::Range(0.0, 180.0));
+    c->add_option("--min-dihedral", a->min_dihedral,
+                  "Tets, --criterion quality: no new dihedral angle below min(DEG, the replaced "
+                  "star's smallest); without it quality never drops")
+        ->check(CLI::Range(0.0, 70.6));
+    c->add_option("--min-radius-ratio", a->min_radius_ratio,
+                  "Tets, --criterion quality: no new radius ratio (3 inradius / circumradius) "
+                  "below min(R, the star's smallest)")
+        ->check(CLI::Range(0.0, 1.0));
+    c->add_option("--scalar-tolerance", a->scalar_tolerance,
+                  "Tets, --criterion scalar: absolute interpolation error allowed (default: "
+                  "--tolerance, 0.001 unless given, times the field's range)")
+        ->check(CLI::NonNegativeNumber);
     c->add_option("--stats", a->stats, "Write run statistics as JSON");
     c->add_option("--scalar-property", a->scalar_property,
-                  "PLY vertex property for --criterion scalar");
+                  "--criterion scalar: PLY vertex property; tets: the point field (VTK "
+                  "POINT_DATA, TetGen node attribute) by name");
     c->add_option("--scalar-threshold", a->scalar_threshold, "Vertices with field <= this may go");
     c->add_flag("--weld", a->weld,
                 "Merge coincident vertices (always done for STL); pinches it makes are kept");

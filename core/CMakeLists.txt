@@ -12,6 +12,7 @@ add_library(decimo_core STATIC
   mesh/soup_topology.cpp
   mesh/star.cpp
   mesh/tet_mesh.cpp
+  mesh/tet_quality.cpp
   mesh/vertex_attribute.cpp
   io/path_checks.cpp
   io/raw_readers.cpp
@@ -31,6 +32,8 @@ add_library(decimo_core STATIC
   decimate/surface_removal.cpp
   decimate/volume_decimator.cpp
   decimate/volume_removal.cpp
+  decimate/volume_scalar_bound.cpp
+  decimate/volume_flips.cpp
 )
 target_include_directories(decimo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_core PRIVATE ${DECIMO_WARNINGS})

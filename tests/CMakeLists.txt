@@ -20,6 +20,7 @@ add_executable(decimo_tests
   test_surface_distance.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
+target_compile_definitions(decimo_tests PRIVATE DECIMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(decimo_tests PRIVATE decimo_test_meshes PkgConfig::GMP TBB::tbb GTest::gtest_main)
 gtest_discover_tests(decimo_tests DISCOVERY_TIMEOUT 60)
 

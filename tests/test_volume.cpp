@@ -5,8 +5,10 @@
 #include "geometry/delaunay_3d.hpp"
 #include "io/input_error.hpp"
 #include "io/volume_io.hpp"
+#include "mesh/tet_quality.hpp"
 #include "test_meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -289,7 +291,7 @@ TEST(Volume, PreviewChangesNothingAndRemoveDoesWhatItShowed) {
     EXPECT_EQ(tet_set(rec.inserted), shown); // the removal inserted what the preview drew
     EXPECT_EQ(dec.vertex_count(), 299);
     EXPECT_TRUE(check_volume(m).empty());
-    EXPECT_EQ(dec.preview(v, rec), Reason::Frozen); // gone
+    EXPECT_EQ(dec.preview(v, rec), Reason::Frozen);   // gone
     EXPECT_EQ(dec.preview(0, rec), Reason::Boundary); // a cube corner
     ASSERT_TRUE(dec.undo());
     EXPECT_EQ(canonical_tets(m), before);
@@ -304,5 +306,152 @@ TEST(Volume, RunForStopsAtTheVertexCount) {
         over = dec.run_for(0.0005, stop_at);
     EXPECT_TRUE(over);
     EXPECT_EQ(dec.vertex_count(), stop_at);
+    EXPECT_TRUE(check_volume(m).empty());
+}
+
+namespace {
+
+TetMesh bracket_tets() { // a TetGen -pq quality mesh (not Delaunay: 619 faces)
+    return load_volume(std::string(DECIMO_SOURCE_DIR) + "/assets/bracket-tets.node");
+}
+
+// The largest error, over the vertices `after` lost, of linear interpolation of `field`
+// over the tet of `after` that holds the vertex (brute-force point location).
+double worst_interpolation_error(const TetMesh& before, const TetMesh& after,
+                                 const std::vector<double>& field) {
+    double worst = 0;
+    for (size_t v = 0; v < before.points.size(); ++v) {
+        if (before.vertex_tet[v] < 0 || after.vertex_tet[v] >= 0) continue;
+        const Vec3d& p = before.points[v];
+        double best = -INFINITY, value = 0;
+        for (size_t t = 0; t < after.tets.size(); ++t) {
+            if (!after.alive[t]) continue;
+            const auto& q = after.tets[t];
+            const Vec3d &a = after.points[q[0]], &b = after.points[q[1]], &c = after.points[q[2]],
+                        &d = after.points[q[3]];
+            const double whole = tet_volume(a, b, c, d);
+            const double w[4] = {tet_volume(p, b, c, d) / whole, tet_volume(a, p, c, d) / whole,
+                                 tet_volume(a, b, p, d) / whole, tet_volume(a, b, c, p) / whole};
+            const double inside = std::min({w[0], w[1], w[2], w[3]});
+            if (inside > best)
+                best = inside, value = w[0] * field[q[0]] + w[1] * field[q[1]] +
+                                       w[2] * field[q[2]] + w[3] * field[q[3]];
+        }
+        worst = std::max(worst, std::fabs(value - field[v]));
+    }
+    return worst;
+}
+
+void add_field(TetMesh& m, const char* name, double (*f)(const Vec3d&)) {
+    PointField pf;
+    pf.kind = "SCALARS", pf.name = name, pf.type = "double";
+    for (const Vec3d& p : m.points)
+        pf.values.push_back(f(p));
+    m.point_fields.push_back(pf);
+}
+
+// How many interior vertices go with no criterion at all.
+long long probe_interior_removable(TetMesh m) {
+    VolumeDecimator dec(m, {});
+    dec.run();
+    return dec.stats().removed_interior;
+}
+
+} // namespace
+
+// Issue 13: the thesis's path first, then fallback passes (collapse, flips, fills with more
+// tets than the star) only when it stalls. On a quality mesh that is not Delaunay the
+// thesis alone removes almost nothing; with the fallbacks nearly every interior vertex goes,
+// and edge removals (flips) are needed for some.
+TEST(Volume, QualityMeshLosesItsInteriorByFlipsWhenTheThesisStalls) {
+    TetMesh thesis_mesh = bracket_tets(), mesh = bracket_tets();
+    DecimateOptions thesis;
+    thesis.fallback = false;
+    const Result t = decimate_and_check(thesis_mesh, thesis, false);
+    VolumeDecimator probe(mesh, {});
+    probe.run();
+    const DecimateStats& st = probe.stats();
+    EXPECT_TRUE(check_volume(mesh).empty());
+    EXPECT_LT(t.removed * 20, t.interior); // the thesis path alone: under 5%
+    EXPECT_GE(st.removed_interior * 100, st.interior_vertices_initial * 99)
+        << st.removed_interior << " of " << st.interior_vertices_initial;
+    EXPECT_GT(st.paths[static_cast<int>(RemovalPath::Flips)], 0);
+    EXPECT_GT(st.fallback_passes, 0);
+    TetMesh again = bracket_tets();
+    decimate_and_check(again, {}, false); // boundary and volume kept
+}
+
+// On Delaunay input the thesis's path does it all: no fallback pass takes over.
+TEST(Volume, DelaunayInputIsLeftToTheThesisPath) {
+    TetMesh m = mesh_of(cube_points(1500, 3));
+    VolumeDecimator dec(m, {});
+    dec.run();
+    const DecimateStats& st = dec.stats();
+    EXPECT_EQ(st.paths[static_cast<int>(RemovalPath::Collapse)], 0);
+    EXPECT_EQ(st.paths[static_cast<int>(RemovalPath::Flips)], 0);
+    EXPECT_GT(st.paths[static_cast<int>(RemovalPath::Delaunay)], 0);
+}
+
+TEST(Volume, DihedralAnglesAndRadiusRatioOfKnownTets) {
+    const Vec3d a{1, 1, 1}, b{1, -1, -1}, c{-1, 1, -1}, d{-1, -1, 1}; // regular
+    EXPECT_NEAR(dihedral_range(a, b, c, d).min_deg, 70.528779, 1e-5);
+    EXPECT_NEAR(dihedral_range(b, a, c, d).max_deg, 70.528779, 1e-5);
+    EXPECT_NEAR(radius_ratio(a, b, c, d), 1, 1e-12);
+    const Vec3d o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1}; // a cube's corner
+    EXPECT_NEAR(dihedral_range(o, x, y, z).min_deg, 54.735610, 1e-5);
+    EXPECT_NEAR(dihedral_range(o, x, y, z).max_deg, 90, 1e-9);
+    const Vec3d flat{0.5, 0.3, 1e-7}; // nearly flat: angles near 0 and 180 whatever the order
+    for (const auto& r : {dihedral_range(o, x, y, flat), dihedral_range(x, o, y, flat)}) {
+        EXPECT_LT(r.min_deg, 1e-3);
+        EXPECT_GT(r.max_deg, 179.99);
+    }
+}
+
+// `--criterion quality`: the smallest dihedral angle never falls below the input's, and
+// with --min-dihedral DEG never below min(DEG, the input's); the other fills still go.
+TEST(Volume, QualityCriterionKeepsTheSmallestDihedralAngle) {
+    const TetQuality input = tet_quality(bracket_tets());
+    for (double deg : {double(NAN), 10.0}) {
+        TetMesh m = bracket_tets();
+        DecimateOptions o;
+        o.criterion = "quality";
+        o.min_dihedral = deg;
+        const Result r = decimate_and_check(m, o, false);
+        const double floor_deg =
+            std::isnan(deg) ? input.min_dihedral_deg : std::min(deg, input.min_dihedral_deg);
+        EXPECT_GE(tet_quality(m).min_dihedral_deg, floor_deg - 1e-9) << "DEG " << deg;
+        EXPECT_GT(r.removed * 2, r.interior) << "DEG " << deg;
+    }
+    TetMesh plain = bracket_tets();
+    decimate_and_check(plain, {}, false);
+    EXPECT_LT(tet_quality(plain).min_dihedral_deg, input.min_dihedral_deg); // what it guards
+}
+
+// `--criterion scalar` on tets: a linear field is reproduced exactly, so every interior
+// vertex may go; a quadratic one stays within the tolerance at every removed vertex,
+// measured by point location in the result.
+TEST(Volume, ScalarCriterionBoundsTheInterpolationError) {
+    TetMesh linear = bracket_tets();
+    add_field(linear, "linear", [](const Vec3d& p) { return 2 * p.x + 3 * p.y - p.z; });
+    DecimateOptions o;
+    o.criterion = "scalar";
+    VolumeDecimator all(linear, o);
+    all.run();
+    EXPECT_EQ(all.stats().removed_interior, probe_interior_removable(bracket_tets()));
+
+    auto quadratic = [](const Vec3d& p) { return p.x * p.x + 4 * p.y * p.y + p.z * p.z; };
+    TetMesh before = bracket_tets(), m = bracket_tets();
+    add_field(m, "q", quadratic);
+    o.tolerance = 0.01; // of the field's range
+    VolumeDecimator dec(m, o);
+    dec.run();
+    std::vector<double> f;
+    for (const Vec3d& p : before.points)
+        f.push_back(quadratic(p));
+    const double tol = 0.01 * (*std::max_element(f.begin(), f.end()) -
+                               *std::min_element(f.begin(), f.end()));
+    EXPECT_GT(dec.stats().removed, 10);
+    EXPECT_LT(dec.stats().removed_interior, dec.stats().interior_vertices_initial);
+    EXPECT_LE(worst_interpolation_error(before, m, f), tol * (1 + 1e-9));
     EXPECT_TRUE(check_volume(m).empty());
 }

@@ -298,8 +298,12 @@ void stats_window(Viewer& v, PanelState& p) {
                     v.initial_vertices());
         ImGui::Text("%lld elements, %lld removed, %lld passes", s.elements_final, s.removed,
                     s.passes);
-        ImGui::Text("paths: delaunay %lld, fallback %lld, collapse %lld, fan %lld, shape %lld",
-                    s.paths[1], s.paths[2], s.paths[3], s.paths[4], s.paths[5]);
+        std::string paths = "paths:";
+        for (int p = 1; p < kPathCount; ++p)
+            if (s.paths[p] || p <= int(RemovalPath::Collapse))
+                paths += std::string(p == 1 ? " " : ", ") + to_string(RemovalPath(p)) + " " +
+                         std::to_string(s.paths[p]);
+        ImGui::TextUnformatted(paths.c_str());
         for (int r = 1; r < kReasonCount; ++r)
             if (s.rejected[r])
                 ImGui::Text("  rejected %s: %lld", to_string(static_cast<Reason>(r)),

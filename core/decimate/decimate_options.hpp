@@ -27,8 +27,16 @@ struct DecimateOptions {
     std::vector<Region> regions;
     bool fallback = true;
     bool allow_element_increase = false; // volumes
-    double scalar_threshold = NAN;       // `scalar` criterion
-    bool keep_history = false;           // undo/redo (the GUI)
+    double scalar_threshold = NAN;       // `scalar` criterion on surfaces: which may go
+    // Volumes: `criterion` is a comma list of pathological, quality and scalar (all must
+    // hold). quality: see VolumeRemovalOptions. scalar: the point field `scalar_property`
+    // (empty: the first one-component field) is interpolated within `scalar_tolerance`
+    // (absolute), or within `tolerance` times the field's range.
+    double min_dihedral = NAN;   // degrees
+    double min_radius_ratio = 0; // 0: off
+    std::string scalar_property;
+    double scalar_tolerance = NAN;
+    bool keep_history = false; // undo/redo (the GUI)
     // Surfaces: an edge whose faces' normals differ by more than this is a feature; 180
     // turns features off (the thesis). NaN: 30 for surfaces.
     double feature_angle = NAN;

@@ -22,6 +22,7 @@ std::string DecimateStats::to_json() const {
         if (rejected[r]) rej[to_string(static_cast<Reason>(r))] = rejected[r];
     j["rejected"] = rej;
     j["passes"] = passes;
+    if (kind == "volume") j["fallback_passes"] = fallback_passes;
     j["max_incident_initial"] = max_incident_initial;
     j["seconds"] = seconds;
     j["removals_per_second"] = removals_per_second();
@@ -50,6 +51,15 @@ std::string DecimateStats::to_json() const {
         for (long long v : element_increase_per_pass)
             mx = std::max(mx, v);
         j["max_element_increase_rejections_per_pass"] = mx;
+        auto quality = [](const TetQuality& q) {
+            return nlohmann::json{{"min_dihedral_deg", q.min_dihedral_deg},
+                                  {"max_dihedral_deg", q.max_dihedral_deg},
+                                  {"min_radius_ratio", q.min_radius_ratio},
+                                  {"mean_radius_ratio", q.mean_radius_ratio},
+                                  {"radius_ratio_deciles", q.radius_ratio_deciles}};
+        };
+        if (quality_initial) j["quality_initial"] = quality(*quality_initial);
+        if (quality_final) j["quality_final"] = quality(*quality_final);
     }
     return j.dump(2) + "\n";
 }

@@ -3,8 +3,11 @@
 
 #include "decimate/step_record.hpp"
 
+#include "mesh/tet_quality.hpp"
+
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,7 @@ struct DecimateStats {
     std::array<long long, kReasonCount> rejected{};
     std::array<long long, kPathCount> paths{}; // by RemovalPath
     long long passes = 0;
+    long long fallback_passes = 0;          // volumes: passes with the fallbacks on
     std::vector<long long> region_vertices; // per region of the options: vertices it holds
     int max_incident_initial = 0;
     std::vector<long long> incident_histogram; // initial: count of vertices by incident elements
@@ -35,6 +39,7 @@ struct DecimateStats {
     long long features_relaxed_at = -1;
     // Volumes (Tables 6.1-6.3)
     std::vector<long long> element_increase_per_pass;
+    std::optional<TetQuality> quality_initial, quality_final; // final: set by the caller
 
     double removals_per_second() const { return seconds > 0 ? removed / seconds : 0; }
     std::string to_json() const;

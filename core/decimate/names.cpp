@@ -66,6 +66,8 @@ const char* to_string(RemovalPath p) {
         return "fan";
     case RemovalPath::Shape:
         return "shape";
+    case RemovalPath::Flips:
+        return "flips";
     }
     return "unknown";
 }

@@ -36,9 +36,10 @@ constexpr int kReasonCount = 15;
 
 // How the hole was filled: the thesis's local Delaunay + stacks, the constrained fallback
 // (ear clipping + flips), a collapse (volumes), a fan from one loop vertex (a half-edge
-// collapse onto it) or the loop's best-shaped triangulation (dynamic programming).
-enum class RemovalPath : uint8_t { None, Delaunay, Fallback, Collapse, Fan, Shape };
-constexpr int kPathCount = 6;
+// collapse onto it), the loop's best-shaped triangulation (dynamic programming) or edge
+// removals inside the star (volumes, volume_flips.hpp).
+enum class RemovalPath : uint8_t { None, Delaunay, Fallback, Collapse, Fan, Shape, Flips };
+constexpr int kPathCount = 7;
 const char* to_string(RemovalPath p);
 
 struct Circle {

@@ -6,12 +6,32 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace decimo {
 
 VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     : m_(mesh), opt_(options) {
-    removal_.fallback = opt_.fallback;
+    // Criteria: a comma list, all must hold.
+    for (size_t start = 0; start <= opt_.criterion.size();) {
+        size_t comma = opt_.criterion.find(',', start);
+        if (comma == std::string::npos) comma = opt_.criterion.size();
+        const std::string name = opt_.criterion.substr(start, comma - start);
+        start = comma + 1;
+        if (name.empty() || name == "pathological") continue;
+        if (name == "quality") {
+            removal_.quality = true;
+            removal_.min_dihedral = opt_.min_dihedral;
+            removal_.min_radius_ratio = opt_.min_radius_ratio;
+        } else if (name == "scalar") {
+            scalar_ = std::make_unique<VolumeScalarBound>(scalar_field(), scalar_tolerance());
+            removal_.scalar = scalar_.get();
+        } else {
+            throw std::invalid_argument("criterion '" + name +
+                                        "' does not apply to tets (pathological, quality, "
+                                        "scalar)");
+        }
+    }
     removal_.allow_element_increase = opt_.allow_element_increase;
     stats_.kind = "volume";
     const int n = static_cast<int>(m_.points.size());
@@ -48,13 +68,46 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     }
     stats_.vertices_initial = alive_;
     stats_.elements_initial = static_cast<long long>(m_.tet_count());
+    stats_.quality_initial = tet_quality(m_);
     target_ = opt_.target_vertices >= 0 ? opt_.target_vertices
               : opt_.target_ratio >= 0  ? std::llround(opt_.target_ratio * alive_)
                                         : 0;
     dirty_.assign(n, 0);
     waiting_flag_.assign(n, 0);
+    fallback_failed_.assign(n, 0);
+    removal_.fallback = false; // the first passes are the thesis's path alone
     for (int v = 0; v < n; ++v)
         if (candidate(v)) current_.push_back(v);
+}
+
+// The field of `--criterion scalar`: the named point field, or the only one-component one.
+std::vector<double> VolumeDecimator::scalar_field() const {
+    const PointField* pick = nullptr;
+    for (const auto& f : m_.point_fields)
+        if (opt_.scalar_property.empty() ? f.components == 1 && !pick
+                                         : f.name == opt_.scalar_property)
+            pick = &f;
+    if (!pick)
+        throw std::invalid_argument(
+            opt_.scalar_property.empty()
+                ? "criterion 'scalar' needs a one-component point field (VTK POINT_DATA, "
+                  "TetGen node attribute)"
+                : "the mesh has no point field '" + opt_.scalar_property + "'");
+    if (pick->components != 1)
+        throw std::invalid_argument("point field '" + pick->name + "' has " +
+                                    std::to_string(pick->components) +
+                                    " components; criterion 'scalar' needs one");
+    return pick->values;
+}
+
+double VolumeDecimator::scalar_tolerance() const {
+    if (!std::isnan(opt_.scalar_tolerance)) return opt_.scalar_tolerance;
+    const std::vector<double> f = scalar_field();
+    double lo = INFINITY, hi = -INFINITY;
+    for (int v = 0; v < static_cast<int>(f.size()); ++v)
+        if (m_.vertex_tet[v] >= 0) lo = std::min(lo, f[v]), hi = std::max(hi, f[v]);
+    const double fraction = std::isnan(opt_.tolerance) ? 0.001 : opt_.tolerance;
+    return hi > lo ? fraction * (hi - lo) : 0.0;
 }
 
 bool VolumeDecimator::candidate(int v) const {
@@ -77,19 +130,40 @@ Outcome VolumeDecimator::step(StepRecord* record) {
         ++stats_.passes;
         stats_.element_increase_per_pass.push_back(increase_in_pass_);
         increase_in_pass_ = 0;
-        if (removed_in_pass_ == 0) break;
+        bool stalled = removed_in_pass_ == 0, over = false;
         removed_in_pass_ = 0;
-        size_t kept = 0;
-        for (int w : waiting_) {
-            if (!candidate(w))
-                waiting_flag_[w] = 0;
-            else if (dirty_[w])
-                waiting_flag_[w] = 0, dirty_[w] = 0, current_.push_back(w);
-            else
-                waiting_[kept++] = w;
+        // Passes of the thesis's path retry the vertices whose star changed. When one
+        // removes nothing (or has nothing to retry), a pass with the fallbacks retries every
+        // waiting vertex they have not failed on since its star last changed; after it, the
+        // thesis's path again. The run ends when a fallback pass removes nothing.
+        for (;;) {
+            if (stalled && (fallback_pass_ || !opt_.fallback)) {
+                over = true;
+                break;
+            }
+            fallback_pass_ = stalled;
+            // The thesis refused fills with more tets than the star as a limit of its
+            // implementation (chapter 6, "Surface Algorithm Departure": "the general algorithm
+            // accounts for this detail"); the fallback passes take them, so that high-degree stars
+            // go too.
+            removal_.fallback = fallback_pass_;
+            removal_.allow_element_increase = opt_.allow_element_increase || fallback_pass_;
+            size_t kept = 0;
+            for (int w : waiting_) {
+                const bool retry = fallback_pass_ ? !fallback_failed_[w] : dirty_[w];
+                if (!candidate(w))
+                    waiting_flag_[w] = 0;
+                else if (retry)
+                    waiting_flag_[w] = 0, dirty_[w] = 0, current_.push_back(w);
+                else
+                    waiting_[kept++] = w;
+            }
+            waiting_.resize(kept);
+            if (!current_.empty()) break;
+            stalled = true;
         }
-        waiting_.resize(kept);
-        if (current_.empty()) break;
+        if (over) break;
+        if (fallback_pass_) ++stats_.fallback_passes;
     }
     if (v < 0) {
         finished_ = true;
@@ -113,6 +187,7 @@ Outcome VolumeDecimator::step(StepRecord* record) {
         if (r == Reason::ElementIncrease) ++increase_in_pass_;
         if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting_.push_back(v);
         dirty_[v] = 0;
+        if (fallback_pass_) fallback_failed_[v] = 1;
         out = Outcome::Rejected;
     }
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -139,6 +214,9 @@ bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices) {
 bool VolumeDecimator::undo() {
     if (history_.empty()) return false;
     undo_volume_removal(m_, history_.back());
+    if (scalar_)
+        scalar_->restore(history_.back().old_ids, history_.back().new_tets,
+                         history_.back().carried);
     int v = history_.back().vertex;
     history_.pop_back();
     ++alive_;
@@ -152,12 +230,17 @@ bool VolumeDecimator::undo() {
 
 void VolumeDecimator::apply_plan() {
     for (int w : remover_.star().link)
-        dirty_[w] = 1;
+        dirty_[w] = 1, fallback_failed_[w] = 0;
     if (opt_.keep_history) {
         history_.emplace_back();
+        if (scalar_) history_.back().carried = scalar_->carried(remover_.star().tets);
+        const std::vector<int> star_tets = remover_.star().tets;
         remover_.apply(m_, &history_.back());
+        if (scalar_) scalar_->removed(star_tets, remover_.new_tet_ids());
     } else {
+        const std::vector<int>& star_tets = remover_.star().tets;
         remover_.apply(m_);
+        if (scalar_) scalar_->removed(star_tets, remover_.new_tet_ids());
     }
     --alive_;
     ++stats_.removed;

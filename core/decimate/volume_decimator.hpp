@@ -1,6 +1,7 @@
-// The stepping decimator for tetrahedral meshes: pathological removal of interior vertices
-// in input order, passes that retry a rejected vertex only after its neighbourhood
-// changed, targets, and the statistics of Tables 6.1-6.3.
+// The stepping decimator for tetrahedral meshes: removal of interior vertices in input
+// order, passes of the thesis's path that retry a rejected vertex only after its
+// neighbourhood changed, fallback passes when those stall, targets, and the statistics of
+// Tables 6.1-6.3.
 #pragma once
 
 #include "decimate/decimate_options.hpp"
@@ -10,6 +11,7 @@
 
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,9 @@ class VolumeDecimator {
     Reason not_a_candidate(int v) const;
     bool candidate(int v) const;
     void apply_plan(); // the last successful plan, with its bookkeeping
+    std::vector<double> scalar_field() const;
+    double scalar_tolerance() const;
+    std::unique_ptr<VolumeScalarBound> scalar_;
 
     TetMesh& m_;
     DecimateOptions opt_;
@@ -48,6 +53,8 @@ class VolumeDecimator {
     std::deque<int> current_;
     std::vector<int> waiting_;
     std::vector<char> dirty_, waiting_flag_, region_frozen_;
+    std::vector<char> fallback_failed_; // failed a fallback pass since its star last changed
+    bool fallback_pass_ = false;
     long long removed_in_pass_ = 0, increase_in_pass_ = 0;
     uint64_t step_count_ = 0;
     double seconds_ = 0, block_start_ = 0; // busy seconds; when the current block began

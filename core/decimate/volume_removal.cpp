@@ -1,23 +1,12 @@
 #include "decimate/volume_removal.hpp"
 
+#include "decimate/volume_flips.hpp"
+#include "mesh/tet_quality.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace decimo {
-
-namespace {
-
-// Shape quality in (0, 1]: 1 for the regular tet (volume over the cube of the RMS edge).
-double quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
-    auto l2 = [](const Vec3d& p, const Vec3d& q) {
-        return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
-    };
-    double s = l2(a, b) + l2(a, c) + l2(a, d) + l2(b, c) + l2(b, d) + l2(c, d);
-    double rms = std::sqrt(s / 6);
-    return tet_volume(a, b, c, d) / (rms * rms * rms) * 8.48528137423857; // 6 * sqrt(2)
-}
-
-} // namespace
 
 template <class Visit> bool VolumeRemover::any_tet_around(const TetMesh& m, int a, Visit visit) {
     // Breadth-first over the tets that contain a, through the faces that contain a.
@@ -140,6 +129,42 @@ Reason VolumeRemover::check(const TetMesh& m) {
     return Reason::None;
 }
 
+Reason VolumeRemover::criteria(const TetMesh& m) {
+    const VolumeRemovalOptions& opt = *opt_;
+    auto P = [&](int i) -> const Vec3d& { return m.points[star_.link[i]]; };
+    if (opt.quality) {
+        if (star_min_dihedral_ < 0) {
+            star_min_dihedral_ = 180, star_min_radius_ratio_ = 1;
+            for (int t : star_.tets) {
+                const auto& q = m.tets[t];
+                const Vec3d &a = m.points[q[0]], &b = m.points[q[1]], &c = m.points[q[2]],
+                            &d = m.points[q[3]];
+                star_min_dihedral_ =
+                    std::min(star_min_dihedral_, dihedral_range(a, b, c, d).min_deg);
+                star_min_radius_ratio_ = std::min(star_min_radius_ratio_, radius_ratio(a, b, c, d));
+            }
+        }
+        const double dihedral = std::isnan(opt.min_dihedral)
+                                    ? star_min_dihedral_
+                                    : std::min(opt.min_dihedral, star_min_dihedral_);
+        const double ratio = std::min(opt.min_radius_ratio, star_min_radius_ratio_);
+        for (const auto& t : chosen_) {
+            if (dihedral_range(P(t[0]), P(t[1]), P(t[2]), P(t[3])).min_deg < dihedral)
+                return Reason::Quality;
+            if (ratio > 0 && radius_ratio(P(t[0]), P(t[1]), P(t[2]), P(t[3])) < ratio)
+                return Reason::Quality;
+        }
+    }
+    if (opt.scalar) {
+        global_fill_.clear();
+        for (const auto& t : chosen_)
+            global_fill_.push_back(
+                {star_.link[t[0]], star_.link[t[1]], star_.link[t[2]], star_.link[t[3]]});
+        if (!opt.scalar->accepts(m, star_.v, star_.tets, global_fill_)) return Reason::Criterion;
+    }
+    return Reason::None;
+}
+
 bool VolumeRemover::try_collapse(const TetMesh& m) {
     // Half-edge collapse v -> u: every star tet not containing u, with v replaced by u.
     const int k = static_cast<int>(star_.link.size());
@@ -161,12 +186,12 @@ bool VolumeRemover::try_collapse(const TetMesh& m) {
                 ok = false;
                 break;
             }
-            worst = std::min(worst, quality(a, b, c, d));
+            worst = std::min(worst, tet_shape_quality(a, b, c, d));
             candidate.push_back(t);
         }
         if (!ok || candidate.empty() || worst <= best) continue;
         chosen_ = candidate;
-        if (check(m) != Reason::None) continue;
+        if (!acceptable(m)) continue;
         best = worst;
         best_tets = candidate;
     }
@@ -174,9 +199,26 @@ bool VolumeRemover::try_collapse(const TetMesh& m) {
     return !chosen_.empty();
 }
 
+bool VolumeRemover::try_flips(const TetMesh& m) {
+    const int k = static_cast<int>(star_.link.size());
+    flip_points_ = link_pts_;
+    flip_points_.push_back(m.points[star_.v]);
+    flip_star_.clear();
+    for (const auto& f : star_.link_faces)
+        flip_star_.push_back({f[0], f[2], f[1], k}); // link faces face away from v
+    return remove_by_flips(
+        flip_points_, flip_star_, chosen_, flip_scratch_, [this, &m](const TetList& fill) {
+            // Captures two pointers: std::function keeps them without allocating.
+            return (opt_->allow_element_increase || fill.size() <= star_.tets.size()) &&
+                   acceptable(m);
+        });
+}
+
 Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& opt,
                            StepRecord* record) {
     path_ = RemovalPath::None;
+    opt_ = &opt;
+    star_min_dihedral_ = star_min_radius_ratio_ = -1;
     chosen_.clear();
     local_.clear();
     // Cleared, not reassigned: the vectors keep their capacity from one plan to the next.
@@ -255,6 +297,7 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
             for (int s : classification_.valid)
                 chosen_.push_back(local_[s]);
             reason = check(m);
+            if (reason == Reason::None) reason = criteria(m);
             if (reason == Reason::None && chosen_.size() > star_.tets.size() &&
                 !opt.allow_element_increase)
                 reason = Reason::ElementIncrease;
@@ -264,15 +307,22 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
     } else {
         reason = Reason::ProjectionDegenerate;
     }
-    // An element increase is not a failure of the tessellation: like the thesis, wait for
-    // the neighbourhood to change rather than collapse (which would lose the Delaunay
-    // property on Delaunay input).
-    if (reason != Reason::None && reason != Reason::ElementIncrease && opt.fallback &&
-        try_collapse(m)) {
-        path_ = RemovalPath::Collapse;
-        reason = Reason::None;
+    // The fallbacks run only in the decimator's fallback passes, after the thesis's path
+    // alone stopped removing anything, so they back it up rather than take over (a collapse
+    // loses the Delaunay property on Delaunay input). A collapse never adds tets.
+    if (reason != Reason::None && opt.fallback) {
+        if (try_collapse(m)) {
+            path_ = RemovalPath::Collapse;
+            reason = Reason::None;
+        } else if (try_flips(m)) {
+            path_ = RemovalPath::Flips;
+            reason = Reason::None;
+        }
     }
     if (reason != Reason::None) chosen_.clear();
+    // The scalar bound keeps where each point went for the fill priced last; price the
+    // chosen one last (a collapse tries several).
+    if (reason == Reason::None && opt.scalar) criteria(m);
     return finish(reason);
 }
 
@@ -297,8 +347,8 @@ void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
         undo->old_ids = star_.tets;
         undo->outside = outside_;
     }
-    std::vector<int> fresh = replace_tets(m, star_.tets, inserted_, outside_);
-    if (undo) undo->new_tets = fresh;
+    fresh_ = replace_tets(m, star_.tets, inserted_, outside_);
+    if (undo) undo->new_tets = fresh_;
     m.vertex_tet[v] = -1;
 }
 

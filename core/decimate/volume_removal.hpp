@@ -1,15 +1,19 @@
 // Removal of one interior vertex from a tetrahedral mesh (chapter 6): gather the star,
 // tessellate the link with the local 3D Delaunay, classify its tets with the same stack
-// algorithm, check, and replace. Beyond the thesis: when that fails, collapse the vertex
-// onto the link vertex that keeps every new tet positive with the best minimum quality.
+// algorithm, check, and replace. Beyond the thesis, when fallbacks are on: seed the
+// classification by orientation, else collapse the vertex onto the link vertex that keeps
+// every new tet positive with the best minimum quality, else remove it by flips.
 #pragma once
 
 #include "decimate/classify.hpp"
 #include "decimate/step_record.hpp"
+#include "decimate/volume_flips.hpp"
+#include "decimate/volume_scalar_bound.hpp"
 #include "geometry/delaunay_3d.hpp"
 #include "mesh/tet_mesh.hpp"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace decimo {
@@ -17,6 +21,13 @@ namespace decimo {
 struct VolumeRemovalOptions {
     bool fallback = true;
     bool allow_element_increase = false;
+    // `--criterion quality`: no new tet's smallest dihedral angle below the smaller of
+    // min_dihedral (degrees; NaN: none) and the star's own smallest, and likewise for the
+    // radius ratio with min_radius_ratio (0: off), so quality never drops below the input's.
+    bool quality = false;
+    double min_dihedral = NAN;
+    double min_radius_ratio = 0;
+    VolumeScalarBound* scalar = nullptr; // `--criterion scalar`
 };
 
 // Enough to put a removed vertex back exactly (LIFO: the outside tets are as they were).
@@ -25,6 +36,7 @@ struct VolumeUndo {
     std::vector<std::array<int, 4>> old_tets;
     std::vector<int> old_ids, new_tets;
     std::vector<OutsideFace> outside;
+    std::vector<std::vector<int>> carried; // the scalar bound's points of old_ids
 };
 void undo_volume_removal(TetMesh& m, const VolumeUndo& undo);
 
@@ -32,6 +44,7 @@ class VolumeRemover {
   public:
     Reason plan(const TetMesh& m, int v, const VolumeRemovalOptions& opt, StepRecord* record);
     void apply(TetMesh& m, VolumeUndo* undo = nullptr);
+    const std::vector<int>& new_tet_ids() const { return fresh_; } // of the last apply
     RemovalPath path() const { return path_; }
     const TetStar& star() const { return star_; }
     size_t local_tet_count() const { return local_.size(); }
@@ -39,7 +52,12 @@ class VolumeRemover {
 
   private:
     Reason check(const TetMesh& m);
+    Reason criteria(const TetMesh& m); // quality and scalar bounds of chosen_
+    bool acceptable(const TetMesh& m) {
+        return check(m) == Reason::None && criteria(m) == Reason::None;
+    }
     bool try_collapse(const TetMesh& m);
+    bool try_flips(const TetMesh& m);
     template <class Visit> bool any_tet_around(const TetMesh& m, int a, Visit visit);
     bool adjacent(const TetMesh& m, int a, int b); // a and b share an edge in the mesh
     bool face_exists(const TetMesh& m, int a, int b, int c);
@@ -68,6 +86,13 @@ class VolumeRemover {
     std::vector<std::array<int, 4>> collapse_candidate_,
         collapse_best_; // try_collapse scratch    // link face key -> index
     std::vector<std::array<int, 4>> inserted_;
+    std::vector<Vec3d> flip_points_;
+    TetList flip_star_;
+    FlipScratch flip_scratch_;
+    const VolumeRemovalOptions* opt_ = nullptr;                  // of the current plan
+    double star_min_dihedral_ = -1, star_min_radius_ratio_ = -1; // -1: not yet measured
+    TetList global_fill_;
+    std::vector<int> fresh_;
 };
 
 } // namespace decimo

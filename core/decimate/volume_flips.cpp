@@ -1,0 +1,187 @@
+#include "decimate/volume_flips.hpp"
+
+#include "mesh/tet_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace decimo {
+
+double tet_shape_quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
+    auto l2 = [](const Vec3d& p, const Vec3d& q) {
+        return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
+    };
+    double s = l2(a, b) + l2(a, c) + l2(a, d) + l2(b, c) + l2(b, d) + l2(c, d);
+    double rms = std::sqrt(s / 6);
+    return tet_volume(a, b, c, d) / (rms * rms * rms) * 8.48528137423857; // 6 * sqrt(2)
+}
+
+namespace {
+
+// Edge rings longer than this are not removed: 2(m - 2) new tets, m triangulations tried.
+constexpr int kMaxRing = 12;
+// How many different first removals are tried before the star is given up.
+constexpr int kOpenings = 8;
+
+bool holds(const std::array<int, 4>& t, int x) {
+    return t[0] == x || t[1] == x || t[2] == x || t[3] == x;
+}
+
+// Collapses v onto u in `star` (tets holding u go, the others get u for v) into `out`
+// after `kept`; the smallest quality of the collapsed tets, or -1 if one is not positive.
+double collapse(const std::vector<Vec3d>& P, const std::vector<std::array<int, 4>>& star, int v,
+                int u, const std::vector<std::array<int, 4>>& kept,
+                std::vector<std::array<int, 4>>& out) {
+    out = kept;
+    double worst = 1;
+    for (auto t : star) {
+        if (holds(t, u)) continue;
+        for (int& x : t)
+            if (x == v) x = u;
+        if (orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) <= 0) return -1;
+        worst = std::min(worst, tet_shape_quality(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
+        out.push_back(t);
+    }
+    return worst;
+}
+
+// The ring of edge (v, a), in order round it, from the star's tets that hold a: each tet
+// (v, a, x, y) in positive order contributes the step x -> y.
+bool edge_ring(const std::vector<std::array<int, 4>>& star, int v, int a, FlipScratch& s) {
+    s.ring_edges.clear();
+    for (const auto& t : star) {
+        if (!holds(t, a)) continue;
+        int iv = 0, ia = 0, other[2], n = 0;
+        for (int i = 0; i < 4; ++i)
+            if (t[i] == v)
+                iv = i;
+            else if (t[i] == a)
+                ia = i;
+            else
+                other[n++] = i;
+        // Parity of the permutation (iv, ia, other[0], other[1]) of (0, 1, 2, 3).
+        const int perm[4] = {iv, ia, other[0], other[1]};
+        int inversions = 0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j)
+                inversions += perm[i] > perm[j];
+        const int x = t[other[0]], y = t[other[1]];
+        s.ring_edges.push_back(inversions % 2 ? std::pair{y, x} : std::pair{x, y});
+    }
+    const int m = static_cast<int>(s.ring_edges.size());
+    if (m < 3 || m > kMaxRing) return false;
+    s.ring.assign(1, s.ring_edges[0].first);
+    for (int step = 0; step < m; ++step) {
+        const int from = s.ring.back();
+        auto it = std::find_if(s.ring_edges.begin(), s.ring_edges.end(),
+                               [from](const auto& e) { return e.first == from; });
+        if (it == s.ring_edges.end()) return false;
+        s.ring.push_back(it->second);
+    }
+    // Closed after exactly m steps, through m distinct vertices.
+    if (s.ring.back() != s.ring.front()) return false;
+    s.ring.pop_back();
+    std::vector<int>& seen = s.around;
+    seen = s.ring;
+    std::sort(seen.begin(), seen.end());
+    return std::unique(seen.begin(), seen.end()) == seen.end();
+}
+
+// The tets over the fan of the ring from `apex`, one with v and one with a per triangle,
+// appended to `with_v` and `with_a`; the smallest quality, or -1 when v and a are not on
+// opposite sides of every triangle (the edge cannot be removed that way).
+double remove_edge(const std::vector<Vec3d>& P, const std::vector<int>& ring, int apex, int v,
+                   int a, std::vector<std::array<int, 4>>& with_v,
+                   std::vector<std::array<int, 4>>& with_a) {
+    const int m = static_cast<int>(ring.size());
+    double worst = 1;
+    for (int j = 1; j + 1 < m; ++j) {
+        const int p = ring[apex], q = ring[(apex + j) % m], r = ring[(apex + j + 1) % m];
+        const int sv = orient3d(P[p], P[q], P[r], P[v]), sa = orient3d(P[p], P[q], P[r], P[a]);
+        if (sv == 0 || sa == 0 || sv == sa) return -1;
+        const std::array<int, 4> tv = sv > 0 ? std::array{p, q, r, v} : std::array{q, p, r, v};
+        const std::array<int, 4> ta = sa > 0 ? std::array{p, q, r, a} : std::array{q, p, r, a};
+        for (const auto& t : {tv, ta})
+            worst = std::min(worst, tet_shape_quality(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
+        with_v.push_back(tv);
+        with_a.push_back(ta);
+    }
+    return worst;
+}
+
+} // namespace
+
+namespace {
+
+// One greedy sequence of edge removals and a collapse at the end; `first` picks which
+// removal, in the order of preference, opens the sequence.
+bool greedy_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fill, FlipScratch& s,
+                  const std::function<bool(const TetList&)>& accept, int first) {
+    const int v = static_cast<int>(P.size()) - 1;
+    s.star = star;
+    s.fill.clear();
+    std::vector<int>& neighbours = s.neighbours;
+    for (int step = 0;; ++step) {
+        neighbours.clear();
+        for (const auto& t : s.star)
+            for (int x : t)
+                if (x != v) neighbours.push_back(x);
+        std::sort(neighbours.begin(), neighbours.end());
+        neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+        // A collapse now, onto the neighbour that leaves the best tets.
+        auto& collapses = s.collapses;
+        collapses.clear();
+        if (step > 0 || first == 0) {
+            for (int u : neighbours) {
+                const double q = collapse(P, s.star, v, u, s.fill, s.candidate);
+                if (q > 0) collapses.push_back({-q, u});
+            }
+            std::sort(collapses.begin(), collapses.end());
+            for (const auto& [q, u] : collapses) {
+                collapse(P, s.star, v, u, s.fill, fill);
+                if (accept(fill)) return true;
+            }
+        }
+        if (neighbours.size() <= 4) return false;
+        // Otherwise remove an edge (v, a) of the shortest ring, whose new tets are best
+        // shaped: the fill ends with sum(m - 4) more tets than the star, less the tets the
+        // final collapse drops, so 3-2 flips come first and long rings last.
+        auto& options = s.options;
+        options.clear();
+        for (int a : neighbours) {
+            if (!edge_ring(s.star, v, a, s)) continue;
+            const int m = static_cast<int>(s.ring.size());
+            for (int apex = 0; apex < m; ++apex) {
+                s.with_v.clear();
+                s.with_a.clear();
+                const double q = remove_edge(P, s.ring, apex, v, a, s.with_v, s.with_a);
+                if (q > 0) options.push_back({m, -q, a, apex});
+            }
+        }
+        std::sort(options.begin(), options.end());
+        const size_t pick = step == 0 ? static_cast<size_t>(first) : 0;
+        if (pick >= options.size()) return false;
+        const int a = options[pick].a;
+        edge_ring(s.star, v, a, s);
+        s.with_v.clear();
+        s.with_a.clear();
+        remove_edge(P, s.ring, options[pick].apex, v, a, s.with_v, s.with_a);
+        std::erase_if(s.star, [&](const auto& t) { return holds(t, a); });
+        s.star.insert(s.star.end(), s.with_v.begin(), s.with_v.end());
+        s.fill.insert(s.fill.end(), s.with_a.begin(), s.with_a.end());
+    }
+}
+
+} // namespace
+
+bool remove_by_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fill,
+                     FlipScratch& s, const std::function<bool(const TetList&)>& accept) {
+    // A greedy sequence can run into a star where no edge can go; opening it with another
+    // of the first few removals avoids some of that (measured on assets/bracket-tets: one
+    // sequence left 2 of 108 interior vertices, 8 openings leave 1).
+    for (int first = 0; first < kOpenings; ++first)
+        if (greedy_flips(P, star, fill, s, accept, first)) return true;
+    return false;
+}
+
+} // namespace decimo
