@@ -2,6 +2,7 @@
 // the thesis's unit cube, a non-Delaunay (jittered) mesh that needs the fallback, and the
 // file formats.
 #include "decimate/volume_decimator.hpp"
+#include "decimate/volume_flips.hpp"
 #include "geometry/delaunay_3d.hpp"
 #include "io/input_error.hpp"
 #include "io/volume_io.hpp"
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <random>
 
 using namespace decimo;
@@ -448,10 +450,90 @@ TEST(Volume, ScalarCriterionBoundsTheInterpolationError) {
     std::vector<double> f;
     for (const Vec3d& p : before.points)
         f.push_back(quadratic(p));
-    const double tol = 0.01 * (*std::max_element(f.begin(), f.end()) -
-                               *std::min_element(f.begin(), f.end()));
+    const double tol =
+        0.01 * (*std::max_element(f.begin(), f.end()) - *std::min_element(f.begin(), f.end()));
     EXPECT_GT(dec.stats().removed, 10);
     EXPECT_LT(dec.stats().removed_interior, dec.stats().interior_vertices_initial);
     EXPECT_LE(worst_interpolation_error(before, m, f), tol * (1 + 1e-9));
     EXPECT_TRUE(check_volume(m).empty());
+}
+
+// The search that finishes a small stuck star: a cube's surface is tiled by positive tets
+// of the right volume; of the two ways to split a twisted prism's sides, one is
+// Schoenhardt's polyhedron, which no set of tets on its vertices tiles, and the other is
+// the convex hull of the six points.
+TEST(Volume, SmallPolyhedraAreTetrahedralizedOrProvedImpossible) {
+    // Orients the first face by a point inside, the others consistently with it (each edge
+    // crossed in opposite directions by its two faces): a non-convex polyhedron's faces
+    // cannot all be oriented by one inside point.
+    auto orient_inwards = [](const std::vector<Vec3d>& P, std::vector<std::array<int, 3>> faces,
+                             const Vec3d& inside) {
+        auto& f0 = faces[0];
+        if (orient3d(P[f0[0]], P[f0[1]], P[f0[2]], inside) < 0) std::swap(f0[1], f0[2]);
+        std::vector<char> done(faces.size(), 0);
+        done[0] = 1;
+        for (bool changed = true; changed;) {
+            changed = false;
+            for (size_t i = 0; i < faces.size(); ++i)
+                for (size_t j = 0; j < faces.size(); ++j) {
+                    if (!done[i] || done[j]) continue;
+                    for (int e = 0; e < 3; ++e)
+                        for (int k = 0; k < 3; ++k) {
+                            const int u = faces[i][e], v = faces[i][(e + 1) % 3];
+                            auto& g = faces[j];
+                            if (g[k] == u && g[(k + 1) % 3] == v) std::swap(g[0], g[1]);
+                            if ((g[0] == v && g[1] == u) || (g[1] == v && g[2] == u) ||
+                                (g[2] == v && g[0] == u))
+                                done[j] = 1, changed = true;
+                        }
+                }
+        }
+        return faces;
+    };
+    auto volume_of = [](const std::vector<Vec3d>& P, const TetList& tets) {
+        double v = 0;
+        for (const auto& t : tets) {
+            EXPECT_GT(orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]), 0);
+            v += tet_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
+        }
+        return v;
+    };
+    std::vector<Vec3d> cube;
+    for (int i = 0; i < 8; ++i)
+        cube.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+    const std::vector<std::array<int, 3>> cube_faces = {{0, 1, 3}, {0, 3, 2}, {4, 5, 7}, {4, 7, 6},
+                                                        {0, 1, 5}, {0, 5, 4}, {2, 3, 7}, {2, 7, 6},
+                                                        {0, 2, 6}, {0, 6, 4}, {1, 3, 7}, {1, 7, 5}};
+    TetList tets;
+    ASSERT_TRUE(tetrahedralize_polyhedron(cube, orient_inwards(cube, cube_faces, {.5, .5, .5}),
+                                          {0, 1, 2, 3, 4, 5, 6, 7}, tets, 100000));
+    EXPECT_NEAR(volume_of(cube, tets), 1.0, 1e-12);
+
+    std::vector<Vec3d> prism;
+    for (int top = 0; top < 2; ++top)
+        for (int i = 0; i < 3; ++i) {
+            const double a = (120.0 * i + 30.0 * top) * std::numbers::pi / 180;
+            prism.push_back({std::cos(a), std::sin(a), double(top)});
+        }
+    int tiled = 0;
+    for (int split = 0; split < 2; ++split) {
+        std::vector<std::array<int, 3>> faces = {{0, 1, 2}, {3, 4, 5}};
+        for (int i = 0; i < 3; ++i) {
+            const int a0 = i, a1 = (i + 1) % 3, b0 = 3 + i, b1 = 3 + (i + 1) % 3;
+            if (split) {
+                faces.push_back({a0, a1, b1}), faces.push_back({a0, b1, b0});
+            } else {
+                faces.push_back({a0, a1, b0}), faces.push_back({a1, b1, b0});
+            }
+        }
+        faces = orient_inwards(prism, faces, {0, 0, 0.5});
+        double volume = 0; // by the divergence theorem, from the origin (inside)
+        for (const auto& f : faces)
+            volume += tet_volume(prism[f[0]], prism[f[1]], prism[f[2]], {0, 0, 0.5});
+        if (tetrahedralize_polyhedron(prism, faces, {0, 1, 2, 3, 4, 5}, tets, 100000)) {
+            ++tiled;
+            EXPECT_NEAR(volume_of(prism, tets), volume, 1e-12);
+        }
+    }
+    EXPECT_EQ(tiled, 1) << "one split is Schoenhardt's polyhedron, the other is convex";
 }

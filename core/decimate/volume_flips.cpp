@@ -22,6 +22,10 @@ namespace {
 constexpr int kMaxRing = 12;
 // How many different first removals are tried before the star is given up.
 constexpr int kOpenings = 8;
+// Stuck stars up to this many link vertices are searched exhaustively, within a budget of
+// search nodes.
+constexpr size_t kSearchedLink = 10;
+constexpr int kSearchBudget = 20000;
 
 bool holds(const std::array<int, 4>& t, int x) {
     return t[0] == x || t[1] == x || t[2] == x || t[3] == x;
@@ -113,6 +117,77 @@ double remove_edge(const std::vector<Vec3d>& P, const std::vector<int>& ring, in
 
 namespace {
 
+// The triple of the face of positive tet t opposite t[i], ordered so that the tet lies on
+// its positive side: i moved last by an even permutation.
+std::array<int, 3> inward_face(const std::array<int, 4>& t, int i) {
+    switch (i) {
+    case 0:
+        return {t[1], t[3], t[2]};
+    case 1:
+        return {t[0], t[2], t[3]};
+    case 2:
+        return {t[1], t[0], t[3]};
+    default:
+        return {t[0], t[1], t[2]};
+    }
+}
+
+// The same oriented triangle: equal up to a rotation of its vertices.
+bool same_oriented(const std::array<int, 3>& f, const std::array<int, 3>& g) {
+    for (int r = 0; r < 3; ++r)
+        if (f[0] == g[r] && f[1] == g[(r + 1) % 3] && f[2] == g[(r + 2) % 3]) return true;
+    return false;
+}
+
+// Tetrahedralizes the polyhedron bounded by `faces` (each with the inside on its positive
+// side) with tets on `verts` alone, by depth-first search: the first face takes each vertex
+// that makes a positive tet with it, and the rest of the polyhedron is searched on. A
+// complete set whose volume is the polyhedron's tiles it. For the small stars greedy edge
+// removals leave stuck (an octahedron round v, say); `budget` bounds the search.
+bool fill_small_polyhedron(const std::vector<Vec3d>& P, std::vector<std::array<int, 3>>& faces,
+                           const std::vector<int>& verts, double volume_left, TetList& out,
+                           int& budget) {
+    if (faces.empty()) return std::fabs(volume_left) <= 1e-9 * (1 + std::fabs(volume_left));
+    if (--budget < 0 || volume_left <= 0) return false;
+    const std::array<int, 3> f = faces.front();
+    for (int p : verts) {
+        if (p == f[0] || p == f[1] || p == f[2]) continue;
+        const std::array<int, 4> t = {f[0], f[1], f[2], p};
+        if (orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) <= 0) continue;
+        const double vol = tet_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
+        // The rest, as a chain: a face of the tet on the boundary (the same orientation:
+        // both have the inside on their positive side) goes; any other face joins it facing
+        // the other way (the rest lies outside the tet), so overlapping tets never close it.
+        std::vector<std::array<int, 3>> rest(faces.begin() + 1, faces.end());
+        for (int i = 0; i < 3; ++i) {
+            const std::array<int, 3> g = inward_face(t, i);
+            auto it = std::find_if(rest.begin(), rest.end(),
+                                   [&](const auto& h) { return same_oriented(h, g); });
+            if (it != rest.end())
+                rest.erase(it);
+            else
+                rest.push_back({g[0], g[2], g[1]});
+        }
+        out.push_back(t);
+        if (fill_small_polyhedron(P, rest, verts, volume_left - vol, out, budget)) return true;
+        out.pop_back();
+    }
+    return false;
+}
+
+} // namespace
+
+bool tetrahedralize_polyhedron(const std::vector<Vec3d>& P, std::vector<std::array<int, 3>> faces,
+                               const std::vector<int>& verts, TetList& out, int budget) {
+    double volume = 0;
+    for (const auto& f : faces) // divergence theorem: inside on each face's positive side
+        volume += tet_volume(P[f[0]], P[f[1]], P[f[2]], P[faces[0][0]]);
+    out.clear();
+    return fill_small_polyhedron(P, faces, verts, volume, out, budget);
+}
+
+namespace {
+
 // One greedy sequence of edge removals and a collapse at the end; `first` picks which
 // removal, in the order of preference, opens the sequence.
 bool greedy_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fill, FlipScratch& s,
@@ -160,7 +235,20 @@ bool greedy_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fil
         }
         std::sort(options.begin(), options.end());
         const size_t pick = step == 0 ? static_cast<size_t>(first) : 0;
-        if (pick >= options.size()) return false;
+        if (pick >= options.size()) {
+            // Stuck; a small star may still be tetrahedralized without v by search.
+            if (neighbours.size() > kSearchedLink) return false;
+            std::vector<std::array<int, 3>> faces;
+            for (const auto& t : s.star) {
+                const int i = static_cast<int>(std::find(t.begin(), t.end(), v) - t.begin());
+                faces.push_back(inward_face(t, i)); // the link face, the star on its positive side
+            }
+            if (!tetrahedralize_polyhedron(P, faces, neighbours, s.candidate, kSearchBudget))
+                return false;
+            fill = s.fill;
+            fill.insert(fill.end(), s.candidate.begin(), s.candidate.end());
+            return accept(fill);
+        }
         const int a = options[pick].a;
         edge_ring(s.star, v, a, s);
         s.with_v.clear();
@@ -178,7 +266,8 @@ bool remove_by_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& 
                      FlipScratch& s, const std::function<bool(const TetList&)>& accept) {
     // A greedy sequence can run into a star where no edge can go; opening it with another
     // of the first few removals avoids some of that (measured on assets/bracket-tets: one
-    // sequence left 2 of 108 interior vertices, 8 openings leave 1).
+    // sequence left 2 of 108 interior vertices, 8 openings 1, the search of small stuck
+    // stars none).
     for (int first = 0; first < kOpenings; ++first)
         if (greedy_flips(P, star, fill, s, accept, first)) return true;
     return false;

@@ -37,6 +37,13 @@ using TetList = std::vector<std::array<int, 4>>;
 bool remove_by_flips(const std::vector<Vec3d>& points, const TetList& star, TetList& fill,
                      FlipScratch& scratch, const std::function<bool(const TetList&)>& accept);
 
+// Tets on `verts` alone that tile the polyhedron bounded by `faces` (each ordered with the
+// inside on its positive side), by depth-first search within `budget` search nodes; false
+// when there are none (Schoenhardt's twisted prism has none) or the budget ran out.
+bool tetrahedralize_polyhedron(const std::vector<Vec3d>& points,
+                               std::vector<std::array<int, 3>> faces, const std::vector<int>& verts,
+                               TetList& out, int budget);
+
 // Shape quality in (0, 1]: 1 for the regular tet (volume over the cube of the RMS edge).
 double tet_shape_quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d);
 
