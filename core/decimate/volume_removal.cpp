@@ -31,12 +31,6 @@ template <class Visit> bool VolumeRemover::any_tet_around(const TetMesh& m, int 
     return false;
 }
 
-bool VolumeRemover::adjacent(const TetMesh& m, int a, int b) {
-    return any_tet_around(m, a, [b](const std::array<int, 4>& t) {
-        return t[0] == b || t[1] == b || t[2] == b || t[3] == b;
-    });
-}
-
 bool VolumeRemover::face_exists(const TetMesh& m, int a, int b, int c) {
     return any_tet_around(m, a, [b, c](const std::array<int, 4>& t) {
         bool hb = false, hc = false;
@@ -61,24 +55,24 @@ Reason VolumeRemover::check(const TetMesh& m) {
     // new tets tile the star exactly. The floating-point volume is a sanity check of that.
     if (std::fabs(new_volume - old_volume) > 1e-9 * std::fabs(old_volume))
         return Reason::MeasureChanged;
+    // The new tets' edges, each once (local ids, a < b, sorted by a).
+    auto& checked = checked_edges_;
+    checked.clear();
+    auto& used = euler_verts_;
+    used.assign(star_.link.size(), 0);
+    for (const auto& t : chosen_)
+        for (int i = 0; i < 4; ++i) {
+            used[t[i]] = 1;
+            for (int j = i + 1; j < 4; ++j)
+                checked.emplace_back(std::min(t[i], t[j]), std::max(t[i], t[j]));
+        }
+    std::sort(checked.begin(), checked.end());
+    checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
     // Euler-Schlaefli: a tetrahedralized ball has V - E + F - T = 1 [6, Topology Consistency].
     // With every loop face used once and every inner face twice, F = (4T + L) / 2; V and E
     // are counted.
     {
-        auto& edges = euler_edges_;
-        auto& used = euler_verts_;
-        edges.clear();
-        used.assign(star_.link.size(), 0);
-        for (const auto& t : chosen_)
-            for (int i = 0; i < 4; ++i) {
-                used[t[i]] = 1;
-                for (int j = i + 1; j < 4; ++j) {
-                    int e[2] = {t[i], t[j]};
-                    edges.push_back(face_key(e, 2));
-                }
-            }
-        std::sort(edges.begin(), edges.end());
-        const long long E = std::unique(edges.begin(), edges.end()) - edges.begin();
+        const long long E = static_cast<long long>(checked.size());
         const long long V = std::count(used.begin(), used.end(), 1);
         const long long T = static_cast<long long>(chosen_.size());
         const long long F = (4 * T + static_cast<long long>(star_.link_faces.size())) / 2;
@@ -100,18 +94,30 @@ Reason VolumeRemover::check(const TetMesh& m) {
     };
     sorted_loop_keys_ = loop_keys_;
     std::sort(sorted_loop_keys_.begin(), sorted_loop_keys_.end());
-    // The new tets' edges, each once.
-    auto& checked = checked_edges_;
-    checked.clear();
-    for (const auto& t : chosen_)
-        for (int i = 0; i < 4; ++i)
-            for (int j = i + 1; j < 4; ++j)
-                checked.emplace_back(std::min(t[i], t[j]), std::max(t[i], t[j]));
-    std::sort(checked.begin(), checked.end());
-    checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
-    for (const auto& [a, b] : checked)
-        if (!is_link_edge(a, b) && adjacent(m, star_.link[a], star_.link[b]))
-            return Reason::EdgeExists;
+    // A new edge ab must not exist outside the star. The edges come sorted by a, so the
+    // mesh neighbours of each a are gathered once, by one walk round a.
+    if (neighbour_marks_.size() < m.points.size()) neighbour_marks_.resize(m.points.size(), 0);
+    for (size_t k = 0; k < checked.size();) {
+        const int a = checked[k].first;
+        size_t end = k;
+        bool any = false;
+        for (; end < checked.size() && checked[end].first == a; ++end)
+            any |= !is_link_edge(a, checked[end].second);
+        if (any) {
+            ++neighbour_stamp_;
+            any_tet_around(m, star_.link[a], [&](const std::array<int, 4>& t) {
+                for (int x : t)
+                    neighbour_marks_[x] = neighbour_stamp_;
+                return false;
+            });
+            for (size_t e = k; e < end; ++e) {
+                const int b = checked[e].second;
+                if (!is_link_edge(a, b) && neighbour_marks_[star_.link[b]] == neighbour_stamp_)
+                    return Reason::EdgeExists;
+            }
+        }
+        k = end;
+    }
     for (const auto& t : chosen_) {
         for (int f = 0; f < 4; ++f) {
             int fv[3], n = 0;

@@ -59,7 +59,6 @@ class VolumeRemover {
     bool try_collapse(const TetMesh& m);
     bool try_flips(const TetMesh& m);
     template <class Visit> bool any_tet_around(const TetMesh& m, int a, Visit visit);
-    bool adjacent(const TetMesh& m, int a, int b); // a and b share an edge in the mesh
     bool face_exists(const TetMesh& m, int a, int b, int c);
     void fill_record(const TetMesh& m, StepRecord& r) const;
 
@@ -78,8 +77,9 @@ class VolumeRemover {
     RemovalPath path_ = RemovalPath::None;
     std::vector<int> around_; // scratch for adjacency walks
     std::vector<OutsideFace> outside_;
-    std::vector<uint64_t> euler_edges_; // scratch for the Euler check
-    std::vector<int> euler_verts_;
+    std::vector<int> euler_verts_;          // scratch for the Euler check
+    std::vector<uint32_t> neighbour_marks_; // per mesh vertex: a neighbour of the walked vertex
+    uint32_t neighbour_stamp_ = 0;
     std::vector<std::pair<int, int>> checked_edges_;
     std::vector<uint64_t> link_edges_, sorted_loop_keys_; // scratch for check()
     std::vector<std::pair<uint64_t, int>> face_index_;
