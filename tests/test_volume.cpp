@@ -211,6 +211,9 @@ TEST(VolumeIO, BadInputNamesTheFile) {
         {"t.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n99999999\n"},
         {"e.node", "4 3 0 0\n0 0 0 0\n1 1 1 1\n"},
         {"f.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 2 2 0\n"}, // coplanar point set
+        // Two tets on the same side of their common face: conforming, but overlapping.
+        {"o.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n5\n0 0 0 0\n1 0 0 0\n0 1 0 "
+                   "0\n0 0 1 0\n0.2 0.2 0.5 0\nTetrahedra\n2\n1 2 3 4 0\n1 2 3 5 0\nEnd\n"},
     };
     for (const auto& c : cases) {
         std::string p = dir + "/" + c.name;
@@ -220,6 +223,9 @@ TEST(VolumeIO, BadInputNamesTheFile) {
             ADD_FAILURE() << c.name << " accepted";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find(c.name), std::string::npos) << e.what();
+            if (std::string(c.name) == "o.mesh") {
+                EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+            }
         }
     }
     fs::remove_all(dir);

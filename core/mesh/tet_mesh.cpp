@@ -140,6 +140,17 @@ std::string finish_tet_mesh(TetMesh& m) {
             } else {
                 auto [u, j] = it->second;
                 if (u < 0) return "face shared by more than two tetrahedra (not a manifold volume)";
+                // Positive tets on both sides see their common face in opposite orders; the
+                // same order means they overlap (a flat tet has no side).
+                const auto& w = m.tets[u];
+                const int a = v[kFace[i][0]], b = v[kFace[i][1]], c = v[kFace[i][2]];
+                const int d = w[kFace[j][0]], e = w[kFace[j][1]], f = w[kFace[j][2]];
+                const bool opposite = (a == d && b == f && c == e) ||
+                                      (a == e && b == d && c == f) || (a == f && b == e && c == d);
+                const bool flat = m.frozen[a] && m.frozen[b] && m.frozen[c];
+                if (!opposite && !flat)
+                    return "tetrahedra " + std::to_string(u) + " and " + std::to_string(t) +
+                           " overlap: they lie on the same side of their common face";
                 m.nb[t][i] = u;
                 m.nb[u][j] = t;
                 it->second = {-1, -1};
