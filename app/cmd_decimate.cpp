@@ -34,17 +34,6 @@ struct DecimateArgs {
 };
 
 // One line after the run: counts, and where the removals came from.
-std::vector<std::string> criteria_of(const std::string& list) {
-    std::vector<std::string> out;
-    for (size_t start = 0; start < list.size();) {
-        size_t comma = list.find(',', start);
-        if (comma == std::string::npos) comma = list.size();
-        out.push_back(list.substr(start, comma - start));
-        start = comma + 1;
-    }
-    return out;
-}
-
 std::string summary_tail(const DecimateStats& st, const std::vector<Region>& regions) {
     std::string s = "; paths:";
     for (int p = 1; p < kPathCount; ++p)
@@ -150,7 +139,7 @@ void check_before_work(const DecimateArgs& a) {
             throw InputError(a.in, option + " does not apply to a tetrahedral mesh");
         };
         bool quality = false, scalar = false;
-        for (const std::string& c : criteria_of(a.criterion)) {
+        for (const std::string& c : criterion_list(a.criterion)) {
             if (c == "plane" || c == "original") refuse("--criterion " + c);
             quality |= c == "quality", scalar |= c == "scalar";
         }
@@ -175,7 +164,8 @@ void check_before_work(const DecimateArgs& a) {
     } else {
         if (!is_surface_output_path(a.out))
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
-        if (criteria_of(a.criterion).size() > 1 || a.criterion.find("quality") != std::string::npos)
+        if (criterion_list(a.criterion).size() > 1 ||
+            a.criterion.find("quality") != std::string::npos)
             throw InputError(a.in, "--criterion " + a.criterion +
                                        ": surfaces take one of pathological, plane, original, "
                                        "scalar");
@@ -258,7 +248,7 @@ std::function<int()> add_decimate(CLI::App& app) {
                   "scalar, or a comma list (all must hold)")
         ->check(
             [](const std::string& list) -> std::string {
-                const auto names = criteria_of(list);
+                const auto names = criterion_list(list);
                 for (const std::string& n : names)
                     if (n != "pathological" && n != "plane" && n != "original" && n != "scalar" &&
                         n != "quality")

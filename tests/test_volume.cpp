@@ -1,6 +1,7 @@
 // Volume decimation (chapter 6): random Delaunay tetrahedrizations, a co-spherical grid,
 // the thesis's unit cube, a non-Delaunay (jittered) mesh that needs the fallback, and the
 // file formats.
+#include "decimate/regions.hpp"
 #include "decimate/volume_decimator.hpp"
 #include "decimate/volume_flips.hpp"
 #include "geometry/delaunay_3d.hpp"
@@ -542,4 +543,33 @@ TEST(Volume, SmallPolyhedraAreTetrahedralizedOrProvedImpossible) {
         }
     }
     EXPECT_EQ(tiled, 1) << "one split is Schoenhardt's polyhedron, the other is convex";
+}
+
+// Regions carry their own criteria on tets: a box over the whole mesh with "quality" and
+// min_dihedral decimates exactly as the run-wide options would, and a region's fields
+// fall back to the run's.
+TEST(Volume, RegionCriteriaOnTets) {
+    TetMesh by_run = bracket_tets(), by_region = bracket_tets();
+    DecimateOptions run;
+    run.criterion = "quality";
+    run.min_dihedral = 12;
+    decimate_and_check(by_run, run, false);
+    DecimateOptions regional;
+    regional.regions = parse_regions(
+        R"({"regions": [{"box": {"min": [-1e9, -1e9, -1e9], "max": [1e9, 1e9, 1e9]},
+                          "criterion": "quality", "min_dihedral": 12}]})",
+        "r.json");
+    validate_regions(regional.regions, by_region.points.size(), true, "r.json");
+    decimate_and_check(by_region, regional, false);
+    EXPECT_EQ(by_region.tets, by_run.tets);
+    EXPECT_EQ(by_region.alive, by_run.alive);
+    TetMesh plain = bracket_tets();
+    decimate_and_check(plain, {}, false);
+    EXPECT_NE(plain.tet_count(), by_region.tet_count()); // the region's criterion acted
+    for (const char* bad : {R"({"regions": [{"vertices": [1], "min_dihedral": 12}]})",
+                            R"({"regions": [{"vertices": [1], "criterion": "plane"}]})",
+                            R"({"regions": [{"vertices": [1], "tolerance": 0.1}]})"}) {
+        EXPECT_THROW(validate_regions(parse_regions(bad, "r.json"), 10, true, "r.json"), InputError)
+            << bad;
+    }
 }

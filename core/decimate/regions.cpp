@@ -12,6 +12,17 @@
 
 namespace decimo {
 
+std::vector<std::string> criterion_list(const std::string& list) {
+    std::vector<std::string> out;
+    for (size_t start = 0; start < list.size();) {
+        size_t comma = list.find(',', start);
+        if (comma == std::string::npos) comma = list.size();
+        out.push_back(list.substr(start, comma - start));
+        start = comma + 1;
+    }
+    return out;
+}
+
 bool Region::contains(int id, const Vec3d& p) const {
     switch (shape) {
     case Shape::Box:
@@ -74,9 +85,10 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
             g.name = where;
         }
         // A misspelt key would otherwise be ignored and the region silently do less.
-        require_keys(
-            r, {"name", "box", "sphere", "vertices", "frozen", "hidden", "criterion", "tolerance"},
-            path, where);
+        require_keys(r,
+                     {"name", "box", "sphere", "vertices", "frozen", "hidden", "criterion",
+                      "tolerance", "min_dihedral", "scalar_tolerance"},
+                     path, where);
         if (r.contains("box") + r.contains("sphere") + r.contains("vertices") > 1)
             throw InputError(path,
                              where + " has more than one of \"box\", \"sphere\", \"vertices\"");
@@ -129,9 +141,22 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
             if (!r["criterion"].is_string())
                 throw InputError(path, where + ": criterion must be a string");
             g.criterion = r["criterion"].get<std::string>();
-            if (g.criterion != "pathological" && g.criterion != "plane" &&
-                g.criterion != "original")
-                throw InputError(path, where + ": unknown criterion '" + g.criterion + "'");
+            for (const std::string& c : criterion_list(g.criterion))
+                if (c != "pathological" && c != "plane" && c != "original" && c != "quality" &&
+                    c != "scalar")
+                    throw InputError(path, where + ": unknown criterion '" + c + "'");
+        }
+        if (r.contains("min_dihedral")) {
+            const auto& d = r["min_dihedral"];
+            if (!d.is_number() || d.get<double>() < 0 || d.get<double>() > 70.6)
+                throw InputError(path, where + ": min_dihedral must be a number of degrees in "
+                                               "[0, 70.6]");
+            g.min_dihedral = d.get<double>();
+        }
+        if (r.contains("scalar_tolerance")) {
+            if (!r["scalar_tolerance"].is_number() || r["scalar_tolerance"].get<double>() < 0)
+                throw InputError(path, where + ": scalar_tolerance must be a non-negative number");
+            g.scalar_tolerance = r["scalar_tolerance"].get<double>();
         }
         if (r.contains("tolerance")) {
             if (!r["tolerance"].is_number() || r["tolerance"].get<double>() < 0)
@@ -164,11 +189,25 @@ void validate_regions(const std::vector<Region>& regions, size_t vertex_count, b
             throw InputError(path, where + ": vertex id " + std::to_string(g.vertices.back()) +
                                        " is out of range (the mesh has " +
                                        std::to_string(vertex_count) + " vertices)");
-        if (volume && !g.frozen && !(g.criterion.empty() || g.criterion == "pathological"))
-            throw InputError(path, where + ": criterion '" + g.criterion +
-                                       "' does not apply to tetrahedral meshes");
-        if (volume && !g.frozen && g.tolerance)
-            throw InputError(path, where + ": tolerance does not apply to tetrahedral meshes");
+        const auto criteria = criterion_list(g.criterion);
+        auto has = [&](const char* c) {
+            return std::find(criteria.begin(), criteria.end(), c) != criteria.end();
+        };
+        for (const std::string& c : criteria) {
+            const bool volume_only = c == "quality", surface_only = c == "plane" || c == "original";
+            if ((volume && surface_only) || (!volume && volume_only))
+                throw InputError(path, where + ": criterion '" + c + "' does not apply to " +
+                                           (volume ? "tetrahedral" : "surface") + " meshes");
+        }
+        if (!volume && criteria.size() > 1)
+            throw InputError(path, where + ": a surface region takes one criterion");
+        if (!volume && (g.min_dihedral || g.scalar_tolerance))
+            throw InputError(path, where + ": min_dihedral and scalar_tolerance apply to "
+                                           "tetrahedral meshes only");
+        if (volume && g.min_dihedral && !has("quality"))
+            throw InputError(path, where + ": min_dihedral needs the criterion quality");
+        if (volume && (g.tolerance || g.scalar_tolerance) && !has("scalar"))
+            throw InputError(path, where + ": a tolerance on tets needs the criterion scalar");
     }
 }
 
@@ -201,6 +240,8 @@ std::string regions_to_json(const std::vector<Region>& regions) {
         if (g.hidden) r["hidden"] = true;
         if (!g.criterion.empty()) r["criterion"] = g.criterion;
         if (g.tolerance) r["tolerance"] = *g.tolerance;
+        if (g.min_dihedral) r["min_dihedral"] = *g.min_dihedral;
+        if (g.scalar_tolerance) r["scalar_tolerance"] = *g.scalar_tolerance;
         arr.push_back(r);
     }
     return nlohmann::json{{"regions", arr}}.dump(2) + "\n";

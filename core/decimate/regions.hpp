@@ -5,6 +5,7 @@
 //                 "criterion": "plane", "tolerance": 0.002},
 //                {"sphere": {"center": [x,y,z], "radius": r}, "frozen": true},
 //                {"vertices": [12, 13, 40], "criterion": "original", "tolerance": 0.001}]}
+// Tets: "criterion": "quality,scalar", "min_dihedral": 15, "scalar_tolerance": 0.01.
 #pragma once
 
 #include "geometry/predicates.hpp"
@@ -23,9 +24,10 @@ struct Region {
     double radius = 0; // sphere
     std::vector<int> vertices;
     bool frozen = false;
-    std::string criterion;           // empty: the run's criterion
-    std::optional<double> tolerance; // fraction of the bounding-box diagonal
-    bool hidden = false;             // viewer only
+    std::string criterion;           // empty: the run's criterion; tets: a comma list
+    std::optional<double> tolerance; // fraction of the diagonal (tets, scalar: of the range)
+    std::optional<double> min_dihedral, scalar_tolerance; // tets: quality and scalar
+    bool hidden = false;                                  // viewer only
 
     bool contains(int id, const Vec3d& p) const;
 };
@@ -33,11 +35,13 @@ struct Region {
 // Throws InputError naming the file.
 std::vector<Region> load_regions(const std::string& path);
 std::vector<Region> parse_regions(const std::string& json_text, const std::string& path);
-// What can be checked only against the mesh: vertex ids in range, and for tetrahedral
-// meshes no criterion but the pathological one (tets have no other yet). Throws
-// InputError naming the regions file and the region.
+// What can be checked only against the mesh: vertex ids in range, and criteria and keys
+// that fit the mesh's kind (tets: pathological, quality, scalar; min_dihedral and
+// scalar_tolerance only on tets). Throws InputError naming the regions file and the region.
 void validate_regions(const std::vector<Region>& regions, size_t vertex_count, bool volume,
                       const std::string& path);
 std::string regions_to_json(const std::vector<Region>& regions);
+// "quality,scalar" -> {"quality", "scalar"}; "" -> {}.
+std::vector<std::string> criterion_list(const std::string& list);
 
 } // namespace decimo

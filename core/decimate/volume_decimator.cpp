@@ -12,32 +12,22 @@ namespace decimo {
 
 VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     : m_(mesh), opt_(options) {
-    // Criteria: a comma list, all must hold.
-    for (size_t start = 0; start <= opt_.criterion.size();) {
-        size_t comma = opt_.criterion.find(',', start);
-        if (comma == std::string::npos) comma = opt_.criterion.size();
-        const std::string name = opt_.criterion.substr(start, comma - start);
-        start = comma + 1;
-        if (name.empty() || name == "pathological") continue;
-        if (name == "quality") {
-            removal_.quality = true;
-            removal_.min_dihedral = opt_.min_dihedral;
-            removal_.min_radius_ratio = opt_.min_radius_ratio;
-        } else if (name == "scalar") {
-            scalar_ = std::make_unique<VolumeScalarBound>(scalar_field(), scalar_tolerance());
-            removal_.scalar = scalar_.get();
-        } else {
-            throw std::invalid_argument("criterion '" + name +
-                                        "' does not apply to tets (pathological, quality, "
-                                        "scalar)");
-        }
-    }
+    removal_ =
+        options_for(opt_.criterion, opt_.min_dihedral, opt_.tolerance, opt_.scalar_tolerance);
     removal_.allow_element_increase = opt_.allow_element_increase;
     stats_.kind = "volume";
     const int n = static_cast<int>(m_.points.size());
-    // Regions: frozen ones keep their vertices (other criteria are planar/surface only).
-    // Kept here, not in the mesh, so a later decimator with other regions starts clean.
+    // Regions: frozen ones keep their vertices; the others bring their own criteria, each
+    // field they leave out taken from the run's. Kept here, not in the mesh, so a later
+    // decimator with other regions starts clean.
     region_frozen_.assign(n, 0);
+    region_options_.assign(n, -1);
+    for (const Region& g : opt_.regions)
+        region_removal_.push_back(
+            options_for(g.criterion.empty() ? opt_.criterion : g.criterion,
+                        g.min_dihedral ? *g.min_dihedral : opt_.min_dihedral,
+                        g.tolerance ? *g.tolerance : opt_.tolerance,
+                        g.scalar_tolerance ? *g.scalar_tolerance : opt_.scalar_tolerance));
     std::vector<int> winner(n, -1); // the region that holds each vertex (the later one wins)
     for (size_t r = 0; r < opt_.regions.size(); ++r)
         for (int v = 0; v < n; ++v)
@@ -46,6 +36,7 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     for (int v = 0; v < n; ++v)
         if (winner[v] >= 0 && m_.vertex_tet[v] >= 0) {
             region_frozen_[v] = opt_.regions[winner[v]].frozen;
+            region_options_[v] = static_cast<int16_t>(winner[v]);
             ++stats_.region_vertices[winner[v]];
         }
     std::vector<int> incident(n, 0);
@@ -80,6 +71,29 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
         if (candidate(v)) current_.push_back(v);
 }
 
+// The removal options for a criterion list, all of which must hold.
+VolumeRemovalOptions VolumeDecimator::options_for(const std::string& criteria, double min_dihedral,
+                                                  double tolerance, double scalar_tolerance) {
+    VolumeRemovalOptions o;
+    for (const std::string& name : criterion_list(criteria)) {
+        if (name == "pathological") continue;
+        if (name == "quality") {
+            o.quality = true;
+            o.min_dihedral = min_dihedral;
+            o.min_radius_ratio = opt_.min_radius_ratio;
+        } else if (name == "scalar") {
+            if (!scalar_) scalar_ = std::make_unique<VolumeScalarBound>(scalar_field());
+            o.scalar = scalar_.get();
+            o.scalar_tolerance = this->scalar_tolerance(tolerance, scalar_tolerance);
+        } else {
+            throw std::invalid_argument("criterion '" + name +
+                                        "' does not apply to tets (pathological, quality, "
+                                        "scalar)");
+        }
+    }
+    return o;
+}
+
 // The field of `--criterion scalar`: the named point field, or the only one-component one.
 std::vector<double> VolumeDecimator::scalar_field() const {
     const PointField* pick = nullptr;
@@ -100,13 +114,13 @@ std::vector<double> VolumeDecimator::scalar_field() const {
     return pick->values;
 }
 
-double VolumeDecimator::scalar_tolerance() const {
-    if (!std::isnan(opt_.scalar_tolerance)) return opt_.scalar_tolerance;
+double VolumeDecimator::scalar_tolerance(double fraction, double absolute) const {
+    if (!std::isnan(absolute)) return absolute;
     const std::vector<double> f = scalar_field();
     double lo = INFINITY, hi = -INFINITY;
     for (int v = 0; v < static_cast<int>(f.size()); ++v)
         if (m_.vertex_tet[v] >= 0) lo = std::min(lo, f[v]), hi = std::max(hi, f[v]);
-    const double fraction = std::isnan(opt_.tolerance) ? 0.001 : opt_.tolerance;
+    if (std::isnan(fraction)) fraction = 0.001;
     return hi > lo ? fraction * (hi - lo) : 0.0;
 }
 
@@ -171,7 +185,7 @@ Outcome VolumeDecimator::step(StepRecord* record) {
         return Outcome::Finished;
     }
     ++stats_.attempts;
-    Reason r = remover_.plan(m_, v, removal_, record);
+    Reason r = remover_.plan(m_, v, removal_for(v), record);
     stats_.local_simplices_total += static_cast<long long>(remover_.local_tet_count());
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().link.size());
     if (record) record->step = ++step_count_;
@@ -251,7 +265,7 @@ bool VolumeDecimator::redo() {
     if (redo_.empty()) return false;
     int v = redo_.back();
     redo_.pop_back();
-    if (remover_.plan(m_, v, removal_, nullptr) != Reason::None) return false;
+    if (remover_.plan(m_, v, removal_for(v), nullptr) != Reason::None) return false;
     apply_plan();
     return true;
 }
@@ -267,12 +281,12 @@ Reason VolumeDecimator::not_a_candidate(int v) const {
 
 Reason VolumeDecimator::preview(int v, StepRecord& record) {
     if (Reason r = not_a_candidate(v); r != Reason::None) return r;
-    return remover_.plan(m_, v, removal_, &record);
+    return remover_.plan(m_, v, removal_for(v), &record);
 }
 
 Reason VolumeDecimator::remove(int v, StepRecord* record) {
     if (Reason r = not_a_candidate(v); r != Reason::None) return r;
-    Reason r = remover_.plan(m_, v, removal_, record);
+    Reason r = remover_.plan(m_, v, removal_for(v), record);
     if (r != Reason::None) return r;
     ++stats_.paths[static_cast<int>(remover_.path())];
     apply_plan();

@@ -39,9 +39,21 @@ class VolumeDecimator {
     Reason not_a_candidate(int v) const;
     bool candidate(int v) const;
     void apply_plan(); // the last successful plan, with its bookkeeping
+    VolumeRemovalOptions options_for(const std::string& criteria, double min_dihedral,
+                                     double tolerance, double scalar_tolerance);
     std::vector<double> scalar_field() const;
-    double scalar_tolerance() const;
-    std::unique_ptr<VolumeScalarBound> scalar_;
+    double scalar_tolerance(double fraction, double absolute) const;
+    std::unique_ptr<VolumeScalarBound> scalar_;        // one for all criteria: the carried points
+    std::vector<VolumeRemovalOptions> region_removal_; // per region of the options
+    std::vector<int16_t> region_options_;              // per vertex: its region, or -1
+    // v's criteria (its region's, else the run's) with the current pass's fallback flags.
+    VolumeRemovalOptions removal_for(int v) const {
+        if (region_options_[v] < 0) return removal_;
+        VolumeRemovalOptions o = region_removal_[region_options_[v]];
+        o.fallback = removal_.fallback;
+        o.allow_element_increase = removal_.allow_element_increase;
+        return o;
+    }
 
     TetMesh& m_;
     DecimateOptions opt_;

@@ -136,7 +136,7 @@ Reason VolumeRemover::check(const TetMesh& m) {
 }
 
 Reason VolumeRemover::criteria(const TetMesh& m) {
-    const VolumeRemovalOptions& opt = *opt_;
+    const VolumeRemovalOptions& opt = opt_;
     auto P = [&](int i) -> const Vec3d& { return m.points[star_.link[i]]; };
     if (opt.quality) {
         if (star_min_dihedral_ < 0) {
@@ -166,7 +166,8 @@ Reason VolumeRemover::criteria(const TetMesh& m) {
         for (const auto& t : chosen_)
             global_fill_.push_back(
                 {star_.link[t[0]], star_.link[t[1]], star_.link[t[2]], star_.link[t[3]]});
-        if (!opt.scalar->accepts(m, star_.v, star_.tets, global_fill_)) return Reason::Criterion;
+        if (!opt.scalar->accepts(m, star_.v, star_.tets, global_fill_, opt.scalar_tolerance))
+            return Reason::Criterion;
     }
     return Reason::None;
 }
@@ -215,7 +216,7 @@ bool VolumeRemover::try_flips(const TetMesh& m) {
     return remove_by_flips(
         flip_points_, flip_star_, chosen_, flip_scratch_, [this, &m](const TetList& fill) {
             // Captures two pointers: std::function keeps them without allocating.
-            return (opt_->allow_element_increase || fill.size() <= star_.tets.size()) &&
+            return (opt_.allow_element_increase || fill.size() <= star_.tets.size()) &&
                    acceptable(m);
         });
 }
@@ -223,7 +224,7 @@ bool VolumeRemover::try_flips(const TetMesh& m) {
 Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& opt,
                            StepRecord* record) {
     path_ = RemovalPath::None;
-    opt_ = &opt;
+    opt_ = opt;
     star_min_dihedral_ = star_min_radius_ratio_ = -1;
     chosen_.clear();
     local_.clear();

@@ -27,7 +27,8 @@ struct VolumeRemovalOptions {
     bool quality = false;
     double min_dihedral = NAN;
     double min_radius_ratio = 0;
-    VolumeScalarBound* scalar = nullptr; // `--criterion scalar`
+    VolumeScalarBound* scalar = nullptr; // `--criterion scalar`, within scalar_tolerance
+    double scalar_tolerance = 0;
 };
 
 // Enough to put a removed vertex back exactly (LIFO: the outside tets are as they were).
@@ -89,7 +90,7 @@ class VolumeRemover {
     std::vector<Vec3d> flip_points_;
     TetList flip_star_;
     FlipScratch flip_scratch_;
-    const VolumeRemovalOptions* opt_ = nullptr;                  // of the current plan
+    VolumeRemovalOptions opt_;                                   // of the current plan
     double star_min_dihedral_ = -1, star_min_radius_ratio_ = -1; // -1: not yet measured
     TetList global_fill_;
     std::vector<int> fresh_;

@@ -16,15 +16,14 @@ namespace decimo {
 
 class VolumeScalarBound {
   public:
-    VolumeScalarBound(std::vector<double> field, double tolerance)
-        : field_(std::move(field)), tolerance_(tolerance) {}
+    explicit VolumeScalarBound(std::vector<double> field) : field_(std::move(field)) {}
     // The largest interpolation error of the fill `tets` (global vertex ids) replacing the
     // star of v (tets `star`); it remembers which new tet holds each point for removed().
     double error(const TetMesh& m, int v, std::span<const int> star,
                  std::span<const std::array<int, 4>> tets);
     bool accepts(const TetMesh& m, int v, std::span<const int> star,
-                 std::span<const std::array<int, 4>> tets) {
-        return error(m, v, star, tets) <= tolerance_;
+                 std::span<const std::array<int, 4>> tets, double tolerance) {
+        return error(m, v, star, tets) <= tolerance;
     }
     // After the fill last priced was applied: `fresh` are its tets' ids, in order.
     void removed(std::span<const int> star, std::span<const int> fresh);
@@ -32,11 +31,9 @@ class VolumeScalarBound {
     std::vector<std::vector<int>> carried(std::span<const int> tets) const;
     void restore(std::span<const int> tets, std::span<const int> fresh,
                  const std::vector<std::vector<int>>& saved);
-    double tolerance() const { return tolerance_; }
 
   private:
     std::vector<double> field_;
-    double tolerance_;
     std::vector<std::vector<int>> carried_; // per tet id: removed vertices inside it
     std::vector<int> points_, owner_;       // of the last error() call
 };
