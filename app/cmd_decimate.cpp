@@ -65,8 +65,7 @@ int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
     Progress bar(a.quiet);
     dec.run([&](long long done, long long total) { bar.update(done, total); });
     bar.finish();
-    DecimateStats st = dec.stats();
-    st.quality_final = tet_quality(mesh);
+    const DecimateStats& st = dec.stats();
     auto problems = check_volume(mesh);
     if (!problems.empty()) {
         error_line(a.in + ": decimation produced an invalid mesh: " + problems.front());

@@ -20,7 +20,7 @@ namespace decimo::cli {
 namespace {
 
 struct SnapshotArgs {
-    std::string in, out, view = "both", overlay, camera, criterion, clip = "x";
+    std::string in, out, view = "both", overlay, camera, criterion, clip = "x", color_by;
     int width = 800, height = 600, steps = 0, phase = 2;
     double tolerance = NAN, feature_angle = NAN;
     std::string fill;
@@ -94,7 +94,20 @@ int run_snapshot(const SnapshotArgs& a) {
         }
         render::ClipPlane clip;
         clip.axis = a.clip == "x" ? 0 : a.clip == "y" ? 1 : a.clip == "z" ? 2 : -1;
-        scene = render::build_volume_scene(vol, have_record ? &record : nullptr, so, clip);
+        render::TetColoring coloring;
+        if (a.color_by == "quality") coloring.by = render::TetColoring::By::Quality;
+        if (!a.color_by.empty() && a.color_by != "quality") {
+            coloring.by = render::TetColoring::By::Field;
+            coloring.field = a.color_by;
+            bool found = false;
+            for (const auto& f : vol.point_fields)
+                found |= f.name == a.color_by && f.components == 1;
+            if (!found)
+                throw InputError(a.in, "--color-by " + a.color_by +
+                                           ": no one-component point field of that name");
+        }
+        scene =
+            render::build_volume_scene(vol, have_record ? &record : nullptr, so, clip, coloring);
         return render_and_write(a, scene, cam, have_camera, t0);
     }
     SurfaceMesh mesh = load_surface(a.in);
@@ -147,6 +160,9 @@ std::function<int()> add_snapshot(CLI::App& app) {
         ->check(CLI::IsMember({"delaunay", "best"}));
     c->add_option("--clip", a->clip, "Volumes: cut open across x, y or z at the middle, or none")
         ->check(CLI::IsMember({"x", "y", "z", "none"}));
+    c->add_option("--color-by", a->color_by,
+                  "Volumes: colour the cut by 'quality' (smallest dihedral angle) or by the "
+                  "point field of this name, with a legend");
     c->add_flag("--quiet", a->quiet, "No summary line");
     return [a] { return run_snapshot(*a); };
 }

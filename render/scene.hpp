@@ -38,6 +38,11 @@ struct SceneSwatch { // a legend box in pixels
     Color color;
 };
 
+struct LegendEntry { // what a colour in the scene means, for a window's own legend
+    Color color;
+    std::string text;
+};
+
 enum class View { Shaded, Wireframe, Both };
 
 struct Overlays {
@@ -53,6 +58,8 @@ struct Scene {
     std::vector<ScenePoint> points;
     std::vector<SceneLabel> labels;
     std::vector<SceneSwatch> swatches;
+    std::string legend_title; // the colouring of the mesh, if any, and its entries
+    std::vector<LegendEntry> legend;
     // Triangles from this index on are overlays, drawn over the mesh; lines are all overlays.
     size_t overlay_triangles_begin = 0;
     bool mesh_edges = false;        // draw the mesh's edges (in the triangle pass)

@@ -1,5 +1,7 @@
 #include "volume_scene.hpp"
 
+#include "mesh/tet_quality.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,10 +21,30 @@ double coord(const Vec3d& p, int axis) {
     return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
 }
 
+// Bins of the smallest dihedral angle (degrees) an FEM user reads: slivers red, good green.
+constexpr double kDihedralBins[] = {0, 5, 10, 20, 40};
+const Color kBinColors[5] = {{0.85f, 0.1f, 0.1f, 1},
+                             {0.95f, 0.5f, 0.1f, 1},
+                             {0.95f, 0.85f, 0.2f, 1},
+                             {0.6f, 0.85f, 0.35f, 1},
+                             {0.2f, 0.65f, 0.3f, 1}};
+// A field's range in five bins, blue (low) to red (high).
+const Color kFieldColors[5] = {{0.2f, 0.3f, 0.85f, 1},
+                               {0.3f, 0.75f, 0.9f, 1},
+                               {0.45f, 0.8f, 0.4f, 1},
+                               {0.95f, 0.8f, 0.25f, 1},
+                               {0.85f, 0.2f, 0.15f, 1}};
+
+const PointField* pick_field(const TetMesh& m, const std::string& name) {
+    for (const auto& f : m.point_fields)
+        if (f.components == 1 && (name.empty() || f.name == name)) return &f;
+    return nullptr;
+}
+
 } // namespace
 
 Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptions& o,
-                         const ClipPlane& clip) {
+                         const ClipPlane& clip, const TetColoring& coloring) {
     Scene s;
     s.planar = false;
     s.shade = true;
@@ -49,6 +71,37 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
             c += coord(m.points[v], clip.axis);
         return c / 4 <= cut; // the camera looks from the +axis side, at the cut
     };
+    const PointField* field =
+        coloring.by == TetColoring::By::Field ? pick_field(m, coloring.field) : nullptr;
+    double field_lo = INFINITY, field_hi = -INFINITY;
+    if (field)
+        for (size_t v = 0; v < m.points.size(); ++v)
+            if (m.vertex_tet[v] >= 0)
+                field_lo = std::min(field_lo, field->values[v]),
+                field_hi = std::max(field_hi, field->values[v]);
+    auto field_bin = [&](double x) {
+        const double u = field_hi > field_lo ? (x - field_lo) / (field_hi - field_lo) : 0;
+        return std::clamp(static_cast<int>(u * 5), 0, 4);
+    };
+    auto cut_color = [&](size_t t, int face) {
+        const auto& q = m.tets[t];
+        if (coloring.by == TetColoring::By::Quality) {
+            const double d =
+                dihedral_range(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]])
+                    .min_deg;
+            int bin = 0;
+            while (bin + 1 < 5 && d >= kDihedralBins[bin + 1])
+                ++bin;
+            return kBinColors[bin];
+        }
+        if (field) {
+            double sum = 0;
+            for (int k = 0; k < 3; ++k)
+                sum += field->values[q[kFace[face][k]]];
+            return kFieldColors[field_bin(sum / 3)];
+        }
+        return kCut;
+    };
     size_t tets = 0;
     for (size_t t = 0; t < m.tets.size(); ++t) {
         if (!m.alive[t]) continue;
@@ -59,7 +112,7 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
             if (kept(n)) continue;
             for (int k = 0; k < 3; ++k)
                 s.triangles.push_back(m.points[m.tets[t][kFace[i][k]]]);
-            s.triangle_colors.push_back(n < 0 ? kBoundary : kCut);
+            s.triangle_colors.push_back(n < 0 ? kBoundary : cut_color(t, i));
         }
     }
     s.overlay_triangles_begin = s.triangles.size() / 3;
@@ -137,6 +190,31 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
                   o.title.empty() ? "" : "  ", m.vertex_count(), tets,
                   clip.axis >= 0 ? "  (cut open)" : "");
     s.labels.push_back({buf, 10, 10, {0, 0, 0, 1}, 2.0f});
+    // The legend: five swatches with their ranges, below the captions.
+    if (coloring.by == TetColoring::By::Quality || field) {
+        s.legend_title = field ? "cut coloured by " + field->name
+                               : std::string("cut coloured by smallest dihedral angle");
+        for (int b = 0; b < 5; ++b) {
+            if (field) {
+                const double w = (field_hi - field_lo) / 5;
+                std::snprintf(buf, sizeof buf, "%.4g to %.4g", field_lo + b * w,
+                              field_lo + (b + 1) * w);
+            } else if (b < 4) {
+                std::snprintf(buf, sizeof buf, "%g to %g degrees", kDihedralBins[b],
+                              kDihedralBins[b + 1]);
+            } else {
+                std::snprintf(buf, sizeof buf, "%g degrees and more", kDihedralBins[b]);
+            }
+            s.legend.push_back({field ? kFieldColors[b] : kBinColors[b], buf});
+        }
+        const float y0 = 60;
+        s.labels.push_back({s.legend_title, 10, y0, {0, 0, 0, 1}, 1.5f});
+        for (size_t b = 0; b < s.legend.size(); ++b) {
+            const float y = y0 + 20 + 20 * static_cast<float>(b);
+            s.swatches.push_back({10, y, 16, 14, s.legend[b].color});
+            s.labels.push_back({s.legend[b].text, 32, y + 2, {0, 0, 0, 1}, 1.5f});
+        }
+    }
     if (r && r->candidate >= 0) {
         std::snprintf(buf, sizeof buf, "step %llu: vertex %d %s, link of %zu, %zu local tets, %s",
                       static_cast<unsigned long long>(r->step), r->candidate,

@@ -12,7 +12,14 @@ struct ClipPlane {
     double fraction = 0.5; // position across the bounding box
 };
 
+// What the cut faces show: plain sand, each tet's smallest dihedral angle, or a point field
+// (its mean over the face's vertices), with a legend of the colour bins.
+struct TetColoring {
+    enum class By { Plain, Quality, Field } by = By::Plain;
+    std::string field; // By::Field: a one-component point field's name (empty: the first)
+};
+
 Scene build_volume_scene(const TetMesh& mesh, const StepRecord* record, const SceneOptions& options,
-                         const ClipPlane& clip);
+                         const ClipPlane& clip, const TetColoring& coloring = {});
 
 } // namespace decimo::render

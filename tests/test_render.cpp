@@ -2,12 +2,15 @@
 #include "camera.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
 #include "offscreen.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
+#include "volume_scene.hpp"
 
 #include <glad/gl.h>
 #include <gtest/gtest.h>
+#include <set>
 
 using namespace decimo;
 using namespace decimo::render;
@@ -236,4 +239,27 @@ TEST(Render, APanOfASlowPlanarViewSlidesTheImageUntilItRests) {
     std::vector<uint8_t> snapshot;
     r.draw_to_pixels(b, W, H, snapshot);
     EXPECT_EQ(rest, snapshot);
+}
+
+// The cut view coloured by tet quality: the cut faces take the bins of their tets' smallest
+// dihedral angle (a TetGen mesh has several), the legend names the five bins, and the
+// boundary keeps its colour; plain colouring leaves one colour on the cut.
+TEST(Render, VolumeCutColouredByQualityHasItsBinsAndLegend) {
+    TetMesh m = load_volume(std::string(DECIMO_SOURCE_DIR) + "/assets/bracket-tets.node");
+    SceneOptions so;
+    ClipPlane clip;
+    auto colours = [](const Scene& s) {
+        std::set<std::array<float, 4>> c(s.triangle_colors.begin(), s.triangle_colors.end());
+        return c.size();
+    };
+    const Scene plain = build_volume_scene(m, nullptr, so, clip);
+    TetColoring by_quality;
+    by_quality.by = TetColoring::By::Quality;
+    const Scene coloured = build_volume_scene(m, nullptr, so, clip, by_quality);
+    EXPECT_EQ(colours(plain), 2u); // boundary and cut
+    EXPECT_GE(colours(coloured), 4u);
+    EXPECT_TRUE(plain.legend.empty());
+    ASSERT_EQ(coloured.legend.size(), 5u);
+    EXPECT_EQ(coloured.legend.front().text, "0 to 5 degrees");
+    EXPECT_EQ(coloured.swatches.size(), 5u);
 }

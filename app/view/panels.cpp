@@ -162,10 +162,25 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
         c |= ImGui::Combo("##axis", &axis, "x\0y\0z\0");
         float f = static_cast<float>(v.clip.fraction);
         c |= ImGui::SliderFloat("clip", &f, 0.0f, 1.0f, "%.2f");
+        int by = static_cast<int>(v.coloring.by);
+        c |= ImGui::Combo("colour cut by", &by, "nothing\0smallest dihedral\0point field\0");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The tets the cut shows: by their smallest dihedral angle, or by "
+                              "the mesh's first one-component point field");
         if (c) {
             v.clip.axis = cut ? axis : -1;
             v.clip.fraction = f;
+            v.coloring.by = static_cast<render::TetColoring::By>(by);
             v.mark_dirty();
+        }
+        if (v.coloring.by != render::TetColoring::By::Plain && !v.legend().empty()) {
+            ImGui::TextUnformatted(v.legend_title().c_str());
+            for (const auto& e : v.legend()) {
+                ImGui::ColorButton(e.text.c_str(), ImVec4(e.color[0], e.color[1], e.color[2], 1),
+                                   ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+                ImGui::SameLine();
+                ImGui::TextUnformatted(e.text.c_str());
+            }
         }
     }
     if (button(p, "Fit view")) v.fit_view(settings.width, settings.height);
@@ -329,6 +344,21 @@ void stats_window(Viewer& v, PanelState& p) {
                                  plot_size);
             note_item(p, "incident histogram");
         }
+        // Tets: the radius ratio in deciles at load and after the run, with the range of
+        // dihedral angles, as `--stats` and `check` report them.
+        auto quality = [&](const TetQuality& q, const char* when, const char* id) {
+            std::vector<float> deciles(q.radius_ratio_deciles.begin(),
+                                       q.radius_ratio_deciles.end());
+            ImGui::Text("%s: dihedral angles %.3g-%.4g deg", when, q.min_dihedral_deg,
+                        q.max_dihedral_deg);
+            ImGui::Text("  radius ratio min %.3g, mean %.3g", q.min_radius_ratio,
+                        q.mean_radius_ratio);
+            ImGui::PlotHistogram(id, deciles.data(), 10, 0, "tets by radius ratio, 0-1", 0, FLT_MAX,
+                                 plot_size);
+            note_item(p, id + 2);
+        };
+        if (s.quality_initial) quality(*s.quality_initial, "at load", "##quality at load");
+        if (s.quality_final) quality(*s.quality_final, "after the run", "##quality after");
     }
     if (v.has_record()) {
         const StepRecord& r = v.record();

@@ -112,6 +112,12 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
             v.commit_preview();
         } else if (cmd == "discard") {
             v.discard_preview();
+        } else if (cmd == "color-by") {
+            if (w.size() < 2) return "color-by none|quality|field";
+            v.coloring.by = w[1] == "quality" ? render::TetColoring::By::Quality
+                            : w[1] == "field" ? render::TetColoring::By::Field
+                                              : render::TetColoring::By::Plain;
+            v.mark_dirty();
         } else if (cmd == "view") {
             if (w.size() < 2) return "view shaded|wireframe|both";
             v.scene_options.view = w[1] == "shaded"      ? render::View::Shaded

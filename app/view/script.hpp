@@ -5,8 +5,9 @@
 //   select-brush X Y R | select-clear | region-shape vertices|box|sphere
 //   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
-//   view shaded|wireframe|both | overlay LIST|none | camera fit|step|orbit DX DY|pan DX DY|zoom F
-//   save PATH | screenshot PATH | dump-buttons PATH | wait N | quit
+//   view shaded|wireframe|both | color-by none|quality|field (volumes) | overlay LIST|none | camera
+//   fit|step|orbit DX DY|pan DX DY|zoom F save PATH | screenshot PATH | dump-buttons PATH | wait N
+//   | quit
 #pragma once
 
 #include <string>

@@ -702,8 +702,10 @@ void Viewer::draw(int width, int height) {
             if (volume_) {
                 shown_points_ =
                     volume_->points; // picking and selection (hidden ones fail the depth test)
-                s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so,
-                                               clip);
+                s = render::build_volume_scene(*volume_, has_record_ ? &record_ : nullptr, so, clip,
+                                               coloring);
+                legend_title_ = s.legend_title;
+                legend_ = s.legend;
             } else {
                 full = capture_surface();
             }

@@ -96,13 +96,17 @@ class Viewer {
     bool show_selection = true;
     Region::Shape region_shape = Region::Shape::Vertices; // what add_region makes of a selection
     bool follow_steps = true;                             // phase steps zoom to their loop
-    render::ClipPlane clip; // volumes: where the cut view opens the mesh
+    render::ClipPlane clip;       // volumes: where the cut view opens the mesh
+    render::TetColoring coloring; // volumes: what the cut faces show
     // Fractions of the window's width the panels cover at the left and right (set by the
     // window each frame), so that fitting centres the mesh in the part that shows.
     double covered_left = 0, covered_right = 0;
 
     const StepRecord& record() const { return record_; }
     bool has_record() const { return has_record_; }
+    // The colouring of the last scene drawn (volumes), for the View panel's legend.
+    const std::string& legend_title() const { return legend_title_; }
+    const std::vector<render::LegendEntry>& legend() const { return legend_; }
     PhaseView phase_view() const { return phase_view_; }
     int preview_vertex() const { return preview_vertex_; }
     SurfaceDecimator* decimator() { return decimator_.get(); }
@@ -136,6 +140,8 @@ class Viewer {
     long long initial_vertices_ = 0;
     StepRecord record_;
     bool has_record_ = false;
+    std::string legend_title_;
+    std::vector<render::LegendEntry> legend_;
     PhaseView phase_view_ = PhaseView::Inserted;
     int preview_vertex_ = -1;
     bool running_ = false;

@@ -39,7 +39,7 @@ struct DecimateStats {
     long long features_relaxed_at = -1;
     // Volumes (Tables 6.1-6.3)
     std::vector<long long> element_increase_per_pass;
-    std::optional<TetQuality> quality_initial, quality_final; // final: set by the caller
+    std::optional<TetQuality> quality_initial, quality_final; // final: once a run is over
 
     double removals_per_second() const { return seconds > 0 ? removed / seconds : 0; }
     std::string to_json() const;

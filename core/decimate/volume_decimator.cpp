@@ -228,6 +228,7 @@ bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices) {
 bool VolumeDecimator::undo() {
     if (history_.empty()) return false;
     undo_volume_removal(m_, history_.back());
+    stats_.quality_final.reset();
     if (scalar_)
         scalar_->restore(history_.back().old_ids, history_.back().new_tets,
                          history_.back().carried);
@@ -259,6 +260,7 @@ void VolumeDecimator::apply_plan() {
     --alive_;
     ++stats_.removed;
     ++stats_.removed_interior;
+    stats_.quality_final.reset();
 }
 
 bool VolumeDecimator::redo() {
@@ -299,6 +301,8 @@ const DecimateStats& VolumeDecimator::stats() {
     stats_.vertices_final = alive_;
     stats_.elements_final = static_cast<long long>(m_.tet_count());
     stats_.seconds = seconds_;
+    // Measured once a run is over (a pass over every tet), again after an undo or an edit.
+    if (finished_ && !stats_.quality_final) stats_.quality_final = tet_quality(m_);
     return stats_;
 }
 
