@@ -203,7 +203,8 @@ TEST(VolumeAttributes, HexahedraOfAMixedMeshAreKeptUnchanged) {
 }
 
 // Point data is a function of the vertex alone, so every surviving vertex must come out
-// with its own values, through VTK (each array form) and through TetGen node attributes.
+// with its own values, through VTK (each array form), Gmsh $NodeData and TetGen node
+// attributes.
 TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
     // Shuffled, so the surviving (boundary) vertices are not a prefix of the input.
     std::vector<Vec3d> pts = decimo::testing::make_cube_points(900, 5);
@@ -218,10 +219,10 @@ TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
                 f.values.push_back(src.points[v].x * (c + 1) + 0.25 * src.points[v].z + c);
         return f;
     };
-    src.point_fields = {field("SCALARS", "temperature", "double", 1),
+    src.point_fields = {field("SCALARS", "wall temperature", "double", 1),
                         field("VECTORS", "velocity", "double", 3),
                         field("FIELD", "stress6", "double", 6)};
-    for (const char* ext : {"vtk", "node"}) {
+    for (const char* ext : {"vtk", "msh", "node"}) {
         const std::string in = temp(std::string("pd_in.") + ext),
                           out = temp(std::string("pd_out.") + ext);
         save_volume(src, in);
@@ -248,9 +249,9 @@ TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
                     got_row.push_back(f.values[v * f.components + c]);
             ASSERT_EQ(got_row, want_row) << ext << " vertex " << v;
         }
-        if (std::string(ext) == "vtk") {
+        if (std::string(ext) != "node") {
             ASSERT_EQ(r.point_fields.size(), 3u);
-            EXPECT_EQ(r.point_fields[0].name, "temperature");
+            EXPECT_EQ(r.point_fields[0].name, "wall temperature");
             EXPECT_EQ(r.point_fields[1].kind, "VECTORS");
             EXPECT_EQ(r.point_fields[2].components, 6);
         }

@@ -413,9 +413,51 @@ TetMesh read_gmsh(const std::string& path) {
     };
     std::vector<RawElement> raw_others; // lines, triangles, hexahedra, prisms, pyramids
     size_t other = 0;
+    struct RawNodeData {
+        std::string name;
+        int components;
+        std::vector<std::pair<long long, std::vector<double>>> rows; // node tag, values
+    };
+    std::vector<RawNodeData> node_data;
     while (tk.next(t)) {
         std::string w(t);
-        if (w == "$MeshFormat") {
+        if (w == "$NodeData") {
+            // Same layout in 2.2 and 4.1: string tags (the name first), real tags (time),
+            // integer tags (time step, components, rows, ...), then "tag values..." rows.
+            RawNodeData d;
+            const long long strings = parse_int(path, next_token(tk, path, "$NodeData"), "tags");
+            for (long long k = 0; k < strings; ++k) {
+                std::string tag = next_token(tk, path, "$NodeData");
+                while (tag.size() > 1 && tag.front() == '"' && tag.back() != '"')
+                    tag.append(" ").append(next_token(tk, path, "$NodeData")); // spaces
+                if (k == 0)
+                    d.name =
+                        tag.size() >= 2 && tag.front() == '"' ? tag.substr(1, tag.size() - 2) : tag;
+            }
+            const long long reals = parse_int(path, next_token(tk, path, "$NodeData"), "tags");
+            for (long long k = 0; k < reals; ++k)
+                next_token(tk, path, "$NodeData");
+            const long long ints = parse_int(path, next_token(tk, path, "$NodeData"), "tags");
+            long long int_tags[3] = {0, 1, 0};
+            for (long long k = 0; k < ints; ++k) {
+                const long long x = parse_int(path, next_token(tk, path, "$NodeData"), "tag");
+                if (k < 3) int_tags[k] = x;
+            }
+            d.components = static_cast<int>(int_tags[1]);
+            if (d.components < 1 || d.components > 9)
+                throw InputError(path, "$NodeData '" + d.name +
+                                           "': " + std::to_string(d.components) + " components");
+            check_count(path, int_tags[2], data.size(), 4, "$NodeData row");
+            for (long long r = 0; r < int_tags[2]; ++r) {
+                const long long tag =
+                    parse_int(path, next_token(tk, path, "$NodeData"), "node tag");
+                std::vector<double> v(d.components);
+                for (double& x : v)
+                    x = parse_double(path, next_token(tk, path, "$NodeData"), "$NodeData value");
+                d.rows.push_back({tag, std::move(v)});
+            }
+            node_data.push_back(std::move(d));
+        } else if (w == "$MeshFormat") {
             version = parse_double(path, next_token(tk, path, "$MeshFormat"), "$MeshFormat");
             if (parse_int(path, next_token(tk, path, "$MeshFormat"), "file type") != 0)
                 throw InputError(path, "only ASCII Gmsh files are supported");
@@ -581,6 +623,35 @@ TetMesh read_gmsh(const std::string& path) {
     if (std::adjacent_find(raw_regions.begin(), raw_regions.end(), std::not_equal_to<>()) !=
         raw_regions.end())
         m.tet_region = raw_regions;
+    // Node data as point fields; of several blocks with one name (time steps), the last.
+    for (size_t k = 0; k < node_data.size(); ++k) {
+        const RawNodeData& d = node_data[k];
+        bool later = false;
+        for (size_t j = k + 1; j < node_data.size(); ++j)
+            later |= node_data[j].name == d.name;
+        if (later) continue;
+        PointField f;
+        f.kind = d.components == 1 ? "SCALARS" : d.components == 3 ? "VECTORS" : "FIELD";
+        f.name = d.name;
+        f.type = "double";
+        f.components = d.components;
+        f.values.assign(m.points.size() * d.components, 0.0);
+        std::vector<char> seen(m.points.size(), 0);
+        for (const auto& [tag, v] : d.rows) {
+            auto it = index.find(tag);
+            if (it == index.end())
+                throw InputError(path, "$NodeData '" + d.name + "' refers to unknown node " +
+                                           std::to_string(tag));
+            std::copy(v.begin(), v.end(), f.values.begin() + it->second * d.components);
+            seen[it->second] = 1;
+        }
+        if (std::find(seen.begin(), seen.end(), 0) != seen.end())
+            throw InputError(path, "$NodeData '" + d.name + "' does not cover every node");
+        m.point_fields.push_back(std::move(f));
+    }
+    if (node_data.size() > m.point_fields.size())
+        m.notes.push_back("kept the last of " + std::to_string(node_data.size()) +
+                          " $NodeData blocks per name (earlier time steps dropped)");
     if (other)
         m.notes.push_back("ignored " + std::to_string(other) +
                           " elements of other kinds (points, quadrangles, high order)");
@@ -659,9 +730,9 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
     if (tetgen && kept_edges)
         dropped.push_back(std::to_string(kept_edges) +
                           " referenced edges (write .mesh or .msh to keep them)");
-    if ((e == "mesh" || e == "msh") && !m.point_fields.empty())
+    if (e == "mesh" && !m.point_fields.empty())
         dropped.push_back(std::to_string(m.point_fields.size()) +
-                          " point data arrays (write .vtk or .node to keep them)");
+                          " point data arrays (write .vtk, .msh or .node to keep them)");
     std::vector<Vec3d> pts;
     std::vector<std::array<int, 4>> tets;
     compact_volume(m, pts, tets);
@@ -830,6 +901,18 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
             o << ++id << " 4 2 " << region_of(i) << ' ' << region_of(i) << ' ' << tets[i][0] + 1
               << ' ' << tets[i][1] + 1 << ' ' << tets[i][2] + 1 << ' ' << tets[i][3] + 1 << '\n';
         o << "$EndElements\n";
+        for (const PointField& f : m.point_fields) {
+            o << "$NodeData\n1\n\"" << f.name << "\"\n1\n0.0\n3\n0\n"
+              << f.components << '\n'
+              << kept_ids.size() << '\n';
+            for (size_t i = 0; i < kept_ids.size(); ++i) {
+                o << i + 1;
+                for (int c = 0; c < f.components; ++c)
+                    o << ' ', num(o, f.values[size_t(kept_ids[i]) * f.components + c]);
+                o << '\n';
+            }
+            o << "$EndNodeData\n";
+        }
         write_atomically(path, o.str());
     } else {
         throw InputError(path, "unknown volume output extension '." + e +

@@ -2,6 +2,7 @@
 
 #include "io/input_error.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 namespace decimo {
@@ -21,6 +22,35 @@ int parse_count(const std::string& path, const std::string& t, const char* what)
     return static_cast<int>(parse_int(path, t, what));
 }
 
+// VTK's legacy files write a name's spaces and other special characters as %XX
+// (vtkDataWriter::EncodeString); a name read back is decoded the same way.
+std::string decode_name(std::string_view encoded) {
+    std::string out;
+    for (size_t i = 0; i < encoded.size(); ++i) {
+        if (encoded[i] == '%' && i + 2 < encoded.size() && std::isxdigit(encoded[i + 1]) &&
+            std::isxdigit(encoded[i + 2])) {
+            out += static_cast<char>(std::stoi(std::string(encoded.substr(i + 1, 2)), nullptr, 16));
+            i += 2;
+        } else {
+            out += encoded[i];
+        }
+    }
+    return out;
+}
+
+std::string encode_name(const std::string& name) {
+    std::string out;
+    char buf[4];
+    for (unsigned char c : name)
+        if (c <= ' ' || c == '%' || c == '"' || c >= 127) {
+            std::snprintf(buf, sizeof buf, "%%%02X", c);
+            out += buf;
+        } else {
+            out += static_cast<char>(c);
+        }
+    return out;
+}
+
 } // namespace
 
 std::vector<PointField> read_vtk_arrays(Tokens& tk, const std::string& path, long long tuples,
@@ -33,7 +63,7 @@ std::vector<PointField> read_vtk_arrays(Tokens& tk, const std::string& path, lon
         PointField f;
         f.kind = w;
         if (w == "SCALARS") {
-            f.name = next_token(tk, path, "SCALARS");
+            f.name = decode_name(next_token(tk, path, "SCALARS"));
             f.type = next_token(tk, path, "SCALARS");
             std::string look = next_token(tk, path, "SCALARS");
             if (look != "LOOKUP_TABLE") {
@@ -45,17 +75,17 @@ std::vector<PointField> read_vtk_arrays(Tokens& tk, const std::string& path, lon
             next_token(tk, path, "LOOKUP_TABLE");
             read_values(tk, path, f, tuples);
         } else if (w == "VECTORS" || w == "NORMALS" || w == "TENSORS") {
-            f.name = next_token(tk, path, w.c_str());
+            f.name = decode_name(next_token(tk, path, w.c_str()));
             f.type = next_token(tk, path, w.c_str());
             f.components = w == "TENSORS" ? 9 : 3;
             read_values(tk, path, f, tuples);
         } else if (w == "TEXTURE_COORDINATES") {
-            f.name = next_token(tk, path, w.c_str());
+            f.name = decode_name(next_token(tk, path, w.c_str()));
             f.components = parse_count(path, next_token(tk, path, w.c_str()), "dimension");
             f.type = next_token(tk, path, w.c_str());
             read_values(tk, path, f, tuples);
         } else if (w == "COLOR_SCALARS") {
-            f.name = next_token(tk, path, w.c_str());
+            f.name = decode_name(next_token(tk, path, w.c_str()));
             f.type = "float";
             f.components = parse_count(path, next_token(tk, path, w.c_str()), "COLOR_SCALARS");
             read_values(tk, path, f, tuples);
@@ -74,7 +104,7 @@ std::vector<PointField> read_vtk_arrays(Tokens& tk, const std::string& path, lon
             for (long long a = 0; a < arrays; ++a) {
                 PointField g;
                 g.kind = "FIELD";
-                g.name = next_token(tk, path, "FIELD");
+                g.name = decode_name(next_token(tk, path, "FIELD"));
                 g.components = parse_count(path, next_token(tk, path, "FIELD"), "FIELD components");
                 const long long n = parse_int(path, next_token(tk, path, "FIELD"), "FIELD tuples");
                 g.type = next_token(tk, path, "FIELD");
@@ -110,14 +140,14 @@ void write_vtk_arrays(std::ostringstream& o, const std::vector<PointField>& fiel
     std::vector<const PointField*> plain;
     for (const PointField& f : fields) {
         if (f.kind == "SCALARS") {
-            o << "SCALARS " << f.name << ' ' << f.type << ' ' << f.components
+            o << "SCALARS " << encode_name(f.name) << ' ' << f.type << ' ' << f.components
               << "\nLOOKUP_TABLE default\n";
             values(f);
         } else if ((f.kind == "VECTORS" || f.kind == "NORMALS") && f.components == 3) {
-            o << f.kind << ' ' << f.name << ' ' << f.type << '\n';
+            o << f.kind << ' ' << encode_name(f.name) << ' ' << f.type << '\n';
             values(f);
         } else if (f.kind == "TENSORS" && f.components == 9) {
-            o << "TENSORS " << f.name << ' ' << f.type << '\n';
+            o << "TENSORS " << encode_name(f.name) << ' ' << f.type << '\n';
             values(f);
         } else {
             plain.push_back(&f);
@@ -126,7 +156,7 @@ void write_vtk_arrays(std::ostringstream& o, const std::vector<PointField>& fiel
     if (plain.empty()) return;
     o << "FIELD FieldData " << plain.size() << '\n';
     for (const PointField* f : plain) {
-        o << f->name << ' ' << f->components << ' ' << keep.size() << ' '
+        o << encode_name(f->name) << ' ' << f->components << ' ' << keep.size() << ' '
           << (f->type.empty() ? "double" : f->type) << '\n';
         values(*f);
     }
