@@ -203,8 +203,8 @@ TEST(VolumeAttributes, HexahedraOfAMixedMeshAreKeptUnchanged) {
 }
 
 // Point data is a function of the vertex alone, so every surviving vertex must come out
-// with its own values, through VTK (each array form), Gmsh $NodeData and TetGen node
-// attributes.
+// with its own values, through VTK (each array form), Gmsh $NodeData, Medit's .sol beside
+// a .mesh and TetGen node attributes.
 TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
     // Shuffled, so the surviving (boundary) vertices are not a prefix of the input.
     std::vector<Vec3d> pts = decimo::testing::make_cube_points(900, 5);
@@ -222,7 +222,7 @@ TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
     src.point_fields = {field("SCALARS", "wall temperature", "double", 1),
                         field("VECTORS", "velocity", "double", 3),
                         field("FIELD", "stress6", "double", 6)};
-    for (const char* ext : {"vtk", "msh", "node"}) {
+    for (const char* ext : {"vtk", "msh", "mesh", "node"}) {
         const std::string in = temp(std::string("pd_in.") + ext),
                           out = temp(std::string("pd_out.") + ext);
         save_volume(src, in);
@@ -249,7 +249,10 @@ TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
                     got_row.push_back(f.values[v * f.components + c]);
             ASSERT_EQ(got_row, want_row) << ext << " vertex " << v;
         }
-        if (std::string(ext) != "node") {
+        if (std::string(ext) == "mesh") { // Medit's .sol beside it names them by position
+            ASSERT_EQ(r.point_fields.size(), 3u);
+            EXPECT_EQ(r.point_fields[2].name, "sol3");
+        } else if (std::string(ext) != "node") {
             ASSERT_EQ(r.point_fields.size(), 3u);
             EXPECT_EQ(r.point_fields[0].name, "wall temperature");
             EXPECT_EQ(r.point_fields[1].kind, "VECTORS");
@@ -257,8 +260,8 @@ TEST(VolumeAttributes, PointDataFollowsTheSurvivingVertices) {
         }
         for (const auto& p : {in, out})
             std::filesystem::remove(p);
-        std::filesystem::remove(temp("pd_in.ele"));
-        std::filesystem::remove(temp("pd_out.ele"));
+        for (const char* side : {"pd_in.ele", "pd_out.ele", "pd_in.sol", "pd_out.sol"})
+            std::filesystem::remove(temp(side));
     }
 }
 

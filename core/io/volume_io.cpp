@@ -271,6 +271,50 @@ TetMesh read_medit(const std::string& path) {
     return m;
 }
 
+// The .sol file beside a Medit mesh: X.mesh -> X.sol.
+std::string sol_path(const std::string& mesh_path) {
+    return mesh_path.substr(0, mesh_path.size() - 4) + "sol";
+}
+
+// Medit's solution file (SolAtVertices): each solution a scalar (type 1), a vector (2) or
+// a symmetric tensor (3), one row per vertex. They become point fields sol1, sol2, ...
+void read_medit_sol(const std::string& path, TetMesh& m) {
+    std::string data = slurp(path);
+    Tokens tk{data};
+    std::string_view t;
+    while (tk.next(t)) {
+        if (t != "SolAtVertices") continue;
+        const long long n = parse_int(path, next_token(tk, path, "SolAtVertices"), "count");
+        if (n != static_cast<long long>(m.points.size()))
+            throw InputError(path, "SolAtVertices holds " + std::to_string(n) +
+                                       " rows; the mesh has " + std::to_string(m.points.size()) +
+                                       " vertices");
+        const long long k = parse_int(path, next_token(tk, path, "SolAtVertices"), "types");
+        if (k < 1 || k > 16)
+            throw InputError(path, "SolAtVertices: " + std::to_string(k) + " solutions");
+        std::vector<PointField> fields(k);
+        for (long long i = 0; i < k; ++i) {
+            const long long type = parse_int(path, next_token(tk, path, "SolAtVertices"), "type");
+            if (type < 1 || type > 3)
+                throw InputError(path,
+                                 "SolAtVertices: unknown solution type " + std::to_string(type));
+            PointField& f = fields[i];
+            f.components = type == 1 ? 1 : type == 2 ? 3 : 6;
+            f.kind = type == 1 ? "SCALARS" : type == 2 ? "VECTORS" : "FIELD";
+            f.name = k == 1 ? "sol" : "sol" + std::to_string(i + 1);
+            f.type = "double";
+        }
+        for (long long v = 0; v < n; ++v)
+            for (PointField& f : fields)
+                for (int c = 0; c < f.components; ++c)
+                    f.values.push_back(
+                        parse_double(path, next_token(tk, path, "SolAtVertices"), "solution"));
+        m.point_fields.insert(m.point_fields.end(), fields.begin(), fields.end());
+        return;
+    }
+    throw InputError(path, "no SolAtVertices section");
+}
+
 TetMesh read_vtk(const std::string& path) {
     std::string data = slurp(path);
     if (data.compare(0, 23, "# vtk DataFile Version ") != 0)
@@ -687,9 +731,13 @@ TetMesh load_volume(const std::string& path) {
     TetMesh m;
     if (e == "node" || e == "ele")
         m = read_tetgen(path);
-    else if (e == "mesh")
+    else if (e == "mesh") {
         m = read_medit(path);
-    else if (e == "vtk")
+        if (std::filesystem::exists(sol_path(path))) {
+            read_medit_sol(sol_path(path), m);
+            m.notes.push_back("read the point fields of " + sol_path(path));
+        }
+    } else if (e == "vtk")
         m = read_vtk(path);
     else if (e == "msh")
         m = read_gmsh(path);
@@ -730,9 +778,13 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
     if (tetgen && kept_edges)
         dropped.push_back(std::to_string(kept_edges) +
                           " referenced edges (write .mesh or .msh to keep them)");
-    if (e == "mesh" && !m.point_fields.empty())
-        dropped.push_back(std::to_string(m.point_fields.size()) +
-                          " point data arrays (write .vtk, .msh or .node to keep them)");
+    size_t sol_fields = 0; // Medit's .sol holds scalars, 3-vectors and 6-tensors only
+    for (const auto& f : m.point_fields)
+        sol_fields += f.components == 1 || f.components == 3 || f.components == 6;
+    if (e == "mesh" && sol_fields < m.point_fields.size())
+        dropped.push_back(std::to_string(m.point_fields.size() - sol_fields) +
+                          " point data arrays of other sizes than 1, 3 or 6 components (write "
+                          ".vtk, .msh or .node to keep them)");
     std::vector<Vec3d> pts;
     std::vector<std::array<int, 4>> tets;
     compact_volume(m, pts, tets);
@@ -833,6 +885,28 @@ std::vector<std::string> save_volume(const TetMesh& m, const std::string& path) 
         }
         o << "End\n";
         write_atomically(path, o.str());
+        if (sol_fields) { // beside it, as Medit reads it: X.mesh -> X.sol
+            std::ostringstream so;
+            so << "MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n"
+               << kept_ids.size() << '\n'
+               << sol_fields;
+            std::vector<const PointField*> sol;
+            for (const auto& f : m.point_fields)
+                if (f.components == 1 || f.components == 3 || f.components == 6) {
+                    sol.push_back(&f);
+                    so << ' ' << (f.components == 1 ? 1 : f.components == 3 ? 2 : 3);
+                }
+            so << '\n';
+            for (int v : kept_ids) {
+                const char* sep = "";
+                for (const PointField* f : sol)
+                    for (int c = 0; c < f->components; ++c)
+                        so << sep, num(so, f->values[size_t(v) * f->components + c]), sep = " ";
+                so << '\n';
+            }
+            so << "End\n";
+            write_atomically(sol_path(path), so.str());
+        }
     } else if (e == "vtk") {
         std::ostringstream o;
         o << "# vtk DataFile Version 3.0\ndecimo\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
