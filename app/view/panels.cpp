@@ -12,6 +12,7 @@ namespace decimo::view {
 namespace {
 
 const char* kCriteria[] = {"pathological", "plane", "original"};
+const char* kVolumeCriteria[] = {"pathological", "quality", "scalar", "quality,scalar"};
 const char* kOrders[] = {"queue", "shuffle", "priority"};
 
 // Where the last item is, by label, for tests that click or measure it.
@@ -72,7 +73,18 @@ void decimation_section(Viewer& v, PanelState& p) {
     // No criterion chosen yet: show the one the decimator uses (plane for surfaces).
     if (v.options.criterion.empty())
         p.criterion = v.mesh() && v.mesh()->kind == MeshKind::Surface ? 1 : 0;
-    bool changed = ImGui::Combo("criterion", &p.criterion, kCriteria, 3);
+    const bool volume = v.is_volume();
+    bool changed = volume ? ImGui::Combo("criterion", &p.volume_criterion, kVolumeCriteria, 4)
+                          : ImGui::Combo("criterion", &p.criterion, kCriteria, 3);
+    if (volume && ImGui::IsItemHovered())
+        ImGui::SetTooltip("quality: no new tet's smallest dihedral angle below min(DEG, the "
+                          "star's); scalar: the first point field interpolated within the "
+                          "tolerance (a fraction of its range)");
+    if (volume) {
+        changed |= ImGui::Checkbox("min dihedral", &p.use_min_dihedral);
+        ImGui::SameLine();
+        changed |= ImGui::InputFloat("##mindihedral", &p.min_dihedral, 0, 0, "%.1f deg");
+    }
     changed |= ImGui::Checkbox("tolerance", &p.use_tolerance);
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##tol", &p.tolerance, 0, 0, "%.5f");
@@ -89,7 +101,10 @@ void decimation_section(Viewer& v, PanelState& p) {
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##fangle", &p.feature_angle, 0, 0, "%.0f deg");
     if (changed) {
-        v.options.criterion = kCriteria[p.criterion];
+        v.options.criterion = volume ? kVolumeCriteria[p.volume_criterion] : kCriteria[p.criterion];
+        v.options.min_dihedral = volume && p.use_min_dihedral
+                                     ? std::clamp(p.min_dihedral, 0.0f, 70.5f)
+                                     : static_cast<float>(NAN);
         v.options.tolerance = p.use_tolerance ? p.tolerance : NAN;
         v.options.order = static_cast<Order>(p.order);
         v.options.boundary_tolerance = p.boundary ? p.boundary_tolerance : NAN;

@@ -24,7 +24,10 @@ struct PanelState {
     float region_tolerance = 0.001f;
     SelectTool tool = SelectTool::None;
     float brush_radius = 20;
-    int criterion = 0; // index into kCriteria
+    int criterion = 0;        // index into kCriteria
+    int volume_criterion = 0; // index into kVolumeCriteria
+    bool use_min_dihedral = false;
+    float min_dihedral = 15;
     int order = 0;
     float tolerance = 0.001f;
     bool use_tolerance = false;

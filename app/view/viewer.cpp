@@ -80,7 +80,14 @@ void Viewer::apply_options() {
     if (volume_) {
         options.regions = regions;
         options.keep_history = true;
-        volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
+        try {
+            volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
+        } catch (const std::exception& e) {
+            // A surface criterion left from the last mesh, or scalar without a field.
+            status = e.what();
+            options.criterion.clear();
+            volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
+        }
         return;
     }
     if (!mesh_) return;
