@@ -359,6 +359,16 @@ void add_field(TetMesh& m, const char* name, double (*f)(const Vec3d&)) {
     m.point_fields.push_back(pf);
 }
 
+double quadratic_field(const Vec3d& p) {
+    return p.x * p.x + 4 * p.y * p.y + p.z * p.z;
+}
+double boundary_layer_field(const Vec3d& p) {
+    return std::tanh(p.z / 0.3);
+}
+double vortex_field(const Vec3d& p) {
+    return std::exp(-((p.x - 4) * (p.x - 4) + (p.y - 3) * (p.y - 3)) / 2.0);
+}
+
 // How many interior vertices go with no criterion at all.
 long long probe_interior_removable(TetMesh m) {
     VolumeDecimator dec(m, {});
@@ -448,21 +458,32 @@ TEST(Volume, ScalarCriterionBoundsTheInterpolationError) {
     all.run();
     EXPECT_EQ(all.stats().removed_interior, probe_interior_removable(bracket_tets()));
 
-    auto quadratic = [](const Vec3d& p) { return p.x * p.x + 4 * p.y * p.y + p.z * p.z; };
-    TetMesh before = bracket_tets(), m = bracket_tets();
-    add_field(m, "q", quadratic);
-    o.tolerance = 0.01; // of the field's range
-    VolumeDecimator dec(m, o);
-    dec.run();
-    std::vector<double> f;
-    for (const Vec3d& p : before.points)
-        f.push_back(quadratic(p));
-    const double tol =
-        0.01 * (*std::max_element(f.begin(), f.end()) - *std::min_element(f.begin(), f.end()));
-    EXPECT_GT(dec.stats().removed, 10);
-    EXPECT_LT(dec.stats().removed_interior, dec.stats().interior_vertices_initial);
-    EXPECT_LE(worst_interpolation_error(before, m, f), tol * (1 + 1e-9));
-    EXPECT_TRUE(check_volume(m).empty());
+    // CFD-like fields on the bracket (about 8 x 6 x 1.5): a quadratic, a boundary layer
+    // tanh(d / delta) off the bottom wall, and a vortex round a vertical axis.
+    struct Field {
+        const char* name;
+        double (*f)(const Vec3d&);
+    };
+    const Field fields[] = {{"quadratic", quadratic_field},
+                            {"boundary layer", boundary_layer_field},
+                            {"vortex", vortex_field}};
+    for (const Field& field : fields) {
+        TetMesh before = bracket_tets(), m = bracket_tets();
+        add_field(m, field.name, field.f);
+        o.tolerance = 0.01; // of the field's range
+        VolumeDecimator dec(m, o);
+        dec.run();
+        std::vector<double> f;
+        for (const Vec3d& p : before.points)
+            f.push_back(field.f(p));
+        const double tol =
+            0.01 * (*std::max_element(f.begin(), f.end()) - *std::min_element(f.begin(), f.end()));
+        EXPECT_GT(dec.stats().removed, 10) << field.name;
+        EXPECT_LT(dec.stats().removed_interior, dec.stats().interior_vertices_initial)
+            << field.name;
+        EXPECT_LE(worst_interpolation_error(before, m, f), tol * (1 + 1e-9)) << field.name;
+        EXPECT_TRUE(check_volume(m).empty()) << field.name;
+    }
 }
 
 // The search that finishes a small stuck star: a cube's surface is tiled by positive tets
