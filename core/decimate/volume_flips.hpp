@@ -4,8 +4,10 @@
 // with v and half with a (m = 3 is the 3-2 flip, m = 4 the 4-4 flip, larger m a 2-3 and
 // 3-2 sequence). v loses the neighbour a each time, and when v can be collapsed onto a
 // neighbour (at the latest with four neighbours: the 4-1 flip) the tets without v are the
-// fill. Only the star's own vertices are used and its link faces stay, so the boundary and
-// everything outside the star are untouched; every new tet is decided positive exactly.
+// fill. A sequence that gets stuck in a small star (10 link vertices or fewer) finishes by
+// an exhaustive search for its tetrahedralization. Only the star's own vertices are used
+// and its link faces stay, so the boundary and everything outside the star are untouched;
+// every new tet is decided positive exactly.
 #pragma once
 
 #include "geometry/predicates.hpp"
