@@ -44,8 +44,16 @@ for mesh in "$@"; do
       printf '| %s | %s | %s | %s | %s | %s | %s | %s (%s) |\n' "$name" "$r" "$1" "$v" "$3" \
         "${m%% *}" "${m#* }" "$kept" "$t"
     }
-    for variant in "thesis:--fill delaunay --feature-angle 180" "best:--fill best --feature-angle 180" \
-                   "best+features:--fill best"; do
+    variants="thesis:--fill delaunay --feature-angle 180|best:--fill best --feature-angle 180|best+features:--fill best"
+    # The peers move an open surface's boundary too; at 95% the boundary alone can hold
+    # more than the vertex count (mech-holes-shark: 304 of 5246), so Decimo also runs with
+    # boundary decimation (within 0.2% of the diagonal of the boundary's chords).
+    case "$in_topo" in */0/*) ;; *) variants="$variants|best+features+boundary:--fill best --boundary-tolerance 0.002" ;; esac
+    IFS='|'
+    # shellcheck disable=SC2086
+    set -- $variants
+    unset IFS
+    for variant in "$@"; do
       label=${variant%%:*}
       # shellcheck disable=SC2086
       secs=$("$DECIMO" decimate "$mesh" "$TMP/d.off" --criterion original --order priority \
