@@ -61,11 +61,16 @@ int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
     if (!a.quiet)
         for (const auto& n : mesh.notes)
             std::fprintf(stderr, "decimo: %s: note: %s\n", a.in.c_str(), n.c_str());
-    VolumeDecimator dec(mesh, opt);
+    std::unique_ptr<VolumeDecimator> dec;
+    try {
+        dec = std::make_unique<VolumeDecimator>(mesh, opt);
+    } catch (const std::invalid_argument& e) { // a criterion the mesh cannot serve
+        throw InputError(a.in, e.what());
+    }
     Progress bar(a.quiet);
-    dec.run([&](long long done, long long total) { bar.update(done, total); });
+    dec->run([&](long long done, long long total) { bar.update(done, total); });
     bar.finish();
-    const DecimateStats& st = dec.stats();
+    const DecimateStats& st = dec->stats();
     auto problems = check_volume(mesh);
     if (!problems.empty()) {
         error_line(a.in + ": decimation produced an invalid mesh: " + problems.front());

@@ -49,7 +49,7 @@ expect tet-boundary "--boundary-tolerance does not apply" "$DECIMO" decimate "$V
 expect tet-tolerance "--tolerance applies to tets with --criterion scalar only" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --tolerance 0.01
 expect tet-min-dihedral-alone "--min-dihedral needs --criterion quality" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --min-dihedral 10
 expect tet-criterion-plane "--criterion plane does not apply" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion quality,plane
-expect tet-scalar-no-field "needs a one-component point field" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion scalar
+expect tet-scalar-no-field "ball-800.mesh: criterion 'scalar' needs a one-component point field" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion scalar
 expect surface-increase "--allow-element-increase applies to tetrahedral meshes only" "$DECIMO" decimate "$SURF" "$WORK/out.off" --allow-element-increase
 expect surface-min-dihedral "--min-dihedral applies to tetrahedral meshes only" "$DECIMO" decimate "$SURF" "$WORK/out.off" --min-dihedral 10
 expect surface-criterion-list "surfaces take one of" "$DECIMO" decimate "$SURF" "$WORK/out.off" --criterion plane,original

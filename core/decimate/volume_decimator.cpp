@@ -104,8 +104,8 @@ std::vector<double> VolumeDecimator::scalar_field() const {
     if (!pick)
         throw std::invalid_argument(
             opt_.scalar_property.empty()
-                ? "criterion 'scalar' needs a one-component point field (VTK POINT_DATA, "
-                  "TetGen node attribute)"
+                ? "criterion 'scalar' needs a one-component point field (VTK POINT_DATA, Gmsh "
+                  "$NodeData, Medit .sol, TetGen node attribute)"
                 : "the mesh has no point field '" + opt_.scalar_property + "'");
     if (pick->components != 1)
         throw std::invalid_argument("point field '" + pick->name + "' has " +
