@@ -4,6 +4,7 @@
 #include "io/surface_io.hpp"
 #include "test_meshes.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +65,18 @@ TEST(IO, PointSetIsTriangulated) {
     std::ofstream(p) << "OFF\n4 0 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
     SurfaceMesh m = load_surface(p);
     EXPECT_EQ(m.mesh.n_faces(), 2u);
+    fs::remove(p);
+}
+
+// A point set with a material (an OBJ of v lines and a usemtl, found by fuzzing) is
+// triangulated; its face labels have no faces to follow and are not carried.
+TEST(IO, PointSetWithAMaterialIsTriangulatedWithoutIt) {
+    std::string p = temp_path("pts_mtl.obj");
+    std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nusemtl steel\n";
+    SurfaceMesh m = load_surface(p);
+    EXPECT_EQ(m.mesh.n_faces(), 2u);
+    EXPECT_TRUE(m.face_attributes.empty());
+    EXPECT_TRUE(m.corner_attributes.empty());
     fs::remove(p);
 }
 

@@ -205,8 +205,12 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
     if (faces.empty()) throw InputError(path, "no usable faces");
 
     Reorientation turned;
-    const std::vector<Triangle> as_read =
-        raw.corner_attributes.empty() ? std::vector<Triangle>{} : faces;
+    // Per-corner attributes follow the input's faces; a point set triangulated here has
+    // no corners for them.
+    const bool with_corners = !raw.corner_attributes.empty() && raw.face_count() > 0;
+    if (!raw.corner_attributes.empty() && !with_corners)
+        out.notes.push_back("dropped per-corner attributes: a point set has no face corners");
+    const std::vector<Triangle> as_read = with_corners ? faces : std::vector<Triangle>{};
     const SoupTopology topo = orient_and_measure(pts.size(), faces, turned);
     // A turned triangle lists its vertices in another order; its corners follow them.
     for (size_t i = 0; i < as_read.size(); ++i)
@@ -229,10 +233,14 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
         mesh.add_vertex(Vec3(p.x, p.y, p.z));
     out.frozen.assign(pts.size(), 0);
     out.mtllib = raw.mtllib;
-    for (const FaceAttribute& a : raw.face_attributes)
-        out.face_attributes.push_back({a.name, a.ply_type, a.labels, {}, {}});
-    for (const CornerAttribute& a : raw.corner_attributes)
-        out.corner_attributes.push_back({a.name, a.table, {}, {}, {}, {}});
+    // A point set triangulated here has no faces to take face labels (an OBJ of vertices
+    // and a usemtl, found by fuzzing).
+    if (raw.face_count() > 0)
+        for (const FaceAttribute& a : raw.face_attributes)
+            out.face_attributes.push_back({a.name, a.ply_type, a.labels, {}, {}});
+    if (with_corners)
+        for (const CornerAttribute& a : raw.corner_attributes)
+            out.corner_attributes.push_back({a.name, a.table, {}, {}, {}, {}});
     out.input_defect = topo.vertex_defect;
     out.kind = planar ? MeshKind::Planar : MeshKind::Surface;
     std::vector<TriMesh::VertexHandle> fv(3);
