@@ -99,10 +99,8 @@ int run_snapshot(const SnapshotArgs& a) {
         if (!a.color_by.empty() && a.color_by != "quality") {
             coloring.by = render::TetColoring::By::Field;
             coloring.field = a.color_by;
-            bool found = false;
-            for (const auto& f : vol.point_fields)
-                found |= f.name == a.color_by && f.components == 1;
-            if (!found)
+            const PointField* f = find_point_field(vol.point_fields, a.color_by);
+            if (!f || f->components != 1)
                 throw InputError(a.in, "--color-by " + a.color_by +
                                            ": no one-component point field of that name");
         }

@@ -35,12 +35,6 @@ const Color kFieldColors[5] = {{0.2f, 0.3f, 0.85f, 1},
                                {0.95f, 0.8f, 0.25f, 1},
                                {0.85f, 0.2f, 0.15f, 1}};
 
-const PointField* pick_field(const TetMesh& m, const std::string& name) {
-    for (const auto& f : m.point_fields)
-        if (f.components == 1 && (name.empty() || f.name == name)) return &f;
-    return nullptr;
-}
-
 } // namespace
 
 Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptions& o,
@@ -71,8 +65,10 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
             c += coord(m.points[v], clip.axis);
         return c / 4 <= cut; // the camera looks from the +axis side, at the cut
     };
-    const PointField* field =
-        coloring.by == TetColoring::By::Field ? pick_field(m, coloring.field) : nullptr;
+    const PointField* field = coloring.by == TetColoring::By::Field
+                                  ? find_point_field(m.point_fields, coloring.field)
+                                  : nullptr;
+    if (field && field->components != 1) field = nullptr;
     double field_lo = INFINITY, field_hi = -INFINITY;
     if (field)
         for (size_t v = 0; v < m.points.size(); ++v)

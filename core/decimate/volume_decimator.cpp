@@ -82,7 +82,7 @@ VolumeRemovalOptions VolumeDecimator::options_for(const std::string& criteria, d
             o.min_dihedral = min_dihedral;
             o.min_radius_ratio = opt_.min_radius_ratio;
         } else if (name == "scalar") {
-            if (!scalar_) scalar_ = std::make_unique<VolumeScalarBound>(scalar_field());
+            if (!scalar_) scalar_ = std::make_unique<VolumeScalarBound>(scalar_field().values);
             o.scalar = scalar_.get();
             o.scalar_tolerance = this->scalar_tolerance(tolerance, scalar_tolerance);
         } else {
@@ -94,13 +94,9 @@ VolumeRemovalOptions VolumeDecimator::options_for(const std::string& criteria, d
     return o;
 }
 
-// The field of `--criterion scalar`: the named point field, or the only one-component one.
-std::vector<double> VolumeDecimator::scalar_field() const {
-    const PointField* pick = nullptr;
-    for (const auto& f : m_.point_fields)
-        if (opt_.scalar_property.empty() ? f.components == 1 && !pick
-                                         : f.name == opt_.scalar_property)
-            pick = &f;
+// The field of `--criterion scalar`: the named point field, or the first one-component one.
+const PointField& VolumeDecimator::scalar_field() const {
+    const PointField* pick = find_point_field(m_.point_fields, opt_.scalar_property);
     if (!pick)
         throw std::invalid_argument(
             opt_.scalar_property.empty()
@@ -111,12 +107,12 @@ std::vector<double> VolumeDecimator::scalar_field() const {
         throw std::invalid_argument("point field '" + pick->name + "' has " +
                                     std::to_string(pick->components) +
                                     " components; criterion 'scalar' needs one");
-    return pick->values;
+    return *pick;
 }
 
 double VolumeDecimator::scalar_tolerance(double fraction, double absolute) const {
     if (!std::isnan(absolute)) return absolute;
-    const std::vector<double> f = scalar_field();
+    const std::vector<double>& f = scalar_field().values;
     double lo = INFINITY, hi = -INFINITY;
     for (int v = 0; v < static_cast<int>(f.size()); ++v)
         if (m_.vertex_tet[v] >= 0) lo = std::min(lo, f[v]), hi = std::max(hi, f[v]);

@@ -41,7 +41,7 @@ class VolumeDecimator {
     void apply_plan(); // the last successful plan, with its bookkeeping
     VolumeRemovalOptions options_for(const std::string& criteria, double min_dihedral,
                                      double tolerance, double scalar_tolerance);
-    std::vector<double> scalar_field() const;
+    const PointField& scalar_field() const;
     double scalar_tolerance(double fraction, double absolute) const;
     std::unique_ptr<VolumeScalarBound> scalar_;        // one for all criteria: the carried points
     std::vector<VolumeRemovalOptions> region_removal_; // per region of the options

@@ -17,4 +17,13 @@ struct PointField {
     std::vector<double> values; // components per vertex, vertex-major
 };
 
+// The field called `name`, or with an empty name the first one-component field (what a
+// scalar criterion or a colouring uses by default); null when there is none.
+inline const PointField* find_point_field(const std::vector<PointField>& fields,
+                                          const std::string& name) {
+    for (const PointField& f : fields)
+        if (name.empty() ? f.components == 1 : f.name == name) return &f;
+    return nullptr;
+}
+
 } // namespace decimo
