@@ -168,8 +168,8 @@ void check_before_work(const DecimateArgs& a) {
     } else {
         if (!is_surface_output_path(a.out))
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
-        if (criterion_list(a.criterion).size() > 1 ||
-            a.criterion.find("quality") != std::string::npos)
+        const auto criteria = criterion_list(a.criterion);
+        if (criteria.size() > 1 || (criteria.size() == 1 && criteria[0] == "quality"))
             throw InputError(a.in, "--criterion " + a.criterion +
                                        ": surfaces take one of pathological, plane, original, "
                                        "scalar");
@@ -254,8 +254,7 @@ std::function<int()> add_decimate(CLI::App& app) {
             [](const std::string& list) -> std::string {
                 const auto names = criterion_list(list);
                 for (const std::string& n : names)
-                    if (n != "pathological" && n != "plane" && n != "original" && n != "scalar" &&
-                        n != "quality")
+                    if (!is_criterion_name(n))
                         return "'" + n +
                                "' is not a criterion (pathological, plane, original, scalar, "
                                "quality)";

@@ -12,6 +12,12 @@
 
 namespace decimo {
 
+bool is_criterion_name(const std::string& name) {
+    for (const char* known : {"pathological", "plane", "original", "quality", "scalar"})
+        if (name == known) return true;
+    return false;
+}
+
 std::vector<std::string> criterion_list(const std::string& list) {
     std::vector<std::string> out;
     for (size_t start = 0; start < list.size();) {
@@ -142,8 +148,7 @@ std::vector<Region> parse_regions_unchecked(const std::string& text, const std::
                 throw InputError(path, where + ": criterion must be a string");
             g.criterion = r["criterion"].get<std::string>();
             for (const std::string& c : criterion_list(g.criterion))
-                if (c != "pathological" && c != "plane" && c != "original" && c != "quality" &&
-                    c != "scalar")
+                if (!is_criterion_name(c))
                     throw InputError(path, where + ": unknown criterion '" + c + "'");
         }
         if (r.contains("min_dihedral")) {

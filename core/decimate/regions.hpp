@@ -43,5 +43,7 @@ void validate_regions(const std::vector<Region>& regions, size_t vertex_count, b
 std::string regions_to_json(const std::vector<Region>& regions);
 // "quality,scalar" -> {"quality", "scalar"}; "" -> {}.
 std::vector<std::string> criterion_list(const std::string& list);
+// pathological, plane, original (surfaces), quality (tets) or scalar (both).
+bool is_criterion_name(const std::string& name);
 
 } // namespace decimo
