@@ -327,9 +327,10 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
         }
     }
     if (reason != Reason::None) chosen_.clear();
-    // The scalar bound keeps where each point went for the fill priced last; price the
-    // chosen one last (a collapse tries several).
-    if (reason == Reason::None && opt.scalar) criteria(m);
+    // The scalar bound keeps where each point went for the fill priced last. The thesis's
+    // fill and the flips end on the fill they return; a collapse tries several after the
+    // best, so its choice is priced once more.
+    if (reason == Reason::None && opt.scalar && path_ == RemovalPath::Collapse) criteria(m);
     return finish(reason);
 }
 

@@ -54,8 +54,10 @@ class VolumeRemover {
   private:
     Reason check(const TetMesh& m);
     Reason criteria(const TetMesh& m); // quality and scalar bounds of chosen_
+    // The fallbacks try many fills; the criteria refuse most of those they refuse for
+    // less than the checks' walks round the link cost, so they go first.
     bool acceptable(const TetMesh& m) {
-        return check(m) == Reason::None && criteria(m) == Reason::None;
+        return criteria(m) == Reason::None && check(m) == Reason::None;
     }
     bool try_collapse(const TetMesh& m);
     bool try_flips(const TetMesh& m);
