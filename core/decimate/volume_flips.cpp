@@ -85,7 +85,7 @@ bool edge_ring(const std::vector<std::array<int, 4>>& star, int v, int a, FlipSc
     // Closed after exactly m steps, through m distinct vertices.
     if (s.ring.back() != s.ring.front()) return false;
     s.ring.pop_back();
-    std::vector<int>& seen = s.around;
+    std::vector<int>& seen = s.seen;
     seen = s.ring;
     std::sort(seen.begin(), seen.end());
     return std::unique(seen.begin(), seen.end()) == seen.end();

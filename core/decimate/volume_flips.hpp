@@ -20,7 +20,7 @@ namespace decimo {
 
 struct FlipScratch {
     std::vector<std::array<int, 4>> star, fill, candidate, with_v, with_a;
-    std::vector<int> ring, around, neighbours;
+    std::vector<int> ring, seen, neighbours;
     std::vector<std::pair<int, int>> ring_edges;
     std::vector<std::pair<double, int>> collapses;
     struct Option {

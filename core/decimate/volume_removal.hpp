@@ -84,18 +84,17 @@ class VolumeRemover {
     std::vector<uint32_t> neighbour_marks_; // per mesh vertex: a neighbour of the walked vertex
     uint32_t neighbour_stamp_ = 0;
     std::vector<std::pair<int, int>> checked_edges_;
-    std::vector<uint64_t> link_edges_, sorted_loop_keys_; // scratch for check()
-    std::vector<std::pair<uint64_t, int>> face_index_;
-    std::vector<std::array<int, 4>> collapse_candidate_,
-        collapse_best_; // try_collapse scratch    // link face key -> index
+    std::vector<uint64_t> link_edges_, sorted_loop_keys_;                // scratch for check()
+    std::vector<std::pair<uint64_t, int>> face_index_;                   // link face key -> index
+    std::vector<std::array<int, 4>> collapse_candidate_, collapse_best_; // try_collapse scratch
     std::vector<std::array<int, 4>> inserted_;
-    std::vector<Vec3d> flip_points_;
+    std::vector<Vec3d> flip_points_; // try_flips: the link's points, then v's
     TetList flip_star_;
     FlipScratch flip_scratch_;
     VolumeRemovalOptions opt_;                                   // of the current plan
     double star_min_dihedral_ = -1, star_min_radius_ratio_ = -1; // -1: not yet measured
-    TetList global_fill_;
-    std::vector<int> fresh_;
+    TetList global_fill_;    // chosen_ in mesh ids, for the scalar bound
+    std::vector<int> fresh_; // the tet ids the last apply() made
 };
 
 } // namespace decimo
