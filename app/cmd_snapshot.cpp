@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
+#include "framing.hpp"
 #include "io/input_error.hpp"
 #include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
@@ -20,12 +21,30 @@ namespace decimo::cli {
 namespace {
 
 struct SnapshotArgs {
-    std::string in, out, view = "both", overlay, camera, criterion, clip = "x", color_by;
+    std::string in, out, view = "both", overlay, camera, criterion, clip = "auto", color_by,
+                         up = "auto";
     int width = 800, height = 600, steps = 0, phase = 2;
     double tolerance = NAN, feature_angle = NAN;
     std::string fill;
-    bool quiet = false;
+    bool quiet = false, include_rejected = false;
 };
+
+// --steps K: the K-th removal, or with --include-rejected the K-th candidate tried.
+template <class Decimator>
+bool run_to_step(Decimator& dec, const SnapshotArgs& a, StepRecord& record) {
+    StepRecord r;
+    int counted = 0;
+    while (counted < a.steps) {
+        const Outcome out = dec.step(&r);
+        if (out == Outcome::Finished) break;
+        if (out == Outcome::Removed || a.include_rejected) ++counted, record = r;
+    }
+    return counted > 0;
+}
+
+int up_axis_of(const std::string& up) {
+    return up == "y" ? 1 : up == "z" ? 2 : 0;
+}
 
 int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::Camera cam,
                      bool have_camera, std::chrono::steady_clock::time_point t0) {
@@ -88,12 +107,24 @@ int run_snapshot(const SnapshotArgs& a) {
         if (a.steps > 0) {
             DecimateOptions opt;
             VolumeDecimator dec(vol, opt);
-            StepRecord r;
-            for (int k = 0; k < a.steps && dec.step(&r) != Outcome::Finished; ++k)
-                record = r, have_record = true;
+            have_record = run_to_step(dec, a, record);
         }
-        render::ClipPlane clip;
-        clip.axis = a.clip == "x" ? 0 : a.clip == "y" ? 1 : a.clip == "z" ? 2 : -1;
+        Vec3d lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+        for (size_t v = 0; v < vol.points.size(); ++v) {
+            if (vol.vertex_tet[v] < 0) continue;
+            const Vec3d& p = vol.points[v];
+            lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+            hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+        }
+        const int up = up_axis_of(a.up) ? up_axis_of(a.up) : render::detect_up_axis(lo, hi);
+        const glm::dvec3 d =
+            have_camera ? cam.eye - cam.target : render::three_quarter_direction(up);
+        const Vec3d to_eye{d.x, d.y, d.z};
+        render::ClipPlane clip = render::default_clip(lo, hi, to_eye);
+        if (a.clip != "auto") {
+            clip.axis = a.clip == "x" ? 0 : a.clip == "y" ? 1 : a.clip == "z" ? 2 : -1;
+            render::face_cut_to(clip, to_eye);
+        }
         render::TetColoring coloring;
         if (a.color_by == "quality") coloring.by = render::TetColoring::By::Quality;
         if (!a.color_by.empty() && a.color_by != "quality") {
@@ -104,8 +135,10 @@ int run_snapshot(const SnapshotArgs& a) {
                 throw InputError(a.in, "--color-by " + a.color_by +
                                            ": no one-component point field of that name");
         }
+        so.view_direction = to_eye;
         scene =
             render::build_volume_scene(vol, have_record ? &record : nullptr, so, clip, coloring);
+        scene.up_axis = up;
         return render_and_write(a, scene, cam, have_camera, t0);
     }
     SurfaceMesh mesh = load_surface(a.in);
@@ -116,18 +149,14 @@ int run_snapshot(const SnapshotArgs& a) {
         opt.feature_angle = a.feature_angle;
         if (!a.fill.empty()) opt.fill = a.fill == "delaunay" ? Fill::Delaunay : Fill::Best;
         SurfaceDecimator dec(mesh, opt);
-        StepRecord r;
-        for (int k = 0; k < a.steps; ++k) {
-            if (dec.step(&r) == Outcome::Finished) break;
-            record = r;
-            have_record = true;
-        }
+        have_record = run_to_step(dec, a, record);
     }
     std::vector<Vec3d> pts;
     std::vector<int> faces;
     compact_surface(mesh, pts, faces);
     scene = render::build_scene(pts, faces, mesh.kind == MeshKind::Planar,
                                 have_record ? &record : nullptr, so);
+    scene.up_axis = up_axis_of(a.up);
     return render_and_write(a, scene, cam, have_camera, t0);
 }
 
@@ -143,8 +172,12 @@ std::function<int()> add_snapshot(CLI::App& app) {
     c->add_option("--height", a->height, "Image height")->check(CLI::Range(16, 8192));
     c->add_option("--view", a->view, "shaded | wireframe | both")
         ->check(CLI::IsMember({"shaded", "wireframe", "both"}));
-    c->add_option("--steps", a->steps, "Run this many decimation steps first and draw the last one")
+    c->add_option("--steps", a->steps, "Decimate until the K-th removal and draw it")
         ->check(CLI::NonNegativeNumber);
+    c->add_flag("--include-rejected", a->include_rejected,
+                "--steps counts every candidate tried, rejected ones too");
+    c->add_option("--up", a->up, "Which axis is up in 3D: y, z, or auto (from the extents)")
+        ->check(CLI::IsMember({"auto", "y", "z"}));
     c->add_option("--overlay", a->overlay, "Comma list of loop, circles, stacks");
     c->add_option("--phase", a->phase, "Stack contents after Phase 1 or Phase 2")
         ->check(CLI::Range(1, 2));
@@ -156,8 +189,10 @@ std::function<int()> add_snapshot(CLI::App& app) {
         ->check(CLI::Range(0.0, 180.0));
     c->add_option("--fill", a->fill, "delaunay | best, for --steps (see decimate)")
         ->check(CLI::IsMember({"delaunay", "best"}));
-    c->add_option("--clip", a->clip, "Volumes: cut open across x, y or z at the middle, or none")
-        ->check(CLI::IsMember({"x", "y", "z", "none"}));
+    c->add_option("--clip", a->clip,
+                  "Volumes: cut open across x, y or z at the middle, none, or auto (across the "
+                  "thinnest extent)")
+        ->check(CLI::IsMember({"auto", "x", "y", "z", "none"}));
     c->add_option("--color-by", a->color_by,
                   "Volumes: colour the cut by 'quality' (smallest dihedral angle) or by the "
                   "point field of this name, with a legend");

@@ -26,6 +26,7 @@ add_custom_command(
 add_library(decimo_render STATIC
   scene.cpp
   camera.cpp
+  framing.cpp
   renderer.cpp
   offscreen.cpp
   volume_scene.cpp

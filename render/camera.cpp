@@ -1,5 +1,7 @@
 #include "camera.hpp"
 
+#include "framing.hpp"
+
 #include "io/input_error.hpp"
 
 #include <algorithm>
@@ -12,33 +14,32 @@
 namespace decimo::render {
 
 Camera fit_camera(const Scene& s, double aspect) {
-    Camera c;
-    glm::dvec3 lo(s.lo.x, s.lo.y, s.lo.z), hi(s.hi.x, s.hi.y, s.hi.z);
-    if (s.has_focus) {
-        lo = {s.focus_lo.x, s.focus_lo.y, s.focus_lo.z};
-        hi = {s.focus_hi.x, s.focus_hi.y, s.focus_hi.z};
+    std::span<const Vec3d> points = s.focus_points;
+    double margin = s.focus_margin;
+    if (points.empty()) {
+        points = std::span<const Vec3d>(s.triangles.data(), 3 * s.overlay_triangles_begin);
+        margin = 0.06;
     }
-    glm::dvec3 centre = (lo + hi) * 0.5;
-    double radius = std::max(glm::length(hi - lo) * 0.5, 1e-12);
-    c.target = centre;
+    Vec3d corners[8];
+    for (int k = 0; k < 8; ++k)
+        corners[k] = {k & 1 ? s.hi.x : s.lo.x, k & 2 ? s.hi.y : s.lo.y, k & 4 ? s.hi.z : s.lo.z};
+    if (points.empty()) points = corners; // nothing to frame: the box
+    Camera view;
+    const bool has_normal = s.focus_normal.x != 0 || s.focus_normal.y != 0 || s.focus_normal.z != 0;
     if (s.planar) {
-        c.ortho = true;
-        c.eye = centre + glm::dvec3(0, 0, radius * 4);
-        c.up = {0, 1, 0};
-        double w = (hi.x - lo.x) * 0.5, h = (hi.y - lo.y) * 0.5;
-        c.half_height = std::max(h, w / aspect) * 1.06;
+        view.ortho = true;
+        view.eye = {0, 0, 1};
+        view.up = {0, 1, 0};
+    } else if (has_normal && !s.focus_points.empty()) {
+        view.eye = {s.focus_normal.x, s.focus_normal.y, s.focus_normal.z};
+        view.up = {s.focus_up.x, s.focus_up.y, s.focus_up.z};
     } else {
-        // A three-quarter view from the front, above and to the right.
-        glm::dvec3 dir = glm::normalize(glm::dvec3(0.55, -0.75, 0.6));
-        // The bounding sphere must fit the narrower of the two fields of view: a tall
-        // viewport (or the strip between the viewer's panels) is narrower than it is high.
-        const double half_v = glm::radians(c.fov_degrees) * 0.5;
-        const double half_h = std::atan(std::tan(half_v) * aspect);
-        double dist = radius / std::sin(std::min(half_v, half_h)) * 1.05;
-        c.eye = centre + dir * dist;
-        c.up = {0, 0, 1};
+        const int up = s.up_axis ? s.up_axis : detect_up_axis(s.lo, s.hi);
+        view.eye = three_quarter_direction(up);
+        view.up = up_vector(up);
     }
-    return c;
+    view.target = {0, 0, 0};
+    return frame_points(points, view, aspect, margin);
 }
 
 Camera load_camera(const std::string& path) {

@@ -19,6 +19,7 @@ struct Camera {
     bool operator==(const Camera&) const = default;
 };
 
+// Frames the scene's focus points, or else its mesh triangles (framing.hpp).
 Camera fit_camera(const Scene& scene, double aspect);
 // Throws InputError naming the file.
 Camera load_camera(const std::string& path);

@@ -184,15 +184,6 @@ void Renderer::upload_mesh(const Scene& s) {
     attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(MeshVertex), offsetof(MeshVertex, c), 0);
     mesh_.count = static_cast<int>(mesh_tris * 3);
     glBindVertexArray(0);
-    // Mean edge length of the mesh, to fade its edges where they are only pixels apart.
-    double total = 0;
-    size_t counted = 0;
-    for (size_t t = 0; t < mesh_tris; ++t) {
-        const Vec3d &a = s.triangles[3 * t], &b = s.triangles[3 * t + 1];
-        double l = std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
-        if (l > 0) total += l, ++counted; // degenerate slots stand for deleted faces
-    }
-    mean_edge_length_ = counted ? total / counted : 0;
 }
 
 void Renderer::update_mesh_triangles(const Scene& slots, size_t first, size_t count) {
@@ -323,13 +314,6 @@ void Renderer::draw_scene(const Camera& camera, int width, int height) {
         glBindVertexArray(b.vao);
         glDrawArrays(GL_TRIANGLES, 0, b.count);
     };
-    // Pixels per world unit at the target, to fade edges that are only a few pixels apart.
-    const double dist = glm::length(camera.eye - camera.target);
-    const double px_per_unit =
-        camera.ortho ? height / (2 * camera.half_height)
-                     : height / (2 * dist * std::tan(glm::radians(camera.fov_degrees) / 2));
-    const float mesh_alpha =
-        static_cast<float>(std::clamp((mean_edge_length_ * px_per_unit - 1.0) / 6.0, 0.12, 1.0));
     auto line_pass = [&](const Buffers& b) {
         if (!b.count) return;
         glUseProgram(line_program_);
@@ -345,7 +329,7 @@ void Renderer::draw_scene(const Camera& camera, int width, int height) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDisable(GL_BLEND);
-    mesh_pass(mesh_, meta_.shade ? 1.0f : 0.0f, meta_.mesh_edges ? mesh_alpha : 0.0f, 1.2f);
+    mesh_pass(mesh_, meta_.shade ? 1.0f : 0.0f, meta_.mesh_edges ? 1.0f : 0.0f, 1.2f);
     glEnable(GL_BLEND);
     // Overlays on top of everything, in the order the scene gave them.
     glDisable(GL_DEPTH_TEST);

@@ -76,7 +76,6 @@ class Renderer {
     double render_seconds_ = 0;          // of the last render_scene
     Scene meta_;                         // bounding box, planar, shade (no geometry)
     std::vector<uint8_t> scratch_;       // vertex data on its way to a buffer, reused
-    double mean_edge_length_ = 0;        // of the mesh wireframe, for fading it when dense
     bool ready_ = false;
 };
 

@@ -17,6 +17,11 @@ const Color kHolds = {0.85f, 0.1f, 0.1f, 1};
 const Color kCandidate = {0.9f, 0.1f, 0.1f, 1};
 const Color kSurface = {0.72f, 0.78f, 0.86f, 1};
 const Color kPlanar = {1, 1, 1, 1};
+const Color kValidOutline = {0.1f, 0.5f, 0.2f, 1};
+// A step's frame is this many times the loop's extent; circles with a radius above
+// kCircleCull loop extents are drawn as markers on the frame's edge.
+constexpr double kFrameFromLoop = 1.8;
+constexpr double kCircleCull = 1.5;
 
 // A point of the record's projection plane back in 3D.
 Vec3d unproject(const StepRecord& r, const Vec2& p) {
@@ -35,23 +40,45 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
         const size_t tris = r.local_simplices.size() / 3;
         for (size_t t = 0; t < tris; ++t) {
             Stack st = t < stacks.size() ? stacks[t] : Stack::Interior;
+            const int* q = &r.local_simplices[3 * t];
             for (int k = 0; k < 3; ++k)
-                s.triangles.push_back(pos(r.local_simplices[3 * t + k]));
+                s.triangles.push_back(pos(q[k]));
             s.triangle_colors.push_back(stack_color(st));
+            // The Valid stack is tinted and outlined, so it reads on a white mesh as well.
+            if (st == Stack::Valid)
+                for (int k = 0; k < 3; ++k)
+                    s.lines.push_back({pos(q[k]), pos(q[(k + 1) % 3]), kValidOutline, 2.5f});
         }
     }
+    // The loop's extent on its plane: circles much larger than it would streak across the
+    // picture, so they become a marker on the frame's edge pointing at their centre.
+    double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+    for (const Vec2& p : r.loop_projected) {
+        lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x);
+        lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+    }
+    const double loop_size = r.loop_projected.empty() ? 0 : std::hypot(hi_x - lo_x, hi_y - lo_y);
+    const Vec2 loop_mid{(lo_x + hi_x) / 2, (lo_y + hi_y) / 2};
     if (o.overlays.circles) {
-        // Near-collinear triples have huge circles; skip those beyond 1000 times the size
-        // of the loop (not of the scene, which is empty when only overlays are rebuilt).
-        double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-        for (const Vec2& p : r.loop_projected) {
-            lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x);
-            lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
-        }
-        const double loop_size =
-            r.loop_projected.empty() ? 0 : std::hypot(hi_x - lo_x, hi_y - lo_y);
-        for (const Circle& c : r.circles) {
-            if (!(c.radius > 0) || c.radius > 1e3 * loop_size) continue;
+        const auto& stacks =
+            o.overlays.phase == 1 ? r.classification.phase1 : r.classification.phase2;
+        for (size_t t = 0; t < r.circles.size(); ++t) {
+            const Circle& c = r.circles[t];
+            // After Phase 1 the circles of the Valid stack are the ones being processed;
+            // the full set stays for the final picture, like Figure 3.5.
+            if (o.overlays.stacks && o.overlays.phase == 1 && t < stacks.size() &&
+                stacks[t] != Stack::Valid)
+                continue;
+            if (!(c.radius > 0)) continue;
+            if (c.radius > kCircleCull * loop_size) {
+                const double dx = c.centre.x - loop_mid.x, dy = c.centre.y - loop_mid.y;
+                const double d = std::max(std::hypot(dx, dy), 1e-300);
+                const double edge = 0.5 * loop_size * kFrameFromLoop;
+                s.points.push_back(
+                    {unproject(r, {loop_mid.x + dx / d * edge, loop_mid.y + dy / d * edge}),
+                     c.holds_vertex ? kHolds : kCircle, 4.0f});
+                continue;
+            }
             const int segments = 96;
             for (int k = 0; k < segments; ++k) {
                 double a0 = 2 * M_PI * k / segments, a1 = 2 * M_PI * (k + 1) / segments;
@@ -80,27 +107,87 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
     if (o.overlays.loop || o.overlays.stacks || o.overlays.circles) {
         s.points.push_back({r.candidate_position, kCandidate, 6.0f});
         if (o.focus) {
-            // The loop, widened so its circumcircles mostly fit, like Figures 3.5-3.9.
-            Vec3d lo = r.candidate_position, hi = lo;
-            for (const auto& p : r.loop_positions) {
-                lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-                hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-            }
-            Vec3d c{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2};
-            double h = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) * 1.4;
-            s.has_focus = true;
-            s.focus_lo = {c.x - h, c.y - h, s.planar ? lo.z : c.z - h};
-            s.focus_hi = {c.x + h, c.y + h, s.planar ? hi.z : c.z + h};
+            // Looking along the average plane's normal at the loop, like Figures 3.5-3.9,
+            // with room around it for the circles that are drawn.
+            s.focus_points = r.loop_positions;
+            s.focus_points.push_back(r.candidate_position);
+            s.focus_margin = 1 - 1 / kFrameFromLoop;
+            s.focus_normal = r.plane_normal;
+            s.focus_up = r.plane_y;
         }
     }
 }
 
 } // namespace
 
+std::string step_caption(const StepRecord& r) {
+    char head[120], tail[160] = "";
+    std::snprintf(head, sizeof head, "step %llu: vertex %d ",
+                  static_cast<unsigned long long>(r.step), r.candidate);
+    if (r.outcome == Outcome::Removed) {
+        std::snprintf(tail, sizeof tail, "removed, loop of %zu, %s fill%s", r.loop.size(),
+                      to_string(r.path), r.feature_ends[0] >= 0 ? ", split at a feature" : "");
+        return std::string(head) + tail;
+    }
+    const char* why = "";
+    switch (r.reason) {
+    case Reason::None:
+        why = "not tried";
+        break;
+    case Reason::Boundary:
+        why = "on the boundary";
+        break;
+    case Reason::Frozen:
+        why = "frozen (a region, or a degenerate element)";
+        break;
+    case Reason::NonManifold:
+        why = "its star is not a disk";
+        break;
+    case Reason::Criterion:
+        why = "the criterion refused it";
+        break;
+    case Reason::ProjectionDegenerate:
+        why = "its loop is degenerate on the plane";
+        break;
+    case Reason::Classification:
+        why = "the classification failed";
+        break;
+    case Reason::CountMismatch:
+        why = "the fill has the wrong number of elements";
+        break;
+    case Reason::EdgeExists:
+        why = "a new edge exists already";
+        break;
+    case Reason::Flipped:
+        why = "a new element would be inverted";
+        break;
+    case Reason::MeasureChanged:
+        why = "the hole's area (volume) would change";
+        break;
+    case Reason::OriginalDistance:
+        why = "a removed point would end too far away";
+        break;
+    case Reason::ElementIncrease:
+        why = "more elements than the star";
+        break;
+    case Reason::Feature:
+        why = "a corner, or a feature line would be crossed";
+        break;
+    case Reason::Quality:
+        why = "no fill meets the quality bounds";
+        break;
+    }
+    if (r.reason == Reason::Classification)
+        std::snprintf(tail, sizeof tail, " (%s)", to_string(r.classify_failure));
+    else if (r.reason == Reason::Criterion || r.reason == Reason::OriginalDistance)
+        std::snprintf(tail, sizeof tail, " (cost %.3g)", r.cost);
+    return std::string(head) + "kept, loop of " + std::to_string(r.loop.size()) + ": " + why + tail;
+}
+
 Color stack_color(Stack s) {
     switch (s) {
-    case Stack::Valid:
-        return {1.0f, 1.0f, 1.0f, 1};
+    case Stack::Valid: // the thesis leaves it unshaded; a green tint keeps it off white
+        return {0.80f, 0.93f, 0.80f, 1};
     case Stack::Interior:
         return {0.78f, 0.78f, 0.78f, 1};
     case Stack::Exterior:
@@ -138,19 +225,8 @@ Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& face
     std::snprintf(buf, sizeof buf, "%s%s%zu vertices  %zu triangles", o.title.c_str(),
                   o.title.empty() ? "" : "  ", points.size(), nf);
     s.labels.push_back({buf, 10, 10, kBlack, 2.0f});
-    if (record && record->candidate >= 0) {
-        if (record->outcome == Outcome::Removed)
-            std::snprintf(buf, sizeof buf, "step %llu: vertex %d removed, loop of %zu, %s path%s",
-                          static_cast<unsigned long long>(record->step), record->candidate,
-                          record->loop.size(), to_string(record->path),
-                          record->feature_ends[0] >= 0 ? ", feature split" : "");
-        else
-            std::snprintf(buf, sizeof buf, "step %llu: vertex %d kept, loop of %zu: %s (%s)",
-                          static_cast<unsigned long long>(record->step), record->candidate,
-                          record->loop.size(), to_string(record->reason),
-                          to_string(record->classify_failure));
-        s.labels.push_back({buf, 10, 34, kBlack, 2.0f});
-    }
+    if (record && record->candidate >= 0)
+        s.labels.push_back({step_caption(*record), 10, 34, kBlack, 2.0f});
     if (o.legend && record && o.overlays.stacks) {
         const char* names[3] = {"Valid", "Interior", "Exterior"};
         for (int i = 0; i < 3; ++i) {

@@ -66,10 +66,13 @@ struct Scene {
     bool planar = false;            // orthographic top view
     bool shade = true;              // light the triangles (3D)
     Vec3d lo{0, 0, 0}, hi{0, 0, 0}; // bounding box of the mesh
-    // Where a fitted camera looks: the step's neighbourhood when overlays are drawn (like
-    // the thesis's close-ups), else the whole mesh.
-    bool has_focus = false;
-    Vec3d focus_lo{0, 0, 0}, focus_hi{0, 0, 0};
+    // What a fitted camera frames: the step's neighbourhood when overlays are drawn (like
+    // the thesis's close-ups), seen along focus_normal (zero: the three-quarter view) with
+    // focus_up up; else the whole mesh.
+    std::vector<Vec3d> focus_points;
+    Vec3d focus_normal{0, 0, 0}, focus_up{0, 0, 0};
+    double focus_margin = 0.06; // of the frame's half size left free around them
+    int up_axis = 0;            // 1 +Y, 2 +Z; 0: detected from the box (framing.hpp)
 };
 
 struct SceneOptions {
@@ -78,10 +81,17 @@ struct SceneOptions {
     bool legend = true;
     bool focus = true; // fit the camera to the step's neighbourhood
     std::string title; // drawn top left with vertex / element counts
+    // From the scene towards the eye, where known: a circumsphere is then drawn as its
+    // outline seen from there instead of three great circles.
+    Vec3d view_direction{0, 0, 0};
 };
 
-// The thesis's stack colours (Figure 3.4): Valid unshaded, Interior light, Exterior dark.
+// The thesis's stack colours (Figure 3.4): Interior light, Exterior dark; Valid, which the
+// thesis leaves unshaded, is tinted green and outlined so it shows on a white mesh.
 Color stack_color(Stack s);
+// "step 12: vertex 40 removed, loop of 6, delaunay fill", or for a rejected step the check
+// that refused it, in words.
+std::string step_caption(const StepRecord& r);
 
 // points / faces as compact arrays (surface_io's compact_surface). The record carries its
 // own positions, so it needs no id mapping.

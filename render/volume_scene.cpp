@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <glm/glm.hpp>
 
 namespace decimo::render {
 
@@ -37,6 +38,22 @@ const Color kFieldColors[5] = {{0.2f, 0.3f, 0.85f, 1},
 
 } // namespace
 
+ClipPlane default_clip(const Vec3d& lo, const Vec3d& hi, const Vec3d& to_eye) {
+    ClipPlane c;
+    const double e[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+    c.axis = static_cast<int>(std::min_element(e, e + 3) - e);
+    face_cut_to(c, to_eye);
+    return c;
+}
+
+bool face_cut_to(ClipPlane& clip, const Vec3d& to_eye) {
+    if (clip.axis < 0) return false;
+    const bool above = coord(to_eye, clip.axis) < 0;
+    const bool changed = above != clip.keep_above;
+    clip.keep_above = above;
+    return changed;
+}
+
 Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptions& o,
                          const ClipPlane& clip, const TetColoring& coloring) {
     Scene s;
@@ -63,7 +80,7 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
         double c = 0;
         for (int v : m.tets[t])
             c += coord(m.points[v], clip.axis);
-        return c / 4 <= cut; // the camera looks from the +axis side, at the cut
+        return clip.keep_above ? c / 4 >= cut : c / 4 <= cut;
     };
     const PointField* field = coloring.by == TetColoring::By::Field
                                   ? find_point_field(m.point_fields, coloring.field)
@@ -112,7 +129,6 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
         }
     }
     s.overlay_triangles_begin = s.triangles.size() / 3;
-    Vec3d focus_lo = s.lo, focus_hi = s.hi;
     if (r && r->vertices_per_simplex == 4 && !r->loop.empty()) {
         auto P = [&](int i) { return r->loop_positions[i]; };
         const auto& stacks =
@@ -145,40 +161,54 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
             for (size_t i = 0; i < r->loop.size(); ++i)
                 s.points.push_back({P(int(i)), kLoop, 4.0f});
         }
+        // Only the spheres of the Valid stack (the tets kept at the phase shown) and none
+        // much larger than the link: all of them bury the link in outlines.
+        Vec3d link_lo = r->candidate_position, link_hi = link_lo;
+        for (const auto& p : r->loop_positions) {
+            link_lo = {std::min(link_lo.x, p.x), std::min(link_lo.y, p.y),
+                       std::min(link_lo.z, p.z)};
+            link_hi = {std::max(link_hi.x, p.x), std::max(link_hi.y, p.y),
+                       std::max(link_hi.z, p.z)};
+        }
+        const double link_size =
+            std::hypot(link_hi.x - link_lo.x, link_hi.y - link_lo.y, link_hi.z - link_lo.z);
         if (o.overlays.circles)
-            for (const Sphere& sp : r->spheres) {
-                if (!(sp.radius > 0)) continue;
-                const int seg = 64; // a sphere as its three great circles
-                for (int axis = 0; axis < 3; ++axis)
+            for (size_t t = 0; t < r->spheres.size(); ++t) {
+                const Sphere& sp = r->spheres[t];
+                if (!(sp.radius > 0) || sp.radius > 1.5 * link_size) continue;
+                if (t < stacks.size() && stacks[t] != Stack::Valid) continue;
+                // A sphere as the great circle facing the eye (its outline, near enough),
+                // or as three great circles when the eye is not known.
+                const glm::dvec3 d(o.view_direction.x, o.view_direction.y, o.view_direction.z);
+                std::vector<std::pair<glm::dvec3, glm::dvec3>> frames;
+                if (glm::length(d) > 0) {
+                    const glm::dvec3 n = glm::normalize(d);
+                    glm::dvec3 u = glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0)
+                                                                     : glm::dvec3(0, 1, 0));
+                    u = glm::normalize(u);
+                    frames.push_back({u, glm::cross(n, u)});
+                } else {
+                    frames = {
+                        {{0, 1, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 1, 0}}};
+                }
+                const glm::dvec3 c(sp.centre.x, sp.centre.y, sp.centre.z);
+                const int seg = 64;
+                for (const auto& [u, w] : frames)
                     for (int k = 0; k < seg; ++k) {
-                        double a0 = 2 * M_PI * k / seg, a1 = 2 * M_PI * (k + 1) / seg;
-                        auto at = [&](double a) {
-                            double u = sp.radius * std::cos(a), w = sp.radius * std::sin(a);
-                            return axis == 0 ? Vec3d{sp.centre.x, sp.centre.y + u, sp.centre.z + w}
-                                   : axis == 1
-                                       ? Vec3d{sp.centre.x + u, sp.centre.y, sp.centre.z + w}
-                                       : Vec3d{sp.centre.x + u, sp.centre.y + w, sp.centre.z};
+                        auto at = [&](int i) {
+                            const double a = 2 * M_PI * i / seg;
+                            const glm::dvec3 q =
+                                c + sp.radius * (std::cos(a) * u + std::sin(a) * w);
+                            return Vec3d{q.x, q.y, q.z};
                         };
-                        s.lines.push_back({at(a0), at(a1), {0.5f, 0.5f, 0.5f, 0.6f}, 1.0f});
+                        s.lines.push_back({at(k), at(k + 1), {0.5f, 0.5f, 0.5f, 0.6f}, 1.0f});
                     }
             }
         s.points.push_back({r->candidate_position, kCandidate, 6.0f});
         if (o.focus) {
-            focus_lo = focus_hi = r->candidate_position;
-            for (const auto& p : r->loop_positions) {
-                focus_lo = {std::min(focus_lo.x, p.x), std::min(focus_lo.y, p.y),
-                            std::min(focus_lo.z, p.z)};
-                focus_hi = {std::max(focus_hi.x, p.x), std::max(focus_hi.y, p.y),
-                            std::max(focus_hi.z, p.z)};
-            }
-            s.has_focus = true;
-            Vec3d c{(focus_lo.x + focus_hi.x) / 2, (focus_lo.y + focus_hi.y) / 2,
-                    (focus_lo.z + focus_hi.z) / 2};
-            double h = std::max({focus_hi.x - focus_lo.x, focus_hi.y - focus_lo.y,
-                                 focus_hi.z - focus_lo.z}) *
-                       0.9;
-            s.focus_lo = {c.x - h, c.y - h, c.z - h};
-            s.focus_hi = {c.x + h, c.y + h, c.z + h};
+            s.focus_points = r->loop_positions;
+            s.focus_points.push_back(r->candidate_position);
+            s.focus_margin = 0.12;
         }
     }
     char buf[200];
@@ -212,12 +242,8 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
         }
     }
     if (r && r->candidate >= 0) {
-        std::snprintf(buf, sizeof buf, "step %llu: vertex %d %s, link of %zu, %zu local tets, %s",
-                      static_cast<unsigned long long>(r->step), r->candidate,
-                      r->outcome == Outcome::Removed ? "removed" : "kept", r->loop.size(),
-                      r->local_simplices.size() / 4,
-                      r->outcome == Outcome::Removed ? to_string(r->path) : to_string(r->reason));
-        s.labels.push_back({buf, 10, 34, {0, 0, 0, 1}, 2.0f});
+        std::snprintf(buf, sizeof buf, ", %zu local tets", r->local_simplices.size() / 4);
+        s.labels.push_back({step_caption(*r) + buf, 10, 34, {0, 0, 0, 1}, 2.0f});
     }
     return s;
 }

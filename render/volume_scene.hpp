@@ -8,9 +8,16 @@
 namespace decimo::render {
 
 struct ClipPlane {
-    int axis = 0;          // 0 x, 1 y, 2 z; -1: no clip
-    double fraction = 0.5; // position across the bounding box
+    int axis = 0;            // 0 x, 1 y, 2 z; -1: no clip
+    double fraction = 0.5;   // position across the bounding box
+    bool keep_above = false; // keep the tets above the cut, so its face looks down the axis
 };
+
+// The cut that shows most of a mesh: across its thinnest extent (a heat sink cut across
+// its fins, not along one), at the middle, its face turned to an eye in direction to_eye.
+ClipPlane default_clip(const Vec3d& lo, const Vec3d& hi, const Vec3d& to_eye);
+// Turns the kept side so the cut faces an eye in direction to_eye; true if it changed.
+bool face_cut_to(ClipPlane& clip, const Vec3d& to_eye);
 
 // What the cut faces show: plain sand, each tet's smallest dihedral angle, or a point field
 // (its mean over the face's vertices), with a legend of the colour bins.

@@ -7,6 +7,7 @@ W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 export XDG_CONFIG_HOME="$W/config" # never touch the user's settings
 DISK="$REPO/assets/robust-disk-2000.off"
+EXTENT="$(dirname "$DIFF")/image_extent"
 fail() { echo "FAIL: $*"; exit 1; }
 xrun() { xvfb-run -a -s '-screen 0 1280x800x24' "$@"; }
 count_vertices() { sed -n 2p "$1" | cut -d' ' -f1; }
@@ -238,6 +239,39 @@ EOS
   n=$(region_ids "$W/regions.json" | wc -w)
   [ "$n" -gt 100 ] && [ "$n" -lt 700 ] || fail "selected $n of 800 torus vertices (expected only the visible side)"
   echo "selected $n of 800 torus vertices"
+  ;;
+framing)
+  # After an orbit and Fit view, and after a run that follows a phase step's zoom, the
+  # mesh's pixels touch no edge of the part the panels leave free and fill at least half of
+  # it in one direction; for a surface and for a cut-open volume.
+  for mesh in torus-1600.off ball-800.mesh; do
+    cat > "$W/s" <<EOS
+camera orbit 260 90
+camera fit
+dump-buttons $W/b.txt
+wait 3
+screenshot $W/fit.png
+phase-step
+wait 3
+run --target-ratio 0.6
+wait 3
+screenshot $W/run.png
+quit
+EOS
+    xrun "$VIEW" "$REPO/assets/$mesh" --script "$W/s"
+    set -- $(grep '^free area' "$W/b.txt" | cut -f2-)
+    fx0=$(($1 - $3 / 2)) fx1=$(($1 + $3 / 2 - 1)) fh=$4
+    for shot in fit run; do
+      box=$("$EXTENT" "$W/$shot.png" $((fx0 + 1)) 1 $((fx1 - 1)) $((fh - 2)))
+      [ "$box" != empty ] || fail "$mesh $shot: nothing drawn"
+      set -- $box
+      [ "$1" -gt $((fx0 + 1)) ] && [ "$3" -lt $((fx1 - 1)) ] && [ "$2" -gt 1 ] && [ "$4" -lt $((fh - 2)) ] ||
+        fail "$mesh $shot: the mesh ($box) touches the free area's edge ($fx0..$fx1 x 0..$fh)"
+      [ $(($3 - $1)) -ge $(((fx1 - fx0) / 2)) ] || [ $(($4 - $2)) -ge $((fh / 2)) ] ||
+        fail "$mesh $shot: the mesh ($box) fills less than half of the free area ($fx0..$fx1 x 0..$fh)"
+      echo "$mesh $shot: mesh $box in free area $fx0..$fx1 x 0..$fh"
+    done
+  done
   ;;
 *) fail "unknown case $CASE" ;;
 esac

@@ -1,6 +1,7 @@
 // Headless rendering through OSMesa: the overlays change the right pixels.
 #include "camera.hpp"
 #include "decimate/surface_decimator.hpp"
+#include "framing.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "offscreen.hpp"
@@ -116,7 +117,7 @@ TEST(Render, StacksOnlyChangePixelsNearTheLoop) {
     without.overlays.stacks = false;
     Scene plain = build_scene(f.pts, f.faces, true, &f.record, without);
     auto a = draw(s, cam), b = draw(plain, cam);
-    // Pixel box of the loop (stack triangles live on loop vertices), a few pixels wider.
+    // Pixel box of the loop (stack triangles live on loop vertices).
     double x0 = W, x1 = 0, y0 = H, y1 = 0;
     for (const auto& q : f.record.loop_positions) {
         glm::dvec2 p = to_pixel(cam, s, W, H, q);
@@ -129,7 +130,8 @@ TEST(Render, StacksOnlyChangePixelsNearTheLoop) {
             auto u = at(a, x, y), v = at(b, x, y);
             if (u == v) continue;
             ++changed;
-            if (x < x0 - 4 || x > x1 + 4 || y < y0 - 4 || y > y1 + 4) ++outside;
+            // The Valid outline's square caps reach a few pixels past a sharp loop vertex.
+            if (x < x0 - 6 || x > x1 + 6 || y < y0 - 6 || y > y1 + 6) ++outside;
             if (u[0] < 140) ++dark;
         }
     EXPECT_GT(changed, 100);
@@ -262,4 +264,81 @@ TEST(Render, VolumeCutColouredByQualityHasItsBinsAndLegend) {
     ASSERT_EQ(coloured.legend.size(), 5u);
     EXPECT_EQ(coloured.legend.front().text, "0 to 5 degrees");
     EXPECT_EQ(coloured.swatches.size(), 5u);
+}
+
+TEST(Render, ValidStackDiffersFromTheBackgroundAfterPhase1) {
+    // The thesis leaves the Valid stack unshaded; on a white planar mesh that showed nothing.
+    Fixture f = decimated_disk(25);
+    SceneOptions o;
+    o.overlays.stacks = true;
+    o.overlays.phase = 1;
+    o.legend = false;
+    Scene s = build_scene(f.pts, f.faces, true, &f.record, o);
+    Camera cam = fit_camera(s, double(W) / H);
+    auto px = draw(s, cam);
+    const auto& stacks = f.record.classification.phase1;
+    int valid = 0;
+    for (size_t t = 0; t < stacks.size(); ++t) {
+        if (stacks[t] != Stack::Valid) continue;
+        const int* q = &f.record.local_simplices[3 * t];
+        Vec3d c{0, 0, 0};
+        for (int k = 0; k < 3; ++k) {
+            const Vec3d& p = f.record.loop_positions[q[k]];
+            c = {c.x + p.x / 3, c.y + p.y / 3, c.z + p.z / 3};
+        }
+        glm::dvec2 p = to_pixel(cam, s, W, H, c);
+        auto rgb = at(px, int(p.x), int(p.y));
+        EXPECT_FALSE(rgb[0] > 245 && rgb[1] > 245 && rgb[2] > 245)
+            << "Valid triangle " << t << " is white at " << p.x << "," << p.y;
+        ++valid;
+    }
+    EXPECT_GT(valid, 0);
+}
+
+TEST(Render, FittedCameraFramesA3dMeshFromAnyDirection) {
+    // The mesh's pixels must touch no edge of the frame and fill at least half of it in one
+    // direction, at wide and tall aspects, perspective and orthographic.
+    SurfaceMesh m = load_surface(std::string(DECIMO_SOURCE_DIR) + "/assets/torus-1600.off");
+    std::vector<Vec3d> pts;
+    std::vector<int> faces;
+    compact_surface(m, pts, faces);
+    SceneOptions o;
+    o.view = View::Shaded;
+    o.legend = false;
+    Scene s = build_scene(pts, faces, false, nullptr, o);
+    s.labels.clear();
+    for (int k = 0; k < 4; ++k) {
+        Camera view;
+        const double yaw = 0.7 + 1.3 * k, pitch = 0.2 + 0.3 * k;
+        view.eye = {std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                    std::sin(pitch)};
+        view.ortho = k % 2 == 1;
+        const double aspect = k < 2 ? double(W) / H : 0.5; // a strip between panels
+        Camera cam = frame_points(pts, view, aspect);
+        // Render at the asked aspect inside the fixed-size context: a W-wide frame, and a
+        // H-high one for the tall case.
+        const int fw = k < 2 ? W : int(H * aspect), fh = H;
+        ensure_context();
+        std::string err;
+        Renderer r;
+        ASSERT_TRUE(r.init(err)) << err;
+        r.upload(s);
+        std::vector<uint8_t> px;
+        r.draw_to_pixels(cam, fw, fh, px);
+        int x0 = fw, x1 = -1, y0 = fh, y1 = -1;
+        for (int y = 0; y < fh; ++y)
+            for (int x = 0; x < fw; ++x) {
+                const uint8_t* c = &px[(static_cast<size_t>(y) * fw + x) * 4];
+                if (c[0] > 245 && c[1] > 245 && c[2] > 245) continue;
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
+                y1 = std::max(y1, y);
+            }
+        ASSERT_GE(x1, 0) << "nothing drawn at orbit " << k;
+        EXPECT_GT(x0, 0) << k;
+        EXPECT_LT(x1, fw - 1) << k;
+        EXPECT_GT(y0, 0) << k;
+        EXPECT_LT(y1, fh - 1) << k;
+        EXPECT_TRUE(x1 - x0 >= fw / 2 || y1 - y0 >= fh / 2)
+            << "orbit " << k << ": " << x1 - x0 << " x " << y1 - y0 << " of " << fw << " x " << fh;
+    }
 }

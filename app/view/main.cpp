@@ -299,6 +299,10 @@ int main(int argc, char** argv) {
             for (const auto& [label, r] : panels.buttons)
                 out << label << '\t' << int((r.x0 + r.x1) / 2) << '\t' << int((r.y0 + r.y1) / 2)
                     << '\t' << int(r.x1 - r.x0) << '\t' << int(r.y1 - r.y0) << '\n';
+            // The part of the window the panels leave free, where the mesh is framed.
+            const int x0 = int(viewer.covered_left * w), x1 = int((1 - viewer.covered_right) * w);
+            out << "free area" << '\t' << (x0 + x1) / 2 << '\t' << h / 2 << '\t' << x1 - x0 << '\t'
+                << h << '\n';
             out.close();
             std::rename((ctx.pending_buttons + ".tmp").c_str(), ctx.pending_buttons.c_str());
             ctx.pending_buttons.clear();

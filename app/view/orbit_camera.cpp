@@ -5,16 +5,31 @@
 
 namespace decimo::view {
 
-void OrbitCamera::fit(const render::Scene& s, double aspect) {
-    render::Camera c = render::fit_camera(s, aspect);
-    planar = s.planar;
+namespace {
+
+// The horizontal axes and the up axis: yaw 0 looks from +h1, yaw pi/2 from +h2.
+struct Basis {
+    glm::dvec3 h1, h2, up;
+};
+Basis basis(int up_axis) {
+    if (up_axis == 1) return {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
+    return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+}
+
+} // namespace
+
+void OrbitCamera::set(const render::Camera& c) {
+    planar = c.ortho;
     target = c.target;
     distance = glm::length(c.eye - c.target);
     half_height = c.half_height;
-    if (!planar) {
-        glm::dvec3 d = (c.eye - c.target) / distance;
-        pitch = std::asin(std::clamp(d.z, -1.0, 1.0));
-        yaw = std::atan2(d.y, d.x);
+    fov_degrees = c.fov_degrees;
+    if (!planar && distance > 0) {
+        const Basis b = basis(up_axis);
+        const glm::dvec3 d = (c.eye - c.target) / distance;
+        // Straight down the up axis the view would have no up: stop just short, as orbit does.
+        pitch = std::clamp(std::asin(std::clamp(glm::dot(d, b.up), -1.0, 1.0)), -1.55, 1.55);
+        yaw = std::atan2(glm::dot(d, b.h2), glm::dot(d, b.h1));
     }
 }
 
@@ -52,10 +67,11 @@ render::Camera OrbitCamera::camera() const {
         c.eye = target + glm::dvec3(0, 0, std::max(distance, 1e-9));
         c.up = {0, 1, 0};
     } else {
-        glm::dvec3 d(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
-                     std::sin(pitch));
+        const Basis b = basis(up_axis);
+        const glm::dvec3 d = std::cos(pitch) * std::cos(yaw) * b.h1 +
+                             std::cos(pitch) * std::sin(yaw) * b.h2 + std::sin(pitch) * b.up;
         c.eye = target + d * distance;
-        c.up = {0, 0, 1};
+        c.up = b.up;
     }
     return c;
 }

@@ -198,7 +198,16 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
             }
         }
     }
+    if (v.has_mesh() && !(v.mesh() && v.mesh()->kind == MeshKind::Planar)) {
+        int up = v.up_choice();
+        if (ImGui::Combo("up axis", &up, "auto\0+Y\0+Z\0")) v.set_up_axis(up);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Which axis points up; auto takes +Y when Y is the mesh's largest "
+                              "extent, else +Z. A change returns to the three-quarter view.");
+    }
     if (button(p, "Fit view")) v.fit_view(settings.width, settings.height);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Frame the selection, or the whole mesh, between the panels (F)");
     ImGui::SameLine();
     if (button(p, "Zoom to step")) v.zoom_to_step();
     ImGui::SameLine();

@@ -155,6 +155,10 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
                 v.orbit.zoom(number(w, 2));
             else
                 return "unknown camera command '" + w[1] + "'";
+        } else if (cmd == "up") {
+            if (w.size() < 2 || (w[1] != "auto" && w[1] != "y" && w[1] != "z"))
+                return "up auto|y|z";
+            v.set_up_axis(w[1] == "y" ? 1 : w[1] == "z" ? 2 : 0);
         } else if (cmd == "save") {
             if (w.size() < 2 || !v.save(w[1], err)) return err.empty() ? "save needs a path" : err;
         } else if (cmd == "screenshot") {

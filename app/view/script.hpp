@@ -6,7 +6,7 @@
 //   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
 //   view shaded|wireframe|both | color-by none|quality|field (volumes) | overlay LIST|none | camera
-//   fit|step|orbit DX DY|pan DX DY|zoom F save PATH | screenshot PATH | dump-buttons PATH | wait N
+//   fit|step|orbit DX DY|pan DX DY|zoom F | up auto|y|z | save PATH | screenshot PATH | dump-buttons PATH | wait N
 //   | quit
 #pragma once
 

@@ -1,5 +1,6 @@
 #include "viewer.hpp"
 
+#include "framing.hpp"
 #include "io/input_error.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
@@ -69,7 +70,8 @@ bool Viewer::open(const std::string& path, std::string& error) {
     running_ = false;
     scene_dirty_ = mesh_full_dirty_ = true;
     meta_.lo = meta_.hi = {0, 0, 0};
-    orbit.distance = -1; // fit on the next draw
+    before_step_zoom_.reset();
+    fit_pending_ = Fit::ThreeQuarter; // on the next draw, when the scene's box is known
     status = "opened " + path;
     return true;
 }
@@ -141,6 +143,7 @@ void Viewer::start_run(long long target_vertices) {
     if (preview_vertex_ >= 0) discard_preview();
     running_ = true;
     run_target_ = target_vertices;
+    leave_step_zoom();
     worker_done_ = false; // also for stepped runs, which the frame pacer asks about
     // The first picture of the run's progress comes a rebuild interval in (ten times what
     // the last rebuild cost, so that redrawing takes at most a tenth of the run): redrawing
@@ -259,6 +262,7 @@ void Viewer::run_slice(double budget) {
         restore_affinity(affinity_);
         running_ = false;
         status = "run finished";
+        if (!mesh_in_view()) fit_pending_ = Fit::Keep; // the mesh shrank out of the frame
     }
     has_record_ = false;
     after_change();
@@ -514,25 +518,121 @@ bool Viewer::save_screenshot(const std::string& path, int width, int height,
 }
 
 void Viewer::fit_view(int width, int height) {
-    orbit.distance = -1;
     width_ = width, height_ = height;
-    scene_dirty_ = true;
+    before_step_zoom_.reset();
+    fit_pending_ = Fit::Keep;
+}
+
+void Viewer::set_up_axis(int choice) {
+    up_choice_ = choice;
+    before_step_zoom_.reset();
+    fit_pending_ = Fit::ThreeQuarter;
+}
+
+void Viewer::fit_now(int width, int height) {
+    orbit.planar = meta_.planar;
+    orbit.up_axis = up_choice_ ? up_choice_ : render::detect_up_axis(meta_.lo, meta_.hi);
+    render::Camera view = orbit.camera();
+    if (fit_pending_ == Fit::ThreeQuarter && !meta_.planar) {
+        view.eye = view.target + render::three_quarter_direction(orbit.up_axis);
+        view.up = render::up_vector(orbit.up_axis);
+    }
+    // A volume's cut faces the eye (and, in a fresh view, goes across its thinnest extent).
+    if (volume_ && clip.axis >= 0) {
+        const glm::dvec3 d = view.eye - view.target;
+        if (fit_pending_ == Fit::ThreeQuarter)
+            clip = render::default_clip(meta_.lo, meta_.hi, {d.x, d.y, d.z});
+        else
+            render::face_cut_to(clip, {d.x, d.y, d.z});
+        mark_dirty();
+    }
+    std::vector<Vec3d> points;
+    {
+        std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+        if (worker_.joinable()) lock_for_main(lock);
+        for (int id : selected_)
+            if (vertex_alive(id)) points.push_back(point_of(id));
+        if (points.empty()) {
+            const int n = volume_ ? static_cast<int>(volume_->points.size())
+                                  : static_cast<int>(mesh_->mesh.n_vertices());
+            // A cut-open volume shows the tets on its kept side only (by centroid, as
+            // volume_scene.cpp keeps them): frame their vertices.
+            const double lo[3] = {meta_.lo.x, meta_.lo.y, meta_.lo.z};
+            const double hi[3] = {meta_.hi.x, meta_.hi.y, meta_.hi.z};
+            const int axis = clip.axis;
+            if (volume_ && axis >= 0) {
+                const double cut = lo[axis] + clip.fraction * (hi[axis] - lo[axis]);
+                auto coord = [&](int v) {
+                    const Vec3d& p = volume_->points[v];
+                    return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+                };
+                std::vector<uint8_t> shown(volume_->points.size(), 0);
+                for (size_t t = 0; t < volume_->tets.size(); ++t) {
+                    if (!volume_->alive[t]) continue;
+                    double c = 0;
+                    for (int v : volume_->tets[t])
+                        c += coord(v) / 4;
+                    if (clip.keep_above ? c >= cut : c <= cut)
+                        for (int v : volume_->tets[t])
+                            shown[v] = 1;
+                }
+                for (size_t v = 0; v < shown.size(); ++v)
+                    if (shown[v]) points.push_back(volume_->points[v]);
+            } else {
+                for (int id = 0; id < n; ++id)
+                    if (vertex_alive(id)) points.push_back(point_of(id));
+            }
+        }
+    }
+    fit_pending_ = Fit::None;
+    if (points.empty()) return;
+    // Framed in the strip between the panels, then slid so that strip is its centre.
+    const double shown = std::max(0.3, 1.0 - covered_left - covered_right);
+    orbit.set(render::frame_points(points, view, shown * width / height));
+    orbit.pan(0.5 * (covered_left - covered_right) * width, 0, height);
+    projection_dirty_ = true;
+}
+
+void Viewer::leave_step_zoom() {
+    if (before_step_zoom_) orbit = *before_step_zoom_;
+    before_step_zoom_.reset();
+}
+
+bool Viewer::mesh_in_view() const {
+    // Any vertex inside the free part of the window, in front of the eye.
+    const render::Matrices m =
+        render::centred_matrices(orbit.camera(), meta_, double(width_) / height_);
+    const glm::dvec3 o = render::scene_origin(meta_);
+    const glm::dmat4 vp(m.view_projection);
+    for (size_t id = 0; id < shown_points_.size(); ++id) {
+        if (!vertex_alive(static_cast<int>(id))) continue;
+        const Vec3d& p = shown_points_[id];
+        const glm::dvec4 c = vp * glm::dvec4(p.x - o.x, p.y - o.y, p.z - o.z, 1.0);
+        if (c.w <= 0) continue;
+        const double x = c.x / c.w, y = c.y / c.w;
+        if (x > 2 * covered_left - 1 && x < 1 - 2 * covered_right && y > -1 && y < 1) return true;
+    }
+    return false;
 }
 
 void Viewer::zoom_to_step() {
     if (!has_record_ || record_.loop_positions.empty()) return;
-    glm::dvec3 lo(1e300), hi(-1e300);
-    for (const auto& p : record_.loop_positions) {
-        lo = glm::min(lo, glm::dvec3(p.x, p.y, p.z));
-        hi = glm::max(hi, glm::dvec3(p.x, p.y, p.z));
+    if (!before_step_zoom_) before_step_zoom_ = orbit;
+    // The loop and the candidate, framed like the snapshot of a step (scene.cpp): a surface
+    // seen along its average plane's normal, a volume from where the camera is.
+    std::vector<Vec3d> points = record_.loop_positions;
+    points.push_back(record_.candidate_position);
+    render::Camera view = orbit.camera();
+    const Vec3d& n = record_.plane_normal;
+    const bool surface = !volume_ && !orbit.planar && (n.x != 0 || n.y != 0 || n.z != 0);
+    if (surface) {
+        view.eye = view.target + glm::dvec3(n.x, n.y, n.z);
+        view.up = render::up_vector(orbit.up_axis);
     }
-    const Vec3d& c = record_.candidate_position;
-    orbit.target = {c.x, c.y, c.z};
-    double size = std::max(glm::length(hi - lo), 1e-12);
-    if (orbit.planar)
-        orbit.half_height = size * 1.5;
-    else
-        orbit.distance = size * 4;
+    const double shown = std::max(0.3, 1.0 - covered_left - covered_right);
+    orbit.set(render::frame_points(points, view, shown * width_ / height_, surface ? 0.45 : 0.12));
+    orbit.pan(0.5 * (covered_left - covered_right) * width_, 0, height_);
+    projection_dirty_ = true;
 }
 
 void Viewer::update_picking() {
@@ -745,14 +845,15 @@ void Viewer::draw(int width, int height) {
         } else {
             renderer_.upload_overlays(s);
         }
-        if (orbit.distance < 0) {
-            const double shown = std::max(0.3, 1.0 - covered_left - covered_right);
-            orbit.fit(s, shown * width / height);
-            orbit.pan(0.5 * (covered_left - covered_right) * width, 0, height);
-        }
         scene_dirty_ = false;
         last_rebuild_ = t;
         projection_dirty_ = true;
+    }
+    if (fit_pending_ != Fit::None) fit_now(width, height);
+    // A volume's cut turns to face the eye as the camera orbits round it.
+    if (volume_ && clip.axis >= 0) {
+        const glm::dvec3 d = orbit.camera().eye - orbit.camera().target;
+        if (render::face_cut_to(clip, {d.x, d.y, d.z})) mark_dirty();
     }
     if (renderer_.draw_cached(orbit.camera(), width, height))
         projection_dirty_ = depth_dirty_ = true;

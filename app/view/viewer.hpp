@@ -18,6 +18,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -83,8 +84,16 @@ class Viewer {
     // Drawing: rebuilds the scene when something changed (at most every `interval` while
     // running, so decimation keeps most of the frame), then draws.
     void draw(int width, int height);
+    // Frames the selection, or else the whole mesh, between the panels, keeping the
+    // direction the camera looks from (framing.hpp).
     void fit_view(int width, int height);
-    void zoom_to_step(); // centre and zoom on the last step's loop
+    // Centre and zoom on the last step's loop; the framing from before is kept, and a run
+    // returns to it.
+    void zoom_to_step();
+    // Which axis is up: 0 detected from the mesh's extents when opened, 1 +Y, 2 +Z. A change
+    // takes the three-quarter view for the new axis.
+    void set_up_axis(int choice);
+    int up_choice() const { return up_choice_; }
 
     // Everything the panels show and change.
     DecimateOptions options;
@@ -130,6 +139,14 @@ class Viewer {
     void project_all(int width, int height);
     bool visible_at(const glm::dvec3& projected) const;
     void after_change();
+
+    enum class Fit { None, Keep, ThreeQuarter }; // the direction a pending fit looks from
+    Fit fit_pending_ = Fit::None;
+    void fit_now(int width, int height);
+    int up_choice_ = 0;
+    std::optional<OrbitCamera> before_step_zoom_;
+    void leave_step_zoom(); // back to the framing from before zoom_to_step, if any
+    bool mesh_in_view() const;
 
     std::unique_ptr<SurfaceMesh> mesh_, original_;
     std::unique_ptr<SurfaceDecimator> decimator_;

@@ -1,0 +1,41 @@
+// The box of a PNG's pixels that differ from its background (the colour of the pixel at
+// X0, Y0) inside the rectangle X0 Y0 X1 Y1, for framing tests: prints "x0 y0 x1 y1" of that
+// box (inclusive), or "empty".
+//   image_extent PNG X0 Y0 X1 Y1
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <stb_image.h>
+
+int main(int argc, char** argv) {
+    if (argc != 6) {
+        std::fprintf(stderr, "usage: image_extent PNG X0 Y0 X1 Y1\n");
+        return 2;
+    }
+    int w, h, c;
+    unsigned char* px = stbi_load(argv[1], &w, &h, &c, 4);
+    if (!px) {
+        std::fprintf(stderr, "image_extent: cannot read %s\n", argv[1]);
+        return 2;
+    }
+    const int x0 = std::clamp(std::atoi(argv[2]), 0, w - 1),
+              y0 = std::clamp(std::atoi(argv[3]), 0, h - 1);
+    const int x1 = std::clamp(std::atoi(argv[4]), 0, w - 1),
+              y1 = std::clamp(std::atoi(argv[5]), 0, h - 1);
+    const unsigned char* bg = px + 4 * (static_cast<size_t>(y0) * w + x0);
+    int lo_x = w, lo_y = h, hi_x = -1, hi_y = -1;
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const unsigned char* p = px + 4 * (static_cast<size_t>(y) * w + x);
+            if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) <= 24)
+                continue;
+            lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
+            lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+        }
+    if (hi_x < 0)
+        std::printf("empty\n");
+    else
+        std::printf("%d %d %d %d\n", lo_x, lo_y, hi_x, hi_y);
+    stbi_image_free(px);
+    return 0;
+}
