@@ -26,7 +26,7 @@ struct SnapshotArgs {
     int width = 800, height = 600, steps = 0, phase = 2;
     double tolerance = NAN, feature_angle = NAN;
     std::string fill;
-    bool quiet = false, include_rejected = false;
+    bool quiet = false, include_rejected = false, dark = false;
 };
 
 // --steps K: the K-th removal, or with --include-rejected the K-th candidate tried.
@@ -95,6 +95,7 @@ int run_snapshot(const SnapshotArgs& a) {
             throw InputError(a.out, "unknown overlay '" + item + "' (loop, circles, stacks)");
     }
     so.overlays.phase = a.phase;
+    so.dark = a.dark;
     render::Camera cam;
     bool have_camera = !a.camera.empty();
     if (have_camera) cam = render::load_camera(a.camera);
@@ -196,6 +197,7 @@ std::function<int()> add_snapshot(CLI::App& app) {
     c->add_option("--color-by", a->color_by,
                   "Volumes: colour the cut by 'quality' (smallest dihedral angle) or by the "
                   "point field of this name, with a legend");
+    c->add_flag("--dark", a->dark, "The dark theme: a dark background, light captions");
     c->add_flag("--quiet", a->quiet, "No summary line");
     return [a] { return run_snapshot(*a); };
 }

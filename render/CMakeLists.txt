@@ -23,7 +23,12 @@ add_custom_command(
   DEPENDS ${SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
   COMMENT "Embedding shaders")
 
+# Captions and the viewer's panels use Debian's DejaVu Sans (fonts-dejavu-core).
+find_file(DECIMO_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH
+          REQUIRED)
+
 add_library(decimo_render STATIC
+  caption_font.cpp
   scene.cpp
   camera.cpp
   framing.cpp
@@ -33,5 +38,6 @@ add_library(decimo_render STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 target_include_directories(decimo_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_render PRIVATE ${DECIMO_WARNINGS})
+target_compile_definitions(decimo_render PRIVATE DECIMO_FONT_PATH="${DECIMO_FONT_FILE}")
 target_link_libraries(decimo_render PUBLIC decimo_core decimo_glad glm::glm
                       PRIVATE PkgConfig::OSMESA PkgConfig::STB nlohmann_json::nlohmann_json)

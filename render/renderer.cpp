@@ -1,5 +1,6 @@
 #include "renderer.hpp"
 
+#include "caption_font.hpp"
 #include "io/surface_io.hpp"
 #include "shader_sources.hpp"
 
@@ -34,6 +35,7 @@ struct PointInstance {
 };
 struct ScreenVertex {
     float p[2];
+    float uv[2]; // into the caption font's atlas; boxes sample its solid texel
     uint8_t c[4];
 };
 
@@ -114,6 +116,7 @@ Renderer::~Renderer() {
          {mesh_program_, line_program_, point_program_, screen_program_, smooth_program_})
         glDeleteProgram(p);
     glDeleteVertexArrays(1, &empty_vao_);
+    glDeleteTextures(1, &font_texture_);
     if (scene_fbo_) {
         glDeleteFramebuffers(1, &scene_fbo_);
         glDeleteTextures(1, &scene_color_);
@@ -127,7 +130,7 @@ bool Renderer::init(std::string& error) {
     mesh_program_ = link(shader_mesh_vert, shader_mesh_frag, error);
     line_program_ = mesh_program_ ? link(shader_line_vert, shader_flat_frag, error) : 0;
     point_program_ = line_program_ ? link(shader_point_vert, shader_point_frag, error) : 0;
-    screen_program_ = point_program_ ? link(shader_screen_vert, shader_flat_frag, error) : 0;
+    screen_program_ = point_program_ ? link(shader_screen_vert, shader_screen_frag, error) : 0;
     smooth_program_ =
         screen_program_ ? link(shader_fullscreen_vert, shader_smooth_edges_frag, error) : 0;
     if (!smooth_program_) return false;
@@ -142,6 +145,21 @@ bool Renderer::init(std::string& error) {
     glGenBuffers(1, &point_corners_);
     glBindBuffer(GL_ARRAY_BUFFER, point_corners_);
     glBufferData(GL_ARRAY_BUFFER, sizeof point_corners, point_corners, GL_STATIC_DRAW);
+    // The caption font's atlas, or one solid texel when the font could not be read.
+    const CaptionFont& font = caption_font();
+    const uint8_t solid = 255;
+    glGenTextures(1, &font_texture_);
+    glBindTexture(GL_TEXTURE_2D, font_texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font.loaded ? font.width : 1,
+                 font.loaded ? font.height : 1, 0, GL_RED, GL_UNSIGNED_BYTE,
+                 font.loaded ? font.alpha.data() : &solid);
+    // Glyph quads are drawn at the size they were packed at (or scaled a little): linear.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
     ready_ = true;
     return true;
 }
@@ -175,6 +193,7 @@ void Renderer::upload_mesh(const Scene& s) {
     meta_.lo = s.lo;
     meta_.hi = s.hi;
     meta_.mesh_edges = s.mesh_edges;
+    meta_.background = s.background;
     const size_t mesh_tris = std::min(s.overlay_triangles_begin, s.triangles.size() / 3);
     fill_mesh_vertices(s, 0, mesh_tris, scratch_);
     glBindVertexArray(mesh_.vao);
@@ -248,37 +267,55 @@ void Renderer::upload_overlays(const Scene& s) {
     attrib(1, 2, GL_FLOAT, false, 0, 0, 0);
     points_.count = static_cast<int>(pts.size());
 
-    // Screen space: legend swatches, then text from stb_easy_font's quads.
+    // Screen space: legend swatches, then the captions in DejaVu Sans (stb_easy_font's
+    // pixel font when the TrueType file cannot be read).
+    const CaptionFont& font = caption_font();
     std::vector<ScreenVertex> sv;
-    auto quad = [&](float x0, float y0, float x1, float y1, const uint8_t* c) {
-        const float q[6][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}};
+    auto quad = [&](float x0, float y0, float x1, float y1, const uint8_t* c, float u0, float v0,
+                    float u1, float v1) {
+        const float q[6][4] = {{x0, y0, u0, v0}, {x1, y0, u1, v0}, {x1, y1, u1, v1},
+                               {x0, y0, u0, v0}, {x1, y1, u1, v1}, {x0, y1, u0, v1}};
         for (const auto& p : q) {
-            ScreenVertex v{{p[0], p[1]}, {c[0], c[1], c[2], c[3]}};
+            ScreenVertex v{{p[0], p[1]}, {p[2], p[3]}, {c[0], c[1], c[2], c[3]}};
             sv.push_back(v);
         }
+    };
+    auto box = [&](float x0, float y0, float x1, float y1, const uint8_t* c) {
+        quad(x0, y0, x1, y1, c, font.solid_u, font.solid_v, font.solid_u, font.solid_v);
     };
     for (const auto& w : s.swatches) {
         uint8_t c[4];
         to_bytes(w.color, c);
-        quad(w.x, w.y, w.x + w.w, w.y + w.h, c);
+        box(w.x, w.y, w.x + w.w, w.y + w.h, c);
     }
-    static char text_buffer[200000];
+    std::vector<GlyphQuad> glyphs;
+    static char easy_buffer[200000];
     for (const auto& l : s.labels) {
-        // A pale backing so labels read over dense wireframes.
-        const uint8_t backing[4] = {255, 255, 255, 210};
-        float w =
-            static_cast<float>(stb_easy_font_width(const_cast<char*>(l.text.c_str()))) * l.scale;
-        quad(l.x - 3, l.y - 3, l.x + w + 3, l.y + 8 * l.scale + 3, backing);
-        uint8_t c[4];
+        // A label's scale is in units of the pixel font's 8-pixel height.
+        const float pixels = 8 * l.scale;
+        uint8_t c[4], backing[4];
         to_bytes(l.color, c);
-        int quads = stb_easy_font_print(0, 0, const_cast<char*>(l.text.c_str()), nullptr,
-                                        text_buffer, sizeof text_buffer);
+        to_bytes(l.backing, backing);
+        if (font.loaded) {
+            const float w = font.text_width(l.text, pixels);
+            if (backing[3]) box(l.x - 3, l.y - 3, l.x + w + 3, l.y + pixels + 3, backing);
+            glyphs.clear();
+            font.layout(l.text, l.x, l.y, pixels, glyphs);
+            for (const GlyphQuad& g : glyphs)
+                quad(g.x0, g.y0, g.x1, g.y1, c, g.u0, g.v0, g.u1, g.v1);
+            continue;
+        }
+        const float w =
+            static_cast<float>(stb_easy_font_width(const_cast<char*>(l.text.c_str()))) * l.scale;
+        if (backing[3]) box(l.x - 3, l.y - 3, l.x + w + 3, l.y + pixels + 3, backing);
+        const int quads = stb_easy_font_print(0, 0, const_cast<char*>(l.text.c_str()), nullptr,
+                                              easy_buffer, sizeof easy_buffer);
         // stb_easy_font vertices: x, y, z floats and 4 colour bytes (16 bytes).
         for (int q = 0; q < quads; ++q) {
-            const float* v0 = reinterpret_cast<const float*>(text_buffer + (q * 4 + 0) * 16);
-            const float* v2 = reinterpret_cast<const float*>(text_buffer + (q * 4 + 2) * 16);
-            quad(l.x + v0[0] * l.scale, l.y + v0[1] * l.scale, l.x + v2[0] * l.scale,
-                 l.y + v2[1] * l.scale, c);
+            const float* v0 = reinterpret_cast<const float*>(easy_buffer + (q * 4 + 0) * 16);
+            const float* v2 = reinterpret_cast<const float*>(easy_buffer + (q * 4 + 2) * 16);
+            box(l.x + v0[0] * l.scale, l.y + v0[1] * l.scale, l.x + v2[0] * l.scale,
+                l.y + v2[1] * l.scale, c);
         }
     }
     glBindVertexArray(screen_.vao);
@@ -286,6 +323,7 @@ void Renderer::upload_overlays(const Scene& s) {
     glBufferData(GL_ARRAY_BUFFER, sv.size() * sizeof(ScreenVertex), sv.data(), GL_STATIC_DRAW);
     attrib(0, 2, GL_FLOAT, false, sizeof(ScreenVertex), offsetof(ScreenVertex, p), 0);
     attrib(1, 4, GL_UNSIGNED_BYTE, true, sizeof(ScreenVertex), offsetof(ScreenVertex, c), 0);
+    attrib(2, 2, GL_FLOAT, false, sizeof(ScreenVertex), offsetof(ScreenVertex, uv), 0);
     screen_.count = static_cast<int>(sv.size());
     glBindVertexArray(0);
 }
@@ -296,7 +334,7 @@ void Renderer::draw_scene(const Camera& camera, int width, int height) {
     Matrices m = centred_matrices(camera, meta_, aspect);
 
     glViewport(0, 0, width, height);
-    glClearColor(1, 1, 1, 1);
+    glClearColor(meta_.background[0], meta_.background[1], meta_.background[2], 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
@@ -355,6 +393,9 @@ void Renderer::draw_screen(int width, int height) {
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glUseProgram(screen_program_);
     set_vec2(screen_program_, "u_viewport", float(width), float(height));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, font_texture_);
+    glUniform1i(glGetUniformLocation(screen_program_, "u_font"), 0);
     glBindVertexArray(screen_.vao);
     glDrawArrays(GL_TRIANGLES, 0, screen_.count);
     glBindVertexArray(0);
@@ -472,7 +513,7 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
     if (slide) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, width, height);
-        glClearColor(1, 1, 1, 1);
+        glClearColor(meta_.background[0], meta_.background[1], meta_.background[2], 1);
         glClear(GL_COLOR_BUFFER_BIT);
     } else if (render) {
         const auto t0 = std::chrono::steady_clock::now();

@@ -57,6 +57,7 @@ class Renderer {
     unsigned empty_vao_ = 0; // the full-screen pass has no vertex data, but core GL wants a VAO
     Buffers mesh_, overlay_tris_, lines_, points_, screen_; // lines_: overlays only
     unsigned line_corners_ = 0, point_corners_ = 0;
+    unsigned font_texture_ = 0; // caption_font()'s atlas
     void ensure_targets(int width, int height);
     void fill_mesh_vertices(const Scene& s, size_t first, size_t last,
                             std::vector<uint8_t>& bytes) const;

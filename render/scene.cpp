@@ -184,6 +184,16 @@ std::string step_caption(const StepRecord& r) {
     return std::string(head) + "kept, loop of " + std::to_string(r.loop.size()) + ": " + why + tail;
 }
 
+void apply_dark_theme(Scene& s) {
+    s.background = {0.13f, 0.14f, 0.16f, 1};
+    for (SceneLabel& l : s.labels)
+        if (l.color == kBlack) l.color = {0.92f, 0.92f, 0.92f, 1};
+    for (SceneLabel& l : s.labels)
+        l.backing = {0.13f, 0.14f, 0.16f, l.backing[3]};
+    for (SceneSwatch& w : s.swatches)
+        if (w.color == kBlack) w.color = {0.92f, 0.92f, 0.92f, 1};
+}
+
 Color stack_color(Stack s) {
     switch (s) {
     case Stack::Valid: // the thesis leaves it unshaded; a green tint keeps it off white
@@ -238,6 +248,7 @@ Scene build_scene(const std::vector<Vec3d>& points, const std::vector<int>& face
         s.labels.push_back(
             {o.overlays.phase == 1 ? "after Phase 1" : "after Phase 2", 10, 142, kBlack, 2.0f});
     }
+    if (o.dark) apply_dark_theme(s);
     return s;
 }
 

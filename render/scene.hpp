@@ -30,7 +30,8 @@ struct SceneLabel {
     std::string text;
     float x, y; // pixels from the top left
     Color color;
-    float scale = 2.0f;
+    float scale = 2.0f;               // the text is 8 * scale pixels high
+    Color backing = {1, 1, 1, 0.82f}; // a box behind it, so it reads over wireframes
 };
 
 struct SceneSwatch { // a legend box in pixels
@@ -62,9 +63,10 @@ struct Scene {
     std::vector<LegendEntry> legend;
     // Triangles from this index on are overlays, drawn over the mesh; lines are all overlays.
     size_t overlay_triangles_begin = 0;
-    bool mesh_edges = false;        // draw the mesh's edges (in the triangle pass)
-    bool planar = false;            // orthographic top view
-    bool shade = true;              // light the triangles (3D)
+    bool mesh_edges = false; // draw the mesh's edges (in the triangle pass)
+    bool planar = false;     // orthographic top view
+    bool shade = true;       // light the triangles (3D)
+    Color background = {1, 1, 1, 1};
     Vec3d lo{0, 0, 0}, hi{0, 0, 0}; // bounding box of the mesh
     // What a fitted camera frames: the step's neighbourhood when overlays are drawn (like
     // the thesis's close-ups), seen along focus_normal (zero: the three-quarter view) with
@@ -81,6 +83,7 @@ struct SceneOptions {
     bool legend = true;
     bool focus = true; // fit the camera to the step's neighbourhood
     std::string title; // drawn top left with vertex / element counts
+    bool dark = false; // the dark theme: a dark background, light captions
     // From the scene towards the eye, where known: a circumsphere is then drawn as its
     // outline seen from there instead of three great circles.
     Vec3d view_direction{0, 0, 0};
@@ -92,6 +95,9 @@ Color stack_color(Stack s);
 // "step 12: vertex 40 removed, loop of 6, delaunay fill", or for a rejected step the check
 // that refused it, in words.
 std::string step_caption(const StepRecord& r);
+// The dark theme's background and light captions on dark backings (build_scene and
+// build_volume_scene call it when options.dark is set).
+void apply_dark_theme(Scene& s);
 
 // points / faces as compact arrays (surface_io's compact_surface). The record carries its
 // own positions, so it needs no id mapping.

@@ -10,6 +10,7 @@ extern const char* const shader_flat_frag;
 extern const char* const shader_point_vert;
 extern const char* const shader_point_frag;
 extern const char* const shader_screen_vert;
+extern const char* const shader_screen_frag;
 extern const char* const shader_fullscreen_vert;
 extern const char* const shader_smooth_edges_frag;
 

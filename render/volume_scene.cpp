@@ -245,6 +245,7 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
         std::snprintf(buf, sizeof buf, ", %zu local tets", r->local_simplices.size() / 4);
         s.labels.push_back({step_caption(*r) + buf, 10, 34, {0, 0, 0, 1}, 2.0f});
     }
+    if (o.dark) apply_dark_theme(s);
     return s;
 }
 

@@ -8,7 +8,7 @@ set -eu
 PACKAGES="
   g++ cmake ninja-build pkg-config make
   libopenmesh-dev libgmp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
-  libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev libstb-dev python3-glad
+  libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev libstb-dev python3-glad fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
 "

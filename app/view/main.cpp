@@ -1,6 +1,7 @@
 // decimo-view: the interactive step-through viewer. GLFW window, Dear ImGui panels, the
 // shared renderer, and a Viewer that owns the mesh and the decimator.
 //   decimo-view [IN] [--script FILE] [--screenshot OUT.png] [--frames N]
+#include "caption_font.hpp"
 #include "panels.hpp"
 #include "script.hpp"
 #include "settings.hpp"
@@ -14,6 +15,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <malloc.h>
@@ -101,12 +104,70 @@ void handle_keys(Viewer& v, Settings& s) {
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) v.undo();
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) v.redo();
     if (ImGui::IsKeyPressed(GLFW_KEY_F)) v.fit_view(s.width, s.height);
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1) || (io.KeyShift && ImGui::IsKeyPressed(GLFW_KEY_SLASH)))
+        s.show_help = !s.show_help;
 }
 
 // ImGui fills every panel pixel by sampling its font atlas (solid shapes use a white texel
-// of it), and llvmpipe's filtered sampling made ImGui about a fifth of a frame. The default
-// font is a pixel font drawn on the pixel grid, so nearest sampling draws the same panels
-// (no pixel off by more than 24 in a 1280x800 screenshot) for 15-20% less per frame.
+// of it), and llvmpipe's filtered sampling made ImGui about a fifth of a frame. The font is
+// rasterised at the size it is drawn, without oversampling and snapped to whole pixels
+// (load_fonts), so nearest sampling draws the same panels for 15-20% less per frame.
+// DejaVu Sans (the captions' font) at 15 pixels times the window's content scale, with the
+// style scaled to match on high-DPI screens; ImGui's own pixel font if the file is missing.
+void load_fonts(GLFWwindow* win) {
+    float xs = 1, ys = 1;
+    glfwGetWindowContentScale(win, &xs, &ys);
+    const float scale = std::clamp(std::max(xs, ys), 1.0f, 4.0f);
+    ImFontConfig config;
+    config.OversampleH = config.OversampleV = 1;
+    config.PixelSnapH = true;
+    ImGuiIO& io = ImGui::GetIO();
+    if (!io.Fonts->AddFontFromFileTTF(decimo::render::caption_font_path(), std::round(15 * scale),
+                                      &config))
+        io.Fonts->AddFontDefault();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+}
+
+void apply_theme(bool dark) {
+    if (dark)
+        ImGui::StyleColorsDark();
+    else
+        ImGui::StyleColorsLight();
+}
+
+// F1 or '?': what the keys and the mouse do.
+void draw_key_help(bool& open) {
+    if (!open) return;
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(size.x * 0.5f, size.y * 0.5f), ImGuiCond_Appearing,
+                            {0.5f, 0.5f});
+    if (ImGui::Begin("Keys and mouse (F1)", &open,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+        const char* rows[][2] = {
+            {"S", "one decimation step"},
+            {"P", "phase step: Phase 1, Phase 2, then the new elements"},
+            {"Space", "run / stop"},
+            {"Ctrl+Z / Ctrl+Y", "undo / redo one removal"},
+            {"F", "fit the view to the selection or the mesh"},
+            {"F1 or ?", "this help"},
+            {"left drag", "orbit (3D) or pan (planar); a selection tool selects"},
+            {"right or middle drag", "pan"},
+            {"wheel", "zoom"},
+            {"click a vertex", "preview its removal (orbit/pick tool)"},
+            {"drop a file", "open it"}};
+        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+            for (const auto& r : rows) {
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(r[0]);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(r[1]);
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
 void sample_font_nearest() {
     const auto font = static_cast<GLuint>(reinterpret_cast<intptr_t>(ImGui::GetIO().Fonts->TexID));
     glBindTexture(GL_TEXTURE_2D, font);
@@ -198,7 +259,8 @@ int main(int argc, char** argv) {
     ImGui::CreateContext();
     static std::string imgui_ini = config_dir() + "/imgui.ini";
     ImGui::GetIO().IniFilename = imgui_ini.c_str();
-    ImGui::StyleColorsLight();
+    apply_theme(settings.dark);
+    load_fonts(win);
     ImGui_ImplGlfw_InitForOpenGL(win, true);
     ImGui_ImplOpenGL3_Init("#version 330");
 
@@ -206,13 +268,14 @@ int main(int argc, char** argv) {
     viewer.on_worker_done = glfwPostEmptyEvent;
     viewer.scene_options.view = static_cast<decimo::render::View>(settings.view);
     viewer.scene_options.overlays = {true, true, true, 2};
+    viewer.scene_options.dark = settings.dark;
     PanelState panels;
     std::snprintf(panels.open_path, sizeof panels.open_path, "%s", in.c_str());
     std::string err;
     if (viewer.open(in, err)) settings.add_recent(in);
     std::snprintf(panels.save_path, sizeof panels.save_path, "%s", "decimated.off");
 
-    ScriptContext ctx{viewer, settings.width, settings.height, {}, {}, false, 0};
+    ScriptContext ctx{viewer, settings, settings.width, settings.height, {}, {}, false, 0};
     size_t next_line = 0;
     int exit_code = 0, frame = 0;
     Mouse mouse;
@@ -273,6 +336,12 @@ int main(int argc, char** argv) {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         draw_panels(viewer, panels, settings, w, h);
+        draw_key_help(settings.show_help);
+        if (viewer.scene_options.dark != settings.dark) {
+            apply_theme(settings.dark);
+            viewer.scene_options.dark = settings.dark;
+            viewer.mark_dirty();
+        }
         handle_mouse(win, viewer, panels, mouse, h);
         handle_keys(viewer, settings);
         ImGui::Render();

@@ -205,6 +205,11 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
             ImGui::SetTooltip("Which axis points up; auto takes +Y when Y is the mesh's largest "
                               "extent, else +Z. A change returns to the three-quarter view.");
     }
+    ImGui::Checkbox("dark theme", &settings.dark);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Dark panels and background (remembered)");
+    ImGui::SameLine();
+    if (button(p, "Keys (F1)")) settings.show_help = !settings.show_help;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("What the keys and the mouse do");
     if (button(p, "Fit view")) v.fit_view(settings.width, settings.height);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Frame the selection, or the whole mesh, between the panels (F)");
@@ -335,8 +340,9 @@ void stats_window(Viewer& v, PanelState& p) {
         const DecimateStats& s = *st;
         ImGui::Text("%s, %lld vertices (%lld at load)", s.kind.c_str(), s.vertices_final,
                     v.initial_vertices());
-        ImGui::Text("%lld elements, %lld removed, %lld passes", s.elements_final, s.removed,
-                    s.passes);
+        // Passes count when they end: a run stopped at its target is inside the next one.
+        ImGui::Text("%lld elements, %lld removed, %lld passes completed", s.elements_final,
+                    s.removed, s.passes);
         std::string paths = "paths:";
         for (int p = 1; p < kPathCount; ++p)
             if (s.paths[p] || p <= int(RemovalPath::Collapse))
@@ -355,7 +361,8 @@ void stats_window(Viewer& v, PanelState& p) {
             std::vector<float> rate(s.block_rates.begin(), s.block_rates.end());
             char over[64];
             std::snprintf(over, sizeof over, "%.0f removals/s (blocks of 500)", rate.back());
-            ImGui::PlotLines("##rate", rate.data(), int(rate.size()), 0, over, 0,
+            ImGui::TextUnformatted(over); // the title above the plot, not over its data
+            ImGui::PlotLines("##rate", rate.data(), int(rate.size()), 0, nullptr, 0,
                              1.1f * *std::max_element(rate.begin(), rate.end()), plot_size);
             note_item(p, "removal rate plot");
         }
@@ -364,7 +371,8 @@ void stats_window(Viewer& v, PanelState& p) {
             char over[64];
             std::snprintf(over, sizeof over, "vertices by incident elements 0-%zu (at load)",
                           hist.size() - 1);
-            ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0, over, 0, FLT_MAX,
+            ImGui::TextUnformatted(over);
+            ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0, nullptr, 0, FLT_MAX,
                                  plot_size);
             note_item(p, "incident histogram");
         }
@@ -377,8 +385,8 @@ void stats_window(Viewer& v, PanelState& p) {
                         q.max_dihedral_deg);
             ImGui::Text("  radius ratio min %.3g, mean %.3g", q.min_radius_ratio,
                         q.mean_radius_ratio);
-            ImGui::PlotHistogram(id, deciles.data(), 10, 0, "tets by radius ratio, 0-1", 0, FLT_MAX,
-                                 plot_size);
+            ImGui::TextUnformatted("tets by radius ratio, 0-1");
+            ImGui::PlotHistogram(id, deciles.data(), 10, 0, nullptr, 0, FLT_MAX, plot_size);
             note_item(p, id + 2);
         };
         if (s.quality_initial) quality(*s.quality_initial, "at load", "##quality at load");

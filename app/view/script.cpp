@@ -1,4 +1,5 @@
 #include "script.hpp"
+#include "settings.hpp"
 
 #include "viewer.hpp"
 
@@ -155,6 +156,12 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
                 v.orbit.zoom(number(w, 2));
             else
                 return "unknown camera command '" + w[1] + "'";
+        } else if (cmd == "theme") {
+            if (w.size() < 2 || (w[1] != "light" && w[1] != "dark")) return "theme light|dark";
+            c.settings.dark = w[1] == "dark";
+        } else if (cmd == "help") {
+            if (w.size() < 2 || (w[1] != "on" && w[1] != "off")) return "help on|off";
+            c.settings.show_help = w[1] == "on";
         } else if (cmd == "up") {
             if (w.size() < 2 || (w[1] != "auto" && w[1] != "y" && w[1] != "z"))
                 return "up auto|y|z";

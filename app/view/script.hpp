@@ -6,8 +6,8 @@
 //   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
 //   view shaded|wireframe|both | color-by none|quality|field (volumes) | overlay LIST|none | camera
-//   fit|step|orbit DX DY|pan DX DY|zoom F | up auto|y|z | save PATH | screenshot PATH | dump-buttons PATH | wait N
-//   | quit
+//   fit|step|orbit DX DY|pan DX DY|zoom F | up auto|y|z | theme light|dark | help on|off | save
+//   PATH | screenshot PATH | dump-buttons PATH | wait N | quit
 #pragma once
 
 #include <string>
@@ -25,8 +25,11 @@ struct ScriptLine {
 // Throws std::runtime_error("FILE:LINE: message") on unreadable files.
 std::vector<ScriptLine> load_script(const std::string& path);
 
+struct Settings;
+
 struct ScriptContext {
     Viewer& viewer;
+    Settings& settings; // theme and the keys overlay
     int width, height;
     std::string pending_screenshot; // taken by the frame loop after drawing
     std::string pending_buttons;    // where to write button rectangles

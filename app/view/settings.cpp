@@ -40,6 +40,8 @@ Settings load_settings() {
                 s.height = std::clamp(std::stoi(v), 240, 8192);
             else if (k == "view")
                 s.view = std::clamp(std::stoi(v), 0, 2);
+            else if (k == "dark")
+                s.dark = v == "1";
             else if (k == "last_dir")
                 s.last_dir = v;
             else if (k == "recent")
@@ -56,7 +58,7 @@ void save_settings(const Settings& s) {
     {
         std::ofstream out(tmp);
         out << "width=" << s.width << "\nheight=" << s.height << "\nview=" << s.view
-            << "\nlast_dir=" << s.last_dir << "\n";
+            << "\ndark=" << (s.dark ? 1 : 0) << "\nlast_dir=" << s.last_dir << "\n";
         for (const auto& r : s.recent)
             out << "recent=" << r << "\n";
     }

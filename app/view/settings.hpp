@@ -10,7 +10,9 @@ namespace decimo::view {
 
 struct Settings {
     int width = 1280, height = 800;
-    int view = 2; // render::View
+    int view = 2;           // render::View
+    bool dark = false;      // the dark theme
+    bool show_help = false; // the keys overlay (F1), not saved
     std::string last_dir;
     std::vector<std::string> recent;
 
