@@ -4,6 +4,9 @@
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
 #include "framing.hpp"
+#include "geometry/surface_distance.hpp"
+#include "geometry/triangle_bvh.hpp"
+#include "heat_map.hpp"
 #include "io/input_error.hpp"
 #include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
@@ -13,7 +16,9 @@
 #include "scene.hpp"
 #include "volume_scene.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <sstream>
 
 namespace decimo::cli {
@@ -27,6 +32,7 @@ struct SnapshotArgs {
     double tolerance = NAN, feature_angle = NAN;
     std::string fill;
     bool quiet = false, include_rejected = false, dark = false;
+    std::string compare, error_map; // surfaces: the original mesh to compare with
 };
 
 // --steps K: the K-th removal, or with --include-rejected the K-th candidate tried.
@@ -46,9 +52,14 @@ int up_axis_of(const std::string& up) {
     return up == "y" ? 1 : up == "z" ? 2 : 0;
 }
 
-int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::Camera cam,
-                     bool have_camera, std::chrono::steady_clock::time_point t0) {
-    if (!have_camera) cam = render::fit_camera(scene, double(a.width) / a.height);
+// Draws the scenes side by side, left to right, each in an equal share of the width and
+// all through one camera (fitted to the first), and writes the PNG.
+int render_and_write(const SnapshotArgs& a, const std::vector<render::Scene>& scenes,
+                     render::Camera cam, bool have_camera,
+                     std::chrono::steady_clock::time_point t0) {
+    const int n = static_cast<int>(scenes.size());
+    const int part = a.width / n;
+    if (!have_camera) cam = render::fit_camera(scenes.front(), double(part) / a.height);
 
     render::OffscreenContext ctx;
     std::string err;
@@ -56,20 +67,30 @@ int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::
         error_line(err);
         return kFailed;
     }
-    render::Renderer renderer;
-    if (!renderer.init(err)) {
-        error_line(err);
-        return kFailed;
+    std::vector<uint8_t> image(static_cast<size_t>(a.width) * a.height * 4, 255), rgba;
+    for (int i = 0; i < n; ++i) {
+        render::Renderer renderer;
+        if (!renderer.init(err)) {
+            error_line(err);
+            return kFailed;
+        }
+        renderer.upload(scenes[i]);
+        renderer.draw_to_pixels(cam, part, a.height, rgba);
+        for (int y = 0; y < a.height; ++y)
+            std::copy_n(&rgba[static_cast<size_t>(y) * part * 4], part * 4,
+                        &image[(static_cast<size_t>(y) * a.width + i * part) * 4]);
     }
-    renderer.upload(scene);
-    std::vector<uint8_t> rgba;
-    renderer.draw_to_pixels(cam, a.width, a.height, rgba);
-    render::write_png(a.out, a.width, a.height, rgba);
+    render::write_png(a.out, a.width, a.height, image);
     if (!a.quiet)
         std::fprintf(stderr, "decimo: wrote %s (%dx%d) in %.3f s\n", a.out.c_str(), a.width,
                      a.height,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return kOk;
+}
+
+int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::Camera cam,
+                     bool have_camera, std::chrono::steady_clock::time_point t0) {
+    return render_and_write(a, std::vector<render::Scene>{scene}, cam, have_camera, t0);
 }
 
 int run_snapshot(const SnapshotArgs& a) {
@@ -104,6 +125,8 @@ int run_snapshot(const SnapshotArgs& a) {
     bool have_record = false;
     render::Scene scene;
     if (is_volume_path(a.in)) {
+        if (!a.compare.empty() || !a.error_map.empty())
+            throw InputError(a.in, "--compare and --error-map draw surfaces, not tet meshes");
         TetMesh vol = load_volume(a.in);
         if (a.steps > 0) {
             DecimateOptions opt;
@@ -155,10 +178,36 @@ int run_snapshot(const SnapshotArgs& a) {
     std::vector<Vec3d> pts;
     std::vector<int> faces;
     compact_surface(mesh, pts, faces);
-    scene = render::build_scene(pts, faces, mesh.kind == MeshKind::Planar,
-                                have_record ? &record : nullptr, so);
+    const bool planar = mesh.kind == MeshKind::Planar;
+    if (!a.compare.empty()) so.title = "after:";
+    scene = render::build_scene(pts, faces, planar, have_record ? &record : nullptr, so);
     scene.up_axis = up_axis_of(a.up);
-    return render_and_write(a, scene, cam, have_camera, t0);
+    if (!a.error_map.empty()) {
+        // The distance of each triangle to the original surface, as a heat map.
+        const TriangleSurface original = triangle_surface(load_surface(a.error_map));
+        const TriangleBvh bvh(original.points, original.triangles);
+        const TriangleSurface now = triangle_surface(mesh);
+        render::apply_heat_map(
+            scene, triangle_distances(now, bvh), bounding_box_diagonal(original.points),
+            "distance to " + std::filesystem::path(a.error_map).filename().string());
+        if (a.dark) render::apply_dark_theme(scene);
+    }
+    if (a.compare.empty()) return render_and_write(a, scene, cam, have_camera, t0);
+    // Before | after, through one camera framed on the original (it covers the result).
+    const SurfaceMesh before = load_surface(a.compare);
+    std::vector<Vec3d> before_pts;
+    std::vector<int> before_faces;
+    compact_surface(before, before_pts, before_faces);
+    so.title = "before:";
+    render::Scene left =
+        render::build_scene(before_pts, before_faces, before.kind == MeshKind::Planar, nullptr, so);
+    left.up_axis = scene.up_axis;
+    // Both halves share the box, so the depth range and the scene origin agree.
+    scene.lo = left.lo = {std::min(scene.lo.x, left.lo.x), std::min(scene.lo.y, left.lo.y),
+                          std::min(scene.lo.z, left.lo.z)};
+    scene.hi = left.hi = {std::max(scene.hi.x, left.hi.x), std::max(scene.hi.y, left.hi.y),
+                          std::max(scene.hi.z, left.hi.z)};
+    return render_and_write(a, std::vector<render::Scene>{left, scene}, cam, have_camera, t0);
 }
 
 } // namespace
@@ -197,6 +246,12 @@ std::function<int()> add_snapshot(CLI::App& app) {
     c->add_option("--color-by", a->color_by,
                   "Volumes: colour the cut by 'quality' (smallest dihedral angle) or by the "
                   "point field of this name, with a legend");
+    c->add_option("--compare", a->compare,
+                  "Surfaces: draw this mesh (the original) on the left and IN on the right, "
+                  "through one camera");
+    c->add_option("--error-map", a->error_map,
+                  "Surfaces: colour IN by each triangle's distance to this mesh (the original), "
+                  "with a legend in its units and in % of its diagonal");
     c->add_flag("--dark", a->dark, "The dark theme: a dark background, light captions");
     c->add_flag("--quiet", a->quiet, "No summary line");
     return [a] { return run_snapshot(*a); };

@@ -497,7 +497,7 @@ bool slide_offset(const Camera& a, const Camera& b, int height, int& dx, int& dy
 
 } // namespace
 
-bool Renderer::draw_cached(const Camera& camera, int width, int height) {
+bool Renderer::draw_cached(const Camera& camera, int width, int height, int x) {
     const bool resized = width != fbo_w_ || height != fbo_h_;
     const bool moved = camera != cached_camera_ || resized;
     // A pan of a planar view whose render is slow slides the cached image while the
@@ -512,9 +512,11 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
     const bool render = !slide && (moved || !cache_valid_);
     if (slide) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, width, height);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(x, 0, width, height);
         glClearColor(meta_.background[0], meta_.background[1], meta_.background[2], 1);
         glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
     } else if (render) {
         const auto t0 = std::chrono::steady_clock::now();
         render_scene(camera, width, height);
@@ -536,8 +538,8 @@ bool Renderer::draw_cached(const Camera& camera, int width, int height) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, image_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, width, height, dx, dy, width + dx, height + dy, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, x + dx, dy, x + width + dx, height + dy,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return render;
 }

@@ -39,7 +39,8 @@ class Renderer {
     // cached image to the bound window framebuffer, so frames where nothing moved cost a
     // blit. Frames of a moving camera are not smoothed; the next frame at rest is.
     // Returns true if it re-rendered (and the depth changed).
-    bool draw_cached(const Camera& camera, int width, int height);
+    // x: where the image's left edge goes in the window (side-by-side views).
+    bool draw_cached(const Camera& camera, int width, int height, int x = 0);
     // A planar view whose last render took longer than this (seconds; negative: never)
     // slides the cached image while it pans instead of rendering.
     double slide_pans_slower_than = -1;

@@ -62,6 +62,11 @@ set +e
 env -u DISPLAY "$DECIMO" snapshot "$W/disk.off" "$W/b.png" --camera "$W/badcam.json" --quiet 2> /dev/null; rc=$?
 set -e
 [ "$rc" -eq 2 ] && [ ! -e "$W/b.png" ] || fail "bad camera: exit $rc"
+# before | after with the error map: one picture twice the width of each view
+"$DECIMO" decimate "$W/disk.off" "$W/half.off" --target-ratio 0.5 --quiet || fail "decimate for compare"
+env -u DISPLAY "$DECIMO" snapshot "$W/half.off" "$W/cmp.png" --compare "$W/disk.off" --error-map "$W/disk.off" --width 640 --height 240 --quiet ||
+  fail "snapshot --compare --error-map"
+[ -s "$W/cmp.png" ] || fail "snapshot --compare wrote nothing"
 for sub in decimate check generate info snapshot distance; do "$DECIMO" $sub --help > /dev/null || fail "--help $sub"; done
 
 

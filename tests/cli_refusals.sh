@@ -41,6 +41,8 @@ expect output-is-directory "output is a directory" "$DECIMO" decimate "$SURF" "$
 expect output-extension "surface output needs" "$DECIMO" decimate "$WORK/truncated.off" "$WORK/out.mesh"
 expect stats-dir-missing "$WORK/no/s.json: output directory" "$DECIMO" decimate "$SURF" "$WORK/out.off" --stats "$WORK/no/s.json"
 expect snapshot-dir-missing "output directory" "$DECIMO" snapshot "$SURF" "$WORK/no/out.png"
+expect snapshot-compare-volume "not tet meshes" "$DECIMO" snapshot "$VOL" "$WORK/out.png" --compare "$SURF"
+expect snapshot-error-map-missing "missing.off" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --error-map "$WORK/missing.off"
 
 # Options that do not apply to the input's kind.
 expect tet-plane "--criterion plane does not apply to a tetrahedral mesh" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion plane

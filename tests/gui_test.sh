@@ -273,6 +273,43 @@ EOS
     done
   done
   ;;
+dark_theme)
+  # The dark theme repaints the background and the panels (and is remembered: the second
+  # run, in the same config directory, must ask for the light one).
+  printf 'theme dark\nwait 3\nscreenshot %s\nquit\n' "$W/dark.png" > "$W/s"
+  xrun "$VIEW" "$REPO/assets/torus-1600.off" --script "$W/s"
+  grep -qx 'dark=1' "$XDG_CONFIG_HOME/decimo/decimo-view.ini" || fail "the dark theme was not remembered"
+  printf 'theme light\nwait 3\nscreenshot %s\nquit\n' "$W/light.png" > "$W/s"
+  xrun "$VIEW" "$REPO/assets/torus-1600.off" --script "$W/s"
+  # Most of a 1280x800 window is background or panel.
+  if "$DIFF" "$W/light.png" "$W/dark.png" "$W/d.png" --max-pixels 500000 > /dev/null; then fail "the dark theme looks like the light one"; fi
+  ;;
+before_after)
+  # Before | after: two meshes side by side in the free area, one in each half, and with the
+  # error map the right one has warm colours that the left one lacks.
+  cat > "$W/s" <<EOS
+run --target-ratio 0.3
+compare on
+error-map on
+dump-buttons $W/b.txt
+wait 3
+screenshot $W/cmp.png
+quit
+EOS
+  xrun "$VIEW" "$REPO/assets/torus-1600.off" --script "$W/s"
+  set -- $(grep '^free area' "$W/b.txt" | cut -f2-)
+  fx0=$(($1 - $3 / 2)) mid=$1 fx1=$(($1 + $3 / 2 - 1))
+  left=$("$EXTENT" "$W/cmp.png" $((fx0 + 1)) 1 $((mid - 2)) 798)
+  right=$("$EXTENT" "$W/cmp.png" $((mid + 1)) 1 $((fx1 - 1)) 798)
+  [ "$left" != empty ] && [ "$right" != empty ] || fail "left: $left, right: $right"
+  set -- $left
+  [ "$3" -lt $((mid - 2)) ] || fail "the left mesh ($left) runs into the right half"
+  warm_left=$("$EXTENT" "$W/cmp.png" $((fx0 + 1)) 1 $((mid - 2)) 798 --warm)
+  warm_right=$("$EXTENT" "$W/cmp.png" $((mid + 1)) 1 $((fx1 - 1)) 798 --warm)
+  [ "$warm_left" = empty ] || fail "warm pixels in the original ($warm_left)"
+  [ "$warm_right" != empty ] || fail "no warm pixels in the error map"
+  echo "before $left, after $right, error colours $warm_right"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"

@@ -205,6 +205,24 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
             ImGui::SetTooltip("Which axis points up; auto takes +Y when Y is the mesh's largest "
                               "extent, else +Z. A change returns to the three-quarter view.");
     }
+    if (ImGui::Checkbox("before | after", &v.compare)) v.mark_dirty();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The loaded mesh on the left, the current one on the right, one camera");
+    if (!v.is_volume()) {
+        ImGui::SameLine();
+        if (ImGui::Checkbox("error map", &v.error_map)) v.mark_dirty();
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Colour each triangle by its distance to the loaded surface");
+        if (v.error_map && !v.legend().empty()) {
+            ImGui::TextUnformatted(v.legend_title().c_str());
+            for (const auto& e : v.legend()) {
+                ImGui::ColorButton(e.text.c_str(), ImVec4(e.color[0], e.color[1], e.color[2], 1),
+                                   ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+                ImGui::SameLine();
+                ImGui::TextUnformatted(e.text.c_str());
+            }
+        }
+    }
     ImGui::Checkbox("dark theme", &settings.dark);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Dark panels and background (remembered)");
     ImGui::SameLine();

@@ -156,6 +156,10 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
                 v.orbit.zoom(number(w, 2));
             else
                 return "unknown camera command '" + w[1] + "'";
+        } else if (cmd == "compare" || cmd == "error-map") {
+            if (w.size() < 2 || (w[1] != "on" && w[1] != "off")) return cmd + " on|off";
+            (cmd == "compare" ? v.compare : v.error_map) = w[1] == "on";
+            v.mark_dirty();
         } else if (cmd == "theme") {
             if (w.size() < 2 || (w[1] != "light" && w[1] != "dark")) return "theme light|dark";
             c.settings.dark = w[1] == "dark";

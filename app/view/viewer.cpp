@@ -1,6 +1,8 @@
 #include "viewer.hpp"
 
 #include "framing.hpp"
+#include "geometry/surface_distance.hpp"
+#include "heat_map.hpp"
 #include "io/input_error.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
@@ -71,6 +73,8 @@ bool Viewer::open(const std::string& path, std::string& error) {
     scene_dirty_ = mesh_full_dirty_ = true;
     meta_.lo = meta_.hi = {0, 0, 0};
     before_step_zoom_.reset();
+    original_uploaded_ = false;
+    original_bvh_.reset();
     fit_pending_ = Fit::ThreeQuarter; // on the next draw, when the scene's box is known
     status = "opened " + path;
     return true;
@@ -308,13 +312,14 @@ void Viewer::project_all(int width, int height) {
         glm::dvec4 q(p.x - o.x, p.y - o.y, p.z - o.z, 1.0);
         glm::dvec4 c = vp * q;
         double distance = -(view * q).z; // the camera looks down -z
-        projected_[i] = {(c.x / c.w + 1) * 0.5 * width, (1 - c.y / c.w) * 0.5 * height, distance};
+        projected_[i] = {view_x0_ + (c.x / c.w + 1) * 0.5 * width, (1 - c.y / c.w) * 0.5 * height,
+                         distance};
     }
 }
 
 bool Viewer::visible_at(const glm::dvec3& projected) const {
     if (depth_.empty()) return true; // planar: everything is visible
-    int px = int(projected.x), py = height_ - 1 - int(projected.y);
+    int px = int(projected.x) - view_x0_, py = height_ - 1 - int(projected.y);
     if (px < 0 || py < 0 || px >= width_ || py >= height_) return false;
     // On the drawn surface at its pixel: not behind it (hidden, back-facing) and not in front
     // of it (cut away in a volume's cut view). Tolerance: 1% of the scene's size.
@@ -586,10 +591,11 @@ void Viewer::fit_now(int width, int height) {
     }
     fit_pending_ = Fit::None;
     if (points.empty()) return;
-    // Framed in the strip between the panels, then slid so that strip is its centre.
-    const double shown = std::max(0.3, 1.0 - covered_left - covered_right);
+    // Framed in the strip between the panels, then slid so that strip is its centre (in
+    // compare, each view is already a half of that strip).
+    const double shown = compare ? 1.0 : std::max(0.3, 1.0 - covered_left - covered_right);
     orbit.set(render::frame_points(points, view, shown * width / height));
-    orbit.pan(0.5 * (covered_left - covered_right) * width, 0, height);
+    if (!compare) orbit.pan(0.5 * (covered_left - covered_right) * width, 0, height);
     projection_dirty_ = true;
 }
 
@@ -610,7 +616,9 @@ bool Viewer::mesh_in_view() const {
         const glm::dvec4 c = vp * glm::dvec4(p.x - o.x, p.y - o.y, p.z - o.z, 1.0);
         if (c.w <= 0) continue;
         const double x = c.x / c.w, y = c.y / c.w;
-        if (x > 2 * covered_left - 1 && x < 1 - 2 * covered_right && y > -1 && y < 1) return true;
+        const double x0 = compare ? -1 : 2 * covered_left - 1,
+                     x1 = compare ? 1 : 1 - 2 * covered_right;
+        if (x > x0 && x < x1 && y > -1 && y < 1) return true;
     }
     return false;
 }
@@ -629,9 +637,9 @@ void Viewer::zoom_to_step() {
         view.eye = view.target + glm::dvec3(n.x, n.y, n.z);
         view.up = render::up_vector(orbit.up_axis);
     }
-    const double shown = std::max(0.3, 1.0 - covered_left - covered_right);
+    const double shown = compare ? 1.0 : std::max(0.3, 1.0 - covered_left - covered_right);
     orbit.set(render::frame_points(points, view, shown * width_ / height_, surface ? 0.45 : 0.12));
-    orbit.pan(0.5 * (covered_left - covered_right) * width_, 0, height_);
+    if (!compare) orbit.pan(0.5 * (covered_left - covered_right) * width_, 0, height_);
     projection_dirty_ = true;
 }
 
@@ -751,6 +759,7 @@ void Viewer::build_surface_scene(bool full, const render::SceneOptions& so, rend
         s = render::build_scene(shown_points_, shown_faces_, planar, rec, so);
         mesh_color_ =
             s.triangle_colors.empty() ? render::Color{1, 1, 1, 1} : s.triangle_colors.front();
+        if (error_map) add_error_map(s);
         return;
     }
     // Consecutive slots go in one call.
@@ -775,6 +784,22 @@ void Viewer::build_surface_scene(bool full, const render::SceneOptions& so, rend
     s = render::build_scene(no_points, no_faces, planar, rec, so);
 }
 
+void Viewer::add_error_map(render::Scene& s) {
+    if (!original_bvh_) {
+        const TriangleSurface o = triangle_surface(*original_);
+        original_diagonal_ = bounding_box_diagonal(o.points);
+        original_bvh_ = std::make_unique<TriangleBvh>(o.points, o.triangles);
+    }
+    TriangleSurface now;
+    now.points = shown_points_;
+    for (size_t f = 0; f + 2 < shown_faces_.size(); f += 3)
+        now.triangles.push_back({shown_faces_[f], shown_faces_[f + 1], shown_faces_[f + 2]});
+    render::apply_heat_map(s, triangle_distances(now, *original_bvh_), original_diagonal_,
+                           "distance to the loaded surface");
+    legend_title_ = s.legend_title;
+    legend_ = s.legend;
+}
+
 void Viewer::draw(int width, int height) {
     if (!renderer_ready_) {
         std::string err;
@@ -783,6 +808,21 @@ void Viewer::draw(int width, int height) {
         // Slower than 30 fps: a pan slides the last image until the camera rests.
         renderer_.slide_pans_slower_than = 1.0 / 30;
     }
+    // Compare: the part of the window the panels leave free is split in two, the loaded mesh
+    // on the left and the current one on the right (picking and fitting see that half).
+    const int free_x0 = static_cast<int>(covered_left * width);
+    const int free_w = std::max(2, static_cast<int>((1 - covered_left - covered_right) * width));
+    const int original_x0 = free_x0;
+    if (compare) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width, height);
+        const render::Color bg =
+            scene_options.dark ? render::Color{0.13f, 0.14f, 0.16f, 1} : render::Color{1, 1, 1, 1};
+        glClearColor(bg[0], bg[1], bg[2], 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        width = free_w / 2;
+    }
+    view_x0_ = compare ? free_x0 + free_w - width : 0;
     width_ = width, height_ = height;
     if (!has_mesh() || !renderer_ready_) {
         glViewport(0, 0, width, height);
@@ -814,7 +854,10 @@ void Viewer::draw(int width, int height) {
                 legend_title_ = s.legend_title;
                 legend_ = s.legend;
             } else {
+                // The heat map colours every triangle from its distance: no partial sends.
+                if (error_map) mesh_full_dirty_ = true;
                 full = capture_surface();
+                if (!error_map) legend_title_.clear(), legend_.clear();
             }
             if (show_selection)
                 for (int id : selected_)
@@ -850,13 +893,39 @@ void Viewer::draw(int width, int height) {
         projection_dirty_ = true;
     }
     if (fit_pending_ != Fit::None) fit_now(width, height);
+    if (compare != compare_shown_) {
+        compare_shown_ = compare;
+        fit_now(width, height); // a view of half the width frames differently
+    }
     // A volume's cut turns to face the eye as the camera orbits round it.
     if (volume_ && clip.axis >= 0) {
         const glm::dvec3 d = orbit.camera().eye - orbit.camera().target;
         if (render::face_cut_to(clip, {d.x, d.y, d.z})) mark_dirty();
     }
-    if (renderer_.draw_cached(orbit.camera(), width, height))
+    if (renderer_.draw_cached(orbit.camera(), width, height, view_x0_))
         projection_dirty_ = depth_dirty_ = true;
+    if (compare) {
+        if (!original_uploaded_) {
+            render::SceneOptions so = scene_options;
+            so.overlays = {};
+            render::Scene o;
+            if (volume_original_) {
+                o = render::build_volume_scene(*volume_original_, nullptr, so, clip, coloring);
+            } else {
+                std::vector<Vec3d> pts;
+                std::vector<int> faces;
+                compact_surface(*original_, pts, faces);
+                o = render::build_scene(pts, faces, original_->kind == MeshKind::Planar, nullptr,
+                                        so);
+            }
+            o.labels.clear(), o.swatches.clear();
+            std::string err;
+            if (!original_ready_) original_ready_ = original_renderer_.init(err);
+            original_renderer_.upload(o);
+            original_uploaded_ = true;
+        }
+        original_renderer_.draw_cached(orbit.camera(), width, height, original_x0);
+    }
     if (scene_rebuilt) rebuild_cost_ = now_seconds() - t;
 }
 

@@ -8,6 +8,7 @@
 #include "decimate/step_record.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
+#include "geometry/triangle_bvh.hpp"
 #include "orbit_camera.hpp"
 #include "renderer.hpp"
 #include "run_affinity.hpp"
@@ -107,6 +108,11 @@ class Viewer {
     bool follow_steps = true;                             // phase steps zoom to their loop
     render::ClipPlane clip;       // volumes: where the cut view opens the mesh
     render::TetColoring coloring; // volumes: what the cut faces show
+    // Before / after: the loaded mesh drawn in the left half of the window beside the
+    // current one, through the same camera; and the current surface coloured by each
+    // triangle's distance to the loaded one (render/heat_map.hpp).
+    bool compare = false;
+    bool error_map = false;
     // Fractions of the window's width the panels cover at the left and right (set by the
     // window each frame), so that fitting centres the mesh in the part that shows.
     double covered_left = 0, covered_right = 0;
@@ -125,7 +131,7 @@ class Viewer {
     long long vertex_count() const;
     const SurfaceMesh* mesh() const { return mesh_.get(); }
     long long initial_vertices() const { return initial_vertices_; }
-    void mark_dirty() { scene_dirty_ = mesh_full_dirty_ = true; }
+    void mark_dirty() { scene_dirty_ = mesh_full_dirty_ = true, original_uploaded_ = false; }
 
   private:
     bool run_batch(double seconds); // on the active decimator; true when the run is over
@@ -198,6 +204,13 @@ class Viewer {
 
     render::Renderer renderer_;
     bool renderer_ready_ = false;
+    render::Renderer original_renderer_; // the loaded mesh, for compare
+    bool original_ready_ = false, original_uploaded_ = false;
+    bool compare_shown_ = false; // what the last frame drew, to refit when it changes
+    int view_x0_ = 0; // where the current mesh's view starts in the window (compare: right half)
+    std::unique_ptr<TriangleBvh> original_bvh_; // built when the error map is first shown
+    double original_diagonal_ = 0;
+    void add_error_map(render::Scene& s);
     render::Scene meta_; // bounds etc. of the uploaded scene (no geometry)
     bool scene_dirty_ = true;
     double last_rebuild_ = 0, rebuild_cost_ = 0;

@@ -127,4 +127,31 @@ DistanceReport surface_distance(const TriangleSurface& a, const TriangleSurface&
     return r;
 }
 
+std::vector<double> triangle_distances(const TriangleSurface& from, const TriangleBvh& to) {
+    std::vector<double> out(from.triangles.size(), 0);
+    tbb::parallel_for(size_t(0), from.triangles.size(), [&](size_t t) {
+        const auto& tri = from.triangles[t];
+        const Vec3d& a = from.points[tri[0]];
+        const Vec3d& b = from.points[tri[1]];
+        const Vec3d& c = from.points[tri[2]];
+        auto mix = [](const Vec3d& p, const Vec3d& q, double u) {
+            return Vec3d{p.x + (q.x - p.x) * u, p.y + (q.y - p.y) * u, p.z + (q.z - p.z) * u};
+        };
+        const Vec3d g{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+        const Vec3d samples[7] = {g,
+                                  mix(a, b, 0.5),
+                                  mix(b, c, 0.5),
+                                  mix(c, a, 0.5),
+                                  mix(g, a, 0.5),
+                                  mix(g, b, 0.5),
+                                  mix(g, c, 0.5)};
+        double worst2 = 0;
+        int hint = -1;
+        for (const Vec3d& p : samples)
+            worst2 = std::max(worst2, to.nearest2(p, INFINITY, -1, &hint));
+        out[t] = std::sqrt(worst2);
+    });
+    return out;
+}
+
 } // namespace decimo

@@ -38,4 +38,11 @@ DistanceReport surface_distance(const TriangleSurface& a, const TriangleSurface&
 
 double bounding_box_diagonal(const std::vector<Vec3d>& points);
 
+class TriangleBvh;
+// Per triangle of `from`, the largest distance to the surface in `to` over seven points
+// spread on it: the centroid, the edge midpoints and the points halfway from the centroid
+// to each corner. Not its corners: vertex removal keeps every remaining vertex where it
+// was, so they are always on the original surface. What the error heat map colours.
+std::vector<double> triangle_distances(const TriangleSurface& from, const TriangleBvh& to);
+
 } // namespace decimo
