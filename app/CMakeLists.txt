@@ -7,6 +7,8 @@ add_executable(decimo
   cmd_generate.cpp
   cmd_info.cpp
   cmd_snapshot.cpp
+  cmd_figures.cpp
+  figure_runs.cpp
 )
 target_compile_options(decimo PRIVATE ${DECIMO_WARNINGS})
 target_link_libraries(decimo PRIVATE decimo_core decimo_render CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -13,5 +13,6 @@ std::function<int()> add_generate(CLI::App& app);
 std::function<int()> add_info(CLI::App& app);
 std::function<int()> add_snapshot(CLI::App& app);
 std::function<int()> add_distance(CLI::App& app);
+std::function<int()> add_figures(CLI::App& app);
 
 } // namespace decimo::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     add(add_info);
     add(add_snapshot);
     add(add_distance);
+    add(add_figures);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -30,6 +30,7 @@ find_file(DECIMO_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
 add_library(decimo_render STATIC
   caption_font.cpp
   heat_map.cpp
+  plot.cpp
   scene.cpp
   camera.cpp
   framing.cpp

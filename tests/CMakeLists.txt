@@ -44,6 +44,9 @@ add_executable(image_diff image_diff.cpp)
 add_executable(image_extent image_extent.cpp)
 target_link_libraries(image_extent PRIVATE PkgConfig::STB_TESTS)
 target_link_libraries(image_diff PRIVATE PkgConfig::STB_TESTS)
+add_test(NAME cli.figures COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_figures.sh $<TARGET_FILE:decimo>
+                                   $<TARGET_FILE:image_extent>)
+
 file(STRINGS golden_cases.txt GOLDEN_LINES REGEX "^[a-z]")
 foreach(line ${GOLDEN_LINES})
   string(REGEX REPLACE " *\\|.*" "" name "${line}")

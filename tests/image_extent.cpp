@@ -1,8 +1,9 @@
 // The box of a PNG's pixels that differ from its background (the colour of the pixel at
 // X0, Y0) inside the rectangle X0 Y0 X1 Y1, for framing tests: prints "x0 y0 x1 y1" of that
 // box (inclusive), or "empty". With --warm, the box of the warm pixels instead (red well
-// above blue: the error map's yellows to reds).
-//   image_extent PNG X0 Y0 X1 Y1 [--warm]
+// above blue: the error map's yellows to reds); with --colourful, of the pixels whose
+// channels differ by more than 80 (plotted series, not grey axes and text).
+//   image_extent PNG X0 Y0 X1 Y1 [--warm | --colourful]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -11,8 +12,9 @@
 
 int main(int argc, char** argv) {
     const bool warm = argc == 7 && std::string(argv[6]) == "--warm";
-    if (argc != 6 && !warm) {
-        std::fprintf(stderr, "usage: image_extent PNG X0 Y0 X1 Y1 [--warm]\n");
+    const bool colourful = argc == 7 && std::string(argv[6]) == "--colourful";
+    if (argc != 6 && !warm && !colourful) {
+        std::fprintf(stderr, "usage: image_extent PNG X0 Y0 X1 Y1 [--warm | --colourful]\n");
         return 2;
     }
     int w, h, c;
@@ -30,10 +32,10 @@ int main(int argc, char** argv) {
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             const unsigned char* p = px + 4 * (static_cast<size_t>(y) * w + x);
-            if (warm ? p[0] < p[2] + 80
-                     : std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) <=
-                           24)
-                continue;
+            const int spread = std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]});
+            const int from_bg =
+                std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]);
+            if (warm ? p[0] < p[2] + 80 : colourful ? spread <= 80 : from_bg <= 24) continue;
             lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
             lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
         }
