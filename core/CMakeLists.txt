@@ -14,6 +14,7 @@ add_library(decimo_core STATIC
   mesh/tet_mesh.cpp
   mesh/tet_quality.cpp
   mesh/vertex_attribute.cpp
+  io/load_progress.cpp
   io/path_checks.cpp
   io/raw_readers.cpp
   io/surface_io.cpp

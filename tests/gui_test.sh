@@ -310,6 +310,29 @@ EOS
   [ "$warm_right" != empty ] || fail "no warm pixels in the error map"
   echo "before $left, after $right, error colours $warm_right"
   ;;
+large_file)
+  # A 400k-point disk (35 MB) opens on a worker: while it loads the window draws a progress
+  # bar, Cancel keeps the current mesh, and a second open completes.
+  "$DECIMO" generate disk 400000 "$W/big.off" --seed 2
+  cat > "$W/s" <<EOS
+open-async $W/big.off
+dump-buttons $W/b.txt
+screenshot $W/loading.png
+cancel-load
+wait-load
+wait 60
+save $W/kept.off
+open-async $W/big.off
+wait-load
+save $W/big-out.off
+quit
+EOS
+  xrun "$VIEW" "$REPO/assets/torus-1600.off" --script "$W/s"
+  grep -q '^load progress' "$W/b.txt" || fail "no progress bar while loading"
+  [ "$(count_vertices "$W/kept.off")" -eq 800 ] || fail "cancel did not keep the torus ($(count_vertices "$W/kept.off") vertices)"
+  [ "$(count_vertices "$W/big-out.off")" -eq 400000 ] || fail "the second open gave $(count_vertices "$W/big-out.off") vertices"
+  echo "progress shown, cancel kept the torus, the second open has 400000 vertices"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"

@@ -272,7 +272,7 @@ int main(int argc, char** argv) {
     PanelState panels;
     std::snprintf(panels.open_path, sizeof panels.open_path, "%s", in.c_str());
     std::string err;
-    if (viewer.open(in, err)) settings.add_recent(in);
+    viewer.open_async(in); // the window shows its progress; scripts wait for it
     std::snprintf(panels.save_path, sizeof panels.save_path, "%s", "decimated.off");
 
     ScriptContext ctx{viewer, settings, settings.width, settings.height, {}, {}, false, 0};
@@ -291,13 +291,15 @@ int main(int argc, char** argv) {
         glfwGetFramebufferSize(win, &w, &h);
         glfwGetWindowSize(win, &settings.width, &settings.height);
         ctx.width = w, ctx.height = h;
-        for (const auto& path : g_dropped) {
-            if (viewer.open(path, err)) settings.add_recent(path);
-        }
+        if (!g_dropped.empty()) viewer.open_async(g_dropped.back());
         g_dropped.clear();
+        if (viewer.poll_load(err)) {
+            if (err.empty()) settings.add_recent(viewer.path());
+        }
 
         // One script line per frame, unless a run or a wait is in progress.
-        if (next_line < script.size() && !viewer.running() && ctx.wait_frames == 0 && frame > 1) {
+        if (next_line < script.size() && !viewer.running() &&
+            (!viewer.loading() || ctx.run_while_loading) && ctx.wait_frames == 0 && frame > 1) {
             const ScriptLine& line = script[next_line++];
             std::string e = run_script_line(line, ctx);
             if (!e.empty()) {
@@ -378,7 +380,7 @@ int main(int argc, char** argv) {
         }
         ++frame;
         if (!screenshot.empty() && frame >= std::max(frames, 3) && next_line >= script.size() &&
-            !viewer.running()) {
+            !viewer.running() && !viewer.loading()) {
             if (!viewer.save_screenshot(screenshot, w, h, err)) {
                 std::fprintf(stderr, "decimo-view: %s\n", err.c_str());
                 exit_code = 1;
@@ -389,7 +391,7 @@ int main(int argc, char** argv) {
         if (ctx.quit) break;
         const bool scripted = next_line < script.size() || ctx.wait_frames > 0 ||
                               (frames > 0 && frame < frames) || !screenshot.empty();
-        pace_frame(viewer, scripted || mouse.dragging, pacer);
+        pace_frame(viewer, scripted || mouse.dragging || viewer.loading(), pacer);
         if (screenshot.empty() && frames > 0 && frame >= frames && next_line >= script.size())
             break;
     }

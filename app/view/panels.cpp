@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -36,16 +37,38 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
     if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::InputText("##open", p.open_path, sizeof p.open_path);
     ImGui::SameLine();
-    if (button(p, "Open")) {
-        std::string err;
-        if (v.open(p.open_path, err)) settings.add_recent(p.open_path);
+    if (button(p, "Open")) v.open_async(p.open_path);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Open the file (read on a worker; Cancel stops it)");
+    if (v.loading()) {
+        // Bytes read, then the mesh being built; the current mesh stays until it is done.
+        const LoadProgress& lp = v.load_progress();
+        const double total = static_cast<double>(lp.bytes_total),
+                     read = static_cast<double>(lp.bytes_read);
+        char text[160];
+        if (lp.stage == LoadProgress::Reading)
+            std::snprintf(text, sizeof text, "reading %.1f of %.1f MB", read / 1048576,
+                          total / 1048576);
+        else
+            std::snprintf(text, sizeof text, "%s (%.1f MB read)",
+                          lp.stage == LoadProgress::Parsing ? "parsing" : "building the mesh",
+                          read / 1048576);
+        const float fraction =
+            lp.stage == LoadProgress::Reading && total > 0
+                ? static_cast<float>(read / total)
+                : static_cast<float>(0.5 + 0.5 * std::fmod(ImGui::GetTime(), 1.0));
+        const float button_w =
+            ImGui::CalcTextSize("Cancel load").x + 2 * ImGui::GetStyle().FramePadding.x;
+        ImGui::ProgressBar(fraction, ImVec2(-button_w - ImGui::GetStyle().ItemSpacing.x, 0), text);
+        note_item(p, "load progress");
+        ImGui::SameLine();
+        if (button(p, "Cancel load")) v.cancel_load();
     }
     if (!settings.recent.empty() && ImGui::BeginCombo("Recent", "choose...")) {
         for (const auto& r : settings.recent)
             if (ImGui::Selectable(r.c_str())) {
                 copy(p.open_path, sizeof p.open_path, r);
-                std::string err;
-                if (v.open(r, err)) settings.add_recent(r);
+                v.open_async(r);
             }
         ImGui::EndCombo();
     }

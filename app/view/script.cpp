@@ -53,6 +53,16 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
     try {
         if (cmd == "open") {
             if (w.size() < 2 || !v.open(w[1], err)) return err.empty() ? "open needs a path" : err;
+        } else if (cmd == "open-async") {
+            // The next lines run while it loads (to look at the progress, or cancel it);
+            // wait-load waits for the end.
+            if (w.size() < 2) return "open-async needs a path";
+            v.open_async(w[1]);
+            c.run_while_loading = true;
+        } else if (cmd == "cancel-load") {
+            v.cancel_load();
+        } else if (cmd == "wait-load") {
+            c.run_while_loading = false;
         } else if (cmd == "step") {
             for (int k = count_or_one(w); k > 0 && v.step(); --k) {
             }

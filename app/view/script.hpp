@@ -1,8 +1,8 @@
 // decimo-view scripts: one command per line, run one per frame in the real window so a
 // test sees what a user sees. Errors stop the viewer with the line number.
-//   open PATH | step [N] | phase-step | run [--target-ratio R | --target-vertices N]
-//   undo [N] | redo [N] | reset | select-rect X0 Y0 X1 Y1 | select-lasso X Y X Y ...
-//   select-brush X Y R | select-clear | region-shape vertices|box|sphere
+//   open PATH | open-async PATH | cancel-load | wait-load | step [N] | phase-step | run
+//   [--target-ratio R | --target-vertices N] undo [N] | redo [N] | reset | select-rect X0 Y0 X1 Y1
+//   | select-lasso X Y X Y ... select-brush X Y R | select-clear | region-shape vertices|box|sphere
 //   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
 //   view shaded|wireframe|both | color-by none|quality|field (volumes) | overlay LIST|none | camera
@@ -35,6 +35,7 @@ struct ScriptContext {
     std::string pending_buttons;    // where to write button rectangles
     bool quit = false;
     int wait_frames = 0;
+    bool run_while_loading = false; // after open-async, until wait-load
 };
 
 // Runs one line. Returns an error message, or empty on success.

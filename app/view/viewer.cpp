@@ -41,6 +41,8 @@ bool inside_polygon(const std::vector<glm::dvec2>& poly, double x, double y) {
 } // namespace
 
 bool Viewer::open(const std::string& path, std::string& error) {
+    cancel_load();
+    finish_loader();
     std::unique_ptr<SurfaceMesh> fresh;
     std::unique_ptr<TetMesh> fresh_volume;
     try {
@@ -53,11 +55,83 @@ bool Viewer::open(const std::string& path, std::string& error) {
         status = error;
         return false;
     }
+    install(std::move(fresh), std::move(fresh_volume), path);
+    return true;
+}
+
+void Viewer::open_async(const std::string& path) {
+    cancel_load();
+    finish_loader();
+    load_progress_ = std::make_unique<LoadProgress>();
+    load_done_ = false;
+    loading_ = true;
+    loading_path_ = path;
+    status = "opening " + path;
+    loader_ = std::thread([this, path, progress = load_progress_.get()] {
+        ReportLoadProgress report(*progress);
+        try {
+            // The copy kept for reset and compare is made here too: on a 2M-triangle mesh
+            // it would hold the window up for a good fraction of a second.
+            if (is_volume_path(path)) {
+                loaded_volume_ = std::make_unique<TetMesh>(load_volume(path));
+                loaded_volume_original_ = std::make_unique<TetMesh>(*loaded_volume_);
+            } else {
+                loaded_ = std::make_unique<SurfaceMesh>(load_surface(path));
+                loaded_original_ = std::make_unique<SurfaceMesh>(*loaded_);
+            }
+        } catch (const LoadCancelled&) {
+            load_error_.clear();
+        } catch (const std::exception& e) { // InputError, or memory for a huge file
+            load_error_ = e.what();
+        }
+        load_done_ = true;
+        if (on_worker_done) on_worker_done();
+    });
+}
+
+void Viewer::finish_loader() {
+    if (loader_.joinable()) loader_.join();
+    loaded_.reset(), loaded_volume_.reset();
+    loaded_original_.reset(), loaded_volume_original_.reset();
+    load_error_.clear();
+}
+
+void Viewer::cancel_load() {
+    if (!loading_) return;
+    // The worker stops at its next check (a chunk of the file, or a stage) and its result
+    // is dropped; the window goes back to the current mesh now.
+    load_progress_->cancel = true;
+    loading_ = false;
+    status = "cancelled opening " + loading_path_;
+}
+
+bool Viewer::poll_load(std::string& error) {
+    if (!loading_ && load_done_ && loader_.joinable()) finish_loader(); // a cancelled load ended
+    if (!loading_ || !load_done_) return false;
+    loader_.join();
+    loading_ = false;
+    if (!load_error_.empty() || (!loaded_ && !loaded_volume_)) {
+        error = status = load_error_.empty() ? "cancelled opening " + loading_path_ : load_error_;
+        finish_loader();
+        return true;
+    }
+    install(std::move(loaded_), std::move(loaded_volume_), loading_path_);
+    original_ = std::move(loaded_original_);
+    volume_original_ = std::move(loaded_volume_original_);
+    error.clear();
+    return true;
+}
+
+void Viewer::install(std::unique_ptr<SurfaceMesh> fresh, std::unique_ptr<TetMesh> fresh_volume,
+                     const std::string& path) {
     stop_run();
     mesh_ = std::move(fresh);
-    original_ = mesh_ ? std::make_unique<SurfaceMesh>(*mesh_) : nullptr;
     volume_ = std::move(fresh_volume);
-    volume_original_ = volume_ ? std::make_unique<TetMesh>(*volume_) : nullptr;
+    // open_async's worker made these copies already and puts them in place after this.
+    if (!loaded_original_ && !loaded_volume_original_) {
+        original_ = mesh_ ? std::make_unique<SurfaceMesh>(*mesh_) : nullptr;
+        volume_original_ = volume_ ? std::make_unique<TetMesh>(*volume_) : nullptr;
+    }
     decimator_.reset();
     volume_decimator_.reset();
     path_ = path;
@@ -77,7 +151,6 @@ bool Viewer::open(const std::string& path, std::string& error) {
     original_bvh_.reset();
     fit_pending_ = Fit::ThreeQuarter; // on the next draw, when the scene's box is known
     status = "opened " + path;
-    return true;
 }
 
 void Viewer::apply_options() {

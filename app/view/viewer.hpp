@@ -9,6 +9,7 @@
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
 #include "geometry/triangle_bvh.hpp"
+#include "io/load_progress.hpp"
 #include "orbit_camera.hpp"
 #include "renderer.hpp"
 #include "run_affinity.hpp"
@@ -34,10 +35,24 @@ class Viewer {
     Viewer() = default;
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
-    ~Viewer() { stop_run(); }
+    ~Viewer() {
+        stop_run();
+        cancel_load();
+        finish_loader();
+    }
 
     // Opening: a bad file sets error and leaves the current mesh as it was.
     bool open(const std::string& path, std::string& error);
+    // The same on a worker thread: the window stays responsive and shows load_progress();
+    // poll_load() (every frame) puts the mesh in place when it is read, cancel_load()
+    // abandons it and keeps the current mesh.
+    void open_async(const std::string& path);
+    bool loading() const { return loading_; }
+    const LoadProgress& load_progress() const { return *load_progress_; }
+    const std::string& loading_path() const { return loading_path_; }
+    void cancel_load();
+    // True when a load finished this call (`error` set if it failed).
+    bool poll_load(std::string& error);
     bool has_mesh() const { return mesh_ != nullptr || volume_ != nullptr; }
     bool is_volume() const { return volume_ != nullptr; }
     const std::string& path() const { return path_; }
@@ -145,6 +160,18 @@ class Viewer {
     void project_all(int width, int height);
     bool visible_at(const glm::dvec3& projected) const;
     void after_change();
+
+    void install(std::unique_ptr<SurfaceMesh> fresh, std::unique_ptr<TetMesh> fresh_volume,
+                 const std::string& path);
+    // The worker of open_async and what it produced.
+    std::thread loader_;
+    std::unique_ptr<LoadProgress> load_progress_ = std::make_unique<LoadProgress>();
+    std::atomic<bool> load_done_{false};
+    bool loading_ = false;
+    std::string loading_path_, load_error_;
+    std::unique_ptr<SurfaceMesh> loaded_, loaded_original_;
+    std::unique_ptr<TetMesh> loaded_volume_, loaded_volume_original_;
+    void finish_loader(); // joins the worker, whatever it was doing
 
     enum class Fit { None, Keep, ThreeQuarter }; // the direction a pending fit looks from
     Fit fit_pending_ = Fit::None;

@@ -3,6 +3,7 @@
 #include "geometry/delaunay_2d.hpp"
 #include "geometry/planar_embedding.hpp"
 #include "io/input_error.hpp"
+#include "io/load_progress.hpp"
 #include "mesh/soup_topology.hpp"
 
 #include <OpenMesh/Core/System/omstream.hh>
@@ -386,6 +387,7 @@ bool SurfaceMesh::side_face(int a, int b, int c) const {
 
 SurfaceMesh load_surface(const std::string& path, const std::string& scalar_property, bool weld) {
     RawMesh raw = read_raw_surface(path, scalar_property);
+    note_stage(LoadProgress::Building);
     return build_surface(raw, path, weld);
 }
 

@@ -3,8 +3,10 @@
 #include "io/text_reader.hpp"
 
 #include "io/input_error.hpp"
+#include "io/load_progress.hpp"
 #include "io/path_checks.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -16,10 +18,23 @@ namespace decimo {
 
 std::string slurp(const std::string& path) {
     require_input_file(path);
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw InputError(path, "cannot open file");
-    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const long long size = static_cast<long long>(in.tellg());
+    in.seekg(0);
+    note_bytes(0, size);
+    // In chunks, so a viewer loading on a worker can show the bytes read and cancel.
+    std::string data(static_cast<size_t>(std::max(size, 0LL)), '\0');
+    constexpr long long kChunk = 8 << 20;
+    long long done = 0;
+    while (done < size && in) {
+        in.read(data.data() + done, std::min(kChunk, size - done));
+        done += in.gcount();
+        note_bytes(done, size);
+    }
+    data.resize(static_cast<size_t>(done));
     if (data.empty()) throw InputError(path, "file is empty");
+    note_stage(LoadProgress::Parsing);
     return data;
 }
 

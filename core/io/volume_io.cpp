@@ -2,6 +2,7 @@
 
 #include "geometry/delaunay_3d.hpp"
 #include "io/input_error.hpp"
+#include "io/load_progress.hpp"
 #include "io/surface_io.hpp"
 #include "io/text_reader.hpp"
 #include "io/vtk_arrays.hpp"
@@ -743,6 +744,7 @@ TetMesh load_volume(const std::string& path) {
         m = read_gmsh(path);
     else
         throw InputError(path, "unknown volume extension '." + e + "'");
+    note_stage(LoadProgress::Building);
     std::string err = finish_tet_mesh(m);
     if (!err.empty()) throw InputError(path, err);
     return m;
