@@ -261,8 +261,17 @@ TEST(SurfaceDecimation, UndoRestoresInteriorAndBoundaryRemovals) {
             n += !m.mesh.status(f).deleted();
         return n;
     };
-    while (dec.undo())
+    auto path_total = [&] {
+        long long n = 0;
+        for (long long c : dec.stats().paths)
+            n += c;
+        return n;
+    };
+    ASSERT_EQ(path_total(), dec.stats().removed);
+    while (dec.undo()) {
         ASSERT_EQ(dec.stats().elements_final, alive_faces()); // each undo's face count
+        ASSERT_EQ(path_total(), dec.stats().removed);        // and its fill's count
+    }
 
     std::vector<Vec3d> p1;
     std::vector<int> f1;

@@ -258,9 +258,17 @@ TEST(Volume, UndoRestoresTheTetsExactly) {
     VolumeDecimator dec(m, o);
     for (int i = 0; i < 60; ++i)
         dec.step();
+    auto path_total = [&] {
+        long long n = 0;
+        for (long long c : dec.stats().paths)
+            n += c;
+        return n;
+    };
     while (dec.undo()) {
         ASSERT_TRUE(check_volume(m).empty());
+        ASSERT_EQ(path_total(), dec.stats().removed); // undo takes its path's count back
     }
+    EXPECT_EQ(dec.stats().removed, 0);
     EXPECT_EQ(canon(m), before);
     EXPECT_EQ(count_non_delaunay_faces(m), 0);
     ASSERT_TRUE(dec.redo());

@@ -391,7 +391,8 @@ void SurfaceDecimator::record_history() {
         history_.push_back(h.idx());
     history_.push_back(s.v.idx());
     history_.push_back(static_cast<int>(s.loop.size()));
-    history_.push_back(s.boundary);
+    // The boundary flag and, above it, the fill's path, so undo can take the path's count back.
+    history_.push_back(int(s.boundary) | static_cast<int>(remover_.path()) << 1);
     ++history_entries_;
 }
 
@@ -407,7 +408,8 @@ bool SurfaceDecimator::undo() {
     const int d = trailer[1];
     RemovalUndo u;
     u.vertex = trailer[0];
-    u.boundary = trailer[2] != 0;
+    u.boundary = (trailer[2] & 1) != 0;
+    const int path = trailer[2] >> 1;
     u.loop.assign(trailer - d, trailer);
     history_.erase(trailer - d, history_.end());
     --history_entries_;
@@ -415,6 +417,7 @@ bool SurfaceDecimator::undo() {
     ++alive_;
     --stats_.removed;
     if (!u.boundary) --stats_.removed_interior;
+    --stats_.paths[path];
     finished_ = false;
     redo_.push_back(u.vertex);
     // The vertex is a candidate again, first in line.

@@ -229,6 +229,7 @@ bool VolumeDecimator::undo() {
         scalar_->restore(history_.back().old_ids, history_.back().new_tets,
                          history_.back().carried);
     int v = history_.back().vertex;
+    --stats_.paths[static_cast<int>(history_.back().path)];
     history_.pop_back();
     ++alive_;
     --stats_.removed;
@@ -244,6 +245,7 @@ void VolumeDecimator::apply_plan() {
         dirty_[w] = 1, fallback_failed_[w] = 0;
     if (opt_.keep_history) {
         history_.emplace_back();
+        history_.back().path = remover_.path();
         if (scalar_) history_.back().carried = scalar_->carried(remover_.star().tets);
         const std::vector<int> star_tets = remover_.star().tets;
         remover_.apply(m_, &history_.back());

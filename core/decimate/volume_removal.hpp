@@ -38,6 +38,7 @@ struct VolumeUndo {
     std::vector<int> old_ids, new_tets;
     std::vector<OutsideFace> outside;
     std::vector<std::vector<int>> carried; // the scalar bound's points of old_ids
+    RemovalPath path = RemovalPath::None;  // how it was filled, for the counts undo takes back
 };
 void undo_volume_removal(TetMesh& m, const VolumeUndo& undo);
 
