@@ -29,6 +29,11 @@ bool button(PanelState& p, const char* label) {
     return pressed;
 }
 
+// A tooltip on the last item: every control says what it does.
+void tip(const char* text) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
 void copy(char* dst, size_t n, const std::string& s) {
     std::snprintf(dst, n, "%s", s.c_str());
 }
@@ -63,6 +68,7 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
         note_item(p, "load progress");
         ImGui::SameLine();
         if (button(p, "Cancel load")) v.cancel_load();
+        tip("Stop reading; the current mesh stays");
     }
     if (!settings.recent.empty() && ImGui::BeginCombo("Recent", "choose...")) {
         for (const auto& r : settings.recent)
@@ -74,7 +80,9 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
     }
     ImGui::InputText("##save", p.save_path, sizeof p.save_path);
     ImGui::SameLine();
-    if (button(p, "Save")) {
+    const bool save = button(p, "Save");
+    tip("Write the current mesh (atomically; the format from the extension)");
+    if (save) {
         std::error_code ec;
         bool same = std::filesystem::equivalent(p.save_path, v.path(), ec);
         if (same && !p.allow_overwrite) {
@@ -86,9 +94,11 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
         }
     }
     ImGui::Checkbox("overwrite input", &p.allow_overwrite);
+    tip("Allow Save to replace the file the mesh was read from");
     ImGui::InputText("##shot", p.shot_path, sizeof p.shot_path);
     ImGui::SameLine();
     if (button(p, "Screenshot")) p.request_screenshot = p.shot_path;
+    tip("Save the window as a PNG");
 }
 
 void decimation_section(Viewer& v, PanelState& p) {
@@ -99,30 +109,43 @@ void decimation_section(Viewer& v, PanelState& p) {
     const bool volume = v.is_volume();
     bool changed = volume ? ImGui::Combo("criterion", &p.volume_criterion, kVolumeCriteria, 4)
                           : ImGui::Combo("criterion", &p.criterion, kCriteria, 3);
-    if (volume && ImGui::IsItemHovered())
-        ImGui::SetTooltip("quality: no new tet's smallest dihedral angle below min(DEG, the "
-                          "star's); scalar: the first point field interpolated within the "
-                          "tolerance (a fraction of its range)");
+    tip(volume ? "quality: no new tet's smallest dihedral angle below min(DEG, the star's); "
+                 "scalar: the first point field interpolated within the tolerance (a fraction "
+                 "of its range)"
+               : "pathological: every interior vertex may go; plane: distance to the average "
+                 "plane; original: distance to the original surface, both within the tolerance");
     if (volume) {
         changed |= ImGui::Checkbox("min dihedral", &p.use_min_dihedral);
         ImGui::SameLine();
         changed |= ImGui::InputFloat("##mindihedral", &p.min_dihedral, 0, 0, "%.1f deg");
+        tip("quality: never below this smallest dihedral angle (or the star's, if smaller)");
     }
     changed |= ImGui::Checkbox("tolerance", &p.use_tolerance);
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##tol", &p.tolerance, 0, 0, "%.5f");
+    tip("The criterion's bound, as a fraction of the bounding-box diagonal");
     changed |= ImGui::Combo("order", &p.order, kOrders, 3);
+    tip("queue: the thesis's passes in vertex order; shuffle: a seeded random order; "
+        "priority: least cost first");
     changed |= ImGui::Checkbox("fallback", &v.options.fallback);
+    tip("When the thesis's fill fails: the constrained fallback (surfaces), seeding, "
+        "collapse and flips (volumes)");
     ImGui::SameLine();
     changed |= ImGui::Checkbox("allow more tets (volumes)", &v.options.allow_element_increase);
+    tip("Accept fills with more tets than the star they replace");
     changed |= ImGui::Checkbox("boundary", &p.boundary);
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##btol", &p.boundary_tolerance, 0, 0, "%.5f");
+    tip("Boundary vertices may go when the boundary moves less than this (of the diagonal)");
     // Surfaces: the thesis exactly is fill "delaunay" with features off.
     changed |= ImGui::Combo("fill", &p.fill, "delaunay (thesis)\0best\0");
+    tip("delaunay: the thesis's local Delaunay + stacks only; best: also fans and the "
+        "least-cost triangulation, the cheapest valid one wins");
     changed |= ImGui::Checkbox("features", &p.features);
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##fangle", &p.feature_angle, 0, 0, "%.0f deg");
+    tip("Edges whose faces meet at more than this are features: corners stay, feature-line "
+        "vertices go only along the line");
     if (changed) {
         v.options.criterion = volume ? kVolumeCriteria[p.volume_criterion] : kCriteria[p.criterion];
         v.options.min_dihedral = volume && p.use_min_dihedral
@@ -138,8 +161,10 @@ void decimation_section(Viewer& v, PanelState& p) {
     }
     ImGui::Separator();
     if (button(p, "Step")) v.step();
+    tip("Remove one candidate (S)");
     ImGui::SameLine();
     if (button(p, "Phase step")) v.phase_step();
+    tip("The next removal in three pictures: after Phase 1, after Phase 2, inserted (P)");
     ImGui::SameLine();
     if (button(p, v.running() ? "Pause" : "Run")) {
         if (v.running())
@@ -149,15 +174,19 @@ void decimation_section(Viewer& v, PanelState& p) {
     }
     ImGui::SliderInt("steps/frame", &v.steps_per_frame, 0, 2000,
                      v.steps_per_frame == 0 ? "as fast as possible" : "%d");
+    tip("0 runs on a worker as fast as it goes; more steps that many removals a frame");
     // One target, shown both ways: a fraction of the loaded vertices, or a vertex count.
     const long long n0 = v.initial_vertices();
     const double lo = 0, hi = 1;
     ImGui::SliderScalar("target ratio", ImGuiDataType_Double, &p.target_ratio, &lo, &hi, "%.3f");
+    tip("Run to target stops at this fraction of the loaded vertices");
     long long count = std::llround(p.target_ratio * n0);
     const bool typed = ImGui::InputScalar("target count", ImGuiDataType_S64, &count);
     note_item(p, "target count");
+    tip("The same target as a vertex count");
     if (typed && n0 > 0) p.target_ratio = std::clamp(double(count), 0.0, double(n0)) / double(n0);
     if (button(p, "Run to target")) v.start_run(std::llround(p.target_ratio * n0));
+    tip("Run until the target vertex count");
     if (v.stats()) {
         const long long n = v.vertex_count();
         float done = n0 > 0 ? float(n0 - n) / float(std::max<long long>(1, n0)) : 0;
@@ -167,10 +196,13 @@ void decimation_section(Viewer& v, PanelState& p) {
     }
     if (v.running() && button(p, "Cancel")) v.stop_run();
     if (button(p, "Undo")) v.undo();
+    tip("Put the last removal back (Ctrl+Z)");
     ImGui::SameLine();
     if (button(p, "Redo")) v.redo();
+    tip("Remove it again (Ctrl+Y)");
     ImGui::SameLine();
     if (button(p, "Reset")) v.reset();
+    tip("Back to the mesh as loaded");
 }
 
 void view_section(Viewer& v, PanelState& p, Settings& settings) {
@@ -181,12 +213,14 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
     changed |= ImGui::RadioButton("wireframe", &view, 1);
     ImGui::SameLine();
     changed |= ImGui::RadioButton("both", &view, 2);
+    tip("Faces, edges with hidden ones removed, or both (edges fade where dense)");
     auto& o = v.scene_options.overlays;
     changed |= ImGui::Checkbox("loop", &o.loop);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("circles", &o.circles);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("stacks", &o.stacks);
+    tip("Overlays of a step: its loop, circumcircles, and the local triangles by stack");
     if (changed) {
         v.scene_options.view = static_cast<render::View>(view);
         settings.view = view;
@@ -200,6 +234,7 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
         c |= ImGui::Combo("##axis", &axis, "x\0y\0z\0");
         float f = static_cast<float>(v.clip.fraction);
         c |= ImGui::SliderFloat("clip", &f, 0.0f, 1.0f, "%.2f");
+        tip("Where the cut goes across the mesh's box; the kept side faces the eye");
         int by = static_cast<int>(v.coloring.by);
         c |= ImGui::Combo("colour cut by", &by, "nothing\0smallest dihedral\0point field\0");
         if (ImGui::IsItemHovered())
@@ -256,8 +291,10 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
         ImGui::SetTooltip("Frame the selection, or the whole mesh, between the panels (F)");
     ImGui::SameLine();
     if (button(p, "Zoom to step")) v.zoom_to_step();
+    tip("Frame the last step's loop (a run returns to the framing from before)");
     ImGui::SameLine();
     ImGui::Checkbox("follow phase steps", &v.follow_steps);
+    tip("Phase step zooms to its loop");
     // The stack legend (Figure 3.4).
     const char* names[] = {"Valid", "Interior", "Exterior"};
     for (int i = 0; i < 3; ++i) {
@@ -280,13 +317,17 @@ void selection_section(Viewer& v, PanelState& p) {
     ImGui::RadioButton("lasso", &tool, 2);
     ImGui::SameLine();
     ImGui::RadioButton("brush", &tool, 3);
+    tip("What a left drag does: orbit (and click to pick a vertex), or select visible vertices "
+        "by rectangle, lasso or brush (Shift adds)");
     p.tool = static_cast<SelectTool>(tool);
     if (p.tool == SelectTool::Brush)
         ImGui::SliderFloat("brush radius", &p.brush_radius, 3, 100, "%.0f px");
     ImGui::Text("%zu selected", v.selection_size());
     ImGui::SameLine();
     if (button(p, "Clear")) v.clear_selection();
+    tip("Deselect everything");
     ImGui::InputFloat("region tolerance", &p.region_tolerance, 0, 0, "%.5f");
+    tip("The tolerance of a Plane or Original region (of the diagonal)");
     int shape = static_cast<int>(v.region_shape);
     ImGui::TextUnformatted("as");
     ImGui::SameLine();
@@ -295,12 +336,16 @@ void selection_section(Viewer& v, PanelState& p) {
     ImGui::RadioButton("box", &shape, static_cast<int>(Region::Shape::Box));
     ImGui::SameLine();
     ImGui::RadioButton("sphere", &shape, static_cast<int>(Region::Shape::Sphere));
+    tip("A region is the selected vertices, or the box or sphere around them (hidden ones too)");
     v.region_shape = static_cast<Region::Shape>(shape);
     if (button(p, "Freeze")) v.add_region("", 0, true);
+    tip("The selection's vertices are never removed");
     ImGui::SameLine();
     if (button(p, "Plane")) v.add_region("plane", p.region_tolerance, false);
+    tip("The selection decimated by the plane criterion at the region tolerance");
     ImGui::SameLine();
     if (button(p, "Original")) v.add_region("original", p.region_tolerance, false);
+    tip("The selection decimated by the original criterion at the region tolerance");
     int remove = -1;
     for (size_t i = 0; i < v.regions.size(); ++i) {
         Region& g = v.regions[i];
@@ -331,9 +376,11 @@ void selection_section(Viewer& v, PanelState& p) {
     std::string err;
     if (button(p, "Save regions"))
         v.status = v.save_regions(p.regions_path, err) ? "regions saved" : err;
+    tip("Write the regions as JSON (what decimo decimate --regions reads)");
     ImGui::SameLine();
     if (button(p, "Load regions"))
         v.status = v.load_regions(p.regions_path, err) ? "regions loaded" : err;
+    tip("Read regions from JSON");
 }
 
 void inspect_section(Viewer& v, PanelState& p) {
@@ -353,8 +400,10 @@ void inspect_section(Viewer& v, PanelState& p) {
         ImGui::Text("outcome: %s",
                     r.outcome == Outcome::Removed ? "can be removed" : to_string(r.reason));
         if (button(p, "Commit")) v.commit_preview();
+        tip("Remove the previewed vertex as shown (undoable)");
         ImGui::SameLine();
         if (button(p, "Discard")) v.discard_preview();
+        tip("Leave the mesh as it is");
     }
 }
 
