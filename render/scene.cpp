@@ -18,6 +18,7 @@ const Color kCandidate = {0.9f, 0.1f, 0.1f, 1};
 const Color kSurface = {0.72f, 0.78f, 0.86f, 1};
 const Color kPlanar = {1, 1, 1, 1};
 const Color kValidOutline = {0.1f, 0.5f, 0.2f, 1};
+const Color kHovered = {0.95f, 0.45f, 0.0f, 1}; // the simplex under the cursor and its circle
 // A step's frame is this many times the loop's extent; circles with a radius above
 // kCircleCull loop extents are drawn as markers on the frame's edge.
 constexpr double kFrameFromLoop = 1.8;
@@ -48,6 +49,9 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
             if (st == Stack::Valid)
                 for (int k = 0; k < 3; ++k)
                     s.lines.push_back({pos(q[k]), pos(q[(k + 1) % 3]), kValidOutline, 2.5f});
+            if (static_cast<int>(t) == o.hovered_simplex)
+                for (int k = 0; k < 3; ++k)
+                    s.lines.push_back({pos(q[k]), pos(q[(k + 1) % 3]), kHovered, 3.0f});
         }
     }
     // The loop's extent on its plane: circles much larger than it would streak across the
@@ -66,8 +70,9 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
             const Circle& c = r.circles[t];
             // After Phase 1 the circles of the Valid stack are the ones being processed;
             // the full set stays for the final picture, like Figure 3.5.
+            const bool hovered = static_cast<int>(t) == o.hovered_simplex;
             if (o.overlays.stacks && o.overlays.phase == 1 && t < stacks.size() &&
-                stacks[t] != Stack::Valid)
+                stacks[t] != Stack::Valid && !hovered)
                 continue;
             if (!(c.radius > 0)) continue;
             if (c.radius > kCircleCull * loop_size) {
@@ -85,8 +90,12 @@ void add_record(Scene& s, const StepRecord& r, const SceneOptions& o) {
                 Vec2 p0{c.centre.x + c.radius * std::cos(a0), c.centre.y + c.radius * std::sin(a0)};
                 Vec2 p1{c.centre.x + c.radius * std::cos(a1), c.centre.y + c.radius * std::sin(a1)};
                 s.lines.push_back({unproject(r, p0), unproject(r, p1),
-                                   c.holds_vertex ? kHolds : kCircle,
-                                   c.holds_vertex ? 2.0f : 1.0f});
+                                   hovered          ? kHovered
+                                   : c.holds_vertex ? kHolds
+                                                    : kCircle,
+                                   hovered          ? 2.5f
+                                   : c.holds_vertex ? 2.0f
+                                                    : 1.0f});
             }
             s.points.push_back({unproject(r, c.centre), {0.6f, 0.6f, 0.6f, 1}, 3.5f});
         }

@@ -81,9 +81,10 @@ struct SceneOptions {
     View view = View::Both;
     Overlays overlays;
     bool legend = true;
-    bool focus = true; // fit the camera to the step's neighbourhood
-    std::string title; // drawn top left with vertex / element counts
-    bool dark = false; // the dark theme: a dark background, light captions
+    bool focus = true;        // fit the camera to the step's neighbourhood
+    std::string title;        // drawn top left with vertex / element counts
+    bool dark = false;        // the dark theme: a dark background, light captions
+    int hovered_simplex = -1; // a step's local triangle under the cursor: outlined, with its circle
     // From the scene towards the eye, where known: a circumsphere is then drawn as its
     // outline seen from there instead of three great circles.
     Vec3d view_direction{0, 0, 0};

@@ -342,3 +342,22 @@ TEST(Render, FittedCameraFramesA3dMeshFromAnyDirection) {
             << "orbit " << k << ": " << x1 - x0 << " x " << y1 - y0 << " of " << fw << " x " << fh;
     }
 }
+
+TEST(Render, TheHoveredSimplexGetsItsCircleAfterPhase1) {
+    // After Phase 1 only the Valid stack's circles are drawn; the triangle under the cursor
+    // adds its own (and its outline), whatever its stack.
+    Fixture f = decimated_disk(25);
+    const auto& stacks = f.record.classification.phase1;
+    int other = -1; // the smallest such circle, so it is drawn and not culled to a marker
+    for (size_t t = 0; t < stacks.size(); ++t)
+        if (stacks[t] != Stack::Valid &&
+            (other < 0 || f.record.circles[t].radius < f.record.circles[other].radius))
+            other = int(t);
+    ASSERT_GE(other, 0) << "the fixture's step has no non-Valid triangle after Phase 1";
+    SceneOptions o;
+    o.overlays = {true, true, true, 1};
+    const Scene plain = build_scene(f.pts, f.faces, true, &f.record, o);
+    o.hovered_simplex = other;
+    const Scene hovered = build_scene(f.pts, f.faces, true, &f.record, o);
+    EXPECT_GT(hovered.lines.size(), plain.lines.size() + 3);
+}

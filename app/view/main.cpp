@@ -50,7 +50,10 @@ void handle_mouse(GLFWwindow* win, Viewer& v, PanelState& p, Mouse& m, int heigh
             m = Mouse{true, false, b, x, y, x, y, {{x, y}}};
         }
     }
-    if (!m.dragging) return;
+    if (!m.dragging) {
+        if (!io.WantCaptureMouse) v.hover(x, y); // a step's simplex under the cursor
+        return;
+    }
     const double dx = x - m.lx, dy = y - m.ly;
     if (std::abs(x - m.x0) + std::abs(y - m.y0) > 3) m.moved = true;
     const bool shift = io.KeyShift;

@@ -170,6 +170,8 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
             if (w.size() < 2 || (w[1] != "on" && w[1] != "off")) return cmd + " on|off";
             (cmd == "compare" ? v.compare : v.error_map) = w[1] == "on";
             v.mark_dirty();
+        } else if (cmd == "hover") {
+            v.hover(number(w, 1), number(w, 2));
         } else if (cmd == "theme") {
             if (w.size() < 2 || (w[1] != "light" && w[1] != "dark")) return "theme light|dark";
             c.settings.dark = w[1] == "dark";

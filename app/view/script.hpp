@@ -6,8 +6,9 @@
 //   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard
 //   view shaded|wireframe|both | color-by none|quality|field (volumes) | overlay LIST|none | camera
-//   fit|step|orbit DX DY|pan DX DY|zoom F | up auto|y|z | theme light|dark | help on|off | compare
-//   on|off | error-map on|off | save PATH | screenshot PATH | dump-buttons PATH | wait N | quit
+//   fit|step|orbit DX DY|pan DX DY|zoom F | up auto|y|z | hover X Y | theme light|dark | help
+//   on|off | compare on|off | error-map on|off | save PATH | screenshot PATH | dump-buttons PATH |
+//   wait N | quit
 #pragma once
 
 #include <string>

@@ -716,6 +716,30 @@ void Viewer::zoom_to_step() {
     projection_dirty_ = true;
 }
 
+void Viewer::hover(double x, double y) {
+    int found = -1;
+    if (has_record_ && record_.vertices_per_simplex == 3 && scene_options.overlays.circles) {
+        const render::Camera cam = orbit.camera();
+        const size_t n = record_.local_simplices.size() / 3;
+        for (size_t t = 0; t < n && found < 0; ++t) {
+            glm::dvec2 q[3];
+            for (int k = 0; k < 3; ++k)
+                q[k] =
+                    render::to_pixel(cam, meta_, width_, height_,
+                                     record_.loop_positions[record_.local_simplices[3 * t + k]]) +
+                    glm::dvec2(view_x0_, 0);
+            // Inside when on the same side of all three edges, either orientation.
+            auto side = [&](const glm::dvec2& a, const glm::dvec2& b) {
+                return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x);
+            };
+            const double s0 = side(q[0], q[1]), s1 = side(q[1], q[2]), s2 = side(q[2], q[0]);
+            if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0))
+                found = static_cast<int>(t);
+        }
+    }
+    if (found != hovered_) hovered_ = found, scene_dirty_ = true;
+}
+
 void Viewer::update_picking() {
     // The scene target still holds the last image drawn, so its depth matches the camera.
     if (projection_dirty_) project_all(width_, height_);
@@ -911,6 +935,7 @@ void Viewer::draw(int width, int height) {
         scene_rebuilt = true;
         render::SceneOptions so = scene_options;
         so.focus = false;
+        so.hovered_simplex = hovered_;
         so.overlays.phase = phase_view_ == PhaseView::Phase1 ? 1 : 2;
         render::Scene s;
         bool full = true;

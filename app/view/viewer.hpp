@@ -83,6 +83,11 @@ class Viewer {
     void commit_preview();
     void discard_preview();
 
+    // The mouse at pixel (x, y): the step's local simplex under it (2D steps) is drawn with
+    // its circumcircle whatever the phase shows.
+    void hover(double x, double y);
+    int hovered_simplex() const { return hovered_; }
+
     // Selection (screen space, visible vertices only) and regions.
     void select_rect(double x0, double y0, double x1, double y1, bool add);
     void select_polygon(const std::vector<glm::dvec2>& polygon, bool add);
@@ -194,6 +199,7 @@ class Viewer {
     std::vector<render::LegendEntry> legend_;
     PhaseView phase_view_ = PhaseView::Inserted;
     int preview_vertex_ = -1;
+    int hovered_ = -1;
     bool running_ = false;
     long long run_target_ = 0;
     // The worker owns the mesh and decimator while it runs; the main thread takes mutex_
