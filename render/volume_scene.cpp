@@ -193,12 +193,12 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
                 }
                 const glm::dvec3 c(sp.centre.x, sp.centre.y, sp.centre.z);
                 const int seg = 64;
-                for (const auto& [u, w] : frames)
+                for (const auto& frame : frames)
                     for (int k = 0; k < seg; ++k) {
                         auto at = [&](int i) {
                             const double a = 2 * M_PI * i / seg;
-                            const glm::dvec3 q =
-                                c + sp.radius * (std::cos(a) * u + std::sin(a) * w);
+                            const glm::dvec3 q = c + sp.radius * (std::cos(a) * frame.first +
+                                                                  std::sin(a) * frame.second);
                             return Vec3d{q.x, q.y, q.z};
                         };
                         s.lines.push_back({at(k), at(k + 1), {0.5f, 0.5f, 0.5f, 0.6f}, 1.0f});
