@@ -87,6 +87,7 @@ EOS
   ;;
 phase_step_screenshot)
   cat > "$W/s" <<EOS
+dump-buttons $W/b.txt
 step 24
 screenshot $W/before.png
 phase-step
@@ -100,6 +101,15 @@ EOS
   # must differ from Phase 1 (Interior members turned Valid).
   if "$DIFF" "$W/before.png" "$W/phase1.png" "$W/d1.png" --max-pixels 500 > /dev/null; then fail "phase 1 looks like the plain view"; fi
   if "$DIFF" "$W/phase1.png" "$W/phase2.png" "$W/d2.png" --max-pixels 50 > /dev/null; then fail "phase 2 looks like phase 1"; fi
+  # The Valid stack is tinted (scene.cpp's stack_color, 0.80 0.93 0.80): its pixels show in
+  # the Phase 1 picture, between the panels (the View panel's legend swatch is not counted).
+  set -- $(grep '^free area' "$W/b.txt" | cut -f2-)
+  valid=$("$EXTENT" "$W/phase1.png" $(($1 - $3 / 2 + 1)) 1 $(($1 + $3 / 2 - 2)) $(($4 - 2)) --near 204,237,204)
+  [ "$valid" != empty ] || fail "no Valid-stack pixels in the Phase 1 picture"
+  # A filled triangle, not the anti-aliased edge of its green outline.
+  set -- $valid
+  [ $(($3 - $1)) -ge 40 ] && [ $(($4 - $2)) -ge 40 ] || fail "the Valid tint covers only $valid"
+  echo "Valid stack drawn in $valid"
   ;;
 xdotool_step_button)
   # A real click on the Step button: the mesh must lose exactly one vertex.

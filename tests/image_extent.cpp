@@ -2,8 +2,10 @@
 // X0, Y0) inside the rectangle X0 Y0 X1 Y1, for framing tests: prints "x0 y0 x1 y1" of that
 // box (inclusive), or "empty". With --warm, the box of the warm pixels instead (red well
 // above blue: the error map's yellows to reds); with --colourful, of the pixels whose
-// channels differ by more than 80 (plotted series, not grey axes and text).
-//   image_extent PNG X0 Y0 X1 Y1 [--warm | --colourful]
+// channels differ by more than 80 (plotted series, not grey axes and text); with
+// --near R,G,B, of the pixels within 10 of that colour in every channel (a tint that
+// no grey matches).
+//   image_extent PNG X0 Y0 X1 Y1 [--warm | --colourful | --near R,G,B]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -13,8 +15,12 @@
 int main(int argc, char** argv) {
     const bool warm = argc == 7 && std::string(argv[6]) == "--warm";
     const bool colourful = argc == 7 && std::string(argv[6]) == "--colourful";
-    if (argc != 6 && !warm && !colourful) {
-        std::fprintf(stderr, "usage: image_extent PNG X0 Y0 X1 Y1 [--warm | --colourful]\n");
+    int near[3] = {-1, -1, -1};
+    const bool near_colour = argc == 8 && std::string(argv[6]) == "--near" &&
+                             std::sscanf(argv[7], "%d,%d,%d", &near[0], &near[1], &near[2]) == 3;
+    if (argc != 6 && !warm && !colourful && !near_colour) {
+        std::fprintf(stderr,
+                     "usage: image_extent PNG X0 Y0 X1 Y1 [--warm | --colourful | --near R,G,B]\n");
         return 2;
     }
     int w, h, c;
@@ -35,7 +41,13 @@ int main(int argc, char** argv) {
             const int spread = std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]});
             const int from_bg =
                 std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]);
-            if (warm ? p[0] < p[2] + 80 : colourful ? spread <= 80 : from_bg <= 24) continue;
+            const bool off_near = std::abs(p[0] - near[0]) > 10 || std::abs(p[1] - near[1]) > 10 ||
+                                  std::abs(p[2] - near[2]) > 10;
+            if (warm          ? p[0] < p[2] + 80
+                : colourful   ? spread <= 80
+                : near_colour ? off_near
+                              : from_bg <= 24)
+                continue;
             lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
             lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
         }
