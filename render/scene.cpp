@@ -193,12 +193,16 @@ std::string step_caption(const StepRecord& r) {
     return std::string(head) + "kept, loop of " + std::to_string(r.loop.size()) + ": " + why + tail;
 }
 
+Color background_color(bool dark) {
+    return dark ? Color{0.13f, 0.14f, 0.16f, 1} : Color{1, 1, 1, 1};
+}
+
 void apply_dark_theme(Scene& s) {
-    s.background = {0.13f, 0.14f, 0.16f, 1};
+    s.background = background_color(true);
     for (SceneLabel& l : s.labels)
         if (l.color == kBlack) l.color = {0.92f, 0.92f, 0.92f, 1};
     for (SceneLabel& l : s.labels)
-        l.backing = {0.13f, 0.14f, 0.16f, l.backing[3]};
+        l.backing = {s.background[0], s.background[1], s.background[2], l.backing[3]};
     for (SceneSwatch& w : s.swatches)
         if (w.color == kBlack) w.color = {0.92f, 0.92f, 0.92f, 1};
 }

@@ -99,6 +99,8 @@ std::string step_caption(const StepRecord& r);
 // The dark theme's background and light captions on dark backings (build_scene and
 // build_volume_scene call it when options.dark is set).
 void apply_dark_theme(Scene& s);
+// The background of either theme, for what a window draws around or without a scene.
+Color background_color(bool dark);
 
 // points / faces as compact arrays (surface_io's compact_surface). The record carries its
 // own positions, so it needs no id mapping.

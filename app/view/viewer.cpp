@@ -910,23 +910,17 @@ void Viewer::draw(int width, int height) {
     const int free_x0 = static_cast<int>(covered_left * width);
     const int free_w = std::max(2, static_cast<int>((1 - covered_left - covered_right) * width));
     const int original_x0 = free_x0;
-    if (compare) {
+    const render::Color bg = render::background_color(scene_options.dark);
+    if (compare || !has_mesh() || !renderer_ready_) { // what no view covers
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, width, height);
-        const render::Color bg =
-            scene_options.dark ? render::Color{0.13f, 0.14f, 0.16f, 1} : render::Color{1, 1, 1, 1};
         glClearColor(bg[0], bg[1], bg[2], 1);
-        glClear(GL_COLOR_BUFFER_BIT);
-        width = free_w / 2;
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
+    if (compare) width = free_w / 2;
     view_x0_ = compare ? free_x0 + free_w - width : 0;
     width_ = width, height_ = height;
-    if (!has_mesh() || !renderer_ready_) {
-        glViewport(0, 0, width, height);
-        glClearColor(1, 1, 1, 1);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        return;
-    }
+    if (!has_mesh() || !renderer_ready_) return;
     const double t = now_seconds();
     // While running, rebuild at most every 0.25 s and never more than a tenth of the time,
     // so decimation keeps the frame.
