@@ -37,3 +37,13 @@ target_compile_options(bench_high_degree PRIVATE ${DECIMO_WARNINGS})
 target_link_libraries(bench_high_degree PRIVATE decimo_core)
 add_test(NAME bench.high_degree_smoke COMMAND bench_high_degree --quick)
 set_tests_properties(bench.high_degree_smoke PROPERTIES LABELS bench)
+
+# meshoptimizer as a surface peer (surface_peers.sh), only where Debian's
+# libmeshoptimizer-dev is installed; never needed to build or test.
+find_package(meshoptimizer CONFIG QUIET)
+if(meshoptimizer_FOUND)
+  add_executable(meshopt_peer meshopt_peer.cpp)
+  target_compile_options(meshopt_peer PRIVATE ${DECIMO_WARNINGS})
+  target_link_libraries(meshopt_peer PRIVATE decimo_core meshoptimizer::meshoptimizer)
+  message(STATUS "bench: meshoptimizer found, surface_peers.sh compares with meshopt_simplify")
+endif()

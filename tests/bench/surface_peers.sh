@@ -2,7 +2,9 @@
 # Surface decimation against the peers users would pick instead (issue 12), side by side
 # in one run: for each mesh and vertex reduction, Decimo (thesis fill without features,
 # best fill without features, best fill with features: the default) and, when Debian's
-# python3-vtk9 is installed, vtkDecimatePro (PreserveTopology on) and vtkQuadricDecimation.
+# python3-vtk9 is installed, vtkDecimatePro (PreserveTopology on) and vtkQuadricDecimation;
+# when the build has meshopt_peer (libmeshoptimizer-dev installed), meshopt_simplify with
+# the border locked.
 # Each output is measured by `decimo distance` (two-sided, 200k samples per side) and
 # `decimo info` (genus, boundary loops, non-manifold edges against the input's).
 #
@@ -17,6 +19,7 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 have_vtk=0
 if /usr/bin/python3 -c "import vtk" 2>/dev/null; then have_vtk=1; fi
+MESHOPT=$(dirname "$DECIMO")/../tests/bench/meshopt_peer
 
 topology() { # genus/boundary loops/non-manifold edges of a surface file
   "$DECIMO" info "$1" | awk '/^genus:/{g=$2} /^boundary_loops:/{b=$2} /^non_manifold_edges:/{n=$2} /^vertices:/{v=$2}
@@ -65,6 +68,10 @@ for mesh in "$@"; do
         out=$(/usr/bin/python3 "$HERE/vtk_decimate.py" $kind "$mesh" "$TMP/p.ply" "$r")
         row "vtk $kind" "$TMP/p.ply" "${out%% *}"
       done
+    fi
+    if [ -x "$MESHOPT" ]; then
+      secs=$("$MESHOPT" "$mesh" "$TMP/m.off" "$keep")
+      row "meshoptimizer" "$TMP/m.off" "$secs"
     fi
   done
 done
