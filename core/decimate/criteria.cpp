@@ -99,9 +99,11 @@ class OriginalDistance final : public Criterion {
             worst2 = std::max(worst2, best);
         }
         if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
-        // Side 2: points of the new triangles to the original surface.
+        // Side 2: points of the new triangles to the original surface. Only the largest
+        // distance matters, so a sample's query stops at any original triangle nearer than
+        // the largest found so far (the early exit of Hausdorff distance algorithms).
         for (size_t t = 0; t < corners_.size(); ++t) {
-            worst2 = std::max(worst2, side2(tris[t], corners_[t]));
+            worst2 = std::max(worst2, side2(tris[t], corners_[t], worst2));
             if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
         }
         return std::sqrt(worst2);
@@ -121,13 +123,17 @@ class OriginalDistance final : public Criterion {
 
   private:
     // The largest squared distance from the samples of new triangle t (corners c) to the
-    // original surface. Vertices never move, so it depends on t alone: kept per triangle,
-    // since the fills of one star share triangles and so do the pricings of a vertex
-    // before and after its neighbours go.
-    double side2(std::array<int, 3> t, const std::array<Vec3d, 3>& c) {
+    // original surface, exact where it exceeds `enough2` (the caller's largest so far);
+    // at or below that, an upper bound (a query may stop at any original triangle that
+    // near), which cannot change the caller's maximum. Vertices never move, so it depends
+    // on t alone: kept per triangle with the threshold it was computed under, since the
+    // fills of one star share triangles and so do the pricings of a vertex before and
+    // after its neighbours go.
+    double side2(std::array<int, 3> t, const std::array<Vec3d, 3>& c, double enough2) {
         std::sort(t.begin(), t.end());
         Side2Entry& e = side2_[side2_slot(t)];
-        if (e.t == t) return e.d2;
+        if (e.t == t && (e.d2 > e.exact_above || e.d2 <= enough2)) return e.d2;
+        const double threshold = std::max(floor2_, enough2);
         static constexpr double kSamples[7][3] = {{0.5, 0.5, 0},
                                                   {0, 0.5, 0.5},
                                                   {0.5, 0, 0.5},
@@ -140,9 +146,11 @@ class OriginalDistance final : public Criterion {
             const Vec3d p{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
                           w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y,
                           w[0] * c[0].z + w[1] * c[1].z + w[2] * c[2].z};
-            worst2 = std::max(worst2, original_.nearest2(p, kUnlimited, floor2_, &hint_));
+            // A sample nearer than the largest so far changes nothing: stop there.
+            worst2 = std::max(
+                worst2, original_.nearest2(p, kUnlimited, std::max(threshold, worst2), &hint_));
         }
-        e = {t, worst2};
+        e = {t, worst2, threshold};
         return worst2;
     }
     // Direct-mapped, a slot overwritten on collision: memory stays a few times the
@@ -150,6 +158,7 @@ class OriginalDistance final : public Criterion {
     struct Side2Entry {
         std::array<int, 3> t{-1, -1, -1};
         double d2 = 0;
+        double exact_above = 0; // d2 is exact if above this, else an upper bound
     };
     size_t side2_slot(const std::array<int, 3>& t) const {
         const uint64_t h = static_cast<uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull ^
