@@ -132,7 +132,6 @@ Figure global_delaunay(const std::vector<int>& sizes) {
               "seconds",
               true,
               true,
-              0,
               {measured, fit}};
     return f;
 }
@@ -169,18 +168,17 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
         if (k + 1 == disks.size()) largest = s;
     }
     const std::string sizes_text = count_name(disks.front()) + " to " + count_name(disks.back());
-    out.push_back(
-        {"figure-7-2",
-         {"Figure 7.2: planar decimation velocity",
-          "every interior vertex of uniform disks of " + sizes_text +
-              " points removed (pathological criterion, queue order); blocks of 500",
-          "interior vertices removed", "removals per second", false, false, 0, by_removed}});
+    out.push_back({"figure-7-2",
+                   {"Figure 7.2: planar decimation velocity",
+                    "every interior vertex of uniform disks of " + sizes_text +
+                        " points removed (pathological criterion, queue order); blocks of 500",
+                    "interior vertices removed", "removals per second", false, false, by_removed}});
     out.push_back(
         {"figure-7-3",
          {"Figure 7.3: planar decimation velocity to the boundary limit",
           "the runs of Figure 7.2 against the share of interior vertices removed: the "
           "velocity falls as only the boundary's triangulation is left",
-          "interior vertices removed (%)", "removals per second", false, false, 0, by_fraction}});
+          "interior vertices removed (%)", "removals per second", false, false, by_fraction}});
 
     // 7.4: memory in use during the largest run (Decimo has one allocation scheme).
     {
@@ -208,7 +206,6 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                         "MB",
                         false,
                         false,
-                        0,
                         {rss}}});
     }
 
@@ -251,7 +248,6 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                         "per second",
                         false,
                         false,
-                        0,
                         {full, sim}}});
     }
 
@@ -281,7 +277,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                        {"Figure 7.6: surface against planar decimation velocity",
                         "the same disks decimated by the planar path and as a surface (average "
                         "plane, projection; the thesis's Delaunay fill, pathological criterion)",
-                        "interior vertices removed", "removals per second", false, false, 0, ser}});
+                        "interior vertices removed", "removals per second", false, false, ser}});
     }
 
     // 7.7: volumes, the local tetrahedralization alone against the run.
@@ -330,7 +326,6 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                         "per second",
                         false,
                         false,
-                        0,
                         {block_series(dec.stats(), "decimation", 0), sim}}});
     }
 
@@ -374,7 +369,6 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                         "candidates",
                         false,
                         false,
-                        0,
                         {hist}}});
         out.push_back({"figure-7-9",
                        {"Figure 7.9: incident triangles per candidate (sample extremes)",
@@ -383,7 +377,6 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                         "incident triangles",
                         false,
                         false,
-                        0,
                         {per_step}}});
     }
     {
@@ -399,7 +392,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                        {"Figure 7.10: incident triangles per candidate (" + count_name(sizes[0]) +
                             " and " + count_name(sizes[1]) + " initial vertices)",
                         "every candidate of uniform disks decimated to their boundary",
-                        "decimation step", "incident triangles", false, false, 0, ser}});
+                        "decimation step", "incident triangles", false, false, ser}});
     }
     {
         // The thesis's heat sink and curved channel had 7,938 and 23,255 vertices.
@@ -427,7 +420,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                        {"Figure 7.11: incident tetrahedra per candidate",
                         "every candidate of Delaunay balls of " + count_name(sizes[0]) + " and " +
                             count_name(sizes[1]) + " random points decimated to their boundary",
-                        "decimation step", "incident tetrahedra", false, false, 0, ser}});
+                        "decimation step", "incident tetrahedra", false, false, ser}});
     }
     return out;
 }

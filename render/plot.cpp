@@ -82,7 +82,6 @@ Scene plot_scene(const Plot& p, int width, int height) {
             break;
         }
     if (!p.log_y) ly = std::min(ly, 0.0); // linear y axes start at zero
-    if (p.y_max > 0) hy = ty(p.y_max);
     if (!p.log_y) hy += 0.06 * (hy - ly); // the top series off the frame
     if (!(hy > ly)) ly -= 1, hy += 1;
     if (p.log_x) lx = std::floor(lx), hx = std::ceil(hx);
@@ -106,8 +105,8 @@ Scene plot_scene(const Plot& p, int width, int height) {
     auto label = [&](const std::string& text, float x, float y_up, float size, bool centre,
                      bool right = false) {
         const float w = text_width(text, size);
-        float lx_ = centre ? x - w / 2 : right ? x - w : x;
-        s.labels.push_back({text, lx_, height - y_up - size / 2, kInk, size / 8, kNoBacking});
+        const float left = centre ? x - w / 2 : right ? x - w : x;
+        s.labels.push_back({text, left, height - y_up - size / 2, kInk, size / 8, kNoBacking});
     };
 
     // Grid and ticks.
@@ -151,14 +150,14 @@ Scene plot_scene(const Plot& p, int width, int height) {
         }
     }
     // Legend, top right inside the plot.
-    float ly_ = y1 - 18;
+    float legend_y = y1 - 18;
     for (const auto& ser : p.series) {
         if (ser.name.empty()) continue;
         const float w = text_width(ser.name, 13);
         const float lx0 = x1 - w - 34;
-        s.swatches.push_back({lx0, height - ly_ - 6, 22, 12, ser.color});
-        label(ser.name, lx0 + 28, ly_, 13, false);
-        ly_ -= 20;
+        s.swatches.push_back({lx0, height - legend_y - 6, 22, 12, ser.color});
+        label(ser.name, lx0 + 28, legend_y, 13, false);
+        legend_y -= 20;
     }
     label(p.title, width / 2.0f, height - kTop / 2, 18, true);
     label(p.x_label, (x0 + x1) / 2, y0 - 44, 14, true);

@@ -23,7 +23,6 @@ struct Plot {
     std::string caption; // one line below it: what was run
     std::string x_label, y_label;
     bool log_x = false, log_y = false;
-    double y_max = 0; // > 0: clip the y axis there (a close-up of the nominal range)
     std::vector<PlotSeries> series;
 };
 
