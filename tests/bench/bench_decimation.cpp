@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
                 "max | mean local tris | peak MB | B/vertex |\n");
     std::printf("|--------------|----------|---------|-----------|-----------|-----------|---------"
                 "--|------|--------|--------|\n");
-    for (int n : quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000})
+    for (int n : quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000, 1000000})
         planar_case(n);
     std::printf("\nSurface decimation\n");
     surface_case();
