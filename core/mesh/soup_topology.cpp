@@ -118,13 +118,16 @@ Reorientation orient(const std::vector<EdgeUse>& uses, std::vector<Triangle>& fa
         int face;
         bool same;
     };
-    std::vector<std::vector<Link>> links(faces.size());
+    // At most one per edge of a face, so three slots a face in one array: a vector per
+    // face cost an allocation for each of millions of faces.
+    std::vector<Link> links(3 * faces.size());
+    std::vector<uint8_t> link_count(faces.size(), 0);
     for_each_edge(uses, [&](size_t i, size_t j) {
         if (j - i != 2) return;
         const EdgeUse &a = uses[i], &b = uses[i + 1];
         if (a.face == b.face) return;
-        links[a.face].push_back({b.face, a.forward == b.forward});
-        links[b.face].push_back({a.face, a.forward == b.forward});
+        links[3 * a.face + link_count[a.face]++] = {b.face, a.forward == b.forward};
+        links[3 * b.face + link_count[b.face]++] = {a.face, a.forward == b.forward};
     });
     std::vector<signed char> flip(faces.size(), -1);
     std::vector<int> component, stack;
@@ -138,7 +141,8 @@ Reorientation orient(const std::vector<EdgeUse>& uses, std::vector<Triangle>& fa
             const int f = stack.back();
             stack.pop_back();
             component.push_back(f);
-            for (const Link& l : links[f]) {
+            for (int k = 0; k < link_count[f]; ++k) {
+                const Link& l = links[3 * f + k];
                 const signed char want = static_cast<signed char>(flip[f] ^ l.same);
                 if (flip[l.face] < 0) {
                     flip[l.face] = want;
