@@ -230,6 +230,9 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
             plural(turned.unorientable_components, "component is", "components are") +
             " not orientable; their faces keep the input's winding");
 
+    // Room for every element up front: OpenMesh grows its arrays one element at a time
+    // otherwise (a closed triangle mesh has 3F/2 edges; boundaries add fewer than V).
+    mesh.reserve(pts.size(), 3 * faces.size() / 2 + pts.size(), faces.size());
     for (const auto& p : pts)
         mesh.add_vertex(Vec3(p.x, p.y, p.z));
     out.frozen.assign(pts.size(), 0);
