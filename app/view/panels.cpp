@@ -34,6 +34,18 @@ void tip(const char* text) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
+// The colouring of the last scene drawn (a cut's quality or field, the error map).
+void draw_legend(const Viewer& v) {
+    if (v.legend().empty()) return;
+    ImGui::TextUnformatted(v.legend_title().c_str());
+    for (const auto& e : v.legend()) {
+        ImGui::ColorButton(e.text.c_str(), ImVec4(e.color[0], e.color[1], e.color[2], 1),
+                           ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+        ImGui::SameLine();
+        ImGui::TextUnformatted(e.text.c_str());
+    }
+}
+
 void copy(char* dst, size_t n, const std::string& s) {
     std::snprintf(dst, n, "%s", s.c_str());
 }
@@ -43,8 +55,7 @@ void file_section(Viewer& v, PanelState& p, Settings& settings) {
     ImGui::InputText("##open", p.open_path, sizeof p.open_path);
     ImGui::SameLine();
     if (button(p, "Open")) v.open_async(p.open_path);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Open the file (read on a worker; Cancel stops it)");
+    tip("Open the file (read on a worker; Cancel stops it)");
     if (v.loading()) {
         // Bytes read, then the mesh being built; the current mesh stays until it is done.
         const LoadProgress& lp = v.load_progress();
@@ -237,58 +248,37 @@ void view_section(Viewer& v, PanelState& p, Settings& settings) {
         tip("Where the cut goes across the mesh's box; the kept side faces the eye");
         int by = static_cast<int>(v.coloring.by);
         c |= ImGui::Combo("colour cut by", &by, "nothing\0smallest dihedral\0point field\0");
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("The tets the cut shows: by their smallest dihedral angle, or by "
-                              "the mesh's first one-component point field");
+        tip("The tets the cut shows: by their smallest dihedral angle, or by "
+            "the mesh's first one-component point field");
         if (c) {
             v.clip.axis = cut ? axis : -1;
             v.clip.fraction = f;
             v.coloring.by = static_cast<render::TetColoring::By>(by);
             v.mark_dirty();
         }
-        if (v.coloring.by != render::TetColoring::By::Plain && !v.legend().empty()) {
-            ImGui::TextUnformatted(v.legend_title().c_str());
-            for (const auto& e : v.legend()) {
-                ImGui::ColorButton(e.text.c_str(), ImVec4(e.color[0], e.color[1], e.color[2], 1),
-                                   ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
-                ImGui::SameLine();
-                ImGui::TextUnformatted(e.text.c_str());
-            }
-        }
+        if (v.coloring.by != render::TetColoring::By::Plain) draw_legend(v);
     }
     if (v.has_mesh() && !(v.mesh() && v.mesh()->kind == MeshKind::Planar)) {
         int up = v.up_choice();
         if (ImGui::Combo("up axis", &up, "auto\0+Y\0+Z\0")) v.set_up_axis(up);
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("Which axis points up; auto takes +Y when Y is the mesh's largest "
-                              "extent, else +Z. A change returns to the three-quarter view.");
+        tip("Which axis points up; auto takes +Y when Y is the mesh's largest "
+            "extent, else +Z. A change returns to the three-quarter view.");
     }
     if (ImGui::Checkbox("before | after", &v.compare)) v.mark_dirty();
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("The loaded mesh on the left, the current one on the right, one camera");
+    tip("The loaded mesh on the left, the current one on the right, one camera");
     if (!v.is_volume()) {
         ImGui::SameLine();
         if (ImGui::Checkbox("error map", &v.error_map)) v.mark_dirty();
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("Colour each triangle by its distance to the loaded surface");
-        if (v.error_map && !v.legend().empty()) {
-            ImGui::TextUnformatted(v.legend_title().c_str());
-            for (const auto& e : v.legend()) {
-                ImGui::ColorButton(e.text.c_str(), ImVec4(e.color[0], e.color[1], e.color[2], 1),
-                                   ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
-                ImGui::SameLine();
-                ImGui::TextUnformatted(e.text.c_str());
-            }
-        }
+        tip("Colour each triangle by its distance to the loaded surface");
+        if (v.error_map) draw_legend(v);
     }
     ImGui::Checkbox("dark theme", &settings.dark);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Dark panels and background (remembered)");
+    tip("Dark panels and background (remembered)");
     ImGui::SameLine();
     if (button(p, "Keys (F1)")) settings.show_help = !settings.show_help;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("What the keys and the mouse do");
+    tip("What the keys and the mouse do");
     if (button(p, "Fit view")) v.fit_view(settings.width, settings.height);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Frame the selection, or the whole mesh, between the panels (F)");
+    tip("Frame the selection, or the whole mesh, between the panels (F)");
     ImGui::SameLine();
     if (button(p, "Zoom to step")) v.zoom_to_step();
     tip("Frame the last step's loop (a run returns to the framing from before)");
