@@ -1,13 +1,10 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "geometry/delaunay_3d.hpp"
 #include "io/input_error.hpp"
 #include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/generate.hpp"
-
-#include <random>
 
 namespace decimo::cli {
 
@@ -24,26 +21,9 @@ struct GenerateArgs {
 int generate_volume(const GenerateArgs& a) {
     if (!is_volume_path(a.out))
         throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
-    std::mt19937_64 rng(a.seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<Vec3d> pts;
-    if (a.shape == "cube")
-        for (int c = 0; c < 8; ++c)
-            pts.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
-    while (static_cast<int>(pts.size()) < a.n) {
-        Vec3d p{u(rng), u(rng), u(rng)};
-        if (a.shape == "ball") {
-            p = {2 * p.x - 1, 2 * p.y - 1, 2 * p.z - 1};
-            if (p.x * p.x + p.y * p.y + p.z * p.z > 1) continue;
-        }
-        pts.push_back(p);
-    }
-    std::vector<int> order;
-    morton_order(pts, order); // coherent input order for queue-order decimation
-    std::vector<Vec3d> sorted(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i)
-        sorted[i] = pts[order[i]];
-    TetMesh m = tetrahedralize(sorted, a.out);
+    const std::vector<Vec3d> pts =
+        a.shape == "cube" ? generate_cube_points(a.n, a.seed) : generate_ball_points(a.n, a.seed);
+    TetMesh m = tetrahedralize(pts, a.out);
     std::string err = finish_tet_mesh(m);
     if (!err.empty()) throw InputError(a.out, err);
     save_volume(m, a.out);

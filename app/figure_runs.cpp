@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <unistd.h>
 
 namespace decimo::cli {
@@ -48,19 +47,7 @@ SurfaceMesh disk_mesh(int n) {
 }
 
 TetMesh ball_mesh(int n) {
-    std::mt19937_64 rng(1);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    std::vector<Vec3d> pts;
-    while (static_cast<int>(pts.size()) < n) {
-        const Vec3d p{u(rng), u(rng), u(rng)};
-        if (p.x * p.x + p.y * p.y + p.z * p.z <= 1) pts.push_back(p);
-    }
-    std::vector<int> order;
-    morton_order(pts, order);
-    std::vector<Vec3d> sorted(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i)
-        sorted[i] = pts[order[i]];
-    TetMesh m = tetrahedralize(sorted, "ball-" + count_name(n));
+    TetMesh m = tetrahedralize(generate_ball_points(n, 1), "ball-" + count_name(n));
     finish_tet_mesh(m);
     return m;
 }

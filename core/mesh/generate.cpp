@@ -1,6 +1,7 @@
 #include "mesh/generate.hpp"
 
 #include "geometry/delaunay_2d.hpp"
+#include "geometry/delaunay_3d.hpp"
 
 #include <cmath>
 #include <random>
@@ -54,6 +55,41 @@ std::vector<Vec3d> generate_grid(int nx, int ny) {
         for (int i = 0; i < nx; ++i)
             pts.push_back({double(i), double(j), 0.0});
     return pts;
+}
+
+namespace {
+
+std::vector<Vec3d> volume_points(int n, uint64_t seed, bool ball) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Vec3d> pts;
+    if (!ball)
+        for (int c = 0; c < 8; ++c)
+            pts.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    while (static_cast<int>(pts.size()) < n) {
+        Vec3d p{u(rng), u(rng), u(rng)};
+        if (ball) {
+            p = {2 * p.x - 1, 2 * p.y - 1, 2 * p.z - 1};
+            if (p.x * p.x + p.y * p.y + p.z * p.z > 1) continue;
+        }
+        pts.push_back(p);
+    }
+    std::vector<int> order;
+    morton_order(pts, order);
+    std::vector<Vec3d> sorted(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i)
+        sorted[i] = pts[order[i]];
+    return sorted;
+}
+
+} // namespace
+
+std::vector<Vec3d> generate_cube_points(int n, uint64_t seed) {
+    return volume_points(n, seed, false);
+}
+
+std::vector<Vec3d> generate_ball_points(int n, uint64_t seed) {
+    return volume_points(n, seed, true);
 }
 
 } // namespace decimo
