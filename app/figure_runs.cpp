@@ -52,6 +52,21 @@ TetMesh ball_mesh(int n) {
     return m;
 }
 
+// The rate of some work per block of 500 items, as the thesis plots decimation: count()
+// after each item adds a point (items done, items per second) to the series each 500.
+struct BlockRate {
+    int in_block = 0, done = 0;
+    Clock::time_point t0 = Clock::now();
+    void count(render::PlotSeries& ser) {
+        ++done;
+        if (++in_block < 500) return;
+        ser.x.push_back(done);
+        ser.y.push_back(500 / std::max(since(t0), 1e-9));
+        in_block = 0;
+        t0 = Clock::now();
+    }
+};
+
 // Removals per second for each block of 500, against the removals done.
 render::PlotSeries block_series(const DecimateStats& s, const std::string& name, int colour) {
     render::PlotSeries ser;
@@ -206,8 +221,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
         std::vector<int64_t> ids;
         render::PlotSeries sim{
             "local tessellation only", {}, {}, kColors[1], render::PlotSeries::Style::Line};
-        int in_block = 0, done = 0;
-        auto t0 = Clock::now();
+        BlockRate blocks;
         for (auto v : tm.vertices()) {
             if (tm.is_boundary(v)) continue;
             loop.clear(), ids.clear();
@@ -217,13 +231,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
                 ids.push_back(w.idx());
             }
             d.build(loop, ids, Delaunay2D::Locate::Scan);
-            ++done;
-            if (++in_block == 500) {
-                sim.x.push_back(done);
-                sim.y.push_back(500 / std::max(since(t0), 1e-9));
-                in_block = 0;
-                t0 = Clock::now();
-            }
+            blocks.count(sim);
         }
         render::PlotSeries full = block_series(largest, "decimation", 0);
         out.push_back({"figure-7-5",
@@ -284,8 +292,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
         std::vector<int> order;
         render::PlotSeries sim{
             "local tetrahedralization only", {}, {}, kColors[1], render::PlotSeries::Style::Line};
-        int in_block = 0, done = 0;
-        auto t0 = Clock::now();
+        BlockRate blocks;
         for (size_t v = 0; v < m.points.size(); ++v) {
             if (m.boundary[v] || m.vertex_tet[v] < 0) continue;
             std::sort(link[v].begin(), link[v].end());
@@ -294,13 +301,7 @@ std::vector<Figure> chapter7_figures(bool quick, void (*progress)(const std::str
             for (int w : link[v])
                 pts.push_back(m.points[w]), ids.push_back(w), order.push_back(int(order.size()));
             d.build(pts, ids, order);
-            ++done;
-            if (++in_block == 500) {
-                sim.x.push_back(done);
-                sim.y.push_back(500 / std::max(since(t0), 1e-9));
-                in_block = 0;
-                t0 = Clock::now();
-            }
+            blocks.count(sim);
         }
         VolumeDecimator dec(m, {});
         dec.run();
