@@ -44,13 +44,14 @@ int run_figures(const FiguresArgs& a) {
         error_line(err);
         return kFailed;
     }
+    // One renderer for all of them: an upload replaces the last figure's scene.
+    render::Renderer renderer;
+    if (!renderer.init(err)) {
+        error_line(err);
+        return kFailed;
+    }
     std::vector<uint8_t> rgba;
     for (const Figure& f : figures) {
-        render::Renderer renderer;
-        if (!renderer.init(err)) {
-            error_line(err);
-            return kFailed;
-        }
         renderer.upload(render::plot_scene(f.plot, a.width, a.height));
         renderer.draw_to_pixels(render::plot_camera(a.width, a.height), a.width, a.height, rgba);
         const std::string path = (fs::path(a.out_dir) / (f.name + ".png")).string();
