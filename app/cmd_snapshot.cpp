@@ -133,13 +133,8 @@ int run_snapshot(const SnapshotArgs& a) {
             VolumeDecimator dec(vol, opt);
             have_record = run_to_step(dec, a, record);
         }
-        Vec3d lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-        for (size_t v = 0; v < vol.points.size(); ++v) {
-            if (vol.vertex_tet[v] < 0) continue;
-            const Vec3d& p = vol.points[v];
-            lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-            hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-        }
+        Vec3d lo, hi;
+        render::used_box(vol, lo, hi);
         const int up = up_axis_of(a.up) ? up_axis_of(a.up) : render::detect_up_axis(lo, hi);
         const glm::dvec3 d =
             have_camera ? cam.eye - cam.target : render::three_quarter_direction(up);

@@ -36,7 +36,52 @@ const Color kFieldColors[5] = {{0.2f, 0.3f, 0.85f, 1},
                                {0.95f, 0.8f, 0.25f, 1},
                                {0.85f, 0.2f, 0.15f, 1}};
 
+// Whether a tet is on the kept side of a cut, by its centroid.
+struct CutTest {
+    const TetMesh& m;
+    const ClipPlane& clip;
+    double at;
+    CutTest(const TetMesh& mesh, const ClipPlane& c, const Vec3d& lo, const Vec3d& hi)
+        : m(mesh), clip(c),
+          at(c.axis < 0
+                 ? 0
+                 : coord(lo, c.axis) + c.fraction * (coord(hi, c.axis) - coord(lo, c.axis))) {}
+    bool keeps(int t) const {
+        if (clip.axis < 0) return true;
+        double c = 0;
+        for (int v : m.tets[t])
+            c += coord(m.points[v], clip.axis);
+        return clip.keep_above ? c / 4 >= at : c / 4 <= at;
+    }
+};
+
 } // namespace
+
+void used_box(const TetMesh& m, Vec3d& lo, Vec3d& hi) {
+    lo = {INFINITY, INFINITY, INFINITY}, hi = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t v = 0; v < m.points.size(); ++v) {
+        if (m.vertex_tet[v] < 0) continue;
+        const Vec3d& p = m.points[v];
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    if (lo.x > hi.x) lo = hi = {0, 0, 0}; // no vertex in use
+}
+
+std::vector<Vec3d> points_shown(const TetMesh& m, const ClipPlane& clip) {
+    Vec3d lo, hi;
+    used_box(m, lo, hi);
+    const CutTest cut{m, clip, lo, hi};
+    std::vector<char> shown(m.points.size(), 0);
+    for (size_t t = 0; t < m.tets.size(); ++t)
+        if (m.alive[t] && cut.keeps(static_cast<int>(t)))
+            for (int v : m.tets[t])
+                shown[v] = 1;
+    std::vector<Vec3d> out;
+    for (size_t v = 0; v < shown.size(); ++v)
+        if (shown[v]) out.push_back(m.points[v]);
+    return out;
+}
 
 ClipPlane default_clip(const Vec3d& lo, const Vec3d& hi, const Vec3d& to_eye) {
     ClipPlane c;
@@ -60,28 +105,11 @@ Scene build_volume_scene(const TetMesh& m, const StepRecord* r, const SceneOptio
     s.planar = false;
     s.shade = true;
     s.mesh_edges = o.view != View::Shaded;
-    bool first = true;
-    for (size_t v = 0; v < m.points.size(); ++v) {
-        if (m.vertex_tet[v] < 0) continue;
-        const Vec3d& p = m.points[v];
-        if (first) s.lo = s.hi = p, first = false;
-        s.lo = {std::min(s.lo.x, p.x), std::min(s.lo.y, p.y), std::min(s.lo.z, p.z)};
-        s.hi = {std::max(s.hi.x, p.x), std::max(s.hi.y, p.y), std::max(s.hi.z, p.z)};
-    }
-    // Keep the tets whose centroid lies below the clip plane; draw the faces of the kept
-    // set that face nothing kept: the boundary (blue-grey) and the cut (sand).
-    const double cut = clip.axis < 0
-                           ? -INFINITY
-                           : coord(s.lo, clip.axis) +
-                                 clip.fraction * (coord(s.hi, clip.axis) - coord(s.lo, clip.axis));
-    auto kept = [&](int t) {
-        if (t < 0 || !m.alive[t]) return false;
-        if (clip.axis < 0) return true;
-        double c = 0;
-        for (int v : m.tets[t])
-            c += coord(m.points[v], clip.axis);
-        return clip.keep_above ? c / 4 >= cut : c / 4 <= cut;
-    };
+    used_box(m, s.lo, s.hi);
+    // Keep the tets whose centroid lies on the kept side of the clip plane; draw the faces
+    // of the kept set that face nothing kept: the boundary (blue-grey) and the cut (sand).
+    const CutTest cut{m, clip, s.lo, s.hi};
+    auto kept = [&](int t) { return t >= 0 && m.alive[t] && cut.keeps(t); };
     const PointField* field = coloring.by == TetColoring::By::Field
                                   ? find_point_field(m.point_fields, coloring.field)
                                   : nullptr;

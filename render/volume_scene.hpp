@@ -26,6 +26,12 @@ struct TetColoring {
     std::string field; // By::Field: a one-component point field's name (empty: the first)
 };
 
+// The box of the vertices in use, across which a cut's fraction is measured.
+void used_box(const TetMesh& m, Vec3d& lo, Vec3d& hi);
+// The vertices of the tets a cut view keeps (every vertex in use without a cut): what a
+// camera must frame.
+std::vector<Vec3d> points_shown(const TetMesh& m, const ClipPlane& clip);
+
 Scene build_volume_scene(const TetMesh& mesh, const StepRecord* record, const SceneOptions& options,
                          const ClipPlane& clip, const TetColoring& coloring = {});
 

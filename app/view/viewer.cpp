@@ -630,37 +630,11 @@ void Viewer::fit_now(int width, int height) {
         if (worker_.joinable()) lock_for_main(lock);
         for (int id : selected_)
             if (vertex_alive(id)) points.push_back(point_of(id));
-        if (points.empty()) {
-            const int n = volume_ ? static_cast<int>(volume_->points.size())
-                                  : static_cast<int>(mesh_->mesh.n_vertices());
-            // A cut-open volume shows the tets on its kept side only (by centroid, as
-            // volume_scene.cpp keeps them): frame their vertices.
-            const double lo[3] = {meta_.lo.x, meta_.lo.y, meta_.lo.z};
-            const double hi[3] = {meta_.hi.x, meta_.hi.y, meta_.hi.z};
-            const int axis = clip.axis;
-            if (volume_ && axis >= 0) {
-                const double cut = lo[axis] + clip.fraction * (hi[axis] - lo[axis]);
-                auto coord = [&](int v) {
-                    const Vec3d& p = volume_->points[v];
-                    return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
-                };
-                std::vector<uint8_t> shown(volume_->points.size(), 0);
-                for (size_t t = 0; t < volume_->tets.size(); ++t) {
-                    if (!volume_->alive[t]) continue;
-                    double c = 0;
-                    for (int v : volume_->tets[t])
-                        c += coord(v) / 4;
-                    if (clip.keep_above ? c >= cut : c <= cut)
-                        for (int v : volume_->tets[t])
-                            shown[v] = 1;
-                }
-                for (size_t v = 0; v < shown.size(); ++v)
-                    if (shown[v]) points.push_back(volume_->points[v]);
-            } else {
-                for (int id = 0; id < n; ++id)
-                    if (vertex_alive(id)) points.push_back(point_of(id));
-            }
-        }
+        // A cut-open volume shows the tets on its kept side only: frame those.
+        if (points.empty() && volume_) points = render::points_shown(*volume_, clip);
+        if (points.empty() && mesh_)
+            for (int id = 0; id < static_cast<int>(mesh_->mesh.n_vertices()); ++id)
+                if (vertex_alive(id)) points.push_back(point_of(id));
     }
     fit_pending_ = Fit::None;
     if (points.empty()) return;
