@@ -638,10 +638,15 @@ void Viewer::fit_now(int width, int height) {
     }
     fit_pending_ = Fit::None;
     if (points.empty()) return;
+    frame(points, view, 0.06, width, height);
+}
+
+void Viewer::frame(const std::vector<Vec3d>& points, const render::Camera& view, double margin,
+                   int width, int height) {
     // Framed in the strip between the panels, then slid so that strip is its centre (in
     // compare, each view is already a half of that strip).
     const double shown = compare ? 1.0 : std::max(0.3, 1.0 - covered_left - covered_right);
-    orbit.set(render::frame_points(points, view, shown * width / height));
+    orbit.set(render::frame_points(points, view, shown * width / height, margin));
     if (!compare) orbit.pan(0.5 * (covered_left - covered_right) * width, 0, height);
     projection_dirty_ = true;
 }
@@ -684,10 +689,7 @@ void Viewer::zoom_to_step() {
         view.eye = view.target + glm::dvec3(n.x, n.y, n.z);
         view.up = render::up_vector(orbit.up_axis);
     }
-    const double shown = compare ? 1.0 : std::max(0.3, 1.0 - covered_left - covered_right);
-    orbit.set(render::frame_points(points, view, shown * width_ / height_, surface ? 0.45 : 0.12));
-    if (!compare) orbit.pan(0.5 * (covered_left - covered_right) * width_, 0, height_);
-    projection_dirty_ = true;
+    frame(points, view, surface ? 0.45 : 0.12, width_, height_);
 }
 
 void Viewer::hover(double x, double y) {

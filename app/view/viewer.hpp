@@ -181,6 +181,9 @@ class Viewer {
     enum class Fit { None, Keep, ThreeQuarter }; // the direction a pending fit looks from
     Fit fit_pending_ = Fit::None;
     void fit_now(int width, int height);
+    // Puts the points in the free part of the window, seen as `view` looks.
+    void frame(const std::vector<Vec3d>& points, const render::Camera& view, double margin,
+               int width, int height);
     int up_choice_ = 0;
     std::optional<OrbitCamera> before_step_zoom_;
     void leave_step_zoom(); // back to the framing from before zoom_to_step, if any
