@@ -185,7 +185,6 @@ int run_snapshot(const SnapshotArgs& a) {
         render::apply_heat_map(
             scene, triangle_distances(now, bvh), bounding_box_diagonal(original.points),
             "distance to " + std::filesystem::path(a.error_map).filename().string());
-        if (a.dark) render::apply_dark_theme(scene);
     }
     if (a.compare.empty()) return render_and_write(a, scene, cam, have_camera, t0);
     // Before | after, through one camera framed on the original (it covers the result).

@@ -41,14 +41,17 @@ void apply_heat_map(Scene& s, const std::vector<double>& values, double referenc
                       reference > 0 ? 100 * v / reference : 0.0);
         s.legend.push_back({heat_color(k / 4.0), buf});
     }
-    // Drawn at the bottom left, out of the way of the captions at the top.
-    const Color ink = {0, 0, 0, 1};
+    // Below the captions at the top left, in the scene's theme: light ink on a dark
+    // background.
+    const bool dark = s.background[0] < 0.5f;
+    const Color ink = dark ? Color{0.92f, 0.92f, 0.92f, 1} : Color{0, 0, 0, 1};
+    const Color backing = {s.background[0], s.background[1], s.background[2], 0.82f};
     const float x = 10, y0 = 60;
-    s.labels.push_back({title, x, y0, ink, 1.75f});
+    s.labels.push_back({title, x, y0, ink, 1.75f, backing});
     for (size_t k = 0; k < s.legend.size(); ++k) {
         const float y = y0 + 22 + 20 * static_cast<float>(k);
         s.swatches.push_back({x, y, 16, 14, s.legend[k].color});
-        s.labels.push_back({s.legend[k].text, x + 22, y + 1, ink, 1.5f});
+        s.labels.push_back({s.legend[k].text, x + 22, y + 1, ink, 1.5f, backing});
     }
 }
 
