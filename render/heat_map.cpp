@@ -27,7 +27,9 @@ Color heat_color(double u) {
 void apply_heat_map(Scene& s, const std::vector<double>& values, double reference,
                     const std::string& title) {
     const size_t n = std::min(values.size(), s.overlay_triangles_begin);
-    double top = 0;
+    // The ramp spans at least a millionth of the reference: a surface that kept its shape
+    // (flat faces decimated on their plane) has only round-off, which must stay pale.
+    double top = 1e-6 * reference;
     for (size_t t = 0; t < n; ++t)
         top = std::max(top, values[t]);
     for (size_t t = 0; t < n; ++t)

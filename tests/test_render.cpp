@@ -2,6 +2,7 @@
 #include "camera.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "framing.hpp"
+#include "heat_map.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "offscreen.hpp"
@@ -360,4 +361,17 @@ TEST(Render, TheHoveredSimplexGetsItsCircleAfterPhase1) {
     o.hovered_simplex = other;
     const Scene hovered = build_scene(f.pts, f.faces, true, &f.record, o);
     EXPECT_GT(hovered.lines.size(), plain.lines.size() + 3);
+}
+
+TEST(Render, AHeatMapOfRoundOffStaysPale) {
+    // A surface decimated on its own planes differs from the original by round-off only;
+    // the ramp must not stretch 1e-16 to its darkest red.
+    Scene s;
+    s.triangles.assign(6, Vec3d{0, 0, 0});
+    s.triangle_colors.assign(2, Color{1, 1, 1, 1});
+    s.overlay_triangles_begin = 2;
+    apply_heat_map(s, {0.0, 2e-16}, 1.0, "distance");
+    EXPECT_EQ(s.triangle_colors[1], heat_color(0));
+    apply_heat_map(s, {0.0, 0.5}, 1.0, "distance");
+    EXPECT_EQ(s.triangle_colors[1], heat_color(1)); // a real error still spans the ramp
 }
