@@ -296,8 +296,10 @@ dark_theme)
   ;;
 before_after)
   # Before | after: two meshes side by side in the free area, one in each half, and with the
-  # error map the right one has warm colours that the left one lacks.
+  # error map the right one has warm colours that the left one lacks (the plane criterion
+  # at 2% of the diagonal, so the torus really moves; round-off alone stays pale).
   cat > "$W/s" <<EOS
+criterion plane 0.02
 run --target-ratio 0.3
 compare on
 error-map on

@@ -3,6 +3,7 @@
 
 #include "viewer.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -68,6 +69,13 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
             }
         } else if (cmd == "phase-step") {
             v.phase_step();
+        } else if (cmd == "criterion") {
+            // The Decimation panel's criterion and tolerance (of the diagonal), applied.
+            if (w.size() < 2) return "criterion NAME [TOLERANCE]";
+            v.options.criterion = w[1];
+            v.options.tolerance = w.size() > 2 ? number(w, 2) : NAN;
+            v.apply_options();
+            if (v.options.criterion != w[1]) return "criterion " + w[1] + ": " + v.status;
         } else if (cmd == "run") {
             long long target = 0;
             if (w.size() >= 3 && w[1] == "--target-ratio")
