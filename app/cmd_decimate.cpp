@@ -29,6 +29,7 @@ struct DecimateArgs {
     std::vector<std::string> attribute_weights; // NAME=W
     long long target_vertices = -1;
     uint64_t seed = 1;
+    int threads = 0;
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
     bool weld = false;
 };
@@ -102,7 +103,9 @@ DecimateOptions options_from(const DecimateArgs& a) {
     opt.target_ratio = a.target_ratio;
     opt.order = a.order == "shuffle"    ? Order::Shuffle
                 : a.order == "priority" ? Order::Priority
+                : a.order == "rounds"   ? Order::Rounds
                                         : Order::Queue;
+    opt.threads = a.threads;
     opt.seed = a.seed;
     opt.fallback = !a.no_fallback;
     opt.allow_element_increase = a.allow_increase;
@@ -136,6 +139,9 @@ void check_before_work(const DecimateArgs& a) {
     if (!a.stats.empty()) require_output_path(a.stats);
     if (same_file(a.in, a.out) && !a.overwrite)
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
+    if (a.threads > 0 && a.order != "rounds")
+        throw InputError(a.in, "--threads needs --order rounds (the " + a.order +
+                                   " order removes one vertex at a time)");
     if (is_volume_path(a.in)) {
         if (!is_volume_path(a.out))
             throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
@@ -273,8 +279,12 @@ std::function<int()> add_decimate(CLI::App& app) {
                   "Stop at this fraction of the initial vertices")
         ->check(CLI::Range(0.0, 1.0))
         ->excludes(tv);
-    c->add_option("--order", a->order, "queue | shuffle | priority")
-        ->check(CLI::IsMember({"queue", "shuffle", "priority"}));
+    c->add_option("--order", a->order,
+                  "queue (the thesis: one at a time) | shuffle | priority | rounds (spatial parts "
+                  "in parallel, then the queue; same result for any --threads)")
+        ->check(CLI::IsMember({"queue", "shuffle", "priority", "rounds"}));
+    c->add_option("--threads", a->threads, "--order rounds: worker threads (default: all cores)")
+        ->check(CLI::PositiveNumber);
     c->add_option("--seed", a->seed, "Seed for --order shuffle");
     c->add_option("--regions", a->regions, "Regions JSON (see README)");
     c->add_flag("--allow-element-increase", a->allow_increase,

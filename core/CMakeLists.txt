@@ -1,5 +1,6 @@
 # The decimation library: no OpenGL, no windowing; links into any program.
 add_library(decimo_core STATIC
+  geometry/curve_keys.cpp
   geometry/delaunay_2d.cpp
   geometry/delaunay_3d.cpp
   geometry/planar_embedding.cpp
@@ -28,9 +29,11 @@ add_library(decimo_core STATIC
   decimate/feature_edges.cpp
   decimate/loop_fills.cpp
   decimate/polygon_fallback.cpp
+  decimate/parts.cpp
   decimate/regions.cpp
   decimate/surface_decimator.cpp
   decimate/surface_removal.cpp
+  decimate/surface_rounds.cpp
   decimate/volume_decimator.cpp
   decimate/volume_removal.cpp
   decimate/volume_scalar_bound.cpp

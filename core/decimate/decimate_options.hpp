@@ -11,7 +11,9 @@
 
 namespace decimo {
 
-enum class Order { Queue, Shuffle, Priority };
+// rounds: the queue's order within spatial parts removed in parallel (parts.hpp), then the
+// queue for what the parts' frontiers kept.
+enum class Order { Queue, Shuffle, Priority, Rounds };
 // delaunay: the thesis's fill only (then the fallback); best: also fans and the best-shaped
 // triangulation, the one of least cost wins.
 enum class Fill { Delaunay, Best };
@@ -24,6 +26,7 @@ struct DecimateOptions {
     double target_ratio = -1; // fraction of the initial vertex count
     Order order = Order::Queue;
     uint64_t seed = 1;
+    int threads = 0; // --order rounds: worker threads; 0 all cores. The result is the same for any.
     std::vector<Region> regions;
     bool fallback = true;
     bool allow_element_increase = false; // volumes

@@ -22,6 +22,8 @@ std::string DecimateStats::to_json() const {
         if (rejected[r]) rej[to_string(static_cast<Reason>(r))] = rejected[r];
     j["rejected"] = rej;
     j["passes"] = passes;
+    j["threads"] = threads;
+    j["parallel_removed"] = parallel_removed;
     if (kind == "volume") j["fallback_passes"] = fallback_passes;
     j["max_incident_initial"] = max_incident_initial;
     j["seconds"] = seconds;

@@ -22,6 +22,10 @@ struct DecimateStats {
     std::array<long long, kReasonCount> rejected{};
     std::array<long long, kPathCount> paths{}; // by RemovalPath
     long long passes = 0;
+    // --order rounds: the threads that ran the parts, and the removals the parts made (the
+    // rest came from the sequential tail).
+    int threads = 1;
+    long long parallel_removed = 0;
     long long fallback_passes = 0;          // volumes: passes with the fallbacks on
     std::vector<long long> region_vertices; // per region of the options: vertices it holds
     int max_incident_initial = 0;

@@ -5,8 +5,10 @@
 namespace decimo {
 
 void FeatureEdges::find(const TriMesh& mesh, double angle_deg) {
-    keys_.clear();
+    nb_.clear();
+    any_ = false;
     if (!(angle_deg < 180)) return;
+    nb_.resize(mesh.n_vertices());
     const double limit = std::cos(angle_deg * M_PI / 180);
     auto normal = [&](TriMesh::HalfedgeHandle h) {
         const Vec3& a = mesh.point(mesh.from_vertex_handle(h));
@@ -19,8 +21,12 @@ void FeatureEdges::find(const TriMesh& mesh, double angle_deg) {
         const auto h = mesh.halfedge_handle(e, 0), g = mesh.halfedge_handle(e, 1);
         const Vec3 n0 = normal(h), n1 = normal(g);
         const double l = n0.norm() * n1.norm();
-        if (l > 0 && OpenMesh::dot(n0, n1) < limit * l)
-            add(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
+        if (l > 0 && OpenMesh::dot(n0, n1) < limit * l) {
+            const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+            nb_[a].push_back(b);
+            nb_[b].push_back(a);
+            any_ = true;
+        }
     }
 }
 

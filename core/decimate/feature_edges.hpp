@@ -7,8 +7,7 @@
 
 #include "mesh/tri_mesh.hpp"
 
-#include <cstdint>
-#include <unordered_set>
+#include <vector>
 
 namespace decimo {
 
@@ -16,16 +15,27 @@ class FeatureEdges {
   public:
     // Every interior edge sharper than angle_deg; none when angle_deg >= 180.
     void find(const TriMesh& mesh, double angle_deg);
-    bool contains(int a, int b) const { return !keys_.empty() && keys_.count(key(a, b)); }
-    void add(int a, int b) { keys_.insert(key(a, b)); }
-    size_t size() const { return keys_.size(); }
+    // Whether any were found: without them a plan skips the feature logic.
+    bool any() const { return any_; }
+    bool contains(int a, int b) const {
+        if (!any_) return false;
+        for (int x : nb_[a])
+            if (x == b) return true;
+        return false;
+    }
+    // Writes only a's and b's lists, so removals in different parts of a parallel round
+    // (which own their loop vertices) can add lines at once.
+    void add(int a, int b) {
+        if (contains(a, b)) return;
+        nb_[a].push_back(b);
+        nb_[b].push_back(a);
+    }
 
   private:
-    static uint64_t key(int a, int b) {
-        return a < b ? (uint64_t(uint32_t(a)) << 32 | uint32_t(b))
-                     : (uint64_t(uint32_t(b)) << 32 | uint32_t(a));
-    }
-    std::unordered_set<uint64_t> keys_;
+    // Per vertex, the other ends of its feature edges: a feature vertex has two or, at a
+    // corner, a few, so a list beats a hash set and needs no lock.
+    std::vector<std::vector<int>> nb_;
+    bool any_ = false;
 };
 
 } // namespace decimo

@@ -1,9 +1,17 @@
 #include "decimate/surface_decimator.hpp"
 
+#include "decimate/parts.hpp"
 #include "decimate/timed_batch.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/info.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 
@@ -32,6 +40,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     removal_.fallback = opt_.fallback;
     removal_.boundary_tolerance =
         std::isnan(opt_.boundary_tolerance) ? -1.0 : opt_.boundary_tolerance * diag;
+    if (opt_.order == Order::Rounds && opt_.keep_history)
+        throw std::invalid_argument("--order rounds keeps no undo history");
     if (m_.kind == MeshKind::Surface) {
         features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
         removal_.features = &features_;
@@ -87,34 +97,67 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
             if (g.contains(v, {p[0], p[1], p[2]})) region_of_[v] = slot, winner[v] = int(r);
         }
     }
+    if (opt_.order == Order::Rounds && !rounds_allowed())
+        throw std::invalid_argument(
+            "--order rounds does not work with the criterion 'original': it carries the removed "
+            "points from removal to removal for the whole mesh (use queue, shuffle or priority)");
     stats_.region_vertices.assign(opt_.regions.size(), 0);
     for (int v = 0; v < n; ++v)
         if (winner[v] >= 0 && !tm.status(TriMesh::VertexHandle(v)).deleted())
             ++stats_.region_vertices[winner[v]];
 
-    // Initial statistics.
-    for (auto v : tm.vertices()) {
-        if (tm.status(v).deleted()) continue;
-        ++alive_;
-        int valence = static_cast<int>(tm.valence(v));
-        const int incident = incident_faces(tm, v);
-        stats_.max_incident_initial = std::max(stats_.max_incident_initial, incident);
-        if (static_cast<int>(stats_.incident_histogram.size()) <= incident)
-            stats_.incident_histogram.resize(incident + 1, 0);
-        ++stats_.incident_histogram[incident];
-        if (valence == 0) continue;
-        if (tm.is_boundary(v))
-            ++stats_.boundary_vertices;
-        else
-            ++stats_.interior_vertices_initial;
-    }
+    // Initial statistics, in parallel: on a 1M-vertex disk they took a tenth of a run.
+    struct Counts {
+        long long alive = 0, boundary = 0, interior = 0;
+        std::vector<long long> incident; // vertices by incident faces
+        void add(const Counts& o) {
+            alive += o.alive, boundary += o.boundary, interior += o.interior;
+            if (incident.size() < o.incident.size()) incident.resize(o.incident.size(), 0);
+            for (size_t k = 0; k < o.incident.size(); ++k)
+                incident[k] += o.incident[k];
+        }
+    };
+    tbb::task_arena arena(thread_count());
+    const Counts counts = arena.execute([&] {
+        return tbb::parallel_reduce(
+            tbb::blocked_range<int>(0, static_cast<int>(tm.n_vertices())), Counts{},
+            [&](const tbb::blocked_range<int>& r, Counts c) {
+                for (int i = r.begin(); i < r.end(); ++i) {
+                    const TriMesh::VertexHandle v(i);
+                    if (tm.status(v).deleted()) continue;
+                    ++c.alive;
+                    const auto incident = static_cast<size_t>(incident_faces(tm, v));
+                    if (c.incident.size() <= incident) c.incident.resize(incident + 1, 0);
+                    ++c.incident[incident];
+                    if (tm.is_isolated(v)) continue;
+                    ++(tm.is_boundary(v) ? c.boundary : c.interior);
+                }
+                return c;
+            },
+            [](Counts a, const Counts& b) {
+                a.add(b);
+                return a;
+            });
+    });
+    alive_ = counts.alive;
+    stats_.boundary_vertices = counts.boundary;
+    stats_.interior_vertices_initial = counts.interior;
+    stats_.incident_histogram = counts.incident;
+    stats_.max_incident_initial = counts.incident.empty() ? 0 : int(counts.incident.size()) - 1;
     stats_.vertices_initial = alive_;
     // Side faces (input OpenMesh cannot link) are elements of the output too.
     const auto side = static_cast<long long>(m_.side_faces.size());
     stats_.elements_initial = static_cast<long long>(tm.n_faces()) + side;
-    faces_alive_ = side;
-    for (auto f : tm.faces())
-        if (!tm.status(f).deleted()) ++faces_alive_;
+    faces_alive_ = side + arena.execute([&] {
+        return tbb::parallel_reduce(
+            tbb::blocked_range<int>(0, static_cast<int>(tm.n_faces())), 0LL,
+            [&](const tbb::blocked_range<int>& r, long long c) {
+                for (int f = r.begin(); f < r.end(); ++f)
+                    c += !tm.status(TriMesh::FaceHandle(f)).deleted();
+                return c;
+            },
+            std::plus<>());
+    });
     if (opt_.target_vertices >= 0)
         target_ = opt_.target_vertices;
     else if (opt_.target_ratio >= 0)
@@ -130,9 +173,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     unfeatured_ = removal_;
     unfeatured_.features = nullptr;
     soft_corners_ = removal_.features && has_target && std::isnan(opt_.tolerance);
-    std::vector<int> order;
-    for (int v = 0; v < n; ++v)
-        if (candidate(v)) order.push_back(v);
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    arena.execute([&] { keep_in_parallel(order, [&](int v) { return candidate(v); }); });
     if (opt_.order == Order::Shuffle) {
         std::mt19937_64 rng(opt_.seed);
         std::shuffle(order.begin(), order.end(), rng);
@@ -146,6 +189,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     // The rates per block of removals (figures 7.2/7.3) time removals alone.
     busy_seconds_ = block_busy_start_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int SurfaceDecimator::thread_count() const {
+    return opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
 }
 
 bool SurfaceDecimator::candidate(int v) const {
@@ -350,7 +397,20 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     long long goal = std::max<long long>(0, alive_ - target_);
     long long tick = 0;
     in_run_ = true;
-    const auto t0 = batch_start_ = std::chrono::steady_clock::now();
+    auto t0 = batch_start_ = std::chrono::steady_clock::now();
+    if (opt_.order == Order::Rounds) {
+        run_rounds();
+        const auto t1 = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(t1 - t0).count();
+        // One rate for the rounds' blocks of 500: they ran at once, not one after another.
+        for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
+            stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds
+                                                     : 0);
+        busy_seconds_ += seconds;
+        block_busy_start_ = busy_seconds_;
+        t0 = batch_start_ = t1;
+        if (progress) progress(stats_.removed, goal);
+    }
     while (step(nullptr) != Outcome::Finished) {
         if (progress && ++tick % 4096 == 0) progress(stats_.removed, goal);
     }

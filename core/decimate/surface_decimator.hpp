@@ -64,6 +64,13 @@ class SurfaceDecimator {
     void push_priority(int v);
     Reason remove_now(int v, StepRecord* record);
     void note_changed_faces();
+    // --order rounds (surface_rounds.cpp): parallel parts, then the queue for the rest.
+    struct PartWork;
+    int thread_count() const; // --threads, or all cores
+    bool rounds_allowed() const;
+    void run_rounds();
+    void run_rounds_in_arena();
+    void run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r);
 
     SurfaceMesh& m_;
     DecimateOptions opt_;

@@ -90,7 +90,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         // Only convex (or straight) boundary corners: the chord must cut into the star.
         if (orient2d(star_.loop2d.back(), star_.loop2d.front(), star_.v2d) > 0)
             return finish(Reason::Boundary);
-    } else if (m.kind == MeshKind::Surface && opt.features && opt.features->size() &&
+    } else if (m.kind == MeshKind::Surface && opt.features && opt.features->any() &&
                split_at_feature(m, opt, reason)) {
         if (reason != Reason::None) return finish(reason);
     }

@@ -1,5 +1,7 @@
 #include "geometry/delaunay_2d.hpp"
 
+#include "geometry/curve_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -252,41 +254,13 @@ void Delaunay2D::finite_triangles(std::vector<std::array<int, 3>>& out) const {
             out.push_back(t.v);
 }
 
-namespace {
-
-// Hilbert index of (x, y) on a 2^16 grid (the classic rotate-and-reflect formulation).
-uint32_t hilbert_index(uint32_t x, uint32_t y) {
-    uint32_t d = 0;
-    for (uint32_t s = 1u << 15; s > 0; s >>= 1) {
-        uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
-        d += s * s * ((3 * rx) ^ ry);
-        if (ry == 0) {
-            if (rx == 1) {
-                x = s - 1 - x;
-                y = s - 1 - y;
-            }
-            std::swap(x, y);
-        }
-    }
-    return d;
-}
-
-} // namespace
 
 void hilbert_order(std::span<const Vec2> points, std::vector<int>& order) {
-    double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-    for (const Vec2& p : points) {
-        lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x);
-        lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
-    }
-    double span = std::max(hi_x - lo_x, hi_y - lo_y);
-    double scale = span > 0 ? 65535.0 / span : 0.0;
+    std::vector<uint32_t> key;
+    hilbert_keys(points, key);
     std::vector<std::pair<uint32_t, int>> keyed(points.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-        auto gx = static_cast<uint32_t>((points[i].x - lo_x) * scale);
-        auto gy = static_cast<uint32_t>((points[i].y - lo_y) * scale);
-        keyed[i] = {hilbert_index(gx, gy), static_cast<int>(i)};
-    }
+    for (size_t i = 0; i < points.size(); ++i)
+        keyed[i] = {key[i], static_cast<int>(i)};
     std::sort(keyed.begin(), keyed.end());
     order.resize(points.size());
     for (size_t i = 0; i < points.size(); ++i)

@@ -1,5 +1,7 @@
 #include "geometry/delaunay_3d.hpp"
 
+#include "geometry/curve_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -249,28 +251,11 @@ void Delaunay3D::finite_tets(std::vector<std::array<int, 4>>& out) const {
 }
 
 void morton_order(std::span<const Vec3d> points, std::vector<int>& order) {
-    Vec3d lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-    for (const auto& p : points) {
-        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    double span = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    double scale = span > 0 ? 1023.0 / span : 0;
-    auto spread = [](uint64_t x) {
-        x &= 0x3ff;
-        x = (x | x << 16) & 0x30000ff;
-        x = (x | x << 8) & 0x300f00f;
-        x = (x | x << 4) & 0x30c30c3;
-        x = (x | x << 2) & 0x9249249;
-        return x;
-    };
-    std::vector<std::pair<uint64_t, int>> keyed(points.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-        uint64_t x = static_cast<uint64_t>((points[i].x - lo.x) * scale);
-        uint64_t y = static_cast<uint64_t>((points[i].y - lo.y) * scale);
-        uint64_t z = static_cast<uint64_t>((points[i].z - lo.z) * scale);
-        keyed[i] = {spread(x) | spread(y) << 1 | spread(z) << 2, static_cast<int>(i)};
-    }
+    std::vector<uint32_t> key;
+    morton_keys(points, key);
+    std::vector<std::pair<uint32_t, int>> keyed(points.size());
+    for (size_t i = 0; i < points.size(); ++i)
+        keyed[i] = {key[i], static_cast<int>(i)};
     std::sort(keyed.begin(), keyed.end());
     order.resize(points.size());
     for (size_t i = 0; i < points.size(); ++i)

@@ -1,0 +1,31 @@
+#include "decimate/parts.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace decimo {
+
+int part_count(long long vertices) {
+    return static_cast<int>(std::clamp<long long>(vertices / 4096, 1, 64));
+}
+
+void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> members, int count,
+               bool shifted, std::vector<uint16_t>& part) {
+    constexpr size_t kBuckets = size_t(1) << 16;
+    std::vector<long long> below(kBuckets + 1, 0); // members in the buckets before each
+    for (int v : members)
+        ++below[(key[v] >> shift) + 1];
+    for (size_t b = 1; b <= kBuckets; ++b)
+        below[b] += below[b - 1];
+    const long long n = std::max<long long>(1, static_cast<long long>(members.size()));
+    const long long half = shifted ? n / (2LL * count) : 0;
+    std::vector<uint16_t> of_bucket(kBuckets);
+    for (size_t b = 0; b < kBuckets; ++b)
+        of_bucket[b] = static_cast<uint16_t>((below[b] + half) % n * count / n);
+    part.resize(key.size());
+    tbb::parallel_for(size_t(0), key.size(),
+                      [&](size_t v) { part[v] = of_bucket[key[v] >> shift]; });
+}
+
+} // namespace decimo

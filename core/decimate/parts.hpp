@@ -1,0 +1,43 @@
+// Spatial parts for parallel rounds (`--order rounds`, chapter 4's "remove multiple vertices
+// per step"). A part may remove a vertex only while every vertex within two edges of it
+// belongs to the part. Two removals in different parts are then at least three edges
+// apart: their stars and loops share no vertex, neither can create an edge the other
+// creates, and neither reads what the other writes (a plan reads the star, the loop and
+// the loop vertices' rings). So the parts of a round run at once, each removing its
+// vertices one at a time in the run's order, and the result is the same for any number
+// of threads: it depends on the parts, which depend on the mesh alone.
+#pragma once
+
+#include <tbb/parallel_for.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace decimo {
+
+// The first round's part count for `vertices` candidates: ranges of at least 4096
+// vertices (a part's frontier, where it cannot remove, is then a small share of it), at
+// most 64 parts.
+int part_count(long long vertices);
+
+// part[v] for every vertex from its space-filling-curve key (curve_keys.hpp; a range of
+// keys is a compact patch): `count` ranges of keys holding about as many of `members`
+// (the round's candidates) each, cut at 2^16 buckets of `key >> shift`. `shifted` moves
+// the cuts by half a range, the last half-range joining the first, so a round's parts
+// are centred on the previous round's cuts and can remove what those frontiers kept.
+void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> members, int count,
+               bool shifted, std::vector<uint16_t>& part);
+
+// Keeps the elements of `ids` that pass `keep`, in order. `keep` runs in parallel, so it
+// must only read.
+template <class Keep> void keep_in_parallel(std::vector<int>& ids, Keep&& keep) {
+    std::vector<char> pass(ids.size());
+    tbb::parallel_for(size_t(0), ids.size(), [&](size_t i) { pass[i] = keep(ids[i]) ? 1 : 0; });
+    size_t kept = 0;
+    for (size_t i = 0; i < ids.size(); ++i)
+        if (pass[i]) ids[kept++] = ids[i];
+    ids.resize(kept);
+}
+
+} // namespace decimo

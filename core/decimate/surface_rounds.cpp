@@ -1,0 +1,231 @@
+// `--order rounds` for planar and surface meshes: two rounds of spatial parts decimated in
+// parallel (see parts.hpp for why that is safe and deterministic), then the one-at-a-time
+// queue for the vertices the parts' frontiers kept.
+#include "decimate/parts.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "geometry/curve_keys.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+
+namespace decimo {
+
+struct SurfaceDecimator::PartWork {
+    std::vector<int> queue; // the part's candidates, in the run's order
+    long long quota = 0;    // removals this part may make: its share of the target
+    long long removed = 0, attempts = 0, local_simplices = 0, loop_vertices = 0;
+    long long faces_delta = 0;
+    std::array<long long, kReasonCount> rejected{};
+    std::array<long long, kPathCount> paths{};
+    double error_sum = 0, max_error = 0;
+};
+
+namespace {
+
+// Below this many parts a round is the sequential tail.
+constexpr int kMinParts = 2;
+
+// Calls visit(w) for each neighbour w of a until it returns false; false if it did.
+template <class Visit>
+bool each_neighbour(const TriMesh& mesh, TriMesh::VertexHandle a, Visit&& visit) {
+    const TriMesh::HalfedgeHandle start = mesh.halfedge_handle(a);
+    if (!start.is_valid()) return true;
+    TriMesh::HalfedgeHandle h = start;
+    do {
+        if (!visit(mesh.to_vertex_handle(h))) return false;
+        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+    } while (h != start);
+    return true;
+}
+
+// Whether every vertex within two edges of v is in v's part: neither v nor a neighbour is
+// on the part's frontier (has a neighbour in another part). Edges between parts stay as
+// they are for the whole round (neither end can go), so the frontier is found once.
+bool owns_two_rings(const TriMesh& mesh, TriMesh::VertexHandle v,
+                    const std::vector<char>& frontier) {
+    return !frontier[v.idx()] &&
+           each_neighbour(mesh, v, [&](TriMesh::VertexHandle y) { return !frontier[y.idx()]; });
+}
+
+} // namespace
+
+bool SurfaceDecimator::rounds_allowed() const {
+    // A criterion that carries points from removal to removal has one state for the whole
+    // mesh; so does the undo history.
+    if (opt_.keep_history) return false;
+    for (const auto& c : criteria_)
+        if (c->name() == "original") return false;
+    return true;
+}
+
+// The part's vertices one at a time, in passes as the queue order makes them, until a pass
+// removes nothing or the part's quota is met. A boundary vertex (its removal appends faces
+// to arrays the parts share) and a vertex near another part are left to the tail.
+void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r) {
+    const TriMesh& tm = m_.mesh;
+    std::vector<int> cur = std::move(w.queue), waiting, next;
+    while (!cur.empty() && w.removed < w.quota) {
+        long long removed_in_pass = 0;
+        for (int v : cur) {
+            if (w.removed >= w.quota) break;
+            const TriMesh::VertexHandle h(v);
+            if (!candidate(v) || tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
+            ++w.attempts;
+            Criterion* crit = criterion_for(v);
+            const Reason reason = r.plan(m_, h, removal_, crit, nullptr);
+            w.local_simplices += static_cast<long long>(r.local_triangle_count());
+            w.loop_vertices += static_cast<long long>(r.star().loop.size());
+            if (reason != Reason::None) {
+                ++w.rejected[static_cast<int>(reason)];
+                if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting.push_back(v);
+                dirty_[v] = 0;
+                continue;
+            }
+            r.apply(m_, crit);
+            const Star& s = r.star();
+            w.faces_delta += static_cast<long long>(r.fresh_faces().size()) - s.face_count();
+            ++w.removed;
+            ++removed_in_pass;
+            ++w.paths[static_cast<int>(r.path())];
+            if (measures_error_ && diagonal_ > 0) {
+                const double e = r.cost() / diagonal_;
+                w.max_error = std::max(w.max_error, e);
+                w.error_sum += e;
+            }
+            if (s.feature)
+                features_.add(s.loop[s.feature_ends[0]].idx(), s.loop[s.feature_ends[1]].idx());
+            for (auto x : s.loop)
+                dirty_[x.idx()] = 1;
+        }
+        if (removed_in_pass == 0) break;
+        // As the queue order does: the next pass tries the rejected vertices whose
+        // neighbourhood changed since.
+        next.clear();
+        size_t kept = 0;
+        for (int x : waiting) {
+            if (!candidate(x)) {
+                waiting_flag_[x] = 0;
+            } else if (dirty_[x]) {
+                waiting_flag_[x] = 0;
+                next.push_back(x);
+            } else {
+                waiting[kept++] = x;
+            }
+        }
+        waiting.resize(kept);
+        for (int x : next)
+            dirty_[x] = 0;
+        cur.swap(next);
+    }
+    for (int x : waiting)
+        waiting_flag_[x] = 0;
+}
+
+void SurfaceDecimator::run_rounds() {
+    tbb::task_arena arena(thread_count());
+    stats_.threads = arena.max_concurrency();
+    arena.execute([&] { run_rounds_in_arena(); });
+}
+
+void SurfaceDecimator::run_rounds_in_arena() {
+    const TriMesh& tm = m_.mesh;
+    const int n = static_cast<int>(tm.n_vertices());
+    // The run's order: what is queued, then what waits for a change.
+    std::vector<int> order(current_.begin(), current_.end());
+    order.insert(order.end(), waiting_.begin(), waiting_.end());
+    current_.clear();
+    for (int w : waiting_)
+        waiting_flag_[w] = 0;
+    waiting_.clear();
+    std::fill(dirty_.begin(), dirty_.end(), 0);
+    const int parts = part_count(static_cast<long long>(order.size()));
+
+    if (parts > 1) {
+        // Attribute arrays sized once here, so the parts' removals only write into them.
+        for (FaceAttribute& a : m_.face_attributes)
+            a.values.resize(tm.n_faces(), 0.0);
+        for (CornerAttribute& a : m_.corner_attributes)
+            a.halfedge_entry.resize(tm.n_halfedges(), -1);
+        // Keys of the current positions' curve: compact patches of the mesh.
+        std::vector<uint32_t> key;
+        int shift = 16;
+        if (m_.kind == MeshKind::Planar) {
+            std::vector<Vec2> p2(n);
+            tbb::parallel_for(0, n, [&](int v) {
+                const Vec3& p = tm.point(TriMesh::VertexHandle(v));
+                p2[v] = {p[0], p[1]};
+            });
+            hilbert_keys(p2, key);
+        } else {
+            std::vector<Vec3d> p3(n);
+            tbb::parallel_for(0, n, [&](int v) {
+                const Vec3& p = tm.point(TriMesh::VertexHandle(v));
+                p3[v] = {p[0], p[1], p[2]};
+            });
+            morton_keys(p3, key);
+            shift = 14; // 30-bit keys
+        }
+        std::vector<uint16_t> part;
+        std::vector<char> frontier(n);
+        std::vector<PartWork> work;
+        tbb::enumerable_thread_specific<SurfaceRemover> removers;
+        // Each round's parts are fewer (larger) and cut elsewhere: the vertices a frontier
+        // kept have long edges across the emptied part beside them, and a larger part can
+        // hold their rings.
+        int count = parts;
+        for (int round = 0; count >= kMinParts && alive_ > target_; ++round, count /= 2) {
+            // What is left of the run's order: only candidates are cut and queued.
+            keep_in_parallel(order, [&](int v) { return candidate(v); });
+            cut_parts(key, shift, order, count, round % 2 == 1, part);
+            tbb::parallel_for(0, n, [&](int v) {
+                const uint16_t p = part[v];
+                frontier[v] =
+                    !each_neighbour(tm, TriMesh::VertexHandle(v),
+                                    [&](TriMesh::VertexHandle y) { return part[y.idx()] == p; });
+            });
+            work.assign(count, PartWork{});
+            const auto queued = static_cast<long long>(order.size());
+            for (int v : order)
+                work[part[v]].queue.push_back(v);
+            // With a target, each part takes its share of the removals still wanted.
+            const long long goal = alive_ - target_;
+            for (PartWork& w : work)
+                w.quota = queued == 0 ? 0
+                                      : static_cast<long long>(static_cast<double>(goal) *
+                                                               static_cast<double>(w.queue.size()) /
+                                                               double(queued));
+            tbb::parallel_for(
+                0, count, [&](int p) { run_part(work[p], frontier, removers.local()); },
+                tbb::simple_partitioner());
+            // The parts' counts in part order, so the sums (the error's too) are the same
+            // for any number of threads.
+            for (const PartWork& w : work) {
+                alive_ -= w.removed;
+                stats_.removed += w.removed;
+                stats_.removed_interior += w.removed;
+                stats_.parallel_removed += w.removed;
+                stats_.attempts += w.attempts;
+                stats_.local_simplices_total += w.local_simplices;
+                stats_.loop_vertices_total += w.loop_vertices;
+                faces_alive_ += w.faces_delta;
+                for (int k = 0; k < kReasonCount; ++k)
+                    stats_.rejected[k] += w.rejected[k];
+                for (int k = 0; k < kPathCount; ++k)
+                    stats_.paths[k] += w.paths[k];
+                stats_.max_error = std::max(stats_.max_error, w.max_error);
+                error_sum_ += w.error_sum;
+            }
+            ++stats_.passes;
+        }
+    }
+    // The tail: everything still a candidate, one at a time in the run's order.
+    std::fill(dirty_.begin(), dirty_.end(), 0);
+    keep_in_parallel(order, [&](int v) { return candidate(v); });
+    current_.assign(order.begin(), order.end());
+    removed_in_pass_ = 1; // the rounds changed the mesh: the tail's first pass counts
+}
+
+} // namespace decimo
