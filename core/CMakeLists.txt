@@ -36,6 +36,7 @@ add_library(decimo_core STATIC
   decimate/surface_rounds.cpp
   decimate/volume_decimator.cpp
   decimate/volume_removal.cpp
+  decimate/volume_rounds.cpp
   decimate/volume_scalar_bound.cpp
   decimate/volume_flips.cpp
 )

@@ -8,9 +8,13 @@
 // of threads: it depends on the parts, which depend on the mesh alone.
 #pragma once
 
+#include <tbb/global_control.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,6 +32,17 @@ int part_count(long long vertices);
 // are centred on the previous round's cuts and can remove what those frontiers kept.
 void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> members, int count,
                bool shifted, std::vector<uint16_t>& part);
+
+// Runs f on `threads` threads (0: all cores). More than the cores is allowed, so tests can
+// show a result does not depend on the count.
+template <class F> auto with_threads(int threads, F&& f) {
+    if (threads <= 0) threads = tbb::info::default_concurrency();
+    std::optional<tbb::global_control> more;
+    if (threads > tbb::info::default_concurrency())
+        more.emplace(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::task_arena arena(threads);
+    return arena.execute(f);
+}
 
 // Keeps the elements of `ids` that pass `keep`, in order. `keep` runs in parallel, so it
 // must only read.

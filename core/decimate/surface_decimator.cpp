@@ -4,9 +4,7 @@
 #include "decimate/timed_batch.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/info.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -117,8 +115,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
                 incident[k] += o.incident[k];
         }
     };
-    tbb::task_arena arena(thread_count());
-    const Counts counts = arena.execute([&] {
+    const Counts counts = with_threads(opt_.threads, [&] {
         return tbb::parallel_reduce(
             tbb::blocked_range<int>(0, static_cast<int>(tm.n_vertices())), Counts{},
             [&](const tbb::blocked_range<int>& r, Counts c) {
@@ -148,16 +145,16 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     // Side faces (input OpenMesh cannot link) are elements of the output too.
     const auto side = static_cast<long long>(m_.side_faces.size());
     stats_.elements_initial = static_cast<long long>(tm.n_faces()) + side;
-    faces_alive_ = side + arena.execute([&] {
-        return tbb::parallel_reduce(
-            tbb::blocked_range<int>(0, static_cast<int>(tm.n_faces())), 0LL,
-            [&](const tbb::blocked_range<int>& r, long long c) {
-                for (int f = r.begin(); f < r.end(); ++f)
-                    c += !tm.status(TriMesh::FaceHandle(f)).deleted();
-                return c;
-            },
-            std::plus<>());
-    });
+    faces_alive_ = side + with_threads(opt_.threads, [&] {
+                       return tbb::parallel_reduce(
+                           tbb::blocked_range<int>(0, static_cast<int>(tm.n_faces())), 0LL,
+                           [&](const tbb::blocked_range<int>& r, long long c) {
+                               for (int f = r.begin(); f < r.end(); ++f)
+                                   c += !tm.status(TriMesh::FaceHandle(f)).deleted();
+                               return c;
+                           },
+                           std::plus<>());
+                   });
     if (opt_.target_vertices >= 0)
         target_ = opt_.target_vertices;
     else if (opt_.target_ratio >= 0)
@@ -175,7 +172,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     soft_corners_ = removal_.features && has_target && std::isnan(opt_.tolerance);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
-    arena.execute([&] { keep_in_parallel(order, [&](int v) { return candidate(v); }); });
+    with_threads(opt_.threads,
+                 [&] { keep_in_parallel(order, [&](int v) { return candidate(v); }); });
     if (opt_.order == Order::Shuffle) {
         std::mt19937_64 rng(opt_.seed);
         std::shuffle(order.begin(), order.end(), rng);
@@ -189,10 +187,6 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     // The rates per block of removals (figures 7.2/7.3) time removals alone.
     busy_seconds_ = block_busy_start_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-int SurfaceDecimator::thread_count() const {
-    return opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
 }
 
 bool SurfaceDecimator::candidate(int v) const {

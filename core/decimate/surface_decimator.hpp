@@ -66,7 +66,6 @@ class SurfaceDecimator {
     void note_changed_faces();
     // --order rounds (surface_rounds.cpp): parallel parts, then the queue for the rest.
     struct PartWork;
-    int thread_count() const; // --threads, or all cores
     bool rounds_allowed() const;
     void run_rounds();
     void run_rounds_in_arena();

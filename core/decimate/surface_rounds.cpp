@@ -7,7 +7,6 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 
@@ -120,14 +119,11 @@ void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, 
             dirty_[x] = 0;
         cur.swap(next);
     }
-    for (int x : waiting)
-        waiting_flag_[x] = 0;
 }
 
 void SurfaceDecimator::run_rounds() {
-    tbb::task_arena arena(thread_count());
-    stats_.threads = arena.max_concurrency();
-    arena.execute([&] { run_rounds_in_arena(); });
+    stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
+    with_threads(stats_.threads, [&] { run_rounds_in_arena(); });
 }
 
 void SurfaceDecimator::run_rounds_in_arena() {
@@ -137,10 +133,7 @@ void SurfaceDecimator::run_rounds_in_arena() {
     std::vector<int> order(current_.begin(), current_.end());
     order.insert(order.end(), waiting_.begin(), waiting_.end());
     current_.clear();
-    for (int w : waiting_)
-        waiting_flag_[w] = 0;
-    waiting_.clear();
-    std::fill(dirty_.begin(), dirty_.end(), 0);
+    waiting_.clear(); // their flags stay: they wait for a change in the rounds too
     const int parts = part_count(static_cast<long long>(order.size()));
 
     if (parts > 1) {
@@ -176,7 +169,7 @@ void SurfaceDecimator::run_rounds_in_arena() {
         // kept have long edges across the emptied part beside them, and a larger part can
         // hold their rings.
         int count = parts;
-        for (int round = 0; count >= kMinParts && alive_ > target_; ++round, count /= 2) {
+        for (int round = 0; alive_ > target_; ++round) {
             // What is left of the run's order: only candidates are cut and queued.
             keep_in_parallel(order, [&](int v) { return candidate(v); });
             cut_parts(key, shift, order, count, round % 2 == 1, part);
@@ -187,9 +180,13 @@ void SurfaceDecimator::run_rounds_in_arena() {
                                     [&](TriMesh::VertexHandle y) { return part[y.idx()] == p; });
             });
             work.assign(count, PartWork{});
-            const auto queued = static_cast<long long>(order.size());
-            for (int v : order)
-                work[part[v]].queue.push_back(v);
+            long long queued = 0;
+            for (int v : order) {
+                // A vertex refused since its star last changed waits, as in the queue order.
+                if (waiting_flag_[v] && !dirty_[v]) continue;
+                waiting_flag_[v] = 0, dirty_[v] = 0;
+                work[part[v]].queue.push_back(v), ++queued;
+            }
             // With a target, each part takes its share of the removals still wanted.
             const long long goal = alive_ - target_;
             for (PartWork& w : work)
@@ -219,13 +216,20 @@ void SurfaceDecimator::run_rounds_in_arena() {
                 error_sum_ += w.error_sum;
             }
             ++stats_.passes;
+            if (count == kMinParts) break;
+            count = std::max(kMinParts, count / 2);
         }
     }
-    // The tail: everything still a candidate, one at a time in the run's order.
-    std::fill(dirty_.begin(), dirty_.end(), 0);
+    // The tail: the queue order's passes over what is left, the refused vertices waiting for
+    // a change.
     keep_in_parallel(order, [&](int v) { return candidate(v); });
-    current_.assign(order.begin(), order.end());
-    removed_in_pass_ = 1; // the rounds changed the mesh: the tail's first pass counts
+    for (int v : order) {
+        if (waiting_flag_[v] && !dirty_[v])
+            waiting_.push_back(v);
+        else
+            waiting_flag_[v] = 0, dirty_[v] = 0, current_.push_back(v);
+    }
+    removed_in_pass_ = 0;
 }
 
 } // namespace decimo

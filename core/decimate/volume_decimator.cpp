@@ -63,6 +63,12 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     target_ = opt_.target_vertices >= 0 ? opt_.target_vertices
               : opt_.target_ratio >= 0  ? std::llround(opt_.target_ratio * alive_)
                                         : 0;
+    if (opt_.order == Order::Rounds && !rounds_allowed())
+        throw std::invalid_argument(
+            opt_.keep_history ? "--order rounds keeps no undo history"
+                              : "--order rounds does not work with the criterion 'scalar': it "
+                                "carries the removed points from removal to removal for the "
+                                "whole mesh (use the default order)");
     dirty_.assign(n, 0);
     waiting_flag_.assign(n, 0);
     fallback_failed_.assign(n, 0);
@@ -211,6 +217,19 @@ Outcome VolumeDecimator::step(StepRecord* record) {
 
 void VolumeDecimator::run(const std::function<void(long long, long long)>& progress) {
     long long goal = std::max<long long>(0, alive_ - target_), tick = 0;
+    if (opt_.order == Order::Rounds) {
+        const auto t0 = std::chrono::steady_clock::now();
+        run_rounds();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        // One rate for the rounds' blocks of 500: they ran at once, not one after another.
+        for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
+            stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds
+                                                     : 0);
+        seconds_ += seconds;
+        block_start_ = seconds_;
+        if (progress) progress(stats_.removed, goal);
+    }
     while (step(nullptr) != Outcome::Finished)
         if (progress && ++tick % 1024 == 0) progress(stats_.removed, goal);
     if (progress) progress(stats_.removed, goal);

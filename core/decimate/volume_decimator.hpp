@@ -36,6 +36,14 @@ class VolumeDecimator {
     Reason remove(int v, StepRecord* record);
 
   private:
+    // --order rounds (volume_rounds.cpp): parallel parts, then the passes for the rest.
+    struct PartWork;
+    struct PartScratch;
+    bool rounds_allowed() const;
+    bool owns_two_rings(int v, const std::vector<char>& frontier, PartScratch& s) const;
+    void run_rounds();
+    void run_rounds_in_arena();
+    void run_part(PartWork& w, const std::vector<char>& frontier, PartScratch& s);
     Reason not_a_candidate(int v) const;
     bool candidate(int v) const;
     void apply_plan(); // the last successful plan, with its bookkeeping

@@ -334,8 +334,7 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
     return finish(reason);
 }
 
-void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
-    const int v = star_.v;
+void VolumeRemover::prepare_apply() {
     outside_.clear();
     for (size_t i = 0; i < star_.link_faces.size(); ++i) {
         const auto& f = star_.link_faces[i];
@@ -347,6 +346,11 @@ void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
     for (const auto& t : chosen_)
         inserted_.push_back(
             {star_.link[t[0]], star_.link[t[1]], star_.link[t[2]], star_.link[t[3]]});
+}
+
+void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
+    const int v = star_.v;
+    prepare_apply();
     if (undo) {
         undo->vertex = v;
         undo->old_tets.clear();
@@ -358,6 +362,12 @@ void VolumeRemover::apply(TetMesh& m, VolumeUndo* undo) {
     fresh_ = replace_tets(m, star_.tets, inserted_, outside_);
     if (undo) undo->new_tets = fresh_;
     m.vertex_tet[v] = -1;
+}
+
+void VolumeRemover::apply_in_place(TetMesh& m, std::vector<int>& freed) {
+    prepare_apply();
+    replace_tets_in_place(m, star_.tets, inserted_, outside_, freed, fresh_);
+    m.vertex_tet[star_.v] = -1;
 }
 
 void undo_volume_removal(TetMesh& m, const VolumeUndo& u) {

@@ -46,6 +46,9 @@ class VolumeRemover {
   public:
     Reason plan(const TetMesh& m, int v, const VolumeRemovalOptions& opt, StepRecord* record);
     void apply(TetMesh& m, VolumeUndo* undo = nullptr);
+    // For a parallel round's part (parts.hpp): the new tets take the star's own slots (the
+    // plan must not add tets), and the slots left over go to `freed`.
+    void apply_in_place(TetMesh& m, std::vector<int>& freed);
     const std::vector<int>& new_tet_ids() const { return fresh_; } // of the last apply
     RemovalPath path() const { return path_; }
     const TetStar& star() const { return star_; }
@@ -53,6 +56,7 @@ class VolumeRemover {
     int new_tet_count() const { return static_cast<int>(chosen_.size()); }
 
   private:
+    void prepare_apply(); // outside_ and inserted_ from the plan
     Reason check(const TetMesh& m);
     Reason criteria(const TetMesh& m); // quality and scalar bounds of chosen_
     // The fallbacks try many fills; the criteria refuse most of those they refuse for

@@ -200,6 +200,9 @@ bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const in
     used_ = 0;
     free_count_ = 0;
     fan_count_ = 0;
+    // The walk's coin restarts too, so a triangulation does not depend on the builds before
+    // it (parallel rounds build loops on whichever thread is free).
+    rng_ = 12345;
     const int n = static_cast<int>(order.size());
     reserve(points.size());
     if (n < 3) return false;
@@ -253,7 +256,6 @@ void Delaunay2D::finite_triangles(std::vector<std::array<int, 3>>& out) const {
         if (t.alive && t.v[0] != kInfinite && t.v[1] != kInfinite && t.v[2] != kInfinite)
             out.push_back(t.v);
 }
-
 
 void hilbert_order(std::span<const Vec2> points, std::vector<int>& order) {
     std::vector<uint32_t> key;

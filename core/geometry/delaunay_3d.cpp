@@ -172,6 +172,9 @@ bool Delaunay3D::build(std::span<const Vec3d> points, std::span<const int64_t> i
     free_.clear();
     mark_.clear();
     stamp_ = 0;
+    // The walk's coin restarts too, so a tessellation does not depend on the builds before
+    // it (parallel rounds build links on whichever thread is free).
+    rng_ = 2463534242u;
     const int n = static_cast<int>(order.size());
     if (n < 4) return false;
     // First tet: four points in general position.

@@ -50,7 +50,7 @@ class Delaunay3D {
     };
     std::vector<EdgeSlot> edges_;
     int last_ = 0;
-    uint32_t rng_ = 2463534242u;
+    uint32_t rng_ = 0; // set by build()
 };
 
 // Morton (Z-order) of the points, for coherent insertion and candidate order.

@@ -222,25 +222,12 @@ bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>&
     return true;
 }
 
-std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
-                              const std::vector<std::array<int, 4>>& insert,
-                              const std::vector<OutsideFace>& outside,
-                              const std::vector<int>* slots) {
-    // The star's region: one, since interface vertices are never removed.
-    const int region = !m.tet_region.empty() && !remove.empty() ? m.tet_region[remove[0]] : 0;
-    for (int t : remove)
-        m.remove_tet(t);
-    std::vector<int> fresh;
-    fresh.reserve(insert.size());
-    for (size_t i = 0; i < insert.size(); ++i) {
-        if (slots) {
-            m.add_tet_at((*slots)[i], insert[i]);
-            fresh.push_back((*slots)[i]);
-        } else {
-            fresh.push_back(m.add_tet(insert[i]));
-        }
-        if (!m.tet_region.empty()) m.tet_region[fresh.back()] = region;
-    }
+namespace {
+
+// Links the inserted tets (now in slots `fresh`) to the tets outside the hole across its
+// boundary faces and to each other across inner faces, and points their vertices at them.
+void link_inserted(TetMesh& m, const std::vector<std::array<int, 4>>& insert,
+                   const std::vector<OutsideFace>& outside, const std::vector<int>& fresh) {
     struct Open {
         std::array<int, 3> face;
         int tet, index;
@@ -272,7 +259,48 @@ std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
         for (int v : t)
             m.vertex_tet[v] = fresh[n];
     }
+}
+
+} // namespace
+
+std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
+                              const std::vector<std::array<int, 4>>& insert,
+                              const std::vector<OutsideFace>& outside,
+                              const std::vector<int>* slots) {
+    // The star's region: one, since interface vertices are never removed.
+    const int region = !m.tet_region.empty() && !remove.empty() ? m.tet_region[remove[0]] : 0;
+    for (int t : remove)
+        m.remove_tet(t);
+    std::vector<int> fresh;
+    fresh.reserve(insert.size());
+    for (size_t i = 0; i < insert.size(); ++i) {
+        if (slots) {
+            m.add_tet_at((*slots)[i], insert[i]);
+            fresh.push_back((*slots)[i]);
+        } else {
+            fresh.push_back(m.add_tet(insert[i]));
+        }
+        if (!m.tet_region.empty()) m.tet_region[fresh.back()] = region;
+    }
+    link_inserted(m, insert, outside, fresh);
     return fresh;
+}
+
+void replace_tets_in_place(TetMesh& m, const std::vector<int>& remove,
+                           const std::vector<std::array<int, 4>>& insert,
+                           const std::vector<OutsideFace>& outside, std::vector<int>& freed,
+                           std::vector<int>& fresh) {
+    fresh.assign(remove.begin(), remove.begin() + static_cast<long>(insert.size()));
+    for (size_t i = insert.size(); i < remove.size(); ++i) {
+        m.alive[remove[i]] = 0;
+        freed.push_back(remove[i]);
+    }
+    // The slots keep their region: the star lies in one.
+    for (size_t i = 0; i < insert.size(); ++i) {
+        m.tets[fresh[i]] = insert[i];
+        m.nb[fresh[i]] = {-1, -1, -1, -1};
+    }
+    link_inserted(m, insert, outside, fresh);
 }
 
 void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out) {

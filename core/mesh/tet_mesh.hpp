@@ -95,6 +95,15 @@ std::vector<int> replace_tets(TetMesh& m, const std::vector<int>& remove,
                               const std::vector<OutsideFace>& outside,
                               const std::vector<int>* slots = nullptr);
 
+// The same in place, for removals that run at once in disjoint parts of the mesh: the
+// inserted tets take the first slots of `remove` (there must be no fewer of them), the rest
+// go to `freed` instead of the shared free list (the caller adds them after the round), and
+// `fresh` receives the new tets' ids.
+void replace_tets_in_place(TetMesh& m, const std::vector<int>& remove,
+                           const std::vector<std::array<int, 4>>& insert,
+                           const std::vector<OutsideFace>& outside, std::vector<int>& freed,
+                           std::vector<int>& fresh);
+
 // The boundary surface as triangles oriented outward (consistently, Figures 6.2-6.3).
 void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out);
 

@@ -1,0 +1,208 @@
+// `--order rounds` for tetrahedral meshes: rounds of spatial parts decimated in parallel
+// (see parts.hpp for why that is safe and deterministic), then the one-at-a-time passes
+// for what the parts' frontiers kept.
+#include "decimate/parts.hpp"
+#include "decimate/volume_decimator.hpp"
+#include "geometry/curve_keys.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <algorithm>
+#include <atomic>
+
+namespace decimo {
+
+struct VolumeDecimator::PartWork {
+    std::vector<int> queue; // the part's candidates, in the run's order
+    long long quota = 0;    // removals this part may make: its share of the target
+    long long removed = 0, attempts = 0, local_simplices = 0, loop_vertices = 0;
+    std::array<long long, kReasonCount> rejected{};
+    std::array<long long, kPathCount> paths{};
+    std::vector<int> freed; // star slots the fills did not use, for the free list
+};
+
+// What one thread reuses from part to part.
+struct VolumeDecimator::PartScratch {
+    VolumeRemover remover;
+    TetStar star;
+    std::vector<uint32_t> marks;
+    uint32_t stamp = 0;
+};
+
+namespace {
+
+// Below this many parts a round is the sequential tail.
+constexpr int kMinParts = 2;
+
+// frontier[v]: v shares a tet with a vertex of another part.
+void mark_frontier(const TetMesh& m, const std::vector<uint16_t>& part,
+                   std::vector<char>& frontier) {
+    std::fill(frontier.begin(), frontier.end(), 0);
+    tbb::parallel_for(size_t(0), m.tets.size(), [&](size_t t) {
+        if (!m.alive[t]) return;
+        const auto& v = m.tets[t];
+        const uint16_t p = part[v[0]];
+        if (part[v[1]] == p && part[v[2]] == p && part[v[3]] == p) return;
+        for (int x : v) // several tets may mark one vertex: the same value, stored atomically
+            std::atomic_ref<char>(frontier[x]).store(1, std::memory_order_relaxed);
+    });
+}
+
+} // namespace
+
+bool VolumeDecimator::rounds_allowed() const {
+    // The scalar bound carries the removed points in one state for the whole mesh; so
+    // does the undo history.
+    return !scalar_ && !opt_.keep_history;
+}
+
+// Every vertex within two edges of v is in v's part: neither v nor a link vertex is on the
+// frontier. Edges between parts stay for the whole round (neither end can go), so the
+// frontier is found once per round.
+bool VolumeDecimator::owns_two_rings(int v, const std::vector<char>& frontier,
+                                     PartScratch& s) const {
+    if (frontier[v] || !gather_tet_star(m_, v, s.star, s.marks, s.stamp)) return false;
+    for (int w : s.star.link)
+        if (frontier[w]) return false;
+    return true;
+}
+
+// The part's vertices one at a time, in the passes step() makes: the thesis's path first,
+// a pass with the fallbacks when one stalls, until a fallback pass removes nothing or the
+// part's quota is met. A vertex near another part, and a fill with more tets than its star
+// (it would need slots the parts share), are left to the tail.
+void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, PartScratch& s) {
+    std::vector<int> cur = std::move(w.queue), waiting;
+    bool fallback_pass = false;
+    while (w.removed < w.quota) {
+        long long removed_in_pass = 0;
+        for (int v : cur) {
+            if (w.removed >= w.quota) break;
+            if (!candidate(v) || !owns_two_rings(v, frontier, s)) continue;
+            ++w.attempts;
+            VolumeRemovalOptions o = removal_for(v);
+            o.fallback = fallback_pass;
+            o.allow_element_increase = opt_.allow_element_increase || fallback_pass;
+            const Reason r = s.remover.plan(m_, v, o, nullptr);
+            w.local_simplices += static_cast<long long>(s.remover.local_tet_count());
+            w.loop_vertices += static_cast<long long>(s.remover.star().link.size());
+            if (r != Reason::None) {
+                ++w.rejected[static_cast<int>(r)];
+                if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting.push_back(v);
+                dirty_[v] = 0;
+                if (fallback_pass) fallback_failed_[v] = 1;
+                continue;
+            }
+            if (s.remover.new_tet_count() > static_cast<int>(s.remover.star().tets.size()))
+                continue;
+            ++w.paths[static_cast<int>(s.remover.path())];
+            for (int x : s.remover.star().link)
+                dirty_[x] = 1, fallback_failed_[x] = 0;
+            s.remover.apply_in_place(m_, w.freed);
+            ++w.removed;
+            ++removed_in_pass;
+        }
+        // The next pass as step() chooses it: after a pass that removed something, the
+        // thesis's path retries the waiting vertices whose star changed; after one that
+        // stalled, the fallbacks retry those they have not failed on; a stalled fallback
+        // pass ends the part.
+        bool stalled = removed_in_pass == 0;
+        for (;;) {
+            if (stalled && (fallback_pass || !opt_.fallback)) return;
+            fallback_pass = stalled;
+            cur.clear();
+            size_t kept = 0;
+            for (int x : waiting) {
+                const bool retry = fallback_pass ? !fallback_failed_[x] : dirty_[x];
+                if (!candidate(x))
+                    waiting_flag_[x] = 0;
+                else if (retry)
+                    waiting_flag_[x] = 0, dirty_[x] = 0, cur.push_back(x);
+                else
+                    waiting[kept++] = x;
+            }
+            waiting.resize(kept);
+            if (!cur.empty()) break;
+            stalled = true;
+        }
+    }
+}
+
+void VolumeDecimator::run_rounds() {
+    stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
+    with_threads(stats_.threads, [&] { run_rounds_in_arena(); });
+}
+
+void VolumeDecimator::run_rounds_in_arena() {
+    const int n = static_cast<int>(m_.points.size());
+    std::vector<int> order(current_.begin(), current_.end());
+    order.insert(order.end(), waiting_.begin(), waiting_.end());
+    current_.clear();
+    waiting_.clear();
+    keep_in_parallel(order, [&](int v) { return candidate(v); });
+    const int parts = part_count(static_cast<long long>(order.size()));
+    if (parts > 1) {
+        std::vector<uint32_t> key;
+        morton_keys(m_.points, key);
+        std::vector<uint16_t> part;
+        std::vector<char> frontier(n);
+        std::vector<PartWork> work;
+        tbb::enumerable_thread_specific<PartScratch> scratch;
+        int count = parts;
+        for (int round = 0; alive_ > target_; ++round) {
+            keep_in_parallel(order, [&](int v) { return candidate(v); });
+            cut_parts(key, 14, order, count, round % 2 == 1, part);
+            mark_frontier(m_, part, frontier);
+            work.assign(count, PartWork{});
+            long long queued = 0;
+            for (int v : order) {
+                // A vertex refused since its star last changed waits, as in step().
+                if (waiting_flag_[v] && !dirty_[v]) continue;
+                waiting_flag_[v] = 0, dirty_[v] = 0;
+                work[part[v]].queue.push_back(v), ++queued;
+            }
+            const long long goal = alive_ - target_;
+            for (PartWork& w : work)
+                w.quota = queued == 0 ? 0
+                                      : static_cast<long long>(static_cast<double>(goal) *
+                                                               static_cast<double>(w.queue.size()) /
+                                                               static_cast<double>(queued));
+            tbb::parallel_for(
+                0, count, [&](int p) { run_part(work[p], frontier, scratch.local()); },
+                tbb::simple_partitioner());
+            // Counts and freed slots in part order: the same for any number of threads.
+            for (PartWork& w : work) {
+                alive_ -= w.removed;
+                stats_.removed += w.removed;
+                stats_.removed_interior += w.removed;
+                stats_.parallel_removed += w.removed;
+                stats_.attempts += w.attempts;
+                stats_.local_simplices_total += w.local_simplices;
+                stats_.loop_vertices_total += w.loop_vertices;
+                for (int k = 0; k < kReasonCount; ++k)
+                    stats_.rejected[k] += w.rejected[k];
+                for (int k = 0; k < kPathCount; ++k)
+                    stats_.paths[k] += w.paths[k];
+                m_.free_slots.insert(m_.free_slots.end(), w.freed.begin(), w.freed.end());
+            }
+            ++stats_.passes;
+            if (count == kMinParts) break;
+            count = std::max(kMinParts, count / 2);
+        }
+        if (stats_.parallel_removed) stats_.quality_final.reset();
+    }
+    // The tail: step()'s passes over what is left, the refused vertices waiting for a change.
+    keep_in_parallel(order, [&](int v) { return candidate(v); });
+    for (int v : order) {
+        if (waiting_flag_[v] && !dirty_[v])
+            waiting_.push_back(v);
+        else
+            waiting_flag_[v] = 0, dirty_[v] = 0, current_.push_back(v);
+    }
+    removed_in_pass_ = 0;
+    fallback_pass_ = false;
+    removal_.fallback = false;
+    removal_.allow_element_increase = opt_.allow_element_increase;
+}
+
+} // namespace decimo
