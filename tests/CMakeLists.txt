@@ -18,6 +18,7 @@ add_executable(decimo_tests
   test_volume_attributes.cpp
   test_planar_embedding.cpp
   test_surface_distance.cpp
+  test_parallel_rounds.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
 target_compile_definitions(decimo_tests PRIVATE DECIMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

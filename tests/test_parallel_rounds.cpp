@@ -1,0 +1,141 @@
+// --order rounds: spatial parts removed in parallel. The result must not depend on the
+// number of threads, and must pass the same checks as a one-at-a-time run.
+#include "decimate/surface_decimator.hpp"
+#include "decimate/volume_decimator.hpp"
+#include "io/surface_io.hpp"
+#include "io/volume_io.hpp"
+#include "mesh/generate.hpp"
+#include "mesh/mesh_check.hpp"
+#include "test_meshes.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace decimo;
+
+namespace {
+
+SurfaceMesh planar_disk(int n) {
+    RawMesh raw;
+    raw.points = generate_disk(n, 7);
+    return build_surface(raw, "generated");
+}
+
+// The mesh as the decimator left it: faces in slot order, deleted ones as -1.
+std::vector<int> face_slots(const SurfaceMesh& m) {
+    std::vector<int> out;
+    for (auto f : m.mesh.faces()) {
+        if (m.mesh.status(f).deleted()) {
+            out.push_back(-1);
+            continue;
+        }
+        for (auto v : m.mesh.fv_range(f))
+            out.push_back(v.idx());
+    }
+    return out;
+}
+
+struct SurfaceRun {
+    std::vector<int> faces;
+    DecimateStats stats;
+    int genus;
+};
+
+SurfaceRun decimate_surface(SurfaceMesh m, DecimateOptions opt, int threads) {
+    opt.order = Order::Rounds;
+    opt.threads = threads;
+    SurfaceDecimator dec(m, opt);
+    dec.run();
+    const CheckReport report = check_surface(m);
+    EXPECT_TRUE(report.valid);
+    return {face_slots(m), dec.stats(), report.genus};
+}
+
+} // namespace
+
+TEST(ParallelRounds, PlanarDiskIsTheSameForAnyThreadCountAndStaysDelaunay) {
+    const SurfaceMesh input = planar_disk(40000);
+    const auto boundary0 = boundary_edge_set(input);
+    const SurfaceRun one = decimate_surface(input, {}, 1);
+    EXPECT_EQ(one.stats.removed, one.stats.interior_vertices_initial);
+    // Most removals happen in the parallel parts, not in the sequential tail.
+    EXPECT_GT(one.stats.parallel_removed, one.stats.removed * 9 / 10);
+    for (int threads : {2, 3}) {
+        SurfaceMesh m = input;
+        DecimateOptions opt;
+        opt.order = Order::Rounds;
+        opt.threads = threads;
+        SurfaceDecimator dec(m, opt);
+        dec.run();
+        EXPECT_EQ(face_slots(m), one.faces) << threads << " threads";
+        EXPECT_EQ(dec.stats().threads, threads);
+        EXPECT_EQ(count_non_delaunay_edges(m), 0);
+        EXPECT_EQ(boundary_edge_set(m), boundary0);
+    }
+}
+
+TEST(ParallelRounds, PlanarTargetIsMetExactly) {
+    const SurfaceMesh input = planar_disk(30000);
+    DecimateOptions opt;
+    opt.target_vertices = 9000;
+    const SurfaceRun a = decimate_surface(input, opt, 1), b = decimate_surface(input, opt, 2);
+    EXPECT_EQ(a.stats.vertices_final, 9000);
+    EXPECT_EQ(a.faces, b.faces);
+}
+
+TEST(ParallelRounds, SurfaceWithFeaturesIsTheSameForAnyThreadCount) {
+    // A machined part: flat faces, creases and holes, so the plane criterion refuses some
+    // vertices and feature lines run through the parts' frontiers.
+    const SurfaceMesh input = build_surface(decimo::testing::make_bracket(6, 10), "bracket");
+    ASSERT_GT(input.mesh.n_vertices(), 9000u);
+    const SurfaceRun one = decimate_surface(input, {}, 1);
+    EXPECT_GT(one.stats.parallel_removed, 0);
+    EXPECT_GT(one.stats.rejected[static_cast<int>(Reason::Feature)] +
+                  one.stats.rejected[static_cast<int>(Reason::Criterion)],
+              0);
+    EXPECT_LE(one.stats.max_error, 0.001 + 1e-12);
+    for (int threads : {2, 3}) {
+        const SurfaceRun r = decimate_surface(input, {}, threads);
+        EXPECT_EQ(r.faces, one.faces) << threads << " threads";
+        EXPECT_EQ(r.stats.removed, one.stats.removed);
+        EXPECT_EQ(r.stats.mean_error, one.stats.mean_error); // summed in part order
+    }
+    EXPECT_EQ(one.genus, check_surface(input).genus);
+}
+
+TEST(ParallelRounds, OriginalCriterionIsRefused) {
+    SurfaceMesh m = build_surface(decimo::testing::make_sphere(3), "sphere");
+    DecimateOptions opt;
+    opt.order = Order::Rounds;
+    opt.criterion = "original";
+    EXPECT_THROW(SurfaceDecimator(m, opt), std::invalid_argument);
+}
+
+TEST(ParallelRounds, VolumeIsTheSameForAnyThreadCountAndStaysDelaunay) {
+    TetMesh input = tetrahedralize(generate_ball_points(12000, 3), "ball");
+    ASSERT_EQ(finish_tet_mesh(input), "");
+    std::vector<std::array<int, 4>> tets1;
+    long long removed1 = 0;
+    for (int threads : {1, 2, 3}) {
+        TetMesh m = input;
+        DecimateOptions opt;
+        opt.order = Order::Rounds;
+        opt.threads = threads;
+        VolumeDecimator dec(m, opt);
+        dec.run();
+        const DecimateStats& st = dec.stats();
+        EXPECT_EQ(st.removed, st.interior_vertices_initial);
+        EXPECT_GT(st.parallel_removed, st.removed / 2);
+        EXPECT_TRUE(check_volume(m).empty());
+        EXPECT_EQ(count_non_delaunay_faces(m), 0);
+        EXPECT_EQ(boundary_by_position(m), boundary_by_position(input));
+        std::vector<std::array<int, 4>> tets;
+        for (size_t t = 0; t < m.tets.size(); ++t)
+            tets.push_back(m.alive[t] ? m.tets[t] : std::array<int, 4>{-1, -1, -1, -1});
+        if (threads == 1) {
+            tets1 = tets, removed1 = st.removed;
+        } else {
+            EXPECT_EQ(tets, tets1) << threads << " threads";
+            EXPECT_EQ(st.removed, removed1);
+        }
+    }
+}
