@@ -139,6 +139,12 @@ void check_before_work(const DecimateArgs& a) {
     if (!a.stats.empty()) require_output_path(a.stats);
     if (same_file(a.in, a.out) && !a.overwrite)
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
+    if (a.order == "rounds")
+        for (const std::string& c : criterion_list(a.criterion))
+            if (c == "original" || (c == "scalar" && is_volume_path(a.in)))
+                throw InputError(a.in, "--order rounds does not work with --criterion " + c +
+                                           ": it carries the removed points from removal to "
+                                           "removal for the whole mesh");
     if (a.threads > 0 && a.order != "rounds")
         throw InputError(a.in, "--threads needs --order rounds (the " + a.order +
                                    " order removes one vertex at a time)");
@@ -284,7 +290,7 @@ std::function<int()> add_decimate(CLI::App& app) {
                   "in parallel, then the queue; same result for any --threads)")
         ->check(CLI::IsMember({"queue", "shuffle", "priority", "rounds"}));
     c->add_option("--threads", a->threads, "--order rounds: worker threads (default: all cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1, 1024));
     c->add_option("--seed", a->seed, "Seed for --order shuffle");
     c->add_option("--regions", a->regions, "Regions JSON (see README)");
     c->add_flag("--allow-element-increase", a->allow_increase,

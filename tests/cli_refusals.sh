@@ -77,6 +77,14 @@ expect region-tet-criterion "region 0: criterion 'plane' does not apply to tetra
   --regions "$(region tet '{"regions":[{"vertices":[3],"criterion":"plane"}]}')"
 expect region-file-directory "$WORK/dir.off: is a directory" "$DECIMO" decimate "$SURF" "$WORK/out.off" --regions "$WORK/dir.off"
 
+# Parallel rounds: --threads belongs to them, and they cannot carry the original points.
+expect threads-without-rounds "--threads needs --order rounds" "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --threads 2
+expect threads-zero "--threads: Value 0 not in range 1 to 1024" "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --order rounds --threads 0
+expect rounds-original "--order rounds does not work with --criterion original" \
+  "$DECIMO" decimate "$SURF" "$WORK/out.off" --order rounds --criterion original
+expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
+  "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order rounds --criterion scalar
+
 # The summary line: removals by path, vertices per region.
 "$DECIMO" decimate "$PLANAR" "$WORK/ok.off" \
   --regions "$(region ok '{"regions":[{"name":"core","sphere":{"center":[0,0,0],"radius":0.3},"frozen":true}]}')" 2> "$WORK/err"

@@ -2,6 +2,8 @@
 // number of threads, and must pass the same checks as a one-at-a-time run.
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
+#include "geometry/delaunay_2d.hpp"
+#include "geometry/delaunay_3d.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/generate.hpp"
@@ -138,4 +140,39 @@ TEST(ParallelRounds, VolumeIsTheSameForAnyThreadCountAndStaysDelaunay) {
             EXPECT_EQ(st.removed, removed1);
         }
     }
+}
+
+// Parallel parts build their links on whichever thread is free, after other builds: a
+// tessellation, and the order its simplices come out in, must not depend on them.
+TEST(ParallelRounds, LocalDelaunayDoesNotDependOnEarlierBuilds) {
+    const std::vector<Vec3d> ball = generate_ball_points(400, 9),
+                             other = generate_ball_points(300, 4);
+    std::vector<int64_t> ids(ball.size());
+    std::vector<int> order(ball.size()), other_order(other.size());
+    for (size_t i = 0; i < ball.size(); ++i)
+        ids[i] = static_cast<int64_t>(i), order[i] = static_cast<int>(i);
+    for (size_t i = 0; i < other.size(); ++i)
+        other_order[i] = static_cast<int>(i);
+    std::vector<std::array<int, 4>> fresh, after;
+    Delaunay3D a, b;
+    ASSERT_TRUE(a.build(ball, ids, order));
+    a.finite_tets(fresh);
+    ASSERT_TRUE(b.build(other, ids, other_order));
+    ASSERT_TRUE(b.build(ball, ids, order));
+    b.finite_tets(after);
+    EXPECT_EQ(after, fresh);
+
+    std::vector<Vec2> disk, other2;
+    for (const Vec3d& p : generate_disk(400, 9))
+        disk.push_back({p.x, p.y});
+    for (const Vec3d& p : generate_disk(300, 4))
+        other2.push_back({p.x, p.y});
+    std::vector<std::array<int, 3>> tris, tris_after;
+    Delaunay2D c, d;
+    ASSERT_TRUE(c.build(disk, ids, Delaunay2D::Locate::Walk));
+    c.finite_triangles(tris);
+    ASSERT_TRUE(d.build(other2, ids, Delaunay2D::Locate::Walk));
+    ASSERT_TRUE(d.build(disk, ids, Delaunay2D::Locate::Walk));
+    d.finite_triangles(tris_after);
+    EXPECT_EQ(tris_after, tris);
 }

@@ -134,6 +134,33 @@ void history_case(int n, int reps) {
     });
 }
 
+// --order rounds against the queue on the same mesh: `make` builds it in the child.
+template <class Make> void rounds_case(const char* name, int reps, int threads, Make make) {
+    in_child([=] {
+        const SurfaceMesh input = make();
+        decimo::bench::rounds_row(name, reps, threads, [&](bool rounds, int t) {
+            SurfaceMesh m = input;
+            DecimateOptions o;
+            if (rounds) o.order = Order::Rounds, o.threads = t;
+            SurfaceDecimator dec(m, o);
+            dec.run();
+            size_t digest = 0;
+            for (auto f : m.mesh.faces())
+                for (auto v : m.mesh.fv_range(f))
+                    digest = digest * 1000003u + static_cast<size_t>(v.idx()) +
+                             (m.mesh.status(f).deleted() ? 7 : 0);
+            const DecimateStats& st = dec.stats();
+            return decimo::bench::RoundsRun{st.seconds, st.removed, st.parallel_removed, digest};
+        });
+    });
+}
+
+SurfaceMesh disk_mesh(int n) {
+    RawMesh raw;
+    raw.points = generate_disk(n, 2);
+    return build_surface(raw, "disk");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -156,6 +183,19 @@ int main(int argc, char** argv) {
         planar_case(n);
     std::printf("\nSurface decimation\n");
     surface_case();
+    const int threads = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+    std::printf("\nParallel rounds (--order rounds) against the one-at-a-time queue, medians of "
+                "%d alternated runs; same result: rounds on 1 and on %d threads give the same "
+                "mesh\n",
+                quick ? 1 : 3, threads);
+    decimo::bench::rounds_header(threads);
+    for (int n :
+         quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000, 1000000}) {
+        const std::string name = "disk " + std::to_string(n) + " (pathological)";
+        rounds_case(name.c_str(), quick ? 1 : 3, threads, [n] { return disk_mesh(n); });
+    }
+    rounds_case("torus 100k tris (plane 0.001, features)", quick ? 1 : 3, threads,
+                [] { return build_surface(testing::make_torus(250, 200), "torus"); });
     std::printf("\nViewer-style run (undo history, 1 ms batches) against run(), best / median\n");
     std::printf("| case | run() s | viewer-style s | ratio |\n|---|---|---|---|\n");
     history_case(quick ? 10000 : 200000, quick ? 1 : 5);

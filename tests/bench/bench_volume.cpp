@@ -73,6 +73,25 @@ void run_case(int n) {
 #endif
 }
 
+void rounds_case(int n, int reps, int threads) {
+    TetMesh input = tetrahedralize(testing::make_cube_points(n, 42), "bench");
+    finish_tet_mesh(input);
+    const std::string name = "cube " + std::to_string(n) + " points (pathological)";
+    decimo::bench::rounds_row(name.c_str(), reps, threads, [&](bool rounds, int t) {
+        TetMesh m = input;
+        DecimateOptions o;
+        if (rounds) o.order = Order::Rounds, o.threads = t;
+        VolumeDecimator dec(m, o);
+        dec.run();
+        size_t digest = 0;
+        for (size_t k = 0; k < m.tets.size(); ++k)
+            for (int v : m.tets[k])
+                digest = digest * 1000003u + static_cast<size_t>(m.alive[k] ? v : -1);
+        const DecimateStats& st = dec.stats();
+        return decimo::bench::RoundsRun{st.seconds, st.removed, st.parallel_removed, digest};
+    });
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -85,5 +104,12 @@ int main(int argc, char** argv) {
                 "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int n : quick ? std::vector<int>{2000} : std::vector<int>{6000, 20000, 100000})
         in_child([n] { run_case(n); });
+    const int threads = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+    std::printf("\nParallel rounds (--order rounds) against the one-at-a-time passes, medians of "
+                "%d alternated runs\n",
+                quick ? 1 : 3);
+    decimo::bench::rounds_header(threads);
+    for (int n : quick ? std::vector<int>{2000} : std::vector<int>{20000, 100000})
+        in_child([=] { rounds_case(n, quick ? 1 : 3, threads); });
     return 0;
 }

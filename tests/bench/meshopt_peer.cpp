@@ -30,9 +30,9 @@ int main(int argc, char** argv) {
     // border locked, as Decimo keeps boundaries; no error bound, so the count decides.
     const size_t target = static_cast<size_t>(in.size() * keep) / 3 * 3;
     const auto t0 = std::chrono::steady_clock::now();
-    const size_t n = meshopt_simplify(out.data(), in.data(), in.size(), xyz.data(), points.size(),
-                                      3 * sizeof(float), target, 1.0f,
-                                      meshopt_SimplifyLockBorder, nullptr);
+    const size_t n =
+        meshopt_simplify(out.data(), in.data(), in.size(), xyz.data(), points.size(),
+                         3 * sizeof(float), target, 1.0f, meshopt_SimplifyLockBorder, nullptr);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.resize(n);
