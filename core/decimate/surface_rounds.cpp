@@ -144,23 +144,13 @@ void SurfaceDecimator::run_rounds_in_arena() {
             a.halfedge_entry.resize(tm.n_halfedges(), -1);
         // Keys of the current positions' curve: compact patches of the mesh.
         std::vector<uint32_t> key;
-        int shift = 16;
-        if (m_.kind == MeshKind::Planar) {
-            std::vector<Vec2> p2(n);
-            tbb::parallel_for(0, n, [&](int v) {
-                const Vec3& p = tm.point(TriMesh::VertexHandle(v));
-                p2[v] = {p[0], p[1]};
-            });
-            hilbert_keys(p2, key);
-        } else {
-            std::vector<Vec3d> p3(n);
-            tbb::parallel_for(0, n, [&](int v) {
-                const Vec3& p = tm.point(TriMesh::VertexHandle(v));
-                p3[v] = {p[0], p[1], p[2]};
-            });
-            morton_keys(p3, key);
-            shift = 14; // 30-bit keys
-        }
+        auto point = [&](size_t v) { return tm.point(TriMesh::VertexHandle(static_cast<int>(v))); };
+        const bool planar = m_.kind == MeshKind::Planar;
+        if (planar)
+            hilbert_keys(static_cast<size_t>(n), point, key);
+        else
+            morton_keys(static_cast<size_t>(n), point, key);
+        const int shift = planar ? 16 : 14; // 32- and 30-bit keys
         std::vector<uint16_t> part;
         std::vector<char> frontier(n);
         std::vector<PartWork> work;

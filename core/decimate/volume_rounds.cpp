@@ -143,7 +143,7 @@ void VolumeDecimator::run_rounds_in_arena() {
     const int parts = part_count(static_cast<long long>(order.size()));
     if (parts > 1) {
         std::vector<uint32_t> key;
-        morton_keys(m_.points, key);
+        morton_keys(m_.points, key); // 30-bit keys: 2^16 buckets of key >> 14
         std::vector<uint16_t> part;
         std::vector<char> frontier(n);
         std::vector<PartWork> work;

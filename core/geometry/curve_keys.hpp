@@ -4,11 +4,49 @@
 
 #include "geometry/predicates.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 namespace decimo {
+
+// The lower corner of the points' bounding box and its largest side, over the first
+// `dims` coordinates, in parallel.
+struct Box {
+    double lo[3];
+    double span;
+};
+template <class Point> Box bounding_box(size_t n, int dims, Point&& point) {
+    struct Range {
+        double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    };
+    const Range r = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, n), Range{},
+        [&](const tbb::blocked_range<size_t>& b, Range r) {
+            for (size_t i = b.begin(); i < b.end(); ++i) {
+                const auto& p = point(i);
+                for (int k = 0; k < dims; ++k)
+                    r.lo[k] = std::min(r.lo[k], double(p[k])),
+                    r.hi[k] = std::max(r.hi[k], double(p[k]));
+            }
+            return r;
+        },
+        [&](Range a, const Range& b) {
+            for (int k = 0; k < dims; ++k)
+                a.lo[k] = std::min(a.lo[k], b.lo[k]), a.hi[k] = std::max(a.hi[k], b.hi[k]);
+            return a;
+        });
+    Box box{{r.lo[0], r.lo[1], r.lo[2]}, 0};
+    for (int k = 0; k < dims; ++k)
+        box.span = std::max(box.span, r.hi[k] - r.lo[k]);
+    return box;
+}
 
 // Hilbert index of (x, y) on a 2^16 grid.
 uint32_t hilbert_index(uint32_t x, uint32_t y);
@@ -16,7 +54,30 @@ uint32_t hilbert_index(uint32_t x, uint32_t y);
 uint32_t morton_index(uint32_t x, uint32_t y, uint32_t z);
 
 // Per point, its key on a grid over the points' bounding cube: Hilbert in the plane,
-// Morton in space. Computed in parallel (oneTBB); the keys do not depend on the threads.
+// Morton in space. `point(i)` gives point i of n (x, y[, z] by operator[]), so callers need
+// not copy their positions. Computed in parallel (oneTBB); the keys do not depend on the
+// threads.
+template <class Point> void hilbert_keys(size_t n, Point&& point, std::vector<uint32_t>& key) {
+    const Box box = bounding_box(n, 2, point);
+    const double scale = box.span > 0 ? 65535.0 / box.span : 0.0;
+    key.resize(n);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+        const auto& p = point(i);
+        key[i] = hilbert_index(static_cast<uint32_t>((p[0] - box.lo[0]) * scale),
+                               static_cast<uint32_t>((p[1] - box.lo[1]) * scale));
+    });
+}
+template <class Point> void morton_keys(size_t n, Point&& point, std::vector<uint32_t>& key) {
+    const Box box = bounding_box(n, 3, point);
+    const double scale = box.span > 0 ? 1023.0 / box.span : 0.0;
+    key.resize(n);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+        const auto& p = point(i);
+        key[i] = morton_index(static_cast<uint32_t>((p[0] - box.lo[0]) * scale),
+                              static_cast<uint32_t>((p[1] - box.lo[1]) * scale),
+                              static_cast<uint32_t>((p[2] - box.lo[2]) * scale));
+    });
+}
 void hilbert_keys(std::span<const Vec2> points, std::vector<uint32_t>& key);
 void morton_keys(std::span<const Vec3d> points, std::vector<uint32_t>& key);
 
