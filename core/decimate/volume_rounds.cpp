@@ -67,22 +67,24 @@ bool VolumeDecimator::owns_two_rings(int v, const std::vector<char>& frontier,
     return true;
 }
 
-// The part's vertices one at a time, in the passes step() makes: the thesis's path first,
-// a pass with the fallbacks when one stalls, until a fallback pass removes nothing or the
-// part's quota is met. A vertex near another part, and a fill with more tets than its star
-// (it would need slots the parts share), are left to the tail.
+// The part's vertices one at a time, in passes of the thesis's path as step() makes them,
+// until a pass removes nothing or the part's quota is met. The fallbacks are left to the
+// tail: in a part they ran on vertices whose links the emptied part around them had made
+// huge (collapses and flips cost milliseconds there), where later rounds' thesis passes
+// take most of them anyway; on a 49k-vertex Gmsh mesh that made the rounds 3x slower than
+// the queue. A vertex near another part, and a fill with more tets than its star (it would
+// need slots the parts share), are left to later rounds and the tail too.
 void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, PartScratch& s) {
     std::vector<int> cur = std::move(w.queue), waiting;
-    bool fallback_pass = false;
-    while (w.removed < w.quota) {
+    while (!cur.empty() && w.removed < w.quota) {
         long long removed_in_pass = 0;
         for (int v : cur) {
             if (w.removed >= w.quota) break;
             if (!candidate(v) || !owns_two_rings(v, frontier, s)) continue;
             ++w.attempts;
             VolumeRemovalOptions o = removal_for(v);
-            o.fallback = fallback_pass;
-            o.allow_element_increase = opt_.allow_element_increase || fallback_pass;
+            o.fallback = false;
+            o.allow_element_increase = opt_.allow_element_increase;
             const Reason r = s.remover.plan(m_, v, o, nullptr);
             w.local_simplices += static_cast<long long>(s.remover.local_tet_count());
             w.loop_vertices += static_cast<long long>(s.remover.star().link.size());
@@ -90,7 +92,6 @@ void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, P
                 ++w.rejected[static_cast<int>(r)];
                 if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting.push_back(v);
                 dirty_[v] = 0;
-                if (fallback_pass) fallback_failed_[v] = 1;
                 continue;
             }
             if (s.remover.new_tet_count() > static_cast<int>(s.remover.star().tets.size()))
@@ -102,29 +103,19 @@ void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, P
             ++w.removed;
             ++removed_in_pass;
         }
-        // The next pass as step() chooses it: after a pass that removed something, the
-        // thesis's path retries the waiting vertices whose star changed; after one that
-        // stalled, the fallbacks retry those they have not failed on; a stalled fallback
-        // pass ends the part.
-        bool stalled = removed_in_pass == 0;
-        for (;;) {
-            if (stalled && (fallback_pass || !opt_.fallback)) return;
-            fallback_pass = stalled;
-            cur.clear();
-            size_t kept = 0;
-            for (int x : waiting) {
-                const bool retry = fallback_pass ? !fallback_failed_[x] : dirty_[x];
-                if (!candidate(x))
-                    waiting_flag_[x] = 0;
-                else if (retry)
-                    waiting_flag_[x] = 0, dirty_[x] = 0, cur.push_back(x);
-                else
-                    waiting[kept++] = x;
-            }
-            waiting.resize(kept);
-            if (!cur.empty()) break;
-            stalled = true;
+        if (removed_in_pass == 0) return;
+        // The next pass retries the waiting vertices whose star changed.
+        cur.clear();
+        size_t kept = 0;
+        for (int x : waiting) {
+            if (!candidate(x))
+                waiting_flag_[x] = 0;
+            else if (dirty_[x])
+                waiting_flag_[x] = 0, dirty_[x] = 0, cur.push_back(x);
+            else
+                waiting[kept++] = x;
         }
+        waiting.resize(kept);
     }
 }
 
