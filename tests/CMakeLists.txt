@@ -84,6 +84,13 @@ if(TETGEN_EXECUTABLE)
                                               ${TETGEN_EXECUTABLE} ${PROJECT_SOURCE_DIR})
 endif()
 
+# The same with Debian's gmsh, where it is installed.
+find_program(GMSH_EXECUTABLE gmsh)
+if(GMSH_EXECUTABLE)
+  add_test(NAME volume.gmsh_meshes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_meshes.sh $<TARGET_FILE:decimo>
+                                           ${GMSH_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+endif()
+
 # The viewer's thread placement during runs (Linux affinity; no window needed).
 add_executable(view_tests test_run_affinity.cpp ${PROJECT_SOURCE_DIR}/app/view/run_affinity.cpp)
 target_compile_options(view_tests PRIVATE ${DECIMO_WARNINGS})
