@@ -1,6 +1,7 @@
-// `--order rounds` for planar and surface meshes: two rounds of spatial parts decimated in
-// parallel (see parts.hpp for why that is safe and deterministic), then the one-at-a-time
-// queue for the vertices the parts' frontiers kept.
+// `--order rounds` for planar and surface meshes: rounds of spatial parts decimated in
+// parallel (see parts.hpp for why that is safe and deterministic), each round with half the
+// parts and its cuts shifted, down to two parts; then the one-at-a-time queue for the
+// vertices the parts' frontiers kept.
 #include "decimate/parts.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "geometry/curve_keys.hpp"
@@ -62,7 +63,8 @@ bool SurfaceDecimator::rounds_allowed() const {
 
 // The part's vertices one at a time, in passes as the queue order makes them, until a pass
 // removes nothing or the part's quota is met. A boundary vertex (its removal appends faces
-// to arrays the parts share) and a vertex near another part are left to the tail.
+// to arrays the parts share) and a vertex near another part are left to later rounds and
+// the tail.
 void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r) {
     const TriMesh& tm = m_.mesh;
     std::vector<int> cur = std::move(w.queue), waiting, next;

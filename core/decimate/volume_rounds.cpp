@@ -1,5 +1,6 @@
 // `--order rounds` for tetrahedral meshes: rounds of spatial parts decimated in parallel
-// (see parts.hpp for why that is safe and deterministic), then the one-at-a-time passes
+// (see parts.hpp for why that is safe and deterministic), each with half the parts and
+// its cuts shifted, down to two parts; then the one-at-a-time passes, fallbacks included,
 // for what the parts' frontiers kept.
 #include "decimate/parts.hpp"
 #include "decimate/volume_decimator.hpp"
