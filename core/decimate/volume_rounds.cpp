@@ -185,6 +185,16 @@ void VolumeDecimator::run_rounds_in_arena() {
     }
     // The tail: step()'s passes over what is left, the refused vertices waiting for a change.
     keep_in_parallel(order, [&](int v) { return candidate(v); });
+    // Smallest stars first: what the parts' frontiers kept has stars that grew as the parts
+    // around them emptied, and removing the small ones first keeps the others from growing
+    // further (on a 100k ball and a 49k Gmsh mesh the tail ran 10-20% faster).
+    std::vector<int> incident(m_.points.size(), 0);
+    for (size_t t = 0; t < m_.tets.size(); ++t)
+        if (m_.alive[t])
+            for (int x : m_.tets[t])
+                ++incident[x];
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return incident[a] < incident[b]; });
     for (int v : order) {
         if (waiting_flag_[v] && !dirty_[v])
             waiting_.push_back(v);
