@@ -21,7 +21,8 @@ namespace decimo::cli {
 namespace {
 
 struct DecimateArgs {
-    std::string in, out, criterion, order = "queue", regions, stats, scalar_property;
+    std::string in, out, criterion, order, regions, stats,
+        scalar_property; // order: empty if not given
     double tolerance = NAN, boundary_tolerance = NAN, target_ratio = -1, scalar_threshold = NAN;
     double feature_angle = NAN, min_angle = NAN, max_normal_change = NAN;
     double min_dihedral = NAN, min_radius_ratio = NAN, scalar_tolerance = NAN;
@@ -146,7 +147,8 @@ void check_before_work(const DecimateArgs& a) {
                                            ": it carries the removed points from removal to "
                                            "removal for the whole mesh");
     if (a.threads > 0 && a.order != "rounds")
-        throw InputError(a.in, "--threads needs --order rounds (the " + a.order +
+        throw InputError(a.in, "--threads needs --order rounds (the " +
+                                   (a.order.empty() ? std::string("default") : a.order) +
                                    " order removes one vertex at a time)");
     if (is_volume_path(a.in)) {
         if (!is_volume_path(a.out))
@@ -204,6 +206,12 @@ int run_decimate(const DecimateArgs& a) {
     DecimateOptions opt = options_from(a); // the regions file's own errors, still before reading
     if (is_volume_path(a.in)) return run_volume(a, opt);
     SurfaceMesh mesh = load_surface(a.in, a.scalar_property, a.weld);
+    // DESIGN section 4: with a target and no tolerance a surface's vertices go in criterion
+    // order, cheapest first. The queue order would sweep the mesh in input order to the
+    // target (a torus to 15%: 2% of the diagonal against 0.02%).
+    const bool has_target = a.target_vertices >= 0 || a.target_ratio >= 0;
+    if (a.order.empty() && has_target && std::isnan(a.tolerance) && mesh.kind == MeshKind::Surface)
+        opt.order = Order::Priority;
     if (!a.regions.empty()) validate_regions(opt.regions, mesh.mesh.n_vertices(), false, a.regions);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
@@ -286,8 +294,9 @@ std::function<int()> add_decimate(CLI::App& app) {
         ->check(CLI::Range(0.0, 1.0))
         ->excludes(tv);
     c->add_option("--order", a->order,
-                  "queue (the thesis: one at a time) | shuffle | priority | rounds (spatial parts "
-                  "in parallel, then the queue; same result for any --threads)")
+                  "queue (the thesis: one at a time; the default) | shuffle | priority (the "
+                  "default for a surface run to a target without --tolerance) | rounds (spatial "
+                  "parts in parallel, then the queue; same result for any --threads)")
         ->check(CLI::IsMember({"queue", "shuffle", "priority", "rounds"}));
     c->add_option("--threads", a->threads, "--order rounds: worker threads (default: all cores)")
         ->check(CLI::Range(1, 1024));

@@ -93,4 +93,14 @@ if ! grep -Eq 'paths: delaunay [0-9]+, fallback [0-9]+, collapse 0; regions: cor
 else
   echo "ok summary: $(tail -1 "$WORK/err")"
 fi
+# A surface run to a target with no tolerance goes cheapest first (DESIGN.md section 4): the
+# default order is then priority, not the input-order queue.
+"$DECIMO" decimate "$SURF" "$WORK/tgt-default.off" --target-ratio 0.3 --quiet
+"$DECIMO" decimate "$SURF" "$WORK/tgt-priority.off" --target-ratio 0.3 --order priority --quiet
+"$DECIMO" decimate "$SURF" "$WORK/tgt-queue.off" --target-ratio 0.3 --order queue --quiet
+if ! cmp -s "$WORK/tgt-default.off" "$WORK/tgt-priority.off" || cmp -s "$WORK/tgt-default.off" "$WORK/tgt-queue.off"; then
+  echo "FAIL target order: a run to a target without a tolerance did not take the priority order"; status=1
+else
+  echo "ok target order: priority by default"
+fi
 exit $status
