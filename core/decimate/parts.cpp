@@ -28,4 +28,17 @@ void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> me
                       [&](size_t v) { part[v] = of_bucket[key[v] >> shift]; });
 }
 
+void PartRun::add_to(DecimateStats& s) const {
+    s.removed += removed;
+    s.removed_interior += removed;
+    s.parallel_removed += removed;
+    s.attempts += attempts;
+    s.local_simplices_total += local_simplices;
+    s.loop_vertices_total += loop_vertices;
+    for (int k = 0; k < kReasonCount; ++k)
+        s.rejected[k] += rejected[k];
+    for (int k = 0; k < kPathCount; ++k)
+        s.paths[k] += paths[k];
+}
+
 } // namespace decimo

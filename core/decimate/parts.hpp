@@ -8,6 +8,8 @@
 // of threads: it depends on the parts, which depend on the mesh alone.
 #pragma once
 
+#include "decimate/decimate_stats.hpp"
+
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -32,6 +34,38 @@ int part_count(long long vertices);
 // are centred on the previous round's cuts and can remove what those frontiers kept.
 void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> members, int count,
                bool shifted, std::vector<uint16_t>& part);
+
+// What one part of a round is given and what it did; a decimator's own part record adds its
+// mesh kind's extras to it.
+struct PartRun {
+    std::vector<int> queue; // the part's candidates, in the run's order
+    long long quota = 0;    // removals this part may make: its share of the target
+    long long removed = 0, attempts = 0, local_simplices = 0, loop_vertices = 0;
+    std::array<long long, kReasonCount> rejected{};
+    std::array<long long, kPathCount> paths{};
+    // The counts into the run's statistics (parts remove interior vertices only).
+    void add_to(DecimateStats& s) const;
+};
+
+// Queues each vertex of `order` in its part, except those refused since their star last
+// changed (waiting and not dirty: they wait, as in the one-at-a-time passes), clearing the
+// flags of the queued; then gives each part its share of `goal` removals, by queue length.
+template <class Run>
+void queue_parts(const std::vector<int>& order, const std::vector<uint16_t>& part,
+                 std::vector<char>& waiting, std::vector<char>& dirty, long long goal,
+                 std::vector<Run>& work) {
+    long long queued = 0;
+    for (int v : order) {
+        if (waiting[v] && !dirty[v]) continue;
+        waiting[v] = 0, dirty[v] = 0;
+        work[part[v]].queue.push_back(v), ++queued;
+    }
+    for (Run& w : work)
+        w.quota = queued == 0 ? 0
+                              : static_cast<long long>(static_cast<double>(goal) *
+                                                       static_cast<double>(w.queue.size()) /
+                                                       static_cast<double>(queued));
+}
 
 // Runs f on `threads` threads (0: all cores). More than the cores is allowed, so tests can
 // show a result does not depend on the count.

@@ -13,13 +13,8 @@
 
 namespace decimo {
 
-struct SurfaceDecimator::PartWork {
-    std::vector<int> queue; // the part's candidates, in the run's order
-    long long quota = 0;    // removals this part may make: its share of the target
-    long long removed = 0, attempts = 0, local_simplices = 0, loop_vertices = 0;
+struct SurfaceDecimator::PartWork : PartRun {
     long long faces_delta = 0;
-    std::array<long long, kReasonCount> rejected{};
-    std::array<long long, kPathCount> paths{};
     double error_sum = 0, max_error = 0;
 };
 
@@ -172,20 +167,8 @@ void SurfaceDecimator::run_rounds_in_arena() {
                                     [&](TriMesh::VertexHandle y) { return part[y.idx()] == p; });
             });
             work.assign(count, PartWork{});
-            long long queued = 0;
-            for (int v : order) {
-                // A vertex refused since its star last changed waits, as in the queue order.
-                if (waiting_flag_[v] && !dirty_[v]) continue;
-                waiting_flag_[v] = 0, dirty_[v] = 0;
-                work[part[v]].queue.push_back(v), ++queued;
-            }
             // With a target, each part takes its share of the removals still wanted.
-            const long long goal = alive_ - target_;
-            for (PartWork& w : work)
-                w.quota = queued == 0 ? 0
-                                      : static_cast<long long>(static_cast<double>(goal) *
-                                                               static_cast<double>(w.queue.size()) /
-                                                               double(queued));
+            queue_parts(order, part, waiting_flag_, dirty_, alive_ - target_, work);
             tbb::parallel_for(
                 0, count, [&](int p) { run_part(work[p], frontier, removers.local()); },
                 tbb::simple_partitioner());
@@ -193,17 +176,8 @@ void SurfaceDecimator::run_rounds_in_arena() {
             // for any number of threads.
             for (const PartWork& w : work) {
                 alive_ -= w.removed;
-                stats_.removed += w.removed;
-                stats_.removed_interior += w.removed;
-                stats_.parallel_removed += w.removed;
-                stats_.attempts += w.attempts;
-                stats_.local_simplices_total += w.local_simplices;
-                stats_.loop_vertices_total += w.loop_vertices;
+                w.add_to(stats_);
                 faces_alive_ += w.faces_delta;
-                for (int k = 0; k < kReasonCount; ++k)
-                    stats_.rejected[k] += w.rejected[k];
-                for (int k = 0; k < kPathCount; ++k)
-                    stats_.paths[k] += w.paths[k];
                 stats_.max_error = std::max(stats_.max_error, w.max_error);
                 error_sum_ += w.error_sum;
             }

@@ -13,12 +13,7 @@
 
 namespace decimo {
 
-struct VolumeDecimator::PartWork {
-    std::vector<int> queue; // the part's candidates, in the run's order
-    long long quota = 0;    // removals this part may make: its share of the target
-    long long removed = 0, attempts = 0, local_simplices = 0, loop_vertices = 0;
-    std::array<long long, kReasonCount> rejected{};
-    std::array<long long, kPathCount> paths{};
+struct VolumeDecimator::PartWork : PartRun {
     std::vector<int> freed; // star slots the fills did not use, for the free list
 };
 
@@ -146,35 +141,14 @@ void VolumeDecimator::run_rounds_in_arena() {
             cut_parts(key, 14, order, count, round % 2 == 1, part);
             mark_frontier(m_, part, frontier);
             work.assign(count, PartWork{});
-            long long queued = 0;
-            for (int v : order) {
-                // A vertex refused since its star last changed waits, as in step().
-                if (waiting_flag_[v] && !dirty_[v]) continue;
-                waiting_flag_[v] = 0, dirty_[v] = 0;
-                work[part[v]].queue.push_back(v), ++queued;
-            }
-            const long long goal = alive_ - target_;
-            for (PartWork& w : work)
-                w.quota = queued == 0 ? 0
-                                      : static_cast<long long>(static_cast<double>(goal) *
-                                                               static_cast<double>(w.queue.size()) /
-                                                               static_cast<double>(queued));
+            queue_parts(order, part, waiting_flag_, dirty_, alive_ - target_, work);
             tbb::parallel_for(
                 0, count, [&](int p) { run_part(work[p], frontier, scratch.local()); },
                 tbb::simple_partitioner());
             // Counts and freed slots in part order: the same for any number of threads.
             for (PartWork& w : work) {
                 alive_ -= w.removed;
-                stats_.removed += w.removed;
-                stats_.removed_interior += w.removed;
-                stats_.parallel_removed += w.removed;
-                stats_.attempts += w.attempts;
-                stats_.local_simplices_total += w.local_simplices;
-                stats_.loop_vertices_total += w.loop_vertices;
-                for (int k = 0; k < kReasonCount; ++k)
-                    stats_.rejected[k] += w.rejected[k];
-                for (int k = 0; k < kPathCount; ++k)
-                    stats_.paths[k] += w.paths[k];
+                w.add_to(stats_);
                 m_.free_slots.insert(m_.free_slots.end(), w.freed.begin(), w.freed.end());
             }
             ++stats_.passes;
