@@ -57,26 +57,28 @@ uint32_t morton_index(uint32_t x, uint32_t y, uint32_t z);
 // Morton in space. `point(i)` gives point i of n (x, y[, z] by operator[]), so callers need
 // not copy their positions. Computed in parallel (oneTBB); the keys do not depend on the
 // threads.
-template <class Point> void hilbert_keys(size_t n, Point&& point, std::vector<uint32_t>& key) {
-    const Box box = bounding_box(n, 2, point);
-    const double scale = box.span > 0 ? 65535.0 / box.span : 0.0;
+// key[i] = index(grid coordinates of point i), the grid `cells` wide over the bounding
+// cube of the points' first `dims` coordinates.
+template <int dims, class Point, class Index>
+void grid_keys(size_t n, Point&& point, double cells, Index&& index, std::vector<uint32_t>& key) {
+    const Box box = bounding_box(n, dims, point);
+    const double scale = box.span > 0 ? cells / box.span : 0.0;
     key.resize(n);
     tbb::parallel_for(size_t(0), n, [&](size_t i) {
         const auto& p = point(i);
-        key[i] = hilbert_index(static_cast<uint32_t>((p[0] - box.lo[0]) * scale),
-                               static_cast<uint32_t>((p[1] - box.lo[1]) * scale));
+        uint32_t g[3] = {0, 0, 0};
+        for (int k = 0; k < dims; ++k)
+            g[k] = static_cast<uint32_t>((p[k] - box.lo[k]) * scale);
+        key[i] = index(g[0], g[1], g[2]);
     });
 }
+template <class Point> void hilbert_keys(size_t n, Point&& point, std::vector<uint32_t>& key) {
+    grid_keys<2>(
+        n, point, 65535.0, [](uint32_t x, uint32_t y, uint32_t) { return hilbert_index(x, y); },
+        key);
+}
 template <class Point> void morton_keys(size_t n, Point&& point, std::vector<uint32_t>& key) {
-    const Box box = bounding_box(n, 3, point);
-    const double scale = box.span > 0 ? 1023.0 / box.span : 0.0;
-    key.resize(n);
-    tbb::parallel_for(size_t(0), n, [&](size_t i) {
-        const auto& p = point(i);
-        key[i] = morton_index(static_cast<uint32_t>((p[0] - box.lo[0]) * scale),
-                              static_cast<uint32_t>((p[1] - box.lo[1]) * scale),
-                              static_cast<uint32_t>((p[2] - box.lo[2]) * scale));
-    });
+    grid_keys<3>(n, point, 1023.0, morton_index, key);
 }
 void hilbert_keys(std::span<const Vec2> points, std::vector<uint32_t>& key);
 void morton_keys(std::span<const Vec3d> points, std::vector<uint32_t>& key);
