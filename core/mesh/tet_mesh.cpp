@@ -1,6 +1,7 @@
 #include "mesh/tet_mesh.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <unordered_map>
 
 namespace decimo {
@@ -226,35 +227,43 @@ namespace {
 
 // Links the inserted tets (now in slots `fresh`) to the tets outside the hole across its
 // boundary faces and to each other across inner faces, and points their vertices at them.
+// Each face of the hole appears exactly twice (an outside face and a new tet's, or two new
+// tets'), so a small hash table of faces pairs them in one pass: a star has dozens of
+// faces, and comparing every face with every other was an eighth of a tet removal.
 void link_inserted(TetMesh& m, const std::vector<std::array<int, 4>>& insert,
                    const std::vector<OutsideFace>& outside, const std::vector<int>& fresh) {
-    struct Open {
-        std::array<int, 3> face;
-        int tet, index;
+    struct Slot {
+        std::array<int, 3> face; // sorted; face[0] = -1 when empty
+        int tet, index;          // an outside tet (or -1: the domain's boundary) or a new one
     };
-    std::vector<Open> open;
+    // Per thread: parts of a round link their stars at once.
+    thread_local std::vector<Slot> table;
+    const size_t faces = outside.size() + 4 * insert.size();
+    size_t size = 16;
+    while (size < 2 * faces)
+        size *= 2;
+    table.assign(size, {{-1, -1, -1}, 0, 0});
+    auto slot_of = [&](const std::array<int, 3>& k) -> Slot& {
+        uint64_t h = static_cast<uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull ^
+                     static_cast<uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4Full ^
+                     static_cast<uint64_t>(k[2]) * 0x165667B19E3779F9ull;
+        for (size_t i = (h >> 32) & (size - 1);; i = (i + 1) & (size - 1))
+            if (table[i].face[0] < 0 || table[i].face == k) return table[i];
+    };
+    for (const OutsideFace& o : outside)
+        slot_of(o.face) = {o.face, o.tet, o.index};
     for (size_t n = 0; n < insert.size(); ++n) {
         const auto& t = insert[n];
         for (int f = 0; f < 4; ++f) {
             std::array<int, 3> k = {t[kFace[f][0]], t[kFace[f][1]], t[kFace[f][2]]};
             std::sort(k.begin(), k.end());
-            auto out = std::find_if(outside.begin(), outside.end(),
-                                    [&](const OutsideFace& o) { return o.face == k; });
-            if (out != outside.end()) {
-                m.nb[fresh[n]][f] = out->tet;
-                if (out->tet >= 0) m.nb[out->tet][out->index] = fresh[n];
+            Slot& e = slot_of(k);
+            if (e.face[0] < 0) {
+                e = {k, fresh[n], f};
                 continue;
             }
-            auto it =
-                std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.face == k; });
-            if (it != open.end()) {
-                m.nb[fresh[n]][f] = it->tet;
-                m.nb[it->tet][it->index] = fresh[n];
-                *it = open.back();
-                open.pop_back();
-            } else {
-                open.push_back({k, fresh[n], f});
-            }
+            m.nb[fresh[n]][f] = e.tet;
+            if (e.tet >= 0) m.nb[e.tet][e.index] = fresh[n];
         }
         for (int v : t)
             m.vertex_tet[v] = fresh[n];

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #ifdef DECIMO_HAVE_CGAL
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -95,15 +96,29 @@ void rounds_case(int n, int reps, int threads) {
 } // namespace
 
 int main(int argc, char** argv) {
+    // --quick: one small case of each table; --sizes N,N...: only the CGAL table, at
+    // those sizes (for comparing a change side by side).
     bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+    std::vector<int> sizes = quick ? std::vector<int>{2000} : std::vector<int>{6000, 20000, 100000};
+    const bool only_sizes = argc > 2 && std::string(argv[1]) == "--sizes";
+    if (only_sizes) {
+        sizes.clear();
+        for (const char* p = argv[2]; *p;) {
+            char* end = nullptr;
+            sizes.push_back(static_cast<int>(std::strtol(p, &end, 10)));
+            p = *end == ',' ? end + 1 : end;
+            if (end == p && *p) break;
+        }
+    }
     std::printf("Volume pathological decimation of random Delaunay tetrahedrizations (Tables "
                 "6.1/6.2, Figure 7.11)\n");
     std::printf("| points | tets | build s | removed | of interior | seconds | removals/s | block "
                 "min | block med | "
                 "block max | mean link | B/tet | CGAL "
                 "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (int n : quick ? std::vector<int>{2000} : std::vector<int>{6000, 20000, 100000})
+    for (int n : sizes)
         in_child([n] { run_case(n); });
+    if (only_sizes) return 0;
     const int threads = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
     std::printf("\nParallel rounds (--order rounds) against the one-at-a-time passes, medians of "
                 "%d alternated runs\n",
