@@ -4,6 +4,7 @@
 #include "mesh/tet_quality.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace decimo {
@@ -55,80 +56,88 @@ Reason VolumeRemover::check(const TetMesh& m) {
     // new tets tile the star exactly. The floating-point volume is a sanity check of that.
     if (std::fabs(new_volume - old_volume) > 1e-9 * std::fabs(old_volume))
         return Reason::MeasureChanged;
-    // The new tets' edges, each once (local ids, a < b, sorted by a).
-    auto& checked = checked_edges_;
-    checked.clear();
-    auto& used = euler_verts_;
-    used.assign(star_.link.size(), 0);
+    // Edges as bit rows over the link's local ids: the new tets' edges, and the link edges
+    // (edges of link faces). Every test below is then a bit test; sorted keys and binary
+    // searches were a third of a removal.
+    const size_t n = star_.link.size(), words = (n + 63) / 64;
+    new_edges_.assign(n * words, 0);
+    link_edge_bits_.assign(n * words, 0);
+    auto set = [&](std::vector<uint64_t>& rows, int a, int b) {
+        rows[a * words + b / 64] |= uint64_t(1) << (b % 64);
+        rows[b * words + a / 64] |= uint64_t(1) << (a % 64);
+    };
+    auto is_link_edge = [&](int a, int b) {
+        return (link_edge_bits_[a * words + b / 64] >> (b % 64)) & 1;
+    };
     for (const auto& t : chosen_)
-        for (int i = 0; i < 4; ++i) {
-            used[t[i]] = 1;
+        for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j)
-                checked.emplace_back(std::min(t[i], t[j]), std::max(t[i], t[j]));
-        }
-    std::sort(checked.begin(), checked.end());
-    checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
+                set(new_edges_, t[i], t[j]);
+    for (const auto& f : star_.link_faces)
+        for (int e = 0; e < 3; ++e)
+            set(link_edge_bits_, f[e], f[(e + 1) % 3]);
     // Euler-Schlaefli: a tetrahedralized ball has V - E + F - T = 1 [6, Topology Consistency].
     // With every loop face used once and every inner face twice, F = (4T + L) / 2; V and E
     // are counted.
     {
-        const long long E = static_cast<long long>(checked.size());
-        const long long V = std::count(used.begin(), used.end(), 1);
+        long long V = 0, E2 = 0;
+        for (size_t a = 0; a < n; ++a) {
+            long long degree = 0;
+            for (size_t w = 0; w < words; ++w)
+                degree += std::popcount(new_edges_[a * words + w]);
+            V += degree > 0;
+            E2 += degree;
+        }
         const long long T = static_cast<long long>(chosen_.size());
         const long long F = (4 * T + static_cast<long long>(star_.link_faces.size())) / 2;
-        if (V - E + F - T != 1) return Reason::CountMismatch;
+        if (V - E2 / 2 + F - T != 1) return Reason::CountMismatch;
     }
-    // Link edges (edges of link faces): everything else the new tets use must be new.
-    // Sorted keys and binary searches, so a star of thousands of tets is not d^2.
-    auto& link_edges = link_edges_;
-    link_edges.clear();
-    for (const auto& f : star_.link_faces)
-        for (int e = 0; e < 3; ++e) {
-            int ab[2] = {f[e], f[(e + 1) % 3]};
-            link_edges.push_back(face_key(ab, 2));
-        }
-    std::sort(link_edges.begin(), link_edges.end());
-    auto is_link_edge = [&](int a, int b) {
-        int ab[2] = {a, b};
-        return std::binary_search(link_edges.begin(), link_edges.end(), face_key(ab, 2));
-    };
-    sorted_loop_keys_ = loop_keys_;
-    std::sort(sorted_loop_keys_.begin(), sorted_loop_keys_.end());
-    // A new edge ab must not exist outside the star. The edges come sorted by a, so the
-    // mesh neighbours of each a are gathered once, by one walk round a.
+    // A new edge ab (one not on the link) must not exist outside the star. Each is tested
+    // from its smaller end a, whose mesh neighbours are gathered once, by one walk round a.
     if (neighbour_marks_.size() < m.points.size()) neighbour_marks_.resize(m.points.size(), 0);
-    for (size_t k = 0; k < checked.size();) {
-        const int a = checked[k].first;
-        size_t end = k;
+    auto above = [&](size_t a, size_t w) { // row a's new edges to b > a in word w
+        const uint64_t keep = w * 64 > a         ? ~uint64_t(0)
+                              : w * 64 + 63 <= a ? 0
+                                                 : ~((uint64_t(2) << (a % 64)) - 1);
+        return new_edges_[a * words + w] & ~link_edge_bits_[a * words + w] & keep;
+    };
+    for (size_t a = 0; a < n; ++a) {
         bool any = false;
-        for (; end < checked.size() && checked[end].first == a; ++end)
-            any |= !is_link_edge(a, checked[end].second);
-        if (any) {
-            ++neighbour_stamp_;
-            any_tet_around(m, star_.link[a], [&](const std::array<int, 4>& t) {
-                for (int x : t)
-                    neighbour_marks_[x] = neighbour_stamp_;
-                return false;
-            });
-            for (size_t e = k; e < end; ++e) {
-                const int b = checked[e].second;
-                if (!is_link_edge(a, b) && neighbour_marks_[star_.link[b]] == neighbour_stamp_)
-                    return Reason::EdgeExists;
+        for (size_t w = 0; w < words; ++w)
+            any |= above(a, w) != 0;
+        if (!any) continue;
+        ++neighbour_stamp_;
+        any_tet_around(m, star_.link[a], [&](const std::array<int, 4>& t) {
+            for (int x : t)
+                neighbour_marks_[x] = neighbour_stamp_;
+            return false;
+        });
+        for (size_t w = 0; w < words; ++w)
+            for (uint64_t bits = above(a, w); bits; bits &= bits - 1) {
+                const size_t b = w * 64 + std::countr_zero(bits);
+                if (neighbour_marks_[star_.link[b]] == neighbour_stamp_) return Reason::EdgeExists;
             }
-        }
-        k = end;
     }
+    // A new face whose three edges are all link edges, and which is not a link face, must
+    // not exist outside the star either (a 3-cycle of the link that bounds no link face).
+    bool sorted = false;
     for (const auto& t : chosen_) {
         for (int f = 0; f < 4; ++f) {
-            int fv[3], n = 0;
+            int fv[3], k = 0;
             for (int i = 0; i < 4; ++i)
-                if (i != f) fv[n++] = t[i];
-            uint64_t key = face_key(fv, 3);
-            if (std::binary_search(sorted_loop_keys_.begin(), sorted_loop_keys_.end(), key))
+                if (i != f) fv[k++] = t[i];
+            if (!is_link_edge(fv[0], fv[1]) || !is_link_edge(fv[1], fv[2]) ||
+                !is_link_edge(fv[0], fv[2]))
                 continue;
-            if (is_link_edge(fv[0], fv[1]) && is_link_edge(fv[1], fv[2]) &&
-                is_link_edge(fv[0], fv[2]) &&
-                face_exists(m, star_.link[fv[0]], star_.link[fv[1]], star_.link[fv[2]]))
+            if (!sorted) {
+                sorted_loop_keys_ = loop_keys_;
+                std::sort(sorted_loop_keys_.begin(), sorted_loop_keys_.end());
+                sorted = true;
+            }
+            if (std::binary_search(sorted_loop_keys_.begin(), sorted_loop_keys_.end(),
+                                   face_key(fv, 3)))
+                continue;
+            if (face_exists(m, star_.link[fv[0]], star_.link[fv[1]], star_.link[fv[2]]))
                 return Reason::EdgeExists;
         }
     }

@@ -85,11 +85,10 @@ class VolumeRemover {
     RemovalPath path_ = RemovalPath::None;
     std::vector<int> around_; // scratch for adjacency walks
     std::vector<OutsideFace> outside_;
-    std::vector<int> euler_verts_;          // scratch for the Euler check
     std::vector<uint32_t> neighbour_marks_; // per mesh vertex: a neighbour of the walked vertex
     uint32_t neighbour_stamp_ = 0;
-    std::vector<std::pair<int, int>> checked_edges_;
-    std::vector<uint64_t> link_edges_, sorted_loop_keys_;                // scratch for check()
+    // Scratch for check(): bit rows over the link's local ids, and the sorted loop keys.
+    std::vector<uint64_t> new_edges_, link_edge_bits_, sorted_loop_keys_;
     std::vector<std::pair<uint64_t, int>> face_index_;                   // link face key -> index
     std::vector<std::array<int, 4>> collapse_candidate_, collapse_best_; // try_collapse scratch
     std::vector<std::array<int, 4>> inserted_;
