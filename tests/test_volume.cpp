@@ -388,7 +388,7 @@ long long probe_interior_removable(TetMesh m) {
 
 // Issue 13: the thesis's path first, then fallback passes (collapse, flips, fills with more
 // tets than the star) only when it stalls. On a quality mesh that is not Delaunay the
-// thesis alone removes almost nothing; with the fallbacks nearly every interior vertex goes,
+// thesis alone removes almost nothing; with the fallbacks every interior vertex goes,
 // and edge removals (flips) are needed for some.
 TEST(Volume, QualityMeshLosesItsInteriorByFlipsWhenTheThesisStalls) {
     TetMesh thesis_mesh = bracket_tets(), mesh = bracket_tets();
@@ -400,7 +400,7 @@ TEST(Volume, QualityMeshLosesItsInteriorByFlipsWhenTheThesisStalls) {
     const DecimateStats& st = probe.stats();
     EXPECT_TRUE(check_volume(mesh).empty());
     EXPECT_LT(t.removed * 20, t.interior); // the thesis path alone: under 5%
-    EXPECT_GE(st.removed_interior * 100, st.interior_vertices_initial * 99)
+    EXPECT_GE(st.removed_interior * 1000, st.interior_vertices_initial * 999)
         << st.removed_interior << " of " << st.interior_vertices_initial;
     EXPECT_GT(st.paths[static_cast<int>(RemovalPath::Flips)], 0);
     EXPECT_GT(st.fallback_passes, 0);

@@ -21,7 +21,12 @@ namespace {
 // Edge rings longer than this are not removed: 2(m - 2) new tets, m triangulations tried.
 constexpr int kMaxRing = 12;
 // How many different first removals are tried before the star is given up.
-constexpr int kOpenings = 8;
+constexpr int kOpenings = 32;
+constexpr size_t kOpeningsBudget = 4096; // star tets times openings
+// Stars of more tets than this are not tried: each step of a sequence tests every
+// neighbour against every tet, and a star of 1400 tets (left by earlier removals round a
+// vertex that could not go) took seconds per attempt and was never removed.
+constexpr size_t kMaxFlipStar = 1024;
 // Stuck stars up to this many link vertices are searched exhaustively, within a budget of
 // search nodes.
 constexpr size_t kSearchedLink = 10;
@@ -191,7 +196,7 @@ namespace {
 // One greedy sequence of edge removals and a collapse at the end; `first` picks which
 // removal, in the order of preference, opens the sequence.
 bool greedy_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fill, FlipScratch& s,
-                  const std::function<bool(const TetList&)>& accept, int first) {
+                  const std::function<bool(const TetList&)>& accept, int first, size_t& openings) {
     const int v = static_cast<int>(P.size()) - 1;
     s.star = star;
     s.fill.clear();
@@ -234,6 +239,7 @@ bool greedy_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fil
             }
         }
         std::sort(options.begin(), options.end());
+        if (step == 0) openings = options.size();
         const size_t pick = step == 0 ? static_cast<size_t>(first) : 0;
         if (pick >= options.size()) {
             // Stuck; a small star may still be tetrahedralized without v by search.
@@ -265,11 +271,16 @@ bool greedy_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fil
 bool remove_by_flips(const std::vector<Vec3d>& P, const TetList& star, TetList& fill,
                      FlipScratch& s, const std::function<bool(const TetList&)>& accept) {
     // A greedy sequence can run into a star where no edge can go; opening it with another
-    // of the first few removals avoids some of that (measured on assets/bracket-tets: one
-    // sequence left 2 of 108 interior vertices, 8 openings 1, the search of small stuck
-    // stars none).
-    for (int first = 0; first < kOpenings; ++first)
-        if (greedy_flips(P, star, fill, s, accept, first)) return true;
+    // of the first removals avoids some of that. Measured on assets/bracket-tets: one
+    // sequence left 2 of 108 interior vertices, 8 openings 1, 32 none; on five Gmsh
+    // tutorial meshes 32 openings for stars of up to 1024 tets took 15-21 s where the
+    // budget takes 1-5 s, both removing every interior vertex.
+    if (star.size() > kMaxFlipStar) return false;
+    // Fewer openings for larger stars: a sequence's cost grows with the square of its star.
+    const int tries = std::clamp(static_cast<int>(kOpeningsBudget / star.size()), 1, kOpenings);
+    size_t openings = kOpenings;
+    for (int first = 0; first < tries && static_cast<size_t>(first) < openings; ++first)
+        if (greedy_flips(P, star, fill, s, accept, first, openings)) return true;
     return false;
 }
 
