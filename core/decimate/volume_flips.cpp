@@ -41,16 +41,26 @@ bool holds(const std::array<int, 4>& t, int x) {
 double collapse(const std::vector<Vec3d>& P, const std::vector<std::array<int, 4>>& star, int v,
                 int u, const std::vector<std::array<int, 4>>& kept,
                 std::vector<std::array<int, 4>>& out) {
-    out = kept;
-    double worst = 1;
-    for (auto t : star) {
-        if (holds(t, u)) continue;
+    auto moved = [&](std::array<int, 4> t) {
         for (int& x : t)
             if (x == v) x = u;
-        if (orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) <= 0) return -1;
-        worst = std::min(worst, tet_shape_quality(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
-        out.push_back(t);
-    }
+        return t;
+    };
+    // Signs first: in a large star most collapses fail on some tet, and copying and
+    // shaping the others would be wasted (this was most of the flips' time).
+    for (const auto& t : star)
+        if (!holds(t, u)) {
+            const auto c = moved(t);
+            if (orient3d(P[c[0]], P[c[1]], P[c[2]], P[c[3]]) <= 0) return -1;
+        }
+    out = kept;
+    double worst = 1;
+    for (const auto& t : star)
+        if (!holds(t, u)) {
+            const auto c = moved(t);
+            worst = std::min(worst, tet_shape_quality(P[c[0]], P[c[1]], P[c[2]], P[c[3]]));
+            out.push_back(c);
+        }
     return worst;
 }
 
@@ -103,18 +113,22 @@ double remove_edge(const std::vector<Vec3d>& P, const std::vector<int>& ring, in
                    int a, std::vector<std::array<int, 4>>& with_v,
                    std::vector<std::array<int, 4>>& with_a) {
     const int m = static_cast<int>(ring.size());
-    double worst = 1;
+    const size_t v0 = with_v.size(), a0 = with_a.size();
     for (int j = 1; j + 1 < m; ++j) {
         const int p = ring[apex], q = ring[(apex + j) % m], r = ring[(apex + j + 1) % m];
         const int sv = orient3d(P[p], P[q], P[r], P[v]), sa = orient3d(P[p], P[q], P[r], P[a]);
-        if (sv == 0 || sa == 0 || sv == sa) return -1;
-        const std::array<int, 4> tv = sv > 0 ? std::array{p, q, r, v} : std::array{q, p, r, v};
-        const std::array<int, 4> ta = sa > 0 ? std::array{p, q, r, a} : std::array{q, p, r, a};
-        for (const auto& t : {tv, ta})
-            worst = std::min(worst, tet_shape_quality(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
-        with_v.push_back(tv);
-        with_a.push_back(ta);
+        if (sv == 0 || sa == 0 || sv == sa) {
+            with_v.resize(v0), with_a.resize(a0);
+            return -1;
+        }
+        with_v.push_back(sv > 0 ? std::array{p, q, r, v} : std::array{q, p, r, v});
+        with_a.push_back(sa > 0 ? std::array{p, q, r, a} : std::array{q, p, r, a});
     }
+    // Shaped only once all signs hold.
+    double worst = 1;
+    for (size_t i = v0; i < with_v.size(); ++i)
+        for (const auto& t : {with_v[i], with_a[a0 + i - v0]})
+            worst = std::min(worst, tet_shape_quality(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
     return worst;
 }
 
