@@ -2,10 +2,13 @@
 // never fire (the new tets tile the star, and a simplex inside it cannot also be one
 // outside); they guard meshes whose parts overlap in space, where the fill of a star can
 // recreate an edge or a face that a tet elsewhere already has.
+#include "decimate/volume_decimator.hpp"
 #include "decimate/volume_removal.hpp"
 #include "geometry/predicates.hpp"
+#include "io/volume_io.hpp"
 
 #include <gtest/gtest.h>
+#include <string>
 
 using namespace decimo;
 
@@ -68,4 +71,22 @@ TEST(VolumeOverlap, AFillThatWouldTripleAFaceIsRefused) {
     std::vector<Vec3d> p = kBipyramid;
     p.push_back({0, 0, 3});
     EXPECT_EQ(plan_thesis_path(star_mesh(p, kBipyramidFaces, {{1, 2, 3, 6}})), Reason::EdgeExists);
+}
+
+// A star met while decimating TetGen's mesh of CGAL's fandisk (170 tets round vertex 1).
+// The flips' edge removals once took a fan of the edge's ring that folded over itself:
+// every tet positive and the volume right, but the tets overlapped and the mesh came out
+// non-conforming. Whatever fill the fallbacks find now must leave a valid mesh.
+TEST(VolumeOverlap, AFallbackFillOfAKnownHardStarLeavesAValidMesh) {
+    TetMesh m = load_volume(std::string(DECIMO_SOURCE_DIR) + "/tests/data/flip-fold-star.node");
+    ASSERT_FALSE(m.boundary[0]);
+    VolumeRemover r;
+    VolumeRemovalOptions opt;
+    opt.allow_element_increase = true;
+    if (r.plan(m, 0, opt, nullptr) == Reason::None) {
+        r.apply(m);
+        const auto problems = check_volume(m);
+        EXPECT_TRUE(problems.empty())
+            << problems.front() << " (path " << static_cast<int>(r.path()) << ")";
+    }
 }

@@ -108,16 +108,21 @@ bool edge_ring(const std::vector<std::array<int, 4>>& star, int v, int a, FlipSc
 
 // The tets over the fan of the ring from `apex`, one with v and one with a per triangle,
 // appended to `with_v` and `with_a`; the smallest quality, or -1 when v and a are not on
-// opposite sides of every triangle (the edge cannot be removed that way).
+// opposite sides of every triangle, each on the same side of all of them (the edge
+// cannot be removed that way).
 double remove_edge(const std::vector<Vec3d>& P, const std::vector<int>& ring, int apex, int v,
                    int a, std::vector<std::array<int, 4>>& with_v,
                    std::vector<std::array<int, 4>>& with_a) {
     const int m = static_cast<int>(ring.size());
     const size_t v0 = with_v.size(), a0 = with_a.size();
+    int v_side = 0;
     for (int j = 1; j + 1 < m; ++j) {
         const int p = ring[apex], q = ring[(apex + j) % m], r = ring[(apex + j + 1) % m];
         const int sv = orient3d(P[p], P[q], P[r], P[v]), sa = orient3d(P[p], P[q], P[r], P[a]);
-        if (sv == 0 || sa == 0 || sv == sa) {
+        // v on one side of every triangle of the fan: a fan folded over itself would give
+        // positive tets that overlap instead of tiling the edge's tets.
+        if (j == 1) v_side = sv;
+        if (sv == 0 || sa == 0 || sv == sa || sv != v_side) {
             with_v.resize(v0), with_a.resize(a0);
             return -1;
         }

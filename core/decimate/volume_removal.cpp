@@ -144,6 +144,36 @@ Reason VolumeRemover::check(const TetMesh& m) {
     return Reason::None;
 }
 
+// Each face of the new tets, oriented outward, must meet either the opposite face of
+// another new tet or a link face (which faces away from v, outward too) once. Then the
+// fill's boundary is the link, and with every tet positive it tiles the star exactly (the
+// number of tets over a point is the link's winding number round it).
+bool VolumeRemover::faces_pair_up() {
+    auto& chain = face_chain_;
+    chain.clear();
+    // An oriented triangle as its key and the parity of the permutation that sorts it.
+    auto add = [&](int a, int b, int c, bool flip) {
+        bool odd = flip;
+        if (a > b) std::swap(a, b), odd = !odd;
+        if (b > c) std::swap(b, c), odd = !odd;
+        if (a > b) std::swap(a, b), odd = !odd;
+        const int v[3] = {a, b, c};
+        chain.push_back(face_key(v, 3) << 1 | static_cast<uint64_t>(odd));
+    };
+    for (const auto& t : chosen_)
+        for (const auto& f : kTetFace)
+            add(t[f[0]], t[f[1]], t[f[2]], false);
+    for (const auto& f : star_.link_faces)
+        add(f[0], f[1], f[2], true); // taken reversed: it pairs with the same face
+    std::sort(chain.begin(), chain.end());
+    if (chain.size() % 2) return false;
+    for (size_t i = 0; i < chain.size(); i += 2)
+        if (chain[i] + 1 != chain[i + 1] || (chain[i] & 1) ||
+            (i + 2 < chain.size() && chain[i + 2] >> 1 == chain[i] >> 1))
+            return false;
+    return true;
+}
+
 Reason VolumeRemover::criteria(const TetMesh& m) {
     const VolumeRemovalOptions& opt = opt_;
     auto P = [&](int i) -> const Vec3d& { return m.points[star_.link[i]]; };

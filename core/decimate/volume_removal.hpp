@@ -61,9 +61,12 @@ class VolumeRemover {
     Reason criteria(const TetMesh& m); // quality and scalar bounds of chosen_
     // The fallbacks try many fills; the criteria refuse most of those they refuse for
     // less than the checks' walks round the link cost, so they go first.
+    // Their fills are built, not classified, so that they pair up face by face is checked
+    // too: what the thesis's classification guarantees for its own.
     bool acceptable(const TetMesh& m) {
-        return criteria(m) == Reason::None && check(m) == Reason::None;
+        return criteria(m) == Reason::None && faces_pair_up() && check(m) == Reason::None;
     }
+    bool faces_pair_up();
     bool try_collapse(const TetMesh& m);
     bool try_flips(const TetMesh& m);
     template <class Visit> bool any_tet_around(const TetMesh& m, int a, Visit visit);
@@ -89,7 +92,8 @@ class VolumeRemover {
     uint32_t neighbour_stamp_ = 0;
     // Scratch for check(): bit rows over the link's local ids, and the sorted loop keys.
     std::vector<uint64_t> new_edges_, link_edge_bits_, sorted_loop_keys_;
-    std::vector<std::pair<uint64_t, int>> face_index_;                   // link face key -> index
+    std::vector<uint64_t> face_chain_;                 // scratch for faces_pair_up()
+    std::vector<std::pair<uint64_t, int>> face_index_; // link face key -> index
     std::vector<std::array<int, 4>> collapse_candidate_, collapse_best_; // try_collapse scratch
     std::vector<std::array<int, 4>> inserted_;
     std::vector<Vec3d> flip_points_; // try_flips: the link's points, then v's

@@ -8,10 +8,6 @@ namespace decimo {
 
 namespace {
 
-// The face opposite vertex i, ordered so that its normal points away from tets[t][i]:
-// outward for the tet, so boundary faces come out oriented outward.
-constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
 struct FaceKey {
     int a, b, c;
     bool operator==(const FaceKey&) const = default;
@@ -134,7 +130,7 @@ std::string finish_tet_mesh(TetMesh& m) {
         const auto& v = m.tets[t];
         for (int i = 0; i < 4; ++i) {
             m.vertex_tet[v[i]] = t;
-            FaceKey k = key(v[kFace[i][0]], v[kFace[i][1]], v[kFace[i][2]]);
+            FaceKey k = key(v[kTetFace[i][0]], v[kTetFace[i][1]], v[kTetFace[i][2]]);
             auto it = open.find(k);
             if (it == open.end()) {
                 open.emplace(k, std::make_pair(t, i));
@@ -144,8 +140,8 @@ std::string finish_tet_mesh(TetMesh& m) {
                 // Positive tets on both sides see their common face in opposite orders; the
                 // same order means they overlap (a flat tet has no side).
                 const auto& w = m.tets[u];
-                const int a = v[kFace[i][0]], b = v[kFace[i][1]], c = v[kFace[i][2]];
-                const int d = w[kFace[j][0]], e = w[kFace[j][1]], f = w[kFace[j][2]];
+                const int a = v[kTetFace[i][0]], b = v[kTetFace[i][1]], c = v[kTetFace[i][2]];
+                const int d = w[kTetFace[j][0]], e = w[kTetFace[j][1]], f = w[kTetFace[j][2]];
                 const bool opposite = (a == d && b == f && c == e) ||
                                       (a == e && b == d && c == f) || (a == f && b == e && c == d);
                 const bool flat = m.frozen[a] && m.frozen[b] && m.frozen[c];
@@ -209,7 +205,7 @@ bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>&
         // Link face: the tet's face opposite v, which faces away from v.
         std::array<int, 3> f;
         for (int k = 0; k < 3; ++k)
-            f[k] = local(tv[kFace[iv][k]]);
+            f[k] = local(tv[kTetFace[iv][k]]);
         s.link_faces.push_back(f);
         int out = m.nb[t][iv];
         int j = -1;
@@ -255,7 +251,7 @@ void link_inserted(TetMesh& m, const std::vector<std::array<int, 4>>& insert,
     for (size_t n = 0; n < insert.size(); ++n) {
         const auto& t = insert[n];
         for (int f = 0; f < 4; ++f) {
-            std::array<int, 3> k = {t[kFace[f][0]], t[kFace[f][1]], t[kFace[f][2]]};
+            std::array<int, 3> k = {t[kTetFace[f][0]], t[kTetFace[f][1]], t[kTetFace[f][2]]};
             std::sort(k.begin(), k.end());
             Slot& e = slot_of(k);
             if (e.face[0] < 0) {
@@ -319,8 +315,8 @@ void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out) 
         for (int i = 0; i < 4; ++i) {
             if (m.nb[t][i] >= 0) continue;
             const auto& v = m.tets[t];
-            // kFace orders the face so that v[i] is on its negative side: outward normal.
-            out.push_back({v[kFace[i][0]], v[kFace[i][1]], v[kFace[i][2]]});
+            // kTetFace orders the face so that v[i] is on its negative side: outward normal.
+            out.push_back({v[kTetFace[i][0]], v[kTetFace[i][1]], v[kTetFace[i][2]]});
         }
     }
 }

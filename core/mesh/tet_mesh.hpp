@@ -13,6 +13,10 @@
 
 namespace decimo {
 
+// The face of a tet opposite its vertex i, ordered so that its normal points away from
+// that vertex: outward for the tet, so boundary faces come out oriented outward.
+inline constexpr int kTetFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
 struct TetMesh {
     std::vector<Vec3d> points;
     std::vector<std::array<int, 4>> tets; // orient3d(p0, p1, p2, p3) > 0
