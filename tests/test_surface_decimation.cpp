@@ -2,6 +2,7 @@
 // within tolerance (measured); regions freeze what they cover.
 #include "decimate/criteria.hpp"
 #include "decimate/surface_decimator.hpp"
+#include "decimate/surface_removal.hpp"
 #include "geometry/surface_distance.hpp"
 #include "geometry/triangle_bvh.hpp"
 #include "io/surface_io.hpp"
@@ -270,7 +271,7 @@ TEST(SurfaceDecimation, UndoRestoresInteriorAndBoundaryRemovals) {
     ASSERT_EQ(path_total(), dec.stats().removed);
     while (dec.undo()) {
         ASSERT_EQ(dec.stats().elements_final, alive_faces()); // each undo's face count
-        ASSERT_EQ(path_total(), dec.stats().removed);        // and its fill's count
+        ASSERT_EQ(path_total(), dec.stats().removed);         // and its fill's count
     }
 
     std::vector<Vec3d> p1;
@@ -523,5 +524,31 @@ TEST(SurfaceDecimation, OriginalCostIsTheTwoSidedDistanceInAnyOrder) {
         std::shuffle(cases.begin(), cases.end(), rng);
         for (const Case& c : cases)
             EXPECT_NEAR(criterion->cost(m, c.star, c.tris, kUnlimited), c.expected, slack);
+    }
+}
+
+// The priority order prices vertices with a remover that stops at the first valid fill
+// when the cost cannot depend on the fill: its cost and its verdict must be those of the
+// full choice, for a criterion of the star (plane) and one of the fill (original).
+TEST(SurfaceDecimation, PricingOnlyGivesTheFullPlansCost) {
+    const RawMesh raw = bumpy_sphere(3);
+    SurfaceMesh m = build_surface(raw, "bumpy");
+    RemovalOptions opt;
+    opt.best_fill = true;
+    for (int which = 0; which < 2; ++which) {
+        auto criterion = which == 0 ? make_plane(kUnlimited) : make_original(kUnlimited, m);
+        SurfaceRemover full, pricing;
+        pricing.set_pricing_only(true);
+        int compared = 0;
+        for (int v = 0; v < static_cast<int>(m.mesh.n_vertices()); v += 3) {
+            const TriMesh::VertexHandle h(v);
+            const Reason a = full.plan(m, h, opt, criterion.get(), nullptr);
+            const Reason b = pricing.plan(m, h, opt, criterion.get(), nullptr);
+            ASSERT_EQ(a, b) << criterion->name() << " at vertex " << v;
+            if (a != Reason::None) continue;
+            EXPECT_EQ(full.cost(), pricing.cost()) << criterion->name() << " at vertex " << v;
+            ++compared;
+        }
+        EXPECT_GT(compared, 100) << criterion->name();
     }
 }

@@ -68,6 +68,7 @@ class OriginalDistance final : public Criterion {
         original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
     std::string name() const override { return "original"; }
+    bool prices_fill() const override { return true; }
     double value(const SurfaceMesh&, const Star& s) const override { return star_distance(s); }
     bool accepts(const SurfaceMesh&, const Star& s) const override {
         return star_distance(s) <= tol_;

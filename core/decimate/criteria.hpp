@@ -35,6 +35,8 @@ class Criterion {
         (void)bound;
         return value(m, s);
     }
+    // Whether cost() depends on the triangles, not on the star alone.
+    virtual bool prices_fill() const { return false; }
     virtual double tolerance() const { return kUnlimited; }
     // After a removal was applied: the new faces, in the order of the planned triangles.
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}

@@ -167,6 +167,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     version_.assign(n, 0);
     cost_.assign(n, 0.0);
     corner_.assign(n, 0);
+    evaluator_.set_pricing_only(true);
     unfeatured_ = removal_;
     unfeatured_.features = nullptr;
     soft_corners_ = removal_.features && has_target && std::isnan(opt_.tolerance);

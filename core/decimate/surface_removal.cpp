@@ -115,6 +115,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                                                     m.mesh.point(star_.loop[next_in_loop(i, d)])));
     }
     // The candidate fills of each patch, every one already checked.
+    first_fill_enough_ =
+        pricing_only_ && !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
     for (size_t k = 0; k < patch_count_; ++k) {
         reason = gather_candidates(m, opt, k);
         if (reason != Reason::None) return finish(reason);
@@ -267,12 +269,13 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
     }
     const bool surface = m.kind == MeshKind::Surface;
+    if (first_fill_enough_ && count) return Reason::None;
     if (opt.best_fill && surface && n <= 16) {
-        for (int apex = 0; apex < n; ++apex) {
+        for (int apex = 0; apex < n && !(first_fill_enough_ && count); ++apex) {
             fan_fill(n, apex, chosen_);
             add(chosen_, RemovalPath::Fan);
         }
-        if (n <= 12) {
+        if (n <= 12 && !(first_fill_enough_ && count)) {
             patch_points_.clear();
             for (int i : p.idx)
                 patch_points_.push_back(m.mesh.point(star_.loop[i]));

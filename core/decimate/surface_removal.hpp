@@ -55,6 +55,12 @@ class SurfaceRemover {
     // loop (RemovalUndo), still here until the next plan.
     void apply(SurfaceMesh& m, Criterion* criterion);
 
+    // A remover that only prices vertices (the priority order's) may stop at the first fill
+    // that passes the checks when the criterion's cost cannot depend on the fill (it prices
+    // the star alone and there are no attribute weights): cost and feasibility are then
+    // those of the full choice, at the price of one fill instead of a dozen.
+    void set_pricing_only(bool on) { pricing_only_ = on; }
+
     RemovalPath path() const { return path_; }
     double cost() const { return cost_; } // the planned fill's error by the criterion
     ClassifyFailure classify_failure() const { return classification_.failure; }
@@ -65,6 +71,8 @@ class SurfaceRemover {
 
   private:
     // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
+    bool pricing_only_ = false;
+    bool first_fill_enough_ = false; // of this plan: see set_pricing_only()
     struct Patch {
         std::vector<int> idx; // loop indices, counter-clockwise
         std::vector<Vec2> p2d;
