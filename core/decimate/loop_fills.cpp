@@ -11,18 +11,21 @@ void fan_fill(int n, int apex, std::vector<std::array<int, 3>>& out) {
         out.push_back({apex, (apex + k) % n, (apex + k + 1) % n});
 }
 
-double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+double smallest_angle_cos(const Vec3& a, const Vec3& b, const Vec3& c) {
     // The smallest angle is opposite the shortest side; the law of cosines gives it.
     const double ab = (b - a).sqrnorm(), bc = (c - b).sqrnorm(), ca = (a - c).sqrnorm();
     double opposite = ab, s1 = bc, s2 = ca;
     if (bc < opposite) opposite = bc, s1 = ab, s2 = ca;
     if (ca < opposite) opposite = ca, s1 = ab, s2 = bc;
     const double den = 2 * std::sqrt(s1 * s2);
-    if (!(den > 0)) return 0;
-    const double c0 = std::clamp((s1 + s2 - opposite) / den, -1.0, 1.0);
+    if (!(den > 0)) return 1;
     const double area2 = OpenMesh::cross(b - a, c - a).sqrnorm();
-    if (!(area2 > 0)) return 0;
-    return std::acos(c0) * (180.0 / M_PI);
+    if (!(area2 > 0)) return 1;
+    return std::clamp((s1 + s2 - opposite) / den, -1.0, 1.0);
+}
+
+double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return std::acos(smallest_angle_cos(a, b, c)) * (180.0 / M_PI);
 }
 
 void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& out,

@@ -24,7 +24,9 @@ constexpr int kMaxShapeLoop = 64;
 void best_shape_fill(std::span<const Vec3> polygon, std::vector<std::array<int, 3>>& out,
                      std::vector<double>& scratch);
 
-// The smallest interior angle of triangle abc, in degrees (0 for a degenerate one).
+// The smallest interior angle of triangle abc, in degrees (0 for a degenerate one), and
+// its cosine (1 for a degenerate one), which orders angles without an arc cosine.
 double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c);
+double smallest_angle_cos(const Vec3& a, const Vec3& b, const Vec3& c);
 
 } // namespace decimo

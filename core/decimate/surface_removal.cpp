@@ -423,7 +423,9 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
     const bool search_edges = !(m.planar_embedding && !star_.boundary);
     const bool surface = m.kind == MeshKind::Surface;
     const double normal_cos = std::cos(opt.max_normal_change * M_PI / 180);
-    const double angle_floor = std::min(opt.min_angle, star_min_angle_);
+    // Angles are compared by their cosines; one arc cosine at the end gives min_angle.
+    const double floor_cos = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
+    double worst_cos = -1;
     const Vec3& pv = m.mesh.point(star_.v);
     auto vh = [&](int i) { return star_.loop[p.idx[i]]; };
     for (const auto& t : tris) {
@@ -446,9 +448,9 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
                 if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
                     return Reason::Quality;
             }
-            const double angle = smallest_angle_deg(pa, pb, pc);
-            min_angle = std::min(min_angle, angle);
-            if (opt.min_angle > 0 && angle < angle_floor) return Reason::Quality;
+            const double cos_angle = smallest_angle_cos(pa, pb, pc);
+            worst_cos = std::max(worst_cos, cos_angle);
+            if (opt.min_angle > 0 && cos_angle > floor_cos) return Reason::Quality;
         }
         // A new edge between non-consecutive loop vertices must not exist already,
         // or OpenMesh would have to make it non-manifold.
@@ -485,7 +487,7 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
         old_area += area2(origin, p.p2d[i], p.p2d[next_in_loop(i, n)]);
     if (p.open && !(old_area > 0)) return Reason::Flipped;
     if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area)) return Reason::MeasureChanged;
-    if (!surface) min_angle = 0;
+    min_angle = surface ? std::acos(worst_cos) * (180.0 / M_PI) : 0;
     return Reason::None;
 }
 
