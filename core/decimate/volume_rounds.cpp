@@ -1,6 +1,7 @@
 // `--order rounds` for tetrahedral meshes: rounds of spatial parts decimated in parallel
 // (see parts.hpp for why that is safe and deterministic), each with half the parts and
-// its cuts shifted, down to two parts; then the one-at-a-time passes, fallbacks included,
+// its cuts shifted, down to two parts, and two-part rounds split along the other axes
+// while they still take a good share; then the one-at-a-time passes, fallbacks included,
 // for what the parts' frontiers kept.
 #include "decimate/parts.hpp"
 #include "decimate/volume_decimator.hpp"
@@ -29,6 +30,8 @@ namespace {
 
 // Below this many parts a round is the sequential tail.
 constexpr int kMinParts = 2;
+// Rounds at kMinParts parts, at most.
+constexpr int kLastRounds = 4;
 
 // frontier[v]: v shares a tet with a vertex of another part.
 void mark_frontier(const TetMesh& m, const std::vector<uint16_t>& part,
@@ -129,16 +132,33 @@ void VolumeDecimator::run_rounds_in_arena() {
     keep_in_parallel(order, [&](int v) { return candidate(v); });
     const int parts = part_count(static_cast<long long>(order.size()));
     if (parts > 1) {
-        std::vector<uint32_t> key;
+        std::vector<uint32_t> key, turned;
         morton_keys(m_.points, key); // 30-bit keys: 2^16 buckets of key >> 14
         std::vector<uint16_t> part;
         std::vector<char> frontier(n);
         std::vector<PartWork> work;
         tbb::enumerable_thread_specific<PartScratch> scratch;
+        // Cut by the first round's candidates in every round: cut by what is left, the
+        // two-part rounds put their shifted cuts right into the slabs the last cuts left.
+        const std::vector<int> first_candidates = order;
         int count = parts;
-        for (int round = 0; alive_ > target_; ++round) {
+        for (int round = 0, last_rounds = 0; alive_ > target_; ++round) {
             keep_in_parallel(order, [&](int v) { return candidate(v); });
-            cut_parts(key, 14, order, count, round % 2 == 1, part);
+            const long long queued = static_cast<long long>(order.size()), removed = stats_.removed;
+            // After the first two-part round its cut, a plane of the curve's first split, is
+            // what the parts left; shifting a Morton curve's cuts keeps that plane among the
+            // parts' boundaries, so the next rounds split along the other axes instead.
+            const int turn = count == kMinParts ? last_rounds % 3 : 0;
+            if (turn)
+                morton_keys(
+                    m_.points.size(),
+                    [&](size_t i) {
+                        const Vec3d& p = m_.points[i];
+                        return turn == 1 ? std::array{p.y, p.z, p.x} : std::array{p.z, p.x, p.y};
+                    },
+                    turned);
+            cut_parts(turn ? turned : key, 14, first_candidates, count, !turn && round % 2 == 1,
+                      part);
             mark_frontier(m_, part, frontier);
             work.assign(count, PartWork{});
             queue_parts(order, part, waiting_flag_, dirty_, alive_ - target_, work);
@@ -152,7 +172,13 @@ void VolumeDecimator::run_rounds_in_arena() {
                 m_.free_slots.insert(m_.free_slots.end(), w.freed.begin(), w.freed.end());
             }
             ++stats_.passes;
-            if (count == kMinParts) break;
+            // At two parts the rounds go on with the cuts moved, while a round still takes
+            // a good share: each takes most of the last one's frontier, whose stars only
+            // grow in the sequential tail (on a 100k cube the tail was 14% of the removals
+            // and 28% of the time).
+            if (count == kMinParts &&
+                (++last_rounds > kLastRounds || (stats_.removed - removed) * 8 < queued))
+                break;
             count = std::max(kMinParts, count / 2);
         }
         if (stats_.parallel_removed) stats_.quality_final.reset();
