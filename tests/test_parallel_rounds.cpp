@@ -126,7 +126,8 @@ TEST(ParallelRounds, VolumeIsTheSameForAnyThreadCountAndStaysDelaunay) {
         dec.run();
         const DecimateStats& st = dec.stats();
         EXPECT_EQ(st.removed, st.interior_vertices_initial);
-        EXPECT_GT(st.parallel_removed, st.removed / 2);
+        // Two-part rounds along the other axes take what the first cut left.
+        EXPECT_GT(st.parallel_removed, st.removed * 9 / 10) << st.parallel_removed;
         EXPECT_TRUE(check_volume(m).empty());
         EXPECT_EQ(count_non_delaunay_faces(m), 0);
         EXPECT_EQ(boundary_by_position(m), boundary_by_position(input));
