@@ -172,12 +172,14 @@ void VolumeDecimator::run_rounds_in_arena() {
                 m_.free_slots.insert(m_.free_slots.end(), w.freed.begin(), w.freed.end());
             }
             ++stats_.passes;
-            // At two parts the rounds go on with the cuts moved, while a round still takes
-            // a good share: each takes most of the last one's frontier, whose stars only
-            // grow in the sequential tail (on a 100k cube the tail was 14% of the removals
-            // and 28% of the time).
+            // At two parts the rounds go on with the cuts turned, at least once and then
+            // while a round still takes a good share: each takes most of the last one's
+            // frontier, whose stars only grow in the sequential tail (on a 100k cube the
+            // tail was 14% of the removals and 28% of the time; on a 20k cube, whose first
+            // two-part round took 232 of 9196 after four parts, 44%).
             if (count == kMinParts &&
-                (++last_rounds > kLastRounds || (stats_.removed - removed) * 8 < queued))
+                (++last_rounds > kLastRounds ||
+                 (last_rounds > 1 && (stats_.removed - removed) * 8 < queued)))
                 break;
             count = std::max(kMinParts, count / 2);
         }
