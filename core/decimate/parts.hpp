@@ -29,7 +29,8 @@ int part_count(long long vertices);
 
 // part[v] for every vertex from its space-filling-curve key (curve_keys.hpp; a range of
 // keys is a compact patch): `count` ranges of keys holding about as many of `members`
-// (the round's candidates) each, cut at 2^16 buckets of `key >> shift`. `shifted` moves
+// (the candidates to balance: the round's, or for tets the first round's, so that shifted
+// cuts stay between the earlier ones) each, cut at 2^16 buckets of `key >> shift`. `shifted` moves
 // the cuts by half a range, the last half-range joining the first, so a round's parts
 // are centred on the previous round's cuts and can remove what those frontiers kept.
 void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> members, int count,
