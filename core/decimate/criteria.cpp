@@ -2,6 +2,7 @@
 
 #include "geometry/surface_distance.hpp"
 #include "geometry/triangle_bvh.hpp"
+#include "mesh/triangle_hash.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -162,10 +163,7 @@ class OriginalDistance final : public Criterion {
         double exact_above = 0; // d2 is exact if above this, else an upper bound
     };
     size_t side2_slot(const std::array<int, 3>& t) const {
-        const uint64_t h = static_cast<uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull ^
-                           static_cast<uint64_t>(t[1]) * 0xC2B2AE3D27D4EB4Full ^
-                           static_cast<uint64_t>(t[2]) * 0x165667B19E3779F9ull;
-        return (h >> 20) & (side2_.size() - 1);
+        return (triangle_hash(t) >> 20) & (side2_.size() - 1);
     }
     std::vector<Side2Entry> side2_;
     double tol_;

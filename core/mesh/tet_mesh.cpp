@@ -1,5 +1,7 @@
 #include "mesh/tet_mesh.hpp"
 
+#include "mesh/triangle_hash.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
@@ -240,10 +242,7 @@ void link_inserted(TetMesh& m, const std::vector<std::array<int, 4>>& insert,
         size *= 2;
     table.assign(size, {{-1, -1, -1}, 0, 0});
     auto slot_of = [&](const std::array<int, 3>& k) -> Slot& {
-        uint64_t h = static_cast<uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull ^
-                     static_cast<uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4Full ^
-                     static_cast<uint64_t>(k[2]) * 0x165667B19E3779F9ull;
-        for (size_t i = (h >> 32) & (size - 1);; i = (i + 1) & (size - 1))
+        for (size_t i = (triangle_hash(k) >> 32) & (size - 1);; i = (i + 1) & (size - 1))
             if (table[i].face[0] < 0 || table[i].face == k) return table[i];
     };
     for (const OutsideFace& o : outside)
