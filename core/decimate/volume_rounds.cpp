@@ -132,8 +132,22 @@ void VolumeDecimator::run_rounds_in_arena() {
     keep_in_parallel(order, [&](int v) { return candidate(v); });
     const int parts = part_count(static_cast<long long>(order.size()));
     if (parts > 1) {
-        std::vector<uint32_t> key, turned;
-        morton_keys(m_.points, key); // 30-bit keys: 2^16 buckets of key >> 14
+        // Morton keys of the points with their axes turned 0, 1 or 2 times (30 bits: 2^16
+        // buckets of key >> 14); the turned ones are made when a round first needs them.
+        std::array<std::vector<uint32_t>, 3> keys;
+        auto keys_turned = [&](int turn) -> const std::vector<uint32_t>& {
+            if (keys[turn].empty())
+                morton_keys(
+                    m_.points.size(),
+                    [&](size_t i) {
+                        const Vec3d& p = m_.points[i];
+                        return turn == 0   ? std::array{p.x, p.y, p.z}
+                               : turn == 1 ? std::array{p.y, p.z, p.x}
+                                           : std::array{p.z, p.x, p.y};
+                    },
+                    keys[turn]);
+            return keys[turn];
+        };
         std::vector<uint16_t> part;
         std::vector<char> frontier(n);
         std::vector<PartWork> work;
@@ -149,15 +163,7 @@ void VolumeDecimator::run_rounds_in_arena() {
             // what the parts left; shifting a Morton curve's cuts keeps that plane among the
             // parts' boundaries, so the next rounds split along the other axes instead.
             const int turn = count == kMinParts ? last_rounds % 3 : 0;
-            if (turn)
-                morton_keys(
-                    m_.points.size(),
-                    [&](size_t i) {
-                        const Vec3d& p = m_.points[i];
-                        return turn == 1 ? std::array{p.y, p.z, p.x} : std::array{p.z, p.x, p.y};
-                    },
-                    turned);
-            cut_parts(turn ? turned : key, 14, first_candidates, count, !turn && round % 2 == 1,
+            cut_parts(keys_turned(turn), 14, first_candidates, count, !turn && round % 2 == 1,
                       part);
             mark_frontier(m_, part, frontier);
             work.assign(count, PartWork{});
