@@ -38,6 +38,7 @@ add_library(decimo_core STATIC
   decimate/volume_removal.cpp
   decimate/volume_rounds.cpp
   decimate/volume_scalar_bound.cpp
+  decimate/link_flips.cpp
   decimate/volume_flips.cpp
 )
 target_include_directories(decimo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,6 +16,7 @@ add_executable(decimo_tests
   test_input_defects.cpp
   test_volume.cpp
   test_volume_attributes.cpp
+  test_link_flips.cpp
   test_volume_overlap.cpp
   test_planar_embedding.cpp
   test_surface_distance.cpp

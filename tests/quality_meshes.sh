@@ -44,3 +44,26 @@ for f in bracket.off cube_with_void.poly finned_block.poly; do
   awk -v i="$d_in" -v q="$d_q" 'BEGIN { exit !(q >= i - 1e-6) }' ||
     { echo "FAIL: $s: quality lowered the smallest dihedral angle from $d_in to $d_q"; exit 1; }
 done
+
+# TetGen's meshes of CGAL's models (Debian's libcgal-demo, where installed): CAD parts with
+# creases and thin walls, whose last interior vertices need flips of their link edges
+# (link_flips.hpp). The default must remove at least 99.9% of the interior of each.
+CGAL_DATA=/usr/share/doc/libcgal-dev/data.tar.gz
+if [ -f "$CGAL_DATA" ]; then
+  echo
+  echo "| CGAL model | vertices | interior | tets | default % (delaunay/collapse/flips/link_flips) |"
+  echo "|---|---|---|---|---|"
+  for s in fandisk anchor couplingdown; do
+    tar xzf "$CGAL_DATA" -O "data/meshes/$s.off" > "$s.off"
+    "$TETGEN" -pqQ "$s.off" > /dev/null
+    "$DECIMO" decimate "$s.1.node" "$s.default.node" --stats "$s.default.json" --quiet
+    "$DECIMO" check "$s.default.node" --reference "$s.1.node" > /dev/null || { echo "FAIL: $s invalid"; exit 1; }
+    printf '| %s | %s | %s | %s | %.2f (%s/%s/%s/%s) |\n' "$s" \
+      "$(get "$s.default.json" vertices_initial)" "$(get "$s.default.json" interior_vertices_initial)" \
+      "$(get "$s.default.json" tets_initial)" "$(pct "$s.default.json")" \
+      "$(path "$s.default.json" delaunay)" "$(path "$s.default.json" collapse)" \
+      "$(path "$s.default.json" flips)" "$(path "$s.default.json" link_flips)"
+    awk -v a="$(pct "$s.default.json")" 'BEGIN { exit !(a >= 99.9) }' ||
+      { echo "FAIL: $s: the default removed only $(pct "$s.default.json")% of the interior"; exit 1; }
+  done
+fi

@@ -68,6 +68,8 @@ const char* to_string(RemovalPath p) {
         return "shape";
     case RemovalPath::Flips:
         return "flips";
+    case RemovalPath::LinkFlips:
+        return "link_flips";
     }
     return "unknown";
 }

@@ -37,9 +37,19 @@ constexpr int kReasonCount = 15;
 // How the hole was filled: the thesis's local Delaunay + stacks, the constrained fallback
 // (ear clipping + flips), a collapse (volumes), a fan from one loop vertex (a half-edge
 // collapse onto it), the loop's best-shaped triangulation (dynamic programming) or edge
-// removals inside the star (volumes, volume_flips.hpp).
-enum class RemovalPath : uint8_t { None, Delaunay, Fallback, Collapse, Fan, Shape, Flips };
-constexpr int kPathCount = 7;
+// removals inside the star (volumes, volume_flips.hpp), or one of those after a flip of a
+// link edge (volumes, link_flips.hpp).
+enum class RemovalPath : uint8_t {
+    None,
+    Delaunay,
+    Fallback,
+    Collapse,
+    Fan,
+    Shape,
+    Flips,
+    LinkFlips
+};
+constexpr int kPathCount = 8;
 const char* to_string(RemovalPath p);
 
 struct Circle {

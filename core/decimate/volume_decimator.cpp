@@ -73,6 +73,7 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     waiting_flag_.assign(n, 0);
     fallback_failed_.assign(n, 0);
     removal_.fallback = false; // the first passes are the thesis's path alone
+    kept_edges_ = kept_edge_keys(m_);
     for (int v = 0; v < n; ++v)
         if (candidate(v)) current_.push_back(v);
 }
@@ -187,14 +188,21 @@ Outcome VolumeDecimator::step(StepRecord* record) {
         return Outcome::Finished;
     }
     ++stats_.attempts;
-    Reason r = remover_.plan(m_, v, removal_for(v), record);
+    const VolumeRemovalOptions o = removal_for(v);
+    Reason r = remover_.plan(m_, v, o, record);
     stats_.local_simplices_total += static_cast<long long>(remover_.local_tet_count());
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().link.size());
+    RemovalPath path = remover_.path();
+    if (r != Reason::None && fallback_pass_ && remove_by_link_flip(v, o)) {
+        r = Reason::None;
+        path = RemovalPath::LinkFlips;
+        if (record) remover_.plan(m_, v, o, record); // the same plan, now with its record
+    }
     if (record) record->step = ++step_count_;
     Outcome out;
     if (r == Reason::None) {
-        ++stats_.paths[static_cast<int>(remover_.path())];
-        apply_plan();
+        ++stats_.paths[static_cast<int>(path)];
+        apply_plan(path, path == RemovalPath::LinkFlips ? &link_flips_ : nullptr);
         redo_.clear();
         ++removed_in_pass_;
         out = Outcome::Removed;
@@ -249,22 +257,39 @@ bool VolumeDecimator::undo() {
                          history_.back().carried);
     int v = history_.back().vertex;
     --stats_.paths[static_cast<int>(history_.back().path)];
+    redo_.push_back({v, std::move(history_.back().link_flips)});
     history_.pop_back();
     ++alive_;
     --stats_.removed;
     --stats_.removed_interior;
     finished_ = false;
     current_.push_front(v);
-    redo_.push_back(v);
     return true;
 }
 
-void VolumeDecimator::apply_plan() {
+// In a fallback pass, for a vertex no fill of its star removes: flip one edge of its link
+// at a time, each fan of the edge's ring in turn, and plan again. The first flip the plan
+// goes through after stays; the others are undone, so a vertex that cannot go leaves the
+// mesh as it was. Only for the pathological criterion: the flipped tets outside the star
+// are priced by none of the star's criteria.
+bool VolumeDecimator::remove_by_link_flip(int v, const VolumeRemovalOptions& o) {
+    if (o.quality || o.scalar) return false;
+    return remove_by_link_flips(m_, v, kept_edges_, link_flips_, link_flip_scratch_,
+                                [&] { return remover_.plan(m_, v, o, nullptr) == Reason::None; });
+}
+
+void VolumeDecimator::apply_plan(RemovalPath path, const std::vector<LinkFlip>* flips) {
     for (int w : remover_.star().link)
         dirty_[w] = 1, fallback_failed_[w] = 0;
+    if (flips) // they changed the stars of their rings' vertices outside the link too
+        for (const LinkFlip& f : *flips)
+            for (const auto& t : f.old_tets)
+                for (int w : t)
+                    dirty_[w] = 1, fallback_failed_[w] = 0;
     if (opt_.keep_history) {
         history_.emplace_back();
-        history_.back().path = remover_.path();
+        history_.back().path = path;
+        if (flips) history_.back().link_flips = *flips;
         if (scalar_) history_.back().carried = scalar_->carried(remover_.star().tets);
         const std::vector<int> star_tets = remover_.star().tets;
         remover_.apply(m_, &history_.back());
@@ -282,10 +307,19 @@ void VolumeDecimator::apply_plan() {
 
 bool VolumeDecimator::redo() {
     if (redo_.empty()) return false;
-    int v = redo_.back();
+    Redo r = std::move(redo_.back());
     redo_.pop_back();
-    if (remover_.plan(m_, v, removal_for(v), nullptr) != Reason::None) return false;
-    apply_plan();
+    for (const LinkFlip& f : r.link_flips)
+        redo_link_flip(m_, f);
+    if (remover_.plan(m_, r.vertex, removal_for(r.vertex), nullptr) != Reason::None) {
+        for (auto f = r.link_flips.rbegin(); f != r.link_flips.rend(); ++f)
+            undo_link_flip(m_, *f);
+        return false;
+    }
+    const bool flipped = !r.link_flips.empty();
+    const RemovalPath path = flipped ? RemovalPath::LinkFlips : remover_.path();
+    ++stats_.paths[static_cast<int>(path)];
+    apply_plan(path, flipped ? &r.link_flips : nullptr);
     return true;
 }
 
@@ -308,7 +342,7 @@ Reason VolumeDecimator::remove(int v, StepRecord* record) {
     Reason r = remover_.plan(m_, v, removal_for(v), record);
     if (r != Reason::None) return r;
     ++stats_.paths[static_cast<int>(remover_.path())];
-    apply_plan();
+    apply_plan(remover_.path());
     redo_.clear();
     if (record) record->step = ++step_count_;
     return Reason::None;

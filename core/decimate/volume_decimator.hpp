@@ -46,7 +46,9 @@ class VolumeDecimator {
     void run_part(PartWork& w, const std::vector<char>& frontier, PartScratch& s);
     Reason not_a_candidate(int v) const;
     bool candidate(int v) const;
-    void apply_plan(); // the last successful plan, with its bookkeeping
+    // The last successful plan, with its bookkeeping; `flips`: the link flips it needed.
+    void apply_plan(RemovalPath path, const std::vector<LinkFlip>* flips = nullptr);
+    bool remove_by_link_flip(int v, const VolumeRemovalOptions& o);
     VolumeRemovalOptions options_for(const std::string& criteria, double min_dihedral,
                                      double tolerance, double scalar_tolerance);
     const PointField& scalar_field() const;
@@ -79,7 +81,14 @@ class VolumeDecimator {
     uint64_t step_count_ = 0;
     double seconds_ = 0, block_start_ = 0; // busy seconds; when the current block began
     std::vector<VolumeUndo> history_;
-    std::vector<int> redo_;
+    struct Redo {
+        int vertex;
+        std::vector<LinkFlip> link_flips;
+    };
+    std::vector<Redo> redo_;
+    std::vector<LinkFlip> link_flips_; // of the last removal by link flips
+    std::vector<uint64_t> kept_edges_; // kept_edge_keys(): never flipped away
+    LinkFlipScratch link_flip_scratch_;
 };
 
 // Validity of a tet mesh: every tet positively oriented, each interior face shared by two

@@ -413,6 +413,8 @@ void undo_volume_removal(TetMesh& m, const VolumeUndo& u) {
     // The old tets go back into their old slots, so ids recorded by earlier removals (their
     // new tets, their outside neighbours) stay valid as the history unwinds.
     replace_tets(m, u.new_tets, u.old_tets, u.outside, &u.old_ids); // also points v at a tet
+    for (auto f = u.link_flips.rbegin(); f != u.link_flips.rend(); ++f)
+        undo_link_flip(m, *f);
 }
 
 void VolumeRemover::fill_record(const TetMesh& m, StepRecord& r) const {

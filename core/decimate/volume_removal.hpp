@@ -6,6 +6,7 @@
 #pragma once
 
 #include "decimate/classify.hpp"
+#include "decimate/link_flips.hpp"
 #include "decimate/step_record.hpp"
 #include "decimate/volume_flips.hpp"
 #include "decimate/volume_scalar_bound.hpp"
@@ -39,7 +40,9 @@ struct VolumeUndo {
     std::vector<OutsideFace> outside;
     std::vector<std::vector<int>> carried; // the scalar bound's points of old_ids
     RemovalPath path = RemovalPath::None;  // how it was filled, for the counts undo takes back
+    std::vector<LinkFlip> link_flips;      // done just before the removal, undone after it
 };
+// Puts the star back, then undoes the link flips that made the removal possible.
 void undo_volume_removal(TetMesh& m, const VolumeUndo& undo);
 
 class VolumeRemover {
