@@ -19,7 +19,7 @@ std::array<double, 4> barycentric(const Vec3d& p, const Vec3d& a, const Vec3d& b
 } // namespace
 
 double VolumeScalarBound::error(const TetMesh& m, int v, std::span<const int> star,
-                                std::span<const std::array<int, 4>> tets) {
+                                std::span<const std::array<int, 4>> tets, double stop_above) {
     points_.assign(1, v);
     for (int t : star)
         if (static_cast<size_t>(t) < carried_.size())
@@ -40,9 +40,15 @@ double VolumeScalarBound::error(const TetMesh& m, int v, std::span<const int> st
                 best = inside, owner_[i] = static_cast<int>(t);
                 value = w[0] * field_[q[0]] + w[1] * field_[q[1]] + w[2] * field_[q[2]] +
                         w[3] * field_[q[3]];
+                // Inside this tet: the fill tiles the star, so no other holds p (on a face
+                // they share, both interpolate the same value).
+                if (inside >= 0) break;
             }
         }
         worst = std::max(worst, std::fabs(value - field_[points_[i]]));
+        // Most fills the fallbacks price are refused, usually on an early point: the rest
+        // would not change the answer (and owner_ serves only a fill that is accepted).
+        if (worst > stop_above) return worst;
     }
     return worst;
 }

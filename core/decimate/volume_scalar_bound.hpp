@@ -9,6 +9,7 @@
 #include "mesh/tet_mesh.hpp"
 
 #include <array>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -19,11 +20,13 @@ class VolumeScalarBound {
     explicit VolumeScalarBound(std::vector<double> field) : field_(std::move(field)) {}
     // The largest interpolation error of the fill `tets` (global vertex ids) replacing the
     // star of v (tets `star`); it remembers which new tet holds each point for removed().
+    // It stops at the first point whose error exceeds `stop_above` and returns that error.
     double error(const TetMesh& m, int v, std::span<const int> star,
-                 std::span<const std::array<int, 4>> tets);
+                 std::span<const std::array<int, 4>> tets,
+                 double stop_above = std::numeric_limits<double>::infinity());
     bool accepts(const TetMesh& m, int v, std::span<const int> star,
                  std::span<const std::array<int, 4>> tets, double tolerance) {
-        return error(m, v, star, tets) <= tolerance;
+        return error(m, v, star, tets, tolerance) <= tolerance;
     }
     // After the fill last priced was applied: `fresh` are its tets' ids, in order.
     void removed(std::span<const int> star, std::span<const int> fresh);
