@@ -162,6 +162,10 @@ namespace {
 constexpr int kTriedVertices = 64;
 constexpr int kMaxAgainst = 48;
 constexpr int kMaxMoves = 96;
+// Flips tried (done and undone) per vertex, in all its searches: a search on a star of
+// hundreds of tets tries thousands per move, and a vertex that cannot go would otherwise
+// cost seconds.
+constexpr int kTrials = 100000;
 // Plans asked when a search gets stuck, and how close to a collapse it must have come.
 constexpr int kStuckPlans = 8;
 constexpr int kMaxStuckAgainst = 8;
@@ -232,14 +236,16 @@ struct Move {
     Flip first, second;
 };
 
-// A tet holding a and b: t if a flip did not take it, else one the flip made.
-int tet_on_edge(const LinkFlip& f, int t, int a, int b) {
-    if (std::find(f.old_ids.begin(), f.old_ids.end(), t) == f.old_ids.end()) return t;
+bool holds_both(const std::array<int, 4>& c, int a, int b) {
+    return std::find(c.begin(), c.end(), a) != c.end() &&
+           std::find(c.begin(), c.end(), b) != c.end();
+}
+
+// A tet holding a and b after flip f: t if it is alive and holds them, else one f made.
+int tet_on_edge(const TetMesh& m, const LinkFlip& f, int t, int a, int b) {
+    if (m.alive[t] && holds_both(m.tets[t], a, b)) return t;
     for (size_t i = 0; i < f.new_tets.size(); ++i) {
-        const auto& c = f.new_tets[i];
-        if (std::find(c.begin(), c.end(), a) != c.end() &&
-            std::find(c.begin(), c.end(), b) != c.end())
-            return f.new_ids[i];
+        if (holds_both(f.new_tets[i], a, b)) return f.new_ids[i];
     }
     return -1;
 }
@@ -249,6 +255,8 @@ void best_fan(TetMesh& m, int v, int u, int t, int a, int b, const std::vector<u
               const Gain& before, const Flip& first, Move& best, LinkFlipScratch& s) {
     const int k = link_edge_ring(m, t, a, b, kept, s);
     for (int apex = 0; apex < k; ++apex) {
+        if (s.trials <= 0) return;
+        --s.trials;
         if (!flip_link_edge(m, t, a, b, apex, kept, s.trial, s)) continue;
         const Gain gain = before + gain_of(m, s.trial, v, u);
         undo_link_flip(m, s.trial);
@@ -307,9 +315,14 @@ bool flip_link_to_collapse(TetMesh& m, int v, const std::vector<uint64_t>& kept,
         min_progress += tet_volume(m.points[c[0]], m.points[c[1]], m.points[c[2]], m.points[c[3]]);
     }
     min_progress *= 1e-6;
+    // Does a flip the search tried and undid; false if it no longer applies (the slots a
+    // flip gets depend on the free list, so tets are found again by their edge).
     auto commit = [&](const Flip& f) {
         done.emplace_back();
-        flip_link_edge(m, f.tet, f.a, f.b, f.apex, kept, done.back(), s);
+        if (f.tet < 0 || !flip_link_edge(m, f.tet, f.a, f.b, f.apex, kept, done.back(), s)) {
+            done.pop_back();
+            return false;
+        }
         const LinkFlip& d = done.back();
         std::erase_if(s.faces, [&](const auto& g) {
             return std::find(d.old_ids.begin(), d.old_ids.end(), g.tet) != d.old_ids.end();
@@ -317,6 +330,7 @@ bool flip_link_to_collapse(TetMesh& m, int v, const std::vector<uint64_t>& kept,
         link_faces_of(d.new_tets, v, [&](const std::array<int, 3>& g, size_t i) {
             s.faces.push_back({g, d.new_ids[i]});
         });
+        return true;
     };
     bool stuck = false;
     int stuck_plans = 0;
@@ -352,8 +366,10 @@ bool flip_link_to_collapse(TetMesh& m, int v, const std::vector<uint64_t>& kept,
                     const int c = int(key2 >> 32), d = int(key2 & 0xffffffffu);
                     const int k = link_edge_ring(m, t2, c, d, kept, s);
                     for (int apex = 0; apex < k; ++apex) {
+                        if (s.trials <= 0) break;
+                        --s.trials;
                         if (!flip_link_edge(m, t2, c, d, apex, kept, s.first, s)) continue;
-                        const int t1 = tet_on_edge(s.first, t, a, b);
+                        const int t1 = tet_on_edge(m, s.first, t, a, b);
                         if (t1 >= 0)
                             best_fan(m, v, u, t1, a, b, kept, gain_of(m, s.first, v, u),
                                      {t2, c, d, apex}, best, s);
@@ -366,12 +382,17 @@ bool flip_link_to_collapse(TetMesh& m, int v, const std::vector<uint64_t>& kept,
                 break;
             }
             if (best.first.tet >= 0) {
-                commit(best.first);
-                // The second flip's tet may be one the first made: found again by its edge.
+                if (!commit(best.first)) {
+                    stuck = true;
+                    break;
+                }
                 best.second.tet =
-                    tet_on_edge(done.back(), best.second.tet, best.second.a, best.second.b);
+                    tet_on_edge(m, done.back(), best.second.tet, best.second.a, best.second.b);
             }
-            commit(best.second);
+            if (!commit(best.second)) {
+                stuck = true;
+                break;
+            }
         }
         // Stuck or clear, the plan decides: the thesis's fill, a collapse or flips inside
         // the star may go through on the reshaped link even when some face is against u.
@@ -426,6 +447,7 @@ void shrink_star(TetMesh& m, int v, const std::vector<uint64_t>& kept, std::vect
 bool remove_by_link_flips(TetMesh& m, int v, const std::vector<uint64_t>& kept,
                           std::vector<LinkFlip>& done, LinkFlipScratch& s,
                           const std::function<bool()>& removable) {
+    s.trials = kTrials;
     if (flip_link_to_collapse(m, v, kept, done, s, removable)) return true;
     std::vector<LinkFlip> shrink;
     shrink_star(m, v, kept, shrink, s);

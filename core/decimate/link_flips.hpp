@@ -41,6 +41,7 @@ struct LinkFlipScratch {
     std::vector<std::pair<uint64_t, int>> edges, blockers; // (edge_key, a tet on it)
     LinkFlip trial, first;
     std::vector<std::array<int, 3>> ends;
+    int trials = 0; // flips the search may still try
 };
 
 // The edges of the input's kept faces and edges (TetMesh::kept_elements), sorted, as
