@@ -394,11 +394,10 @@ bool flip_link_to_collapse(TetMesh& m, int v, const std::vector<uint64_t>& kept,
                 break;
             }
         }
-        // Stuck or clear, the plan decides: the thesis's fill, a collapse or flips inside
-        // the star may go through on the reshaped link even when some face is against u.
-        // Stuck close to a collapse, the plan may still go through on the reshaped link
-        // (the thesis's fill, or flips inside the star), but it costs tens of collapses: on
-        // the TetGen meshes of CGAL's models those plans succeeded with 3-8 faces against u.
+        // Clear, the plan goes through by the collapse unless its checks refuse it. Stuck
+        // close to a collapse, the plan may still go through on the reshaped link (the
+        // thesis's fill, or flips inside the star), but it costs tens of collapses: on the
+        // TetGen meshes of CGAL's models those plans succeeded with 3-8 faces against u.
         if (stuck) {
             int left = 0;
             for (const auto& f : s.faces)
