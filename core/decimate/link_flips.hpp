@@ -61,6 +61,7 @@ int link_edge_ring(const TetMesh& m, int t, int a, int b, const std::vector<uint
 bool flip_link_edge(TetMesh& m, int t, int a, int b, int apex, const std::vector<uint64_t>& kept,
                     LinkFlip& done, LinkFlipScratch& s);
 void undo_link_flip(TetMesh& m, const LinkFlip& f);
+void redo_link_flip(TetMesh& m, const LinkFlip& f);
 
 // Removes v by flips of its link's edges, for a vertex no fill of its star removes. First
 // it flips link edges until the link is star-shaped from a link vertex u (every link face
@@ -75,6 +76,5 @@ void undo_link_flip(TetMesh& m, const LinkFlip& f);
 bool remove_by_link_flips(TetMesh& m, int v, const std::vector<uint64_t>& kept,
                           std::vector<LinkFlip>& done, LinkFlipScratch& s,
                           const std::function<bool()>& removable);
-void redo_link_flip(TetMesh& m, const LinkFlip& f);
 
 } // namespace decimo

@@ -267,11 +267,10 @@ bool VolumeDecimator::undo() {
     return true;
 }
 
-// In a fallback pass, for a vertex no fill of its star removes: flip one edge of its link
-// at a time, each fan of the edge's ring in turn, and plan again. The first flip the plan
-// goes through after stays; the others are undone, so a vertex that cannot go leaves the
-// mesh as it was. Only for the pathological criterion: the flipped tets outside the star
-// are priced by none of the star's criteria.
+// In a fallback pass, for a vertex no fill of its star removes: flip edges of its link
+// until a plan goes through (link_flips.hpp). The flips stay with the removal, in
+// link_flips_; a vertex that cannot go leaves the mesh as it was. Only for the pathological
+// criterion: the flipped tets outside the star are priced by none of the star's criteria.
 bool VolumeDecimator::remove_by_link_flip(int v, const VolumeRemovalOptions& o) {
     if (o.quality || o.scalar) return false;
     return remove_by_link_flips(m_, v, kept_edges_, link_flips_, link_flip_scratch_,
