@@ -11,50 +11,20 @@ namespace {
 // edges, each of which must be looked for in the mesh.
 constexpr int kMaxRing = 8;
 
-// The two vertices of t other than a and b, ordered so that (a, b, x, y) is positive: the
-// step x -> y round the edge. False when t does not hold both ends.
-bool others_in_order(const std::array<int, 4>& t, int a, int b, int& x, int& y) {
-    int ia = -1, ib = -1, other[2], n = 0;
-    for (int i = 0; i < 4; ++i)
-        if (t[i] == a)
-            ia = i;
-        else if (t[i] == b)
-            ib = i;
-        else if (n < 2)
-            other[n++] = i;
-    if (ia < 0 || ib < 0 || n != 2) return false;
-    const int perm[4] = {ia, ib, other[0], other[1]};
-    int inversions = 0;
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j)
-            inversions += perm[i] > perm[j];
-    x = t[other[0]], y = t[other[1]];
-    if (inversions % 2) std::swap(x, y);
-    return true;
+// Sorts v and keeps the first of each run of elements with the same key.
+template <class T, class Key> void sort_unique_by(std::vector<T>& v, Key key) {
+    std::sort(v.begin(), v.end());
+    v.erase(
+        std::unique(v.begin(), v.end(), [&](const T& x, const T& y) { return key(x) == key(y); }),
+        v.end());
 }
 
 // Whether some tet round p also holds q and (if r >= 0) r: an edge or a face of the mesh.
 bool has_simplex(const TetMesh& m, int p, int q, int r, LinkFlipScratch& s) {
-    const int t0 = m.vertex_tet[p];
-    if (t0 < 0) return false;
-    if (s.marks.size() < m.tets.size()) s.marks.resize(m.tets.size(), 0);
-    ++s.stamp;
-    s.around.assign(1, t0);
-    s.marks[t0] = s.stamp;
-    for (size_t k = 0; k < s.around.size(); ++k) {
-        const auto& tv = m.tets[s.around[k]];
-        const bool hq = std::find(tv.begin(), tv.end(), q) != tv.end();
-        if (hq && (r < 0 || std::find(tv.begin(), tv.end(), r) != tv.end())) return true;
-        for (int i = 0; i < 4; ++i) {
-            if (tv[i] == p) continue; // through the faces that hold p
-            const int n = m.nb[s.around[k]][i];
-            if (n >= 0 && s.marks[n] != s.stamp) {
-                s.marks[n] = s.stamp;
-                s.around.push_back(n);
-            }
-        }
-    }
-    return false;
+    return any_tet_around(m, p, s.marks, s.stamp, s.around, [q, r](const std::array<int, 4>& t) {
+        const bool hq = std::find(t.begin(), t.end(), q) != t.end();
+        return hq && (r < 0 || std::find(t.begin(), t.end(), r) != t.end());
+    });
 }
 
 } // namespace
@@ -277,10 +247,7 @@ void blockers(const TetMesh& m, int t, int a, int b, const std::vector<uint64_t>
                 if (edge_key(c[i], c[j]) != edge_key(a, b))
                     s.blockers.push_back({edge_key(c[i], c[j]), e});
     }
-    std::sort(s.blockers.begin(), s.blockers.end());
-    s.blockers.erase(std::unique(s.blockers.begin(), s.blockers.end(),
-                                 [](const auto& x, const auto& y) { return x.first == y.first; }),
-                     s.blockers.end());
+    sort_unique_by(s.blockers, [](const auto& x) { return x.first; });
 }
 
 // The search of remove_by_link_flips on v's star as it is.
@@ -346,11 +313,7 @@ bool flip_link_to_collapse(TetMesh& m, int v, const std::vector<uint64_t>& kept,
                     for (int e = 0; e < 3; ++e)
                         s.edges.push_back({edge_key(f.v[e], f.v[(e + 1) % 3]), f.tet});
             if (s.edges.empty()) break;
-            std::sort(s.edges.begin(), s.edges.end());
-            s.edges.erase(
-                std::unique(s.edges.begin(), s.edges.end(),
-                            [](const auto& x, const auto& y) { return x.first == y.first; }),
-                s.edges.end());
+            sort_unique_by(s.edges, [](const auto& x) { return x.first; });
             // Each fan of each of those edges, measured by doing and undoing it (a flip
             // costs microseconds); when none gains, each fan after one flip of an edge of
             // the edge's tets.
@@ -423,10 +386,7 @@ void shrink_star(TetMesh& m, int v, const std::vector<uint64_t>& kept, std::vect
         for (size_t i = 0; i < s.star.tets.size(); ++i)
             for (int x : s.star.link_faces[i])
                 s.ends.push_back({!m.boundary[s.star.link[x]], s.star.link[x], s.star.tets[i]});
-        std::sort(s.ends.begin(), s.ends.end());
-        s.ends.erase(std::unique(s.ends.begin(), s.ends.end(),
-                                 [](const auto& x, const auto& y) { return x[1] == y[1]; }),
-                     s.ends.end());
+        sort_unique_by(s.ends, [](const auto& x) { return x[1]; });
         bool flipped = false;
         for (size_t e = 0; e < s.ends.size() && !flipped; ++e) {
             const auto [interior, a, t] = s.ends[e];

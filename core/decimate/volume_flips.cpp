@@ -69,23 +69,9 @@ double collapse(const std::vector<Vec3d>& P, const std::vector<std::array<int, 4
 bool edge_ring(const std::vector<std::array<int, 4>>& star, int v, int a, FlipScratch& s) {
     s.ring_edges.clear();
     for (const auto& t : star) {
-        if (!holds(t, a)) continue;
-        int iv = 0, ia = 0, other[2], n = 0;
-        for (int i = 0; i < 4; ++i)
-            if (t[i] == v)
-                iv = i;
-            else if (t[i] == a)
-                ia = i;
-            else
-                other[n++] = i;
-        // Parity of the permutation (iv, ia, other[0], other[1]) of (0, 1, 2, 3).
-        const int perm[4] = {iv, ia, other[0], other[1]};
-        int inversions = 0;
-        for (int i = 0; i < 4; ++i)
-            for (int j = i + 1; j < 4; ++j)
-                inversions += perm[i] > perm[j];
-        const int x = t[other[0]], y = t[other[1]];
-        s.ring_edges.push_back(inversions % 2 ? std::pair{y, x} : std::pair{x, y});
+        int x, y;
+        if (!others_in_order(t, v, a, x, y)) continue; // only the tets that hold a
+        s.ring_edges.push_back({x, y});
     }
     const int m = static_cast<int>(s.ring_edges.size());
     if (m < 3 || m > kMaxRing) return false;

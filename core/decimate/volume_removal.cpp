@@ -9,31 +9,8 @@
 
 namespace decimo {
 
-template <class Visit> bool VolumeRemover::any_tet_around(const TetMesh& m, int a, Visit visit) {
-    // Breadth-first over the tets that contain a, through the faces that contain a.
-    int t0 = m.vertex_tet[a];
-    if (t0 < 0) return false;
-    if (marks_.size() < m.tets.size()) marks_.resize(m.tets.size(), 0);
-    ++stamp_;
-    around_.assign(1, t0);
-    marks_[t0] = stamp_;
-    for (size_t k = 0; k < around_.size(); ++k) {
-        const auto& tv = m.tets[around_[k]];
-        if (visit(tv)) return true;
-        for (int i = 0; i < 4; ++i) {
-            if (tv[i] == a) continue;
-            int n = m.nb[around_[k]][i];
-            if (n >= 0 && marks_[n] != stamp_) {
-                marks_[n] = stamp_;
-                around_.push_back(n);
-            }
-        }
-    }
-    return false;
-}
-
 bool VolumeRemover::face_exists(const TetMesh& m, int a, int b, int c) {
-    return any_tet_around(m, a, [b, c](const std::array<int, 4>& t) {
+    return any_tet_around(m, a, marks_, stamp_, around_, [b, c](const std::array<int, 4>& t) {
         bool hb = false, hc = false;
         for (int x : t)
             hb |= x == b, hc |= x == c;
@@ -107,7 +84,7 @@ Reason VolumeRemover::check(const TetMesh& m) {
             any |= above(a, w) != 0;
         if (!any) continue;
         ++neighbour_stamp_;
-        any_tet_around(m, star_.link[a], [&](const std::array<int, 4>& t) {
+        any_tet_around(m, star_.link[a], marks_, stamp_, around_, [&](const std::array<int, 4>& t) {
             for (int x : t)
                 neighbour_marks_[x] = neighbour_stamp_;
             return false;

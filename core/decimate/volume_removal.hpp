@@ -72,7 +72,6 @@ class VolumeRemover {
     bool faces_pair_up();
     bool try_collapse(const TetMesh& m);
     bool try_flips(const TetMesh& m);
-    template <class Visit> bool any_tet_around(const TetMesh& m, int a, Visit visit);
     bool face_exists(const TetMesh& m, int a, int b, int c);
     void fill_record(const TetMesh& m, StepRecord& r) const;
 

@@ -163,6 +163,27 @@ std::string finish_tet_mesh(TetMesh& m) {
     return "";
 }
 
+bool others_in_order(const std::array<int, 4>& t, int a, int b, int& x, int& y) {
+    int ia = -1, ib = -1, other[2], n = 0;
+    for (int i = 0; i < 4; ++i)
+        if (t[i] == a)
+            ia = i;
+        else if (t[i] == b)
+            ib = i;
+        else if (n < 2)
+            other[n++] = i;
+    if (ia < 0 || ib < 0 || n != 2) return false;
+    // Parity of the permutation (ia, ib, other[0], other[1]) of (0, 1, 2, 3).
+    const int perm[4] = {ia, ib, other[0], other[1]};
+    int inversions = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+            inversions += perm[i] > perm[j];
+    x = t[other[0]], y = t[other[1]];
+    if (inversions % 2) std::swap(x, y);
+    return true;
+}
+
 bool gather_tet_star(const TetMesh& m, int v, TetStar& s, std::vector<uint32_t>& marks,
                      uint32_t& stamp) {
     s.v = v;

@@ -8,6 +8,7 @@
 #include "mesh/point_field.hpp"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,37 @@ void replace_tets_in_place(TetMesh& m, const std::vector<int>& remove,
                            const std::vector<std::array<int, 4>>& insert,
                            const std::vector<OutsideFace>& outside, std::vector<int>& freed,
                            std::vector<int>& fresh);
+
+// Whether visit(tet) holds for some tet that contains a, walking breadth-first through the
+// faces that contain a. `marks` (per tet slot) and `stamp` mark the tets met, `queue` holds
+// them: callers keep these between walks so that a walk costs only the star it visits.
+template <class Visit>
+bool any_tet_around(const TetMesh& m, int a, std::vector<uint32_t>& marks, uint32_t& stamp,
+                    std::vector<int>& queue, Visit visit) {
+    const int t0 = m.vertex_tet[a];
+    if (t0 < 0) return false;
+    if (marks.size() < m.tets.size()) marks.resize(m.tets.size(), 0);
+    ++stamp;
+    queue.assign(1, t0);
+    marks[t0] = stamp;
+    for (size_t k = 0; k < queue.size(); ++k) {
+        const auto& tv = m.tets[queue[k]];
+        if (visit(tv)) return true;
+        for (int i = 0; i < 4; ++i) {
+            if (tv[i] == a) continue;
+            const int n = m.nb[queue[k]][i];
+            if (n >= 0 && marks[n] != stamp) {
+                marks[n] = stamp;
+                queue.push_back(n);
+            }
+        }
+    }
+    return false;
+}
+
+// The two vertices of t other than a and b, ordered so that (a, b, x, y) has t's
+// orientation: the step x -> y round the edge (a, b). False when t does not hold both.
+bool others_in_order(const std::array<int, 4>& t, int a, int b, int& x, int& y);
 
 // The boundary surface as triangles oriented outward (consistently, Figures 6.2-6.3).
 void boundary_triangles(const TetMesh& m, std::vector<std::array<int, 3>>& out);
