@@ -142,7 +142,7 @@ void check_before_work(const DecimateArgs& a) {
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
     if (a.order == "rounds")
         for (const std::string& c : criterion_list(a.criterion))
-            if (c == "original" || (c == "scalar" && is_volume_path(a.in)))
+            if (c == "original" || c == "quadric" || (c == "scalar" && is_volume_path(a.in)))
                 throw InputError(a.in, "--order rounds does not work with --criterion " + c +
                                            ": it carries the removed points from removal to "
                                            "removal for the whole mesh");
@@ -158,7 +158,7 @@ void check_before_work(const DecimateArgs& a) {
         };
         bool quality = false, scalar = false;
         for (const std::string& c : criterion_list(a.criterion)) {
-            if (c == "plane" || c == "original") refuse("--criterion " + c);
+            if (c == "plane" || c == "original" || c == "quadric") refuse("--criterion " + c);
             quality |= c == "quality", scalar |= c == "scalar";
         }
         if (!quality && !std::isnan(a.min_dihedral))
@@ -184,9 +184,10 @@ void check_before_work(const DecimateArgs& a) {
             throw InputError(a.out, "surface output needs .off, .obj, .ply or .stl");
         const auto criteria = criterion_list(a.criterion);
         if (criteria.size() > 1 || (criteria.size() == 1 && criteria[0] == "quality"))
-            throw InputError(a.in, "--criterion " + a.criterion +
-                                       ": surfaces take one of pathological, plane, original, "
-                                       "scalar");
+            throw InputError(a.in,
+                             "--criterion " + a.criterion +
+                                 ": surfaces take one of pathological, plane, original, quadric, "
+                                 "scalar");
         auto volume_only = [&](double value, const char* option) {
             if (!std::isnan(value))
                 throw InputError(a.in, std::string(option) + " applies to tetrahedral meshes only");
@@ -267,17 +268,18 @@ std::function<int()> add_decimate(CLI::App& app) {
     c->add_option("OUT", a->out,
                   "Output mesh (off, obj, ply, stl; node/ele, mesh, vtk, msh for volumes)")
         ->required();
-    c->add_option("--criterion", a->criterion,
-                  "pathological | plane | original | scalar; tets: pathological | quality | "
-                  "scalar, or a comma list (all must hold)")
+    c->add_option(
+         "--criterion", a->criterion,
+         "pathological | plane | original | quadric | scalar; tets: pathological | quality | "
+         "scalar, or a comma list (all must hold)")
         ->check(
             [](const std::string& list) -> std::string {
                 const auto names = criterion_list(list);
                 for (const std::string& n : names)
                     if (!is_criterion_name(n))
                         return "'" + n +
-                               "' is not a criterion (pathological, plane, original, scalar, "
-                               "quality)";
+                               "' is not a criterion (pathological, plane, original, quadric, "
+                               "scalar, quality)";
                 return names.empty() ? "empty criterion list" : "";
             },
             "CRITERIA");

@@ -29,6 +29,7 @@ add_library(decimo_core STATIC
   decimate/feature_edges.cpp
   decimate/loop_fills.cpp
   decimate/polygon_fallback.cpp
+  decimate/quadric_error.cpp
   decimate/parts.cpp
   decimate/regions.cpp
   decimate/surface_decimator.cpp

@@ -52,6 +52,9 @@ std::unique_ptr<Criterion> make_plane(double tolerance);
 // stays within tolerance of the original surface (checked at 7 points per triangle: edge
 // midpoints, centroid and three inner points, against a BVH of the input).
 std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m);
+// Garland-Heckbert error quadrics carried by vertex removal: the weighted RMS distance from
+// the fill's point over v to the planes v stands for (quadric_error.cpp); tolerance absolute.
+std::unique_ptr<Criterion> make_quadric(double tolerance, const SurfaceMesh& m);
 // A per-vertex scalar from the input; vertices with field <= threshold may go, lowest first.
 std::unique_ptr<Criterion> make_scalar(double threshold, std::vector<double> field);
 

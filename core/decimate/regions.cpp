@@ -13,7 +13,7 @@
 namespace decimo {
 
 bool is_criterion_name(const std::string& name) {
-    for (const char* known : {"pathological", "plane", "original", "quality", "scalar"})
+    for (const char* known : {"pathological", "plane", "original", "quadric", "quality", "scalar"})
         if (name == known) return true;
     return false;
 }
@@ -199,7 +199,8 @@ void validate_regions(const std::vector<Region>& regions, size_t vertex_count, b
             return std::find(criteria.begin(), criteria.end(), c) != criteria.end();
         };
         for (const std::string& c : criteria) {
-            const bool volume_only = c == "quality", surface_only = c == "plane" || c == "original";
+            const bool volume_only = c == "quality",
+                       surface_only = c == "plane" || c == "original" || c == "quadric";
             if ((volume && surface_only) || (!volume && volume_only))
                 throw InputError(path, where + ": criterion '" + c + "' does not apply to " +
                                            (volume ? "tetrahedral" : "surface") + " meshes");

@@ -67,6 +67,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         if (n == "pathological") return make_pathological();
         if (n == "plane") return make_plane(t);
         if (n == "original") return make_original(t, m_);
+        if (n == "quadric") return make_quadric(t, m_);
         if (n == "scalar") {
             if (m_.scalar.empty())
                 throw std::invalid_argument("criterion 'scalar' needs a per-vertex field");

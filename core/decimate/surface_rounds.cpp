@@ -52,7 +52,7 @@ bool SurfaceDecimator::rounds_allowed() const {
     // mesh; so does the undo history.
     if (opt_.keep_history) return false;
     for (const auto& c : criteria_)
-        if (c->name() == "original") return false;
+        if (c->name() == "original" || c->name() == "quadric") return false;
     return true;
 }
 
