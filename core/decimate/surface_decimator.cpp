@@ -211,6 +211,7 @@ Criterion* SurfaceDecimator::criterion_for(int v) {
 void SurfaceDecimator::push_priority(int v) {
     ++version_[v];
     corner_[v] = 0;
+    evaluated_ = -1;
     const Reason r =
         evaluator_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
     if (r == Reason::Feature && soft_corners_) {
@@ -222,11 +223,13 @@ void SurfaceDecimator::push_priority(int v) {
             Reason::None)
             return;
         corner_[v] = 1;
+        evaluated_ = v;
         cost_[v] = kCornerPenalty * evaluator_.cost();
         heap_.push({cost_[v], v, version_[v], false});
         return;
     }
     if (r != Reason::None) return;
+    evaluated_ = v;
     cost_[v] = evaluator_.cost();
     heap_.push({cost_[v], v, version_[v], false});
 }
@@ -334,7 +337,17 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     TriMesh::VertexHandle h(v);
     Criterion* crit = criterion_for(v);
     const bool corner = opt_.order == Order::Priority && corner_[v];
-    Reason r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
+    Reason r = Reason::None;
+    if (v == evaluated_ && !record && evaluator_.planned_in_full()) {
+        // The pricing plan is the removal's: same star, same options, and the criterion's
+        // last fill priced was its choice. The two removers trade places.
+        std::swap(remover_, evaluator_);
+        remover_.set_pricing_only(false);
+        evaluator_.set_pricing_only(true);
+    } else {
+        r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
+    }
+    evaluated_ = -1;
     stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
     if (record) record->step = ++step_count_;
@@ -469,6 +482,7 @@ bool SurfaceDecimator::undo() {
     u.loop.assign(trailer - d, trailer);
     history_.erase(trailer - d, history_.end());
     --history_entries_;
+    evaluated_ = -1; // the mesh changes under any pricing plan
     faces_alive_ += undo_removal(m_, u);
     ++alive_;
     --stats_.removed;
@@ -493,6 +507,7 @@ Reason SurfaceDecimator::remove(int v, StepRecord* record) {
 Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
     if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v))
         return Reason::Frozen;
+    evaluated_ = -1; // remover_ plans now, and its removal changes the mesh
     Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
     if (r != Reason::None) return r;
     remover_.apply(m_, criterion_for(v));

@@ -109,6 +109,9 @@ class SurfaceDecimator {
     static constexpr double kCornerPenalty = 2;
     void mark_stale(int v);
     SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
+    // The vertex evaluator_ planned last, while that plan still holds (no removal since):
+    // when it comes off the heap at once, its plan is applied instead of made again.
+    int evaluated_ = -1;
     void note_error();
     void note_feature_line();
     bool relax_features();

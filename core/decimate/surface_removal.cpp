@@ -114,9 +114,16 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                 star_min_angle_, smallest_angle_deg(pv, m.mesh.point(star_.loop[i]),
                                                     m.mesh.point(star_.loop[next_in_loop(i, d)])));
     }
+    // Angles are compared by their cosines, computed once per plan.
+    normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
+    floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
     // The candidate fills of each patch, every one already checked.
     first_fill_enough_ =
         pricing_only_ && !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
+    // One patch only: with two, each patch's fills are weighed with the other's best
+    // held, which needs that one checked first.
+    defer_checks_ =
+        !first_fill_enough_ && criterion && criterion->prices_fill() && patch_count_ == 1;
     for (size_t k = 0; k < patch_count_; ++k) {
         reason = gather_candidates(m, opt, k);
         if (reason != Reason::None) return finish(reason);
@@ -221,13 +228,17 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     size_t& count = candidate_count_[which];
     count = 0;
     auto add = [&](std::span<const std::array<int, 3>> tris, RemovalPath path) {
-        double angle = 0;
-        Reason r = check(m, opt, p, tris, angle);
-        if (r != Reason::None) return r;
+        double shape = 0;
+        if (!defer_checks_) {
+            Reason r = check(m, opt, p, tris, shape);
+            if (r != Reason::None) return r;
+        }
         if (out.size() <= count) out.resize(count + 1);
         out[count].tris.assign(tris.begin(), tris.end());
         out[count].path = path;
-        out[count].min_angle = angle;
+        out[count].shape = shape;
+        out[count].checked = !defer_checks_;
+        out[count].verdict = Reason::None;
         ++count;
         return Reason::None;
     };
@@ -283,23 +294,51 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
             add(chosen_, RemovalPath::Shape);
         }
     }
-    if (count == 0 && opt.fallback) {
-        // Beyond the thesis: a simple projected loop can always be triangulated.
-        if (triangulate_polygon(p.p2d, ids_, chosen_)) reason = add(chosen_, RemovalPath::Fallback);
-    }
+    if (count == 0 && opt.fallback) add_fallback(m, opt, which, reason);
     // Without a candidate, why the last path tried could not fill the hole.
     return count ? Reason::None : reason;
 }
 
+// Beyond the thesis: a simple projected loop can always be triangulated. Used when no
+// other fill of the patch passes the checks; it becomes the patch's only candidate.
+bool SurfaceRemover::add_fallback(const SurfaceMesh& m, const RemovalOptions& opt, size_t which,
+                                  Reason& reason) {
+    const Patch& p = patches_[which];
+    if (!triangulate_polygon(p.p2d, ids_, chosen_)) return false;
+    double shape = 0;
+    const Reason r = check(m, opt, p, chosen_, shape);
+    if (r != Reason::None) return reason = r, false;
+    std::vector<Candidate>& out = candidates_[which];
+    if (out.empty()) out.resize(1);
+    out[0].tris.assign(chosen_.begin(), chosen_.end());
+    out[0].path = RemovalPath::Fallback;
+    out[0].shape = shape;
+    out[0].checked = true;
+    out[0].verdict = Reason::None;
+    candidate_count_[which] = 1;
+    reason = Reason::None;
+    return true;
+}
+
+// Whether candidate c of a patch passes the checks, running them if they were deferred.
+bool SurfaceRemover::passes(const SurfaceMesh& m, const RemovalOptions& opt, size_t patch, size_t c,
+                            Reason& refused) {
+    Candidate& f = candidates_[patch][c];
+    if (!f.checked) f.verdict = check(m, opt, patches_[patch], f.tris, f.shape), f.checked = true;
+    if (f.verdict != Reason::None) refused = f.verdict;
+    return f.verdict == Reason::None;
+}
+
 // Picks one candidate per patch: the least cost by the criterion, and among equal costs
-// the largest smallest angle. With two patches each is varied with the other's best held.
+// the largest smallest angle (the best shape). With two patches each is varied with the other's
+// best held.
 Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
                               Criterion* criterion) {
     pick_.assign(patch_count_, 0);
-    auto smallest = [&] {
-        double a = 180;
+    auto smallest = [&] { // the worst shape of the picked fills
+        double a = 1;
         for (size_t k = 0; k < patch_count_; ++k)
-            a = std::min(a, candidates_[k][pick_[k]].min_angle);
+            a = std::min(a, candidates_[k][pick_[k]].shape);
         return a;
     };
     auto evaluate = [&](double bound) {
@@ -307,7 +346,8 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
         const double extra = opt.attribute_weights.empty() ? 0.0 : attribute_error(m, opt);
         return (criterion ? criterion->cost(m, star_, planned_, bound - extra) : 0.0) + extra;
     };
-    double best_cost = kUnlimited, best_angle = -1;
+    double best_cost = kUnlimited, best_shape = kNoFill;
+    Reason refused = Reason::None; // why the last fill checked here failed
     best_pick_ = pick_;
     bool state_is_best = false; // the last evaluate() was the best fill's, so it stands
     for (size_t k = 0; k < patch_count_; ++k) {
@@ -325,19 +365,24 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
         for (const auto& [low, c] : order_) {
             pick_ = best_pick_;
             pick_[k] = c;
-            const double angle = smallest();
-            const bool first = best_angle < 0;
+            const bool first = best_shape == kNoFill;
             const double slack = first ? 0 : 1e-9 * best_cost;
             if (!first && low > best_cost + slack) break; // neither cheaper nor a tie
+            if (!passes(m, opt, k, c, refused)) continue;
+            const double shape = smallest();
             // A fill no better-shaped need only be priced until it cannot win.
             const double cost = evaluate(first                ? kUnlimited
-                                         : angle > best_angle ? best_cost + slack
+                                         : shape > best_shape ? best_cost + slack
                                                               : best_cost - slack);
             const bool cheaper = first || cost < best_cost - slack;
             const bool tie = !cheaper && cost <= best_cost + slack;
-            state_is_best = cheaper || (tie && angle > best_angle);
-            if (state_is_best) best_cost = cost, best_angle = angle, best_pick_ = pick_;
+            state_is_best = cheaper || (tie && shape > best_shape);
+            if (state_is_best) best_cost = cost, best_shape = shape, best_pick_ = pick_;
         }
+    }
+    if (best_shape == kNoFill) { // deferred checks refused every fill (one patch)
+        if (!(opt.fallback && add_fallback(m, opt, 0, refused))) return refused;
+        return choose(m, opt, criterion);
     }
     pick_ = best_pick_;
     // Otherwise priced once more (only as far as it takes: bound 0), so that chosen_,
@@ -413,18 +458,16 @@ void SurfaceRemover::assemble(const std::vector<size_t>& pick) {
 }
 
 Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
-                             std::span<const std::array<int, 3>> tris, double& min_angle) {
+                             std::span<const std::array<int, 3>> tris, double& shape) {
     const int n = static_cast<int>(p.idx.size());
-    min_angle = 180;
+    shape = 1;
     if (static_cast<int>(tris.size()) != n - 2) return Reason::CountMismatch;
     double new_area = 0;
     // In a verified planar embedding the new triangles tile the old star, so a diagonal
     // cannot be an edge outside it; the searches below would only touch memory.
     const bool search_edges = !(m.planar_embedding && !star_.boundary);
     const bool surface = m.kind == MeshKind::Surface;
-    const double normal_cos = std::cos(opt.max_normal_change * M_PI / 180);
-    // Angles are compared by their cosines; one arc cosine at the end gives min_angle.
-    const double floor_cos = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
+    const double normal_cos = normal_cos_, floor_cos = floor_cos_;
     double worst_cos = -1;
     const Vec3& pv = m.mesh.point(star_.v);
     auto vh = [&](int i) { return star_.loop[p.idx[i]]; };
@@ -487,7 +530,7 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
         old_area += area2(origin, p.p2d[i], p.p2d[next_in_loop(i, n)]);
     if (p.open && !(old_area > 0)) return Reason::Flipped;
     if (std::fabs(new_area - old_area) > 1e-9 * std::fabs(old_area)) return Reason::MeasureChanged;
-    min_angle = surface ? std::acos(worst_cos) * (180.0 / M_PI) : 0;
+    shape = surface ? -worst_cos : -1;
     return Reason::None;
 }
 

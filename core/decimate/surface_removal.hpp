@@ -60,6 +60,8 @@ class SurfaceRemover {
     // the star alone and there are no attribute weights): cost and feasibility are then
     // those of the full choice, at the price of one fill instead of a dozen.
     void set_pricing_only(bool on) { pricing_only_ = on; }
+    // Whether the last plan weighed every fill (so it is the plan a full remover makes).
+    bool planned_in_full() const { return !first_fill_enough_; }
 
     RemovalPath path() const { return path_; }
     double cost() const { return cost_; } // the planned fill's error by the criterion
@@ -73,6 +75,10 @@ class SurfaceRemover {
     // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
     bool pricing_only_ = false;
     bool first_fill_enough_ = false; // of this plan: see set_pricing_only()
+    // Of this plan: fills are checked only when choose() reaches them, cheapest first. For
+    // a criterion that prices fills, a check (the diagonals' edge searches, normals,
+    // angles) costs more than the price, and most fills lose on price alone.
+    bool defer_checks_ = false;
     struct Patch {
         std::vector<int> idx; // loop indices, counter-clockwise
         std::vector<Vec2> p2d;
@@ -82,14 +88,22 @@ class SurfaceRemover {
     struct Candidate {
         std::vector<std::array<int, 3>> tris; // patch-local
         RemovalPath path;
-        double min_angle;
+        // Minus the cosine of its smallest angle: larger is better-shaped; -1 for planar
+        // input, where shape does not choose.
+        double shape;
+        bool checked;   // false while its checks are deferred
+        Reason verdict; // of the checks, once run
     };
     bool split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt, Reason& reason);
     void make_half(const SurfaceMesh& m, int from, int to, Patch& p);
     Reason gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt, size_t which);
     Reason check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
-                 std::span<const std::array<int, 3>> tris, double& min_angle);
+                 std::span<const std::array<int, 3>> tris, double& shape);
     Reason choose(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
+    bool passes(const SurfaceMesh& m, const RemovalOptions& opt, size_t patch, size_t c,
+                Reason& refused);
+    bool add_fallback(const SurfaceMesh& m, const RemovalOptions& opt, size_t which,
+                      Reason& reason);
     double attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const;
     void assemble(const std::vector<size_t>& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
@@ -118,9 +132,11 @@ class SurfaceRemover {
     RemovalPath path_ = RemovalPath::None;
     double cost_ = 0;
     double star_min_angle_ = 0;
-    std::vector<Patch> patches_; // 1, or 2 at a feature line
+    double normal_cos_ = -1, floor_cos_ = 1; // of this plan's options
+    static constexpr double kNoFill = -2;    // below every shape: no fill chosen yet
+    std::vector<Patch> patches_;             // 1, or 2 at a feature line
     size_t patch_count_ = 0;
-    std::vector<std::vector<Candidate>> candidates_; // per patch, valid fills
+    std::vector<std::vector<Candidate>> candidates_; // per patch: checked valid, or deferred
     std::vector<size_t> candidate_count_;
     std::vector<std::array<int, 3>> scratch_tris_;
     std::vector<double> shape_scratch_;
