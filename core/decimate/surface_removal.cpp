@@ -129,6 +129,13 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         if (reason != Reason::None) return finish(reason);
     }
     reason = choose(m, opt, criterion);
+    if (all_refused_) {
+        // Every fill failed its deferred checks: plan again checking each fill as it is
+        // made, so that the constrained fallback is tried exactly as without deferral.
+        defer_checks_ = false;
+        reason = gather_candidates(m, opt, 0);
+        if (reason == Reason::None) reason = choose(m, opt, criterion);
+    }
     return finish(reason);
 }
 
@@ -294,30 +301,12 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
             add(chosen_, RemovalPath::Shape);
         }
     }
-    if (count == 0 && opt.fallback) add_fallback(m, opt, which, reason);
+    if (count == 0 && opt.fallback) {
+        // Beyond the thesis: a simple projected loop can always be triangulated.
+        if (triangulate_polygon(p.p2d, ids_, chosen_)) reason = add(chosen_, RemovalPath::Fallback);
+    }
     // Without a candidate, why the last path tried could not fill the hole.
     return count ? Reason::None : reason;
-}
-
-// Beyond the thesis: a simple projected loop can always be triangulated. Used when no
-// other fill of the patch passes the checks; it becomes the patch's only candidate.
-bool SurfaceRemover::add_fallback(const SurfaceMesh& m, const RemovalOptions& opt, size_t which,
-                                  Reason& reason) {
-    const Patch& p = patches_[which];
-    if (!triangulate_polygon(p.p2d, ids_, chosen_)) return false;
-    double shape = 0;
-    const Reason r = check(m, opt, p, chosen_, shape);
-    if (r != Reason::None) return reason = r, false;
-    std::vector<Candidate>& out = candidates_[which];
-    if (out.empty()) out.resize(1);
-    out[0].tris.assign(chosen_.begin(), chosen_.end());
-    out[0].path = RemovalPath::Fallback;
-    out[0].shape = shape;
-    out[0].checked = true;
-    out[0].verdict = Reason::None;
-    candidate_count_[which] = 1;
-    reason = Reason::None;
-    return true;
 }
 
 // Whether candidate c of a patch passes the checks, running them if they were deferred.
@@ -380,10 +369,8 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
             if (state_is_best) best_cost = cost, best_shape = shape, best_pick_ = pick_;
         }
     }
-    if (best_shape == kNoFill) { // deferred checks refused every fill (one patch)
-        if (!(opt.fallback && add_fallback(m, opt, 0, refused))) return refused;
-        return choose(m, opt, criterion);
-    }
+    all_refused_ = best_shape == kNoFill; // only when checks were deferred
+    if (all_refused_) return refused;
     pick_ = best_pick_;
     // Otherwise priced once more (only as far as it takes: bound 0), so that chosen_,
     // planned_ and the criterion's state are this fill's; its cost was exact when it

@@ -79,6 +79,7 @@ class SurfaceRemover {
     // a criterion that prices fills, a check (the diagonals' edge searches, normals,
     // angles) costs more than the price, and most fills lose on price alone.
     bool defer_checks_ = false;
+    bool all_refused_ = false; // the last choose() found no fill passing its checks
     struct Patch {
         std::vector<int> idx; // loop indices, counter-clockwise
         std::vector<Vec2> p2d;
@@ -102,8 +103,6 @@ class SurfaceRemover {
     Reason choose(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
     bool passes(const SurfaceMesh& m, const RemovalOptions& opt, size_t patch, size_t c,
                 Reason& refused);
-    bool add_fallback(const SurfaceMesh& m, const RemovalOptions& opt, size_t which,
-                      Reason& reason);
     double attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const;
     void assemble(const std::vector<size_t>& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;

@@ -1,0 +1,201 @@
+// The quadric criterion: its price is the corner share of v's planes, computed here by
+// brute force over the planes; carried from removal to removal, it keeps a curved surface
+// closer to the input than the star-only plane distance at the same vertex count.
+#include "decimate/criteria.hpp"
+#include "decimate/surface_decimator.hpp"
+#include "decimate/surface_removal.hpp"
+#include "geometry/surface_distance.hpp"
+#include "io/surface_io.hpp"
+#include "mesh/mesh_check.hpp"
+#include "test_meshes.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace decimo;
+using namespace decimo::testing;
+
+namespace {
+
+RawMesh wavy_sphere() {
+    RawMesh r = make_sphere(4);
+    for (auto& p : r.points) {
+        const double k = 1 + 0.1 * std::sin(5 * p.x) * std::cos(4 * p.y) + 0.05 * std::sin(9 * p.z);
+        p = {p.x * k, p.y * k, p.z * k};
+    }
+    return r;
+}
+
+TriangleSurface surface_of(const SurfaceMesh& m) {
+    TriangleSurface s;
+    std::vector<int> f;
+    compact_surface(m, s.points, f);
+    for (size_t i = 0; i < f.size(); i += 3)
+        s.triangles.push_back({f[i], f[i + 1], f[i + 2]});
+    return s;
+}
+
+Vec3d sub(const Vec3d& a, const Vec3d& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+Vec3d cross(const Vec3d& a, const Vec3d& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double dot(const Vec3d& a, const Vec3d& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+} // namespace
+
+// Before any removal v's quadric holds the planes of its own faces. For each fan of a
+// star, the price must be sqrt(sum_i l_i sum_f A_f dist(p_i, plane_f)^2 / mean face area),
+// with l the barycentric coordinates of v's projection (along the star's normal) in the
+// fan triangle that holds it.
+TEST(QuadricError, PriceIsTheCornerShareOfTheStarsPlanes) {
+    const RawMesh raw = wavy_sphere();
+    SurfaceMesh m = build_surface(raw, "wavy");
+    auto criterion = make_quadric(kUnlimited, m);
+    auto at = [&](int v) { return raw.points[v]; };
+    double total_area = 0;
+    for (size_t f = 0; f < raw.face_count(); ++f) {
+        const int* q = &raw.indices[raw.face_offsets[f]];
+        total_area += 0.5 * std::sqrt(dot(cross(sub(at(q[1]), at(q[0])), sub(at(q[2]), at(q[0]))),
+                                          cross(sub(at(q[1]), at(q[0])), sub(at(q[2]), at(q[0])))));
+    }
+    const double mean_area = total_area / raw.face_count();
+    int priced = 0;
+    for (int v = 0; v < 600; v += 15) {
+        Star s;
+        ASSERT_EQ(gather_star(m, TriMesh::VertexHandle(v), s), StarStatus::Ok);
+        const Vec3d pv = at(v), n{s.normal[0], s.normal[1], s.normal[2]};
+        const int d = static_cast<int>(s.loop.size());
+        auto sum_over_planes = [&](const Vec3d& p) {
+            double e = 0;
+            for (int i = 0; i < d; ++i) {
+                const Vec3d a = at(s.loop[i].idx()), b = at(s.loop[(i + 1) % d].idx());
+                const Vec3d c = cross(sub(a, pv), sub(b, pv));
+                const double len = std::sqrt(dot(c, c));
+                const double dist = dot(c, sub(p, pv)) / len;
+                e += 0.5 * len * dist * dist;
+            }
+            return e;
+        };
+        for (int apex = 0; apex < d; ++apex) {
+            std::vector<std::array<int, 3>> tris;
+            double expected = -1;
+            for (int i = 1; i + 1 < d; ++i) {
+                const int ia = s.loop[apex].idx(), ib = s.loop[(apex + i) % d].idx(),
+                          ic = s.loop[(apex + i + 1) % d].idx();
+                tris.push_back({ia, ib, ic});
+                const Vec3d a = at(ia), b = at(ib), c = at(ic);
+                const double whole = dot(n, cross(sub(b, a), sub(c, a)));
+                const double la = dot(n, cross(sub(b, pv), sub(c, pv))) / whole;
+                const double lb = dot(n, cross(sub(c, pv), sub(a, pv))) / whole;
+                const double lc = 1 - la - lb;
+                if (whole > 0 && la > 1e-9 && lb > 1e-9 && lc > 1e-9) // strictly inside
+                    expected = std::sqrt((la * sum_over_planes(a) + lb * sum_over_planes(b) +
+                                          lc * sum_over_planes(c)) /
+                                         mean_area);
+            }
+            if (expected < 0) continue; // v's projection on a diagonal: two triangles tie
+            ++priced;
+            EXPECT_NEAR(criterion->cost(m, s, tris, kUnlimited), expected, 1e-9 * (1 + expected));
+        }
+    }
+    EXPECT_GT(priced, 100);
+}
+
+// Run to the same vertex count on a curved closed surface, the quadric order keeps the
+// two-sided distance to the input well below the plane distance's (eq. 5.2, the star
+// alone), and the genus. Planes carried to the corners are what make the difference: a
+// quadric that forgets them, or prices v's place alone, loses most of the margin.
+TEST(QuadricError, KeepsACurvedSurfaceCloserThanThePlaneDistance) {
+    const RawMesh raw = wavy_sphere();
+    const TriangleSurface input = [&] {
+        TriangleSurface s;
+        s.points = raw.points;
+        for (size_t f = 0; f < raw.face_count(); ++f) {
+            const int* q = &raw.indices[raw.face_offsets[f]];
+            s.triangles.push_back({q[0], q[1], q[2]});
+        }
+        return s;
+    }();
+    double hausdorff[2], mean[2];
+    for (int k = 0; k < 2; ++k) {
+        SurfaceMesh m = build_surface(raw, "wavy");
+        DecimateOptions o;
+        o.criterion = k == 0 ? "quadric" : "plane";
+        o.order = Order::Priority;
+        o.target_ratio = 0.08;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        const CheckReport check = check_surface(m);
+        EXPECT_TRUE(check.valid);
+        EXPECT_EQ(check.genus, 0);
+        const DistanceReport r = surface_distance(input, surface_of(m), 100000, 1);
+        hausdorff[k] = r.hausdorff() / r.diagonal_a;
+        mean[k] = 0.5 * (r.a_to_b.mean + r.b_to_a.mean) / r.diagonal_a;
+    }
+    std::printf("quadric: Hausdorff %.4f%% mean %.5f%%; plane: %.4f%% %.5f%%\n", 100 * hausdorff[0],
+                100 * mean[0], 100 * hausdorff[1], 100 * mean[1]);
+    EXPECT_LT(hausdorff[0], 0.7 * hausdorff[1]);
+    EXPECT_LT(mean[0], 0.7 * mean[1]);
+}
+
+// Flat parts and straight feature lines cost nothing: a tolerance of 1e-9 of the diagonal
+// takes most of a bracket's vertices and leaves its shape exactly. Run far down, every
+// fill it takes still passed the checks (they are deferred until a fill can win): the
+// mesh stays a valid surface of the input's genus.
+TEST(QuadricError, FlatPartsGoFreeAndDeepRunsStayValid) {
+    const RawMesh raw = make_bracket(2, 4);
+    {
+        SurfaceMesh m = build_surface(raw, "bracket");
+        DecimateOptions o;
+        o.criterion = "quadric";
+        o.tolerance = 1e-9;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        EXPECT_GT(dec.stats().removed, static_cast<long long>(raw.points.size()) / 2);
+        TriangleSurface input;
+        input.points = raw.points;
+        for (size_t f = 0; f < raw.face_count(); ++f) {
+            const int* q = &raw.indices[raw.face_offsets[f]];
+            input.triangles.push_back({q[0], q[1], q[2]});
+        }
+        const DistanceReport r = surface_distance(input, surface_of(m), 20000, 1);
+        EXPECT_LT(r.hausdorff(), 1e-9 * r.diagonal_a);
+    }
+    for (const RawMesh& in : {raw, wavy_sphere()}) {
+        SurfaceMesh m = build_surface(in, "in");
+        const int genus = check_surface(m).genus;
+        DecimateOptions o;
+        o.criterion = "quadric";
+        o.order = Order::Priority;
+        o.target_ratio = 0.02;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        const CheckReport check = check_surface(m);
+        EXPECT_TRUE(check.valid) << (check.problems.empty() ? "" : check.problems[0]);
+        EXPECT_EQ(check.genus, genus);
+    }
+}
+
+// A star met on CGAL's armadillo (vertex 0 of the fixture, its two rings around it) where
+// the Delaunay fill, every fan and the best-shaped fill fail their checks and only the
+// constrained fallback fills the hole. With checks deferred, the remover must still get
+// there: a plan whose every fill is refused is made again with the checks up front.
+TEST(QuadricError, AStarOnlyTheFallbackFillsIsStillRemoved) {
+    SurfaceMesh m =
+        load_surface(std::string(DECIMO_SOURCE_DIR) + "/tests/data/fallback-only-star.off");
+    auto criterion = make_quadric(kUnlimited, m);
+    RemovalOptions opt;
+    opt.best_fill = true;
+    SurfaceRemover remover;
+    ASSERT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
+              Reason::None);
+    EXPECT_EQ(remover.path(), RemovalPath::Fallback);
+    remover.apply(m, criterion.get());
+    m.mesh.garbage_collection();
+    EXPECT_TRUE(check_surface(m).valid);
+    EXPECT_EQ(m.mesh.n_vertices(), 23u);
+}
