@@ -34,27 +34,28 @@ void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& o
     out.clear();
     if (n < 3 || n > kMaxShapeLoop) return;
     // For the sub-polygon i..j (j > i + 1, closed by the chord i-j): the best smallest
-    // angle, the sum that breaks ties, and the apex k of the triangle (i, k, j).
+    // angle, the sum that breaks ties, and the apex k of the triangle (i, k, j). Angles are
+    // measured as minus their cosine (increasing with the angle): no arc cosine for the
+    // n^3 / 6 triangles.
     scratch.assign(static_cast<size_t>(3) * n * n, 0.0);
     auto worst = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3]; };
     auto total = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 1]; };
     auto apex = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 2]; };
     for (int i = 0; i + 1 < n; ++i)
-        worst(i, i + 1) = 180, total(i, i + 1) = 0;
+        worst(i, i + 1) = 1, total(i, i + 1) = 0; // an edge: no angle, nothing to lose
     for (int len = 2; len < n; ++len)
         for (int i = 0; i + len < n; ++i) {
             const int j = i + len;
-            double best_w = -1, best_s = -1;
+            double best_w = -INFINITY, best_s = -INFINITY;
             int best_k = i + 1;
             for (int k = i + 1; k < j; ++k) {
-                const double q = smallest_angle_deg(p[i], p[k], p[j]);
+                const double q = -smallest_angle_cos(p[i], p[k], p[j]);
                 const double w = std::min({worst(i, k), worst(k, j), q});
                 const double s = total(i, k) + total(k, j) + q;
                 if (w > best_w || (w == best_w && s > best_s)) best_w = w, best_s = s, best_k = k;
             }
             worst(i, j) = best_w, total(i, j) = best_s, apex(i, j) = best_k;
         }
-    // Unwind from the whole polygon 0..n-1.
     // Unwind from the whole polygon 0..n-1; each sub-polygon pushes at most two.
     std::array<int, 2> todo[2 * kMaxShapeLoop];
     int top = 0;

@@ -96,18 +96,27 @@ class QuadricError final : public Criterion {
             share_[0] = {a, 1 - t}, share_[1] = {b, t};
             count_ = 2;
         } else {
-            // The fill triangle over v: the one whose projection along the average normal
-            // holds v's, taken as the one where v's smallest barycentric coordinate is
-            // largest (a tie on an edge, or v just outside after rounding).
+            // The fill triangle over v: the one whose projection onto the average plane
+            // (the star's 2D frame) holds v's, taken as the one where v's smallest
+            // barycentric coordinate is largest (a tie on an edge, or v just outside after
+            // rounding). The loop is a few vertices long: a scan finds each corner's place.
+            const int d = static_cast<int>(s.loop.size());
+            auto at = [&](int id) -> const Vec2& {
+                int i = 0;
+                while (i + 1 < d && s.loop[i].idx() != id)
+                    ++i;
+                return s.loop2d[i];
+            };
+            auto area2 = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+                return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+            };
+            const Vec2& q = s.v2d;
             double best = -INFINITY;
             for (const auto& t : tris) {
-                const Vec3 pa = point(t[0]), pb = point(t[1]), pc = point(t[2]);
-                const double whole = OpenMesh::dot(s.normal, OpenMesh::cross(pb - pa, pc - pa));
+                const Vec2 &pa = at(t[0]), &pb = at(t[1]), &pc = at(t[2]);
+                const double whole = area2(pa, pb, pc);
                 if (!(whole > 0)) continue;
-                const double la =
-                    OpenMesh::dot(s.normal, OpenMesh::cross(pb - pv, pc - pv)) / whole;
-                const double lb =
-                    OpenMesh::dot(s.normal, OpenMesh::cross(pc - pv, pa - pv)) / whole;
+                const double la = area2(q, pb, pc) / whole, lb = area2(pa, q, pc) / whole;
                 const double lc = 1 - la - lb;
                 const double low = std::min({la, lb, lc});
                 if (low <= best) continue;
