@@ -12,7 +12,7 @@ namespace decimo::view {
 
 namespace {
 
-const char* kCriteria[] = {"pathological", "plane", "original"};
+const char* kCriteria[] = {"pathological", "plane", "original", "quadric"};
 const char* kVolumeCriteria[] = {"pathological", "quality", "scalar", "quality,scalar"};
 const char* kOrders[] = {"queue", "shuffle", "priority"};
 
@@ -117,14 +117,19 @@ void decimation_section(Viewer& v, PanelState& p) {
     // No criterion chosen yet: show the one the decimator uses (plane for surfaces).
     if (v.options.criterion.empty())
         p.criterion = v.mesh() && v.mesh()->kind == MeshKind::Surface ? 1 : 0;
+    else // set elsewhere too (a script, the settings): the combo shows what runs
+        for (int i = 0; i < 4; ++i)
+            if (v.options.criterion == kCriteria[i]) p.criterion = i;
     const bool volume = v.is_volume();
     bool changed = volume ? ImGui::Combo("criterion", &p.volume_criterion, kVolumeCriteria, 4)
-                          : ImGui::Combo("criterion", &p.criterion, kCriteria, 3);
+                          : ImGui::Combo("criterion", &p.criterion, kCriteria, 4);
     tip(volume ? "quality: no new tet's smallest dihedral angle below min(DEG, the star's); "
                  "scalar: the first point field interpolated within the tolerance (a fraction "
                  "of its range)"
                : "pathological: every interior vertex may go; plane: distance to the average "
-                 "plane; original: distance to the original surface, both within the tolerance");
+                 "plane; original: distance to the original surface, both within the tolerance; "
+                 "quadric: error quadrics (vtkQuadricDecimation's, meshoptimizer's measure), "
+                 "fast and close to the input");
     if (volume) {
         changed |= ImGui::Checkbox("min dihedral", &p.use_min_dihedral);
         ImGui::SameLine();
@@ -336,6 +341,9 @@ void selection_section(Viewer& v, PanelState& p) {
     ImGui::SameLine();
     if (button(p, "Original")) v.add_region("original", p.region_tolerance, false);
     tip("The selection decimated by the original criterion at the region tolerance");
+    ImGui::SameLine();
+    if (button(p, "Quadric")) v.add_region("quadric", p.region_tolerance, false);
+    tip("The selection decimated by the quadric criterion at the region tolerance");
     int remove = -1;
     for (size_t i = 0; i < v.regions.size(); ++i) {
         Region& g = v.regions[i];

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Surface decimation against the peers users would pick instead (issue 12), side by side
-# in one run: for each mesh and vertex reduction, Decimo (thesis fill without features,
-# best fill without features, best fill with features: the default) and, when Debian's
+# in one run: for each mesh and vertex reduction, Decimo with `original` (thesis fill
+# without features, best fill without features, best fill with features: the default)
+# and with `quadric` (with and without features) and, when Debian's
 # python3-vtk9 is installed, vtkDecimatePro (PreserveTopology on) and vtkQuadricDecimation;
 # when the build has meshopt_peer (libmeshoptimizer-dev installed), meshopt_simplify with
 # the border locked.
@@ -47,11 +48,12 @@ for mesh in "$@"; do
       printf '| %s | %s | %s | %s | %s | %s | %s | %s (%s) |\n' "$name" "$r" "$1" "$v" "$3" \
         "${m%% *}" "${m#* }" "$kept" "$t"
     }
-    variants="thesis:--fill delaunay --feature-angle 180|best:--fill best --feature-angle 180|best+features:--fill best"
+    O="--criterion original"
+    variants="thesis:$O --fill delaunay --feature-angle 180|best:$O --fill best --feature-angle 180|best+features:$O --fill best|quadric:--criterion quadric|quadric-no-features:--criterion quadric --feature-angle 180"
     # The peers move an open surface's boundary too; at 95% the boundary alone can hold
     # more than the vertex count (mech-holes-shark: 304 of 5246), so Decimo also runs with
     # boundary decimation (within 0.2% of the diagonal of the boundary's chords).
-    case "$in_topo" in */0/*) ;; *) variants="$variants|best+features+boundary:--fill best --boundary-tolerance 0.002" ;; esac
+    case "$in_topo" in */0/*) ;; *) variants="$variants|best+features+boundary:$O --fill best --boundary-tolerance 0.002|quadric+boundary:--criterion quadric --boundary-tolerance 0.002" ;; esac
     IFS='|'
     # shellcheck disable=SC2086
     set -- $variants
@@ -59,7 +61,7 @@ for mesh in "$@"; do
     for variant in "$@"; do
       label=${variant%%:*}
       # shellcheck disable=SC2086
-      secs=$("$DECIMO" decimate "$mesh" "$TMP/d.off" --criterion original --order priority \
+      secs=$("$DECIMO" decimate "$mesh" "$TMP/d.off" --order priority \
               --target-ratio "$keep" ${variant#*:} 2>&1 | sed -n 's/.* in \([0-9.]*\) s.*/\1/p' | tail -1)
       row "decimo $label" "$TMP/d.off" "$secs"
     done
