@@ -5,6 +5,7 @@
 #include "decimate/surface_decimator.hpp"
 #include "decimate/surface_removal.hpp"
 #include "geometry/surface_distance.hpp"
+#include "geometry/vec3d_ops.hpp"
 #include "io/surface_io.hpp"
 #include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
@@ -26,6 +27,16 @@ RawMesh wavy_sphere() {
     return r;
 }
 
+TriangleSurface surface_of(const RawMesh& raw) { // a triangle soup as read
+    TriangleSurface s;
+    s.points = raw.points;
+    for (size_t f = 0; f < raw.face_count(); ++f) {
+        const int* q = &raw.indices[raw.face_offsets[f]];
+        s.triangles.push_back({q[0], q[1], q[2]});
+    }
+    return s;
+}
+
 TriangleSurface surface_of(const SurfaceMesh& m) {
     TriangleSurface s;
     std::vector<int> f;
@@ -33,16 +44,6 @@ TriangleSurface surface_of(const SurfaceMesh& m) {
     for (size_t i = 0; i < f.size(); i += 3)
         s.triangles.push_back({f[i], f[i + 1], f[i + 2]});
     return s;
-}
-
-Vec3d sub(const Vec3d& a, const Vec3d& b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec3d cross(const Vec3d& a, const Vec3d& b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const Vec3d& a, const Vec3d& b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
 } // namespace
@@ -111,15 +112,7 @@ TEST(QuadricError, PriceIsTheCornerShareOfTheStarsPlanes) {
 // quadric that forgets them, or prices v's place alone, loses most of the margin.
 TEST(QuadricError, KeepsACurvedSurfaceCloserThanThePlaneDistance) {
     const RawMesh raw = wavy_sphere();
-    const TriangleSurface input = [&] {
-        TriangleSurface s;
-        s.points = raw.points;
-        for (size_t f = 0; f < raw.face_count(); ++f) {
-            const int* q = &raw.indices[raw.face_offsets[f]];
-            s.triangles.push_back({q[0], q[1], q[2]});
-        }
-        return s;
-    }();
+    const TriangleSurface input = surface_of(raw);
     double hausdorff[2], mean[2];
     for (int k = 0; k < 2; ++k) {
         SurfaceMesh m = build_surface(raw, "wavy");
@@ -156,13 +149,7 @@ TEST(QuadricError, FlatPartsGoFreeAndDeepRunsStayValid) {
         SurfaceDecimator dec(m, o);
         dec.run();
         EXPECT_GT(dec.stats().removed, static_cast<long long>(raw.points.size()) / 2);
-        TriangleSurface input;
-        input.points = raw.points;
-        for (size_t f = 0; f < raw.face_count(); ++f) {
-            const int* q = &raw.indices[raw.face_offsets[f]];
-            input.triangles.push_back({q[0], q[1], q[2]});
-        }
-        const DistanceReport r = surface_distance(input, surface_of(m), 20000, 1);
+        const DistanceReport r = surface_distance(surface_of(raw), surface_of(m), 20000, 1);
         EXPECT_LT(r.hausdorff(), 1e-9 * r.diagonal_a);
     }
     for (const RawMesh& in : {raw, wavy_sphere()}) {

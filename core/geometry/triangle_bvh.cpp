@@ -1,5 +1,7 @@
 #include "geometry/triangle_bvh.hpp"
 
+#include "geometry/vec3d_ops.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,12 +10,6 @@ namespace decimo {
 
 namespace {
 
-Vec3d sub(const Vec3d& a, const Vec3d& b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-double dot(const Vec3d& a, const Vec3d& b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
 Vec3d axpy(const Vec3d& a, double s, const Vec3d& d) { // a + s d
     return {a.x + s * d.x, a.y + s * d.y, a.z + s * d.z};
 }

@@ -1,5 +1,7 @@
 #include "mesh/tet_quality.hpp"
 
+#include "geometry/vec3d_ops.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,15 +10,6 @@ namespace decimo {
 
 namespace {
 
-Vec3d sub(const Vec3d& a, const Vec3d& b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec3d cross(const Vec3d& a, const Vec3d& b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const Vec3d& a, const Vec3d& b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
 double norm(const Vec3d& a) {
     return std::sqrt(dot(a, a));
 }
