@@ -142,12 +142,10 @@ void check_before_work(const DecimateArgs& a) {
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
     if (a.order == "rounds")
         for (const std::string& c : criterion_list(a.criterion))
-            if (c == "original" || c == "quadric" || (c == "scalar" && is_volume_path(a.in)))
-                throw InputError(
-                    a.in,
-                    "--order rounds does not work with --criterion " + c + ": it carries " +
-                        (c == "quadric" ? "the removed vertices' quadrics" : "the removed points") +
-                        " from removal to removal for the whole mesh");
+            if (c == "original" || (c == "scalar" && is_volume_path(a.in)))
+                throw InputError(a.in, "--order rounds does not work with --criterion " + c +
+                                           ": it carries the removed points from removal to "
+                                           "removal for the whole mesh");
     if (a.threads > 0 && a.order != "rounds")
         throw InputError(a.in, "--threads needs --order rounds (the " +
                                    (a.order.empty() ? std::string("default") : a.order) +

@@ -82,8 +82,6 @@ expect threads-without-rounds "--threads needs --order rounds" "$DECIMO" decimat
 expect threads-zero "--threads: Value 0 not in range 1 to 1024" "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --order rounds --threads 0
 expect rounds-original "--order rounds does not work with --criterion original" \
   "$DECIMO" decimate "$SURF" "$WORK/out.off" --order rounds --criterion original
-expect rounds-quadric "--order rounds does not work with --criterion quadric" \
-  "$DECIMO" decimate "$SURF" "$WORK/out.off" --order rounds --criterion quadric
 expect tet-quadric "--criterion quadric does not apply" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion quadric
 expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order rounds --criterion scalar

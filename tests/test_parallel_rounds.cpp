@@ -104,6 +104,30 @@ TEST(ParallelRounds, SurfaceWithFeaturesIsTheSameForAnyThreadCount) {
     EXPECT_EQ(one.genus, check_surface(input).genus);
 }
 
+// The quadric criterion hands each removal's quadric to its loop vertices: within a part,
+// and never to a vertex another thread reads, so the result is the same for any thread
+// count too; the shape stays (flat parts and straight creases cost nothing, the rest only
+// within the tolerance).
+TEST(ParallelRounds, QuadricIsTheSameForAnyThreadCount) {
+    const SurfaceMesh input = build_surface(decimo::testing::make_bracket(6, 10), "bracket");
+    DecimateOptions opt;
+    opt.criterion = "quadric";
+    const SurfaceRun one = decimate_surface(input, opt, 1);
+    EXPECT_GT(one.stats.parallel_removed, one.stats.removed / 2);
+    EXPECT_GT(one.stats.removed, static_cast<long long>(input.mesh.n_vertices()) / 2);
+    for (int threads : {2, 3}) {
+        const SurfaceRun r = decimate_surface(input, opt, threads);
+        EXPECT_EQ(r.faces, one.faces) << threads << " threads";
+    }
+    EXPECT_EQ(one.genus, check_surface(input).genus);
+    // One at a time, the same criterion lands within a few percent of the same count.
+    SurfaceMesh m = input;
+    SurfaceDecimator queue(m, opt);
+    queue.run();
+    EXPECT_NEAR(double(one.stats.removed), double(queue.stats().removed),
+                0.05 * queue.stats().removed);
+}
+
 TEST(ParallelRounds, OriginalCriterionIsRefused) {
     SurfaceMesh m = build_surface(decimo::testing::make_sphere(3), "sphere");
     DecimateOptions opt;

@@ -147,10 +147,14 @@ class QuadricError final : public Criterion {
         double weight;
     };
     double tol_;
-    std::vector<Quadric> q_; // per vertex
+    // Per vertex. Parallel rounds write only the loop vertices of removals at least three
+    // edges apart, so no two threads touch one entry.
+    std::vector<Quadric> q_;
     double mean_area_ = 1;
-    Share share_[3]{}; // of the last cost() call: where v's quadric goes
-    int count_ = 0;
+    // Of the last cost() call on this thread: where v's quadric goes. A removal is planned
+    // and applied on one thread, so per thread is per removal.
+    inline static thread_local Share share_[3]{};
+    inline static thread_local int count_ = 0;
 };
 
 } // namespace

@@ -98,8 +98,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     }
     if (opt_.order == Order::Rounds && !rounds_allowed())
         throw std::invalid_argument(
-            "--order rounds does not work with the criteria 'original' and 'quadric': they carry "
-            "state from removal to removal for the whole mesh (use queue, shuffle or priority)");
+            "--order rounds does not work with the criterion 'original': it carries the removed "
+            "points from removal to removal for the whole mesh (use queue, shuffle or priority)");
     stats_.region_vertices.assign(opt_.regions.size(), 0);
     for (int v = 0; v < n; ++v)
         if (winner[v] >= 0 && !tm.status(TriMesh::VertexHandle(v)).deleted())

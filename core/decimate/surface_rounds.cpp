@@ -48,11 +48,12 @@ bool owns_two_rings(const TriMesh& mesh, TriMesh::VertexHandle v,
 } // namespace
 
 bool SurfaceDecimator::rounds_allowed() const {
-    // A criterion that carries points or quadrics from removal to removal has one state for the
-    // whole mesh; so does the undo history.
+    // A criterion that carries points from removal to removal has one state for the whole
+    // mesh; so does the undo history. (The quadric criterion's state is per vertex, written
+    // only at the loop vertices of a removal: parts never share one.)
     if (opt_.keep_history) return false;
     for (const auto& c : criteria_)
-        if (c->name() == "original" || c->name() == "quadric") return false;
+        if (c->name() == "original") return false;
     return true;
 }
 
