@@ -117,7 +117,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     // Angles are compared by their cosines, computed once per plan.
     normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
     floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
-    // The candidate fills of each patch, every one already checked.
+    // The candidate fills of each patch, checked as they are made or, deferred, as the
+    // choice reaches them.
     first_fill_enough_ =
         pricing_only_ && !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
     // One patch only: with two, each patch's fills are weighed with the other's best

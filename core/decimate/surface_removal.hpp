@@ -72,7 +72,6 @@ class SurfaceRemover {
     const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
 
   private:
-    // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
     bool pricing_only_ = false;
     bool first_fill_enough_ = false; // of this plan: see set_pricing_only()
     // Of this plan: fills are checked only when choose() reaches them, cheapest first. For
@@ -80,6 +79,7 @@ class SurfaceRemover {
     // angles) costs more than the price, and most fills lose on price alone.
     bool defer_checks_ = false;
     bool all_refused_ = false; // the last choose() found no fill passing its checks
+    // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
     struct Patch {
         std::vector<int> idx; // loop indices, counter-clockwise
         std::vector<Vec2> p2d;
