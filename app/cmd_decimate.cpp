@@ -140,16 +140,21 @@ void check_before_work(const DecimateArgs& a) {
     if (!a.stats.empty()) require_output_path(a.stats);
     if (same_file(a.in, a.out) && !a.overwrite)
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
-    if (a.order == "rounds")
+    const bool greedy_rounds = a.order == "priority" && a.threads > 0;
+    if (a.order == "rounds" || greedy_rounds)
         for (const std::string& c : criterion_list(a.criterion))
             if (c == "original" || (c == "scalar" && is_volume_path(a.in)))
-                throw InputError(a.in, "--order rounds does not work with --criterion " + c +
+                throw InputError(a.in, "--order " + a.order + (greedy_rounds ? " --threads" : "") +
+                                           " does not work with --criterion " + c +
                                            ": it carries the removed points from removal to "
                                            "removal for the whole mesh");
-    if (a.threads > 0 && a.order != "rounds")
-        throw InputError(a.in, "--threads needs --order rounds (the " +
+    if (a.threads > 0 && a.order != "rounds" && a.order != "priority")
+        throw InputError(a.in, "--threads needs --order rounds or priority (the " +
                                    (a.order.empty() ? std::string("default") : a.order) +
                                    " order removes one vertex at a time)");
+    if (greedy_rounds && is_volume_path(a.in))
+        throw InputError(a.in, "--threads with --order priority applies to surface and planar "
+                               "meshes (tets: --order rounds)");
     if (is_volume_path(a.in)) {
         if (!is_volume_path(a.out))
             throw InputError(a.out, "volume output needs .node/.ele, .mesh, .vtk or .msh");
@@ -300,7 +305,9 @@ std::function<int()> add_decimate(CLI::App& app) {
                   "default for a surface run to a target without --tolerance) | rounds (spatial "
                   "parts in parallel, then the queue; same result for any --threads)")
         ->check(CLI::IsMember({"queue", "shuffle", "priority", "rounds"}));
-    c->add_option("--threads", a->threads, "--order rounds: worker threads (default: all cores)")
+    c->add_option("--threads", a->threads,
+                  "--order rounds: worker threads (default: all cores); --order priority: greedy "
+                  "rounds on N threads (default: one vertex at a time)")
         ->check(CLI::Range(1, 1024));
     c->add_option("--seed", a->seed, "Seed for --order shuffle");
     c->add_option("--regions", a->regions, "Regions JSON (see README)");

@@ -83,6 +83,10 @@ expect threads-zero "--threads: Value 0 not in range 1 to 1024" "$DECIMO" decima
 expect rounds-original "--order rounds does not work with --criterion original" \
   "$DECIMO" decimate "$SURF" "$WORK/out.off" --order rounds --criterion original
 expect tet-quadric "--criterion quadric does not apply" "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --criterion quadric
+expect greedy-rounds-original "--order priority --threads does not work with --criterion original" \
+  "$DECIMO" decimate "$SURF" "$WORK/out.off" --order priority --threads 2 --criterion original
+expect greedy-rounds-tets "--threads with --order priority applies to surface and planar meshes" \
+  "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority --threads 2
 expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order rounds --criterion scalar
 

@@ -4,12 +4,14 @@
 #include "decimate/volume_decimator.hpp"
 #include "geometry/delaunay_2d.hpp"
 #include "geometry/delaunay_3d.hpp"
+#include "geometry/surface_distance.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 using namespace decimo;
@@ -126,6 +128,64 @@ TEST(ParallelRounds, QuadricIsTheSameForAnyThreadCount) {
     queue.run();
     EXPECT_NEAR(double(one.stats.removed), double(queue.stats().removed),
                 0.05 * queue.stats().removed);
+}
+
+// --order priority --threads N: greedy rounds. The same faces for 1, 2 and 3 threads, the
+// target met exactly, most removals in the parts, and the two-sided distance to the
+// input close to the one-at-a-time greedy order's: within 1.4x (measured: quadric 1.01x,
+// plane 1.31x, whose star-only prices fall more often as loops change).
+TEST(ParallelRounds, GreedyRoundsAreTheSameForAnyThreadCountAndNearTheGreedyOrder) {
+    RawMesh raw = decimo::testing::make_sphere(5);
+    for (auto& p : raw.points) {
+        const double k = 1 + 0.1 * std::sin(5 * p.x) * std::cos(4 * p.y) + 0.05 * std::sin(9 * p.z);
+        p = {p.x * k, p.y * k, p.z * k};
+    }
+    TriangleSurface input;
+    input.points = raw.points;
+    for (size_t f = 0; f < raw.face_count(); ++f) {
+        const int* q = &raw.indices[raw.face_offsets[f]];
+        input.triangles.push_back({q[0], q[1], q[2]});
+    }
+    const SurfaceMesh mesh = build_surface(raw, "wavy");
+    auto hausdorff = [&](const SurfaceMesh& m) {
+        TriangleSurface s;
+        std::vector<int> f;
+        compact_surface(m, s.points, f);
+        for (size_t i = 0; i < f.size(); i += 3)
+            s.triangles.push_back({f[i], f[i + 1], f[i + 2]});
+        const DistanceReport r = surface_distance(input, s, 50000, 1);
+        return r.hausdorff() / r.diagonal_a;
+    };
+    for (const char* criterion : {"quadric", "plane"}) {
+        DecimateOptions opt;
+        opt.criterion = criterion;
+        opt.order = Order::Priority;
+        opt.target_ratio = 0.1;
+        SurfaceMesh greedy = mesh;
+        SurfaceDecimator one_at_a_time(greedy, opt);
+        one_at_a_time.run();
+        std::vector<int> faces;
+        for (int threads : {1, 2, 3}) {
+            SurfaceMesh m = mesh;
+            opt.threads = threads;
+            SurfaceDecimator dec(m, opt);
+            dec.run();
+            EXPECT_EQ(dec.vertex_count(), one_at_a_time.vertex_count());
+            EXPECT_GT(dec.stats().parallel_removed, dec.stats().removed / 2) << criterion;
+            const CheckReport check = check_surface(m);
+            EXPECT_TRUE(check.valid);
+            EXPECT_EQ(check.genus, 0);
+            if (threads == 1) {
+                faces = face_slots(m);
+                const double rounds = hausdorff(m), queue = hausdorff(greedy);
+                std::printf("%s: Hausdorff %.4f%% in greedy rounds, %.4f%% one at a time\n",
+                            criterion, 100 * rounds, 100 * queue);
+                EXPECT_LT(rounds, 1.4 * queue) << criterion;
+            } else {
+                EXPECT_EQ(face_slots(m), faces) << criterion << ", " << threads << " threads";
+            }
+        }
+    }
 }
 
 TEST(ParallelRounds, OriginalCriterionIsRefused) {

@@ -38,8 +38,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     removal_.fallback = opt_.fallback;
     removal_.boundary_tolerance =
         std::isnan(opt_.boundary_tolerance) ? -1.0 : opt_.boundary_tolerance * diag;
-    if (opt_.order == Order::Rounds && opt_.keep_history)
-        throw std::invalid_argument("--order rounds keeps no undo history");
+    if ((opt_.order == Order::Rounds || (opt_.order == Order::Priority && opt_.threads > 0)) &&
+        opt_.keep_history)
+        throw std::invalid_argument("parallel rounds keep no undo history");
     if (m_.kind == MeshKind::Surface) {
         features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
         removal_.features = &features_;
@@ -96,10 +97,12 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
             if (g.contains(v, {p[0], p[1], p[2]})) region_of_[v] = slot, winner[v] = int(r);
         }
     }
-    if (opt_.order == Order::Rounds && !rounds_allowed())
+    const bool parallel =
+        opt_.order == Order::Rounds || (opt_.order == Order::Priority && opt_.threads > 0);
+    if (parallel && !rounds_allowed())
         throw std::invalid_argument(
-            "--order rounds does not work with the criterion 'original': it carries the removed "
-            "points from removal to removal for the whole mesh (use queue, shuffle or priority)");
+            "parallel rounds do not work with the criterion 'original': it carries the removed "
+            "points from removal to removal for the whole mesh (use one thread)");
     stats_.region_vertices.assign(opt_.regions.size(), 0);
     for (int v = 0; v < n; ++v)
         if (winner[v] >= 0 && !tm.status(TriMesh::VertexHandle(v)).deleted())
@@ -180,7 +183,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         std::mt19937_64 rng(opt_.seed);
         std::shuffle(order.begin(), order.end(), rng);
     }
-    if (opt_.order == Order::Priority) {
+    if (opt_.order == Order::Priority && opt_.threads > 0) {
+        fresh_.assign(n, 0); // priced by the rounds, in parallel
+        heap_pending_ = true;
+    } else if (opt_.order == Order::Priority) {
         for (int v : order)
             push_priority(v);
     } else {
@@ -210,28 +216,30 @@ Criterion* SurfaceDecimator::criterion_for(int v) {
 // cannot go now is not queued, and comes back when a neighbour's removal changes its star.
 void SurfaceDecimator::push_priority(int v) {
     ++version_[v];
-    corner_[v] = 0;
     evaluated_ = -1;
-    const Reason r =
-        evaluator_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
+    if (!price(v, evaluator_)) return;
+    evaluated_ = v;
+    heap_.push({cost_[v], v, version_[v], false});
+}
+
+bool SurfaceDecimator::price(int v, SurfaceRemover& pricer) {
+    corner_[v] = 0;
+    const Reason r = pricer.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
     if (r == Reason::Feature && soft_corners_) {
         // A run to a target with no tolerance: a corner may go too, priced as if there
         // were no features and then made dearer, so that it goes only where the features'
         // own removals cost more (kCornerPenalty). Hard corners pinned a scan, whose
         // noise the feature angle marks as features, at dear removals along the lines.
-        if (evaluator_.plan(m_, TriMesh::VertexHandle(v), unfeatured_, criterion_for(v), nullptr) !=
+        if (pricer.plan(m_, TriMesh::VertexHandle(v), unfeatured_, criterion_for(v), nullptr) !=
             Reason::None)
-            return;
+            return false;
         corner_[v] = 1;
-        evaluated_ = v;
-        cost_[v] = kCornerPenalty * evaluator_.cost();
-        heap_.push({cost_[v], v, version_[v], false});
-        return;
+        cost_[v] = kCornerPenalty * pricer.cost();
+        return true;
     }
-    if (r != Reason::None) return;
-    evaluated_ = v;
-    cost_[v] = evaluator_.cost();
-    heap_.push({cost_[v], v, version_[v], false});
+    if (r != Reason::None) return false;
+    cost_[v] = pricer.cost();
+    return true;
 }
 
 // After a neighbour's removal v's cost is stale. Pricing it again at once would plan every
@@ -321,6 +329,7 @@ void SurfaceDecimator::requeue_neighbours() {
 
 Outcome SurfaceDecimator::step(StepRecord* record) {
     if (finished_) return Outcome::Finished;
+    if (heap_pending_) run_priority_rounds(); // a caller that steps without run()
     // run() times the whole loop; single steps (the GUI) time themselves.
     const bool timed = !in_run_;
     auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
@@ -407,8 +416,11 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     long long tick = 0;
     in_run_ = true;
     auto t0 = batch_start_ = std::chrono::steady_clock::now();
-    if (opt_.order == Order::Rounds) {
-        run_rounds();
+    if (opt_.order == Order::Rounds || heap_pending_) {
+        if (heap_pending_)
+            run_priority_rounds();
+        else
+            run_rounds();
         const auto t1 = std::chrono::steady_clock::now();
         const double seconds = std::chrono::duration<double>(t1 - t0).count();
         // One rate for the rounds' blocks of 500: they ran at once, not one after another.

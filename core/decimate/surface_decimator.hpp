@@ -70,6 +70,9 @@ class SurfaceDecimator {
     void run_rounds();
     void run_rounds_in_arena();
     void run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r);
+    void note_part_removal(PartWork& w, const SurfaceRemover& r);
+    void size_attributes_for_parts();
+    void merge_parts(const std::vector<PartWork>& work);
 
     SurfaceMesh& m_;
     DecimateOptions opt_;
@@ -98,6 +101,16 @@ class SurfaceDecimator {
         }
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+    // Prices v with `pricer` (cost_, corner_); whether v can go now.
+    bool price(int v, SurfaceRemover& pricer);
+    // --order priority --threads N (surface_rounds.cpp): greedy rounds in parallel parts,
+    // then the heap for the rest; the heap is built there, not in the constructor.
+    void run_priority_rounds();
+    void run_priority_rounds_in_arena();
+    void run_priority_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r,
+                           SurfaceRemover& pricer, const Entry& limit);
+    bool heap_pending_ = false;
+    std::vector<char> fresh_; // greedy rounds: cost_ is v's price on the mesh as it is
     std::vector<uint32_t> version_;
     std::vector<double> cost_;  // the last price of each vertex
     std::vector<char> corner_;  // priced as a corner let go (soft corners)

@@ -6,10 +6,13 @@
 #include "decimate/surface_decimator.hpp"
 #include "geometry/curve_keys.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <numeric>
+#include <queue>
 
 namespace decimo {
 
@@ -22,6 +25,8 @@ namespace {
 
 // Below this many parts a round is the sequential tail.
 constexpr int kMinParts = 2;
+// Greedy rounds: at most this many two-part rounds after the halving ones.
+constexpr int kLastGreedyRounds = 8;
 
 // Calls visit(w) for each neighbour w of a until it returns false; false if it did.
 template <class Visit>
@@ -44,6 +49,36 @@ bool owns_two_rings(const TriMesh& mesh, TriMesh::VertexHandle v,
     return !frontier[v.idx()] &&
            each_neighbour(mesh, v, [&](TriMesh::VertexHandle y) { return !frontier[y.idx()]; });
 }
+
+// The space-filling-curve keys of the positions at the first round, and per round the
+// parts and their frontiers.
+struct Cuts {
+    std::vector<uint32_t> key;
+    int shift = 0;
+    std::vector<uint16_t> part;
+    std::vector<char> frontier;
+
+    explicit Cuts(const SurfaceMesh& m) {
+        const TriMesh& tm = m.mesh;
+        auto point = [&](size_t v) { return tm.point(TriMesh::VertexHandle(static_cast<int>(v))); };
+        const bool planar = m.kind == MeshKind::Planar;
+        if (planar)
+            hilbert_keys(tm.n_vertices(), point, key);
+        else
+            morton_keys(tm.n_vertices(), point, key);
+        shift = planar ? 16 : 14; // 32- and 30-bit keys
+        frontier.resize(tm.n_vertices());
+    }
+    void cut(const TriMesh& tm, std::span<const int> members, int count, bool shifted) {
+        cut_parts(key, shift, members, count, shifted, part);
+        tbb::parallel_for(0, static_cast<int>(tm.n_vertices()), [&](int v) {
+            const uint16_t p = part[v];
+            frontier[v] =
+                !each_neighbour(tm, TriMesh::VertexHandle(v),
+                                [&](TriMesh::VertexHandle y) { return part[y.idx()] == p; });
+        });
+    }
+};
 
 } // namespace
 
@@ -82,20 +117,8 @@ void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, 
                 continue;
             }
             r.apply(m_, crit);
-            const Star& s = r.star();
-            w.faces_delta += static_cast<long long>(r.fresh_faces().size()) - s.face_count();
-            ++w.removed;
+            note_part_removal(w, r);
             ++removed_in_pass;
-            ++w.paths[static_cast<int>(r.path())];
-            if (measures_error_ && diagonal_ > 0) {
-                const double e = r.cost() / diagonal_;
-                w.max_error = std::max(w.max_error, e);
-                w.error_sum += e;
-            }
-            if (s.feature)
-                features_.add(s.loop[s.feature_ends[0]].idx(), s.loop[s.feature_ends[1]].idx());
-            for (auto x : s.loop)
-                dirty_[x.idx()] = 1;
         }
         if (removed_in_pass == 0) break;
         // As the queue order does: the next pass tries the rejected vertices whose
@@ -119,6 +142,45 @@ void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, 
     }
 }
 
+// What a part's removal (just applied by r) adds to the part's counts and to the mesh's
+// per-vertex state, which only the part's own vertices take.
+void SurfaceDecimator::note_part_removal(PartWork& w, const SurfaceRemover& r) {
+    const Star& s = r.star();
+    w.faces_delta += static_cast<long long>(r.fresh_faces().size()) - s.face_count();
+    ++w.removed;
+    ++w.paths[static_cast<int>(r.path())];
+    if (measures_error_ && diagonal_ > 0) {
+        const double e = r.cost() / diagonal_;
+        w.max_error = std::max(w.max_error, e);
+        w.error_sum += e;
+    }
+    if (s.feature) features_.add(s.loop[s.feature_ends[0]].idx(), s.loop[s.feature_ends[1]].idx());
+    for (auto x : s.loop)
+        dirty_[x.idx()] = 1;
+}
+
+// Attribute arrays sized once before the rounds, so the parts' removals only write into
+// them.
+void SurfaceDecimator::size_attributes_for_parts() {
+    for (FaceAttribute& a : m_.face_attributes)
+        a.values.resize(m_.mesh.n_faces(), 0.0);
+    for (CornerAttribute& a : m_.corner_attributes)
+        a.halfedge_entry.resize(m_.mesh.n_halfedges(), -1);
+}
+
+// The parts' counts in part order, so the sums (the error's too) are the same for any
+// number of threads.
+void SurfaceDecimator::merge_parts(const std::vector<PartWork>& work) {
+    for (const PartWork& w : work) {
+        alive_ -= w.removed;
+        w.add_to(stats_);
+        faces_alive_ += w.faces_delta;
+        stats_.max_error = std::max(stats_.max_error, w.max_error);
+        error_sum_ += w.error_sum;
+    }
+    ++stats_.passes;
+}
+
 void SurfaceDecimator::run_rounds() {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
     with_threads(stats_.threads, [&] { run_rounds_in_arena(); });
@@ -126,7 +188,6 @@ void SurfaceDecimator::run_rounds() {
 
 void SurfaceDecimator::run_rounds_in_arena() {
     const TriMesh& tm = m_.mesh;
-    const int n = static_cast<int>(tm.n_vertices());
     // The run's order: what is queued, then what waits for a change.
     std::vector<int> order(current_.begin(), current_.end());
     order.insert(order.end(), waiting_.begin(), waiting_.end());
@@ -135,22 +196,8 @@ void SurfaceDecimator::run_rounds_in_arena() {
     const int parts = part_count(static_cast<long long>(order.size()));
 
     if (parts > 1) {
-        // Attribute arrays sized once here, so the parts' removals only write into them.
-        for (FaceAttribute& a : m_.face_attributes)
-            a.values.resize(tm.n_faces(), 0.0);
-        for (CornerAttribute& a : m_.corner_attributes)
-            a.halfedge_entry.resize(tm.n_halfedges(), -1);
-        // Keys of the current positions' curve: compact patches of the mesh.
-        std::vector<uint32_t> key;
-        auto point = [&](size_t v) { return tm.point(TriMesh::VertexHandle(static_cast<int>(v))); };
-        const bool planar = m_.kind == MeshKind::Planar;
-        if (planar)
-            hilbert_keys(static_cast<size_t>(n), point, key);
-        else
-            morton_keys(static_cast<size_t>(n), point, key);
-        const int shift = planar ? 16 : 14; // 32- and 30-bit keys
-        std::vector<uint16_t> part;
-        std::vector<char> frontier(n);
+        size_attributes_for_parts();
+        Cuts cuts(m_); // keys of the current positions' curve: compact patches of the mesh
         std::vector<PartWork> work;
         tbb::enumerable_thread_specific<SurfaceRemover> removers;
         // Each round's parts are fewer (larger) and cut elsewhere: the vertices a frontier
@@ -160,29 +207,14 @@ void SurfaceDecimator::run_rounds_in_arena() {
         for (int round = 0; alive_ > target_; ++round) {
             // What is left of the run's order: only candidates are cut and queued.
             keep_in_parallel(order, [&](int v) { return candidate(v); });
-            cut_parts(key, shift, order, count, round % 2 == 1, part);
-            tbb::parallel_for(0, n, [&](int v) {
-                const uint16_t p = part[v];
-                frontier[v] =
-                    !each_neighbour(tm, TriMesh::VertexHandle(v),
-                                    [&](TriMesh::VertexHandle y) { return part[y.idx()] == p; });
-            });
+            cuts.cut(tm, order, count, round % 2 == 1);
             work.assign(count, PartWork{});
             // With a target, each part takes its share of the removals still wanted.
-            queue_parts(order, part, waiting_flag_, dirty_, alive_ - target_, work);
+            queue_parts(order, cuts.part, waiting_flag_, dirty_, alive_ - target_, work);
             tbb::parallel_for(
-                0, count, [&](int p) { run_part(work[p], frontier, removers.local()); },
+                0, count, [&](int p) { run_part(work[p], cuts.frontier, removers.local()); },
                 tbb::simple_partitioner());
-            // The parts' counts in part order, so the sums (the error's too) are the same
-            // for any number of threads.
-            for (const PartWork& w : work) {
-                alive_ -= w.removed;
-                w.add_to(stats_);
-                faces_alive_ += w.faces_delta;
-                stats_.max_error = std::max(stats_.max_error, w.max_error);
-                error_sum_ += w.error_sum;
-            }
-            ++stats_.passes;
+            merge_parts(work);
             if (count == kMinParts) break;
             count = std::max(kMinParts, count / 2);
         }
@@ -197,6 +229,170 @@ void SurfaceDecimator::run_rounds_in_arena() {
             waiting_flag_[v] = 0, dirty_[v] = 0, current_.push_back(v);
     }
     removed_in_pass_ = 0;
+}
+
+} // namespace decimo
+
+namespace decimo {
+
+// `--order priority --threads N`: the greedy order in parallel rounds. A round prices every
+// candidate that owns its two rings in its part (in parallel), takes the price C of the
+// k-th cheapest over all parts, k a third of the removals still wanted, and lets each
+// part remove its vertices cheapest first, pricing stale ones again as they come up, until
+// the cheapest left costs more than C. Removals in different parts do not change each
+// other's prices, so a part does what the one-at-a-time greedy order does in it while that
+// order's prices stay under C; only the interleaving differs. Each part may make as many
+// removals as it had candidates at or under C, so a round never passes the target. The
+// parts depend on the mesh alone and the limit on the prices, so the result is the same
+// for any number of threads. The sequential greedy order finishes (the tail), from the
+// prices the rounds left.
+void SurfaceDecimator::run_priority_rounds() {
+    stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
+    with_threads(stats_.threads, [&] { run_priority_rounds_in_arena(); });
+    // The tail's heap: the prices still fresh, the rest priced now (in parallel: nothing
+    // changes the mesh meanwhile), in vertex order.
+    std::vector<int> order(m_.mesh.n_vertices());
+    std::iota(order.begin(), order.end(), 0);
+    keep_in_parallel(order, [&](int v) { return candidate(v); });
+    with_threads(stats_.threads, [&] {
+        tbb::enumerable_thread_specific<SurfaceRemover> pricers([] {
+            SurfaceRemover r;
+            r.set_pricing_only(true);
+            return r;
+        });
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, order.size()), [&](const auto& range) {
+            SurfaceRemover& pricer = pricers.local();
+            for (size_t i = range.begin(); i < range.end(); ++i) {
+                const int v = order[i];
+                if (!fresh_[v]) ++version_[v], fresh_[v] = price(v, pricer);
+            }
+        });
+    });
+    for (int v : order)
+        if (fresh_[v]) heap_.push({cost_[v], v, version_[v], false});
+    heap_pending_ = false;
+}
+
+void SurfaceDecimator::run_priority_rounds_in_arena() {
+    const TriMesh& tm = m_.mesh;
+    std::vector<int> order(tm.n_vertices());
+    std::iota(order.begin(), order.end(), 0);
+    keep_in_parallel(order, [&](int v) { return candidate(v); });
+    const int parts = part_count(static_cast<long long>(order.size()));
+    if (parts <= 1) return;
+    size_attributes_for_parts();
+    Cuts cuts(m_);
+    std::vector<PartWork> work;
+    tbb::enumerable_thread_specific<SurfaceRemover> removers;
+    tbb::enumerable_thread_specific<SurfaceRemover> pricers([] {
+        SurfaceRemover r;
+        r.set_pricing_only(true);
+        return r;
+    });
+    int count = parts, last_rounds = 0;
+    for (int round = 0; alive_ > target_; ++round) {
+        keep_in_parallel(order, [&](int v) { return candidate(v); });
+        cuts.cut(tm, order, count, round % 2 == 1);
+        work.assign(count, PartWork{});
+        for (int v : order)
+            work[cuts.part[v]].queue.push_back(v);
+        // Price what each part may remove (its vertices that own their two rings), keeping
+        // the prices still fresh from the last round.
+        tbb::parallel_for(
+            0, count,
+            [&](int p) {
+                SurfaceRemover& pricer = pricers.local();
+                std::vector<int>& q = work[p].queue;
+                size_t kept = 0;
+                for (int v : q) {
+                    const TriMesh::VertexHandle h(v);
+                    if (tm.is_boundary(h) || !owns_two_rings(tm, h, cuts.frontier)) continue;
+                    if (!fresh_[v]) ++version_[v], fresh_[v] = price(v, pricer);
+                    if (fresh_[v]) q[kept++] = v;
+                }
+                q.resize(kept);
+            },
+            tbb::simple_partitioner());
+        // The limit: the k-th cheapest of all (ties by vertex, as the heap orders them).
+        std::vector<Entry> priced;
+        for (const PartWork& w : work)
+            for (int v : w.queue)
+                priced.push_back({cost_[v], v, version_[v], false});
+        // A third of what is still wanted: prices move as the mesh coarsens (they rise,
+        // and some fall as a loop's fills change), so a limit set now for the whole goal
+        // would let the parts take removals the greedy order leaves for later. (The whole
+        // goal at once: fandisk_large to 15% with quadric at 0.31% Hausdorff against the
+        // queue's 0.14%; a half, a third, a quarter: 0.21%, 0.14%, 0.14%, with a third
+        // the fastest of the last two.)
+        const long long wanted =
+            std::min<long long>((alive_ - target_ + 2) / 3, static_cast<long long>(priced.size()));
+        if (wanted <= 0) break;
+        std::nth_element(priced.begin(), priced.begin() + (wanted - 1), priced.end(),
+                         [](const Entry& a, const Entry& b) { return b > a; });
+        const Entry limit = priced[wanted - 1];
+        for (PartWork& w : work)
+            w.quota = std::count_if(w.queue.begin(), w.queue.end(), [&](int v) {
+                return !(Entry{cost_[v], v, 0, false} > limit);
+            });
+        tbb::parallel_for(
+            0, count,
+            [&](int p) {
+                run_priority_part(work[p], cuts.frontier, removers.local(), pricers.local(), limit);
+            },
+            tbb::simple_partitioner());
+        merge_parts(work);
+        // Halving down to two parts, then two-part rounds with the cuts moved, while a
+        // round still does an eighth of what it was given.
+        const long long done =
+            std::accumulate(work.begin(), work.end(), 0LL,
+                            [](long long s, const PartWork& w) { return s + w.removed; });
+        if (count == kMinParts && (8 * done < wanted || ++last_rounds > kLastGreedyRounds)) break;
+        count = std::max(kMinParts, count / 2);
+    }
+}
+
+// One part of a greedy round: cheapest first up to `limit`, stale prices renewed when they
+// come up, at most w.quota removals.
+void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& frontier,
+                                         SurfaceRemover& r, SurfaceRemover& pricer,
+                                         const Entry& limit) {
+    const TriMesh& tm = m_.mesh;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    for (int v : w.queue)
+        heap.push({cost_[v], v, version_[v], false});
+    while (!heap.empty() && w.removed < w.quota) {
+        const Entry e = heap.top();
+        heap.pop();
+        const int v = e.v;
+        if (e.version != version_[v] || !candidate(v)) continue;
+        if (e > limit) break;
+        const TriMesh::VertexHandle h(v);
+        if (tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
+        if (e.stale) {
+            ++version_[v];
+            fresh_[v] = price(v, pricer);
+            if (fresh_[v]) heap.push({cost_[v], v, version_[v], false});
+            continue;
+        }
+        ++w.attempts;
+        ++version_[v], fresh_[v] = 0; // consumed
+        Criterion* crit = criterion_for(v);
+        const Reason reason = r.plan(m_, h, corner_[v] ? unfeatured_ : removal_, crit, nullptr);
+        w.local_simplices += static_cast<long long>(r.local_triangle_count());
+        w.loop_vertices += static_cast<long long>(r.star().loop.size());
+        if (reason != Reason::None) {
+            ++w.rejected[static_cast<int>(reason)];
+            continue;
+        }
+        r.apply(m_, crit);
+        note_part_removal(w, r);
+        for (auto x : r.star().loop) {
+            const int a = x.idx();
+            if (!candidate(a)) continue;
+            ++version_[a], fresh_[a] = 0;
+            heap.push({cost_[a], a, version_[a], true});
+        }
+    }
 }
 
 } // namespace decimo
