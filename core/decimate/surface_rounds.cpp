@@ -50,6 +50,13 @@ bool owns_two_rings(const TriMesh& mesh, TriMesh::VertexHandle v,
            each_neighbour(mesh, v, [&](TriMesh::VertexHandle y) { return !frontier[y.idx()]; });
 }
 
+// A remover for the greedy rounds' prices (see SurfaceRemover::set_pricing_only).
+SurfaceRemover pricing_remover() {
+    SurfaceRemover r;
+    r.set_pricing_only(true);
+    return r;
+}
+
 // The space-filling-curve keys of the positions at the first round, and per round the
 // parts and their frontiers.
 struct Cuts {
@@ -231,10 +238,6 @@ void SurfaceDecimator::run_rounds_in_arena() {
     removed_in_pass_ = 0;
 }
 
-} // namespace decimo
-
-namespace decimo {
-
 // `--order priority --threads N`: the greedy order in parallel rounds. A round prices every
 // candidate that owns its two rings in its part (in parallel), takes the price C of the
 // k-th cheapest over all parts, k a third of the removals still wanted, and lets each
@@ -255,11 +258,7 @@ void SurfaceDecimator::run_priority_rounds() {
     std::iota(order.begin(), order.end(), 0);
     keep_in_parallel(order, [&](int v) { return candidate(v); });
     with_threads(stats_.threads, [&] {
-        tbb::enumerable_thread_specific<SurfaceRemover> pricers([] {
-            SurfaceRemover r;
-            r.set_pricing_only(true);
-            return r;
-        });
+        tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
         tbb::parallel_for(tbb::blocked_range<size_t>(0, order.size()), [&](const auto& range) {
             SurfaceRemover& pricer = pricers.local();
             for (size_t i = range.begin(); i < range.end(); ++i) {
@@ -284,11 +283,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
     Cuts cuts(m_);
     std::vector<PartWork> work;
     tbb::enumerable_thread_specific<SurfaceRemover> removers;
-    tbb::enumerable_thread_specific<SurfaceRemover> pricers([] {
-        SurfaceRemover r;
-        r.set_pricing_only(true);
-        return r;
-    });
+    tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
     int count = parts, last_rounds = 0;
     for (int round = 0; alive_ > target_; ++round) {
         keep_in_parallel(order, [&](int v) { return candidate(v); });
