@@ -134,6 +134,16 @@ void history_case(int n, int reps) {
     });
 }
 
+// A run's time and counts, and a digest of its faces to compare results.
+decimo::bench::RoundsRun summary(const SurfaceMesh& m, const DecimateStats& st) {
+    size_t digest = 0;
+    for (auto f : m.mesh.faces())
+        for (auto v : m.mesh.fv_range(f))
+            digest = digest * 1000003u + static_cast<size_t>(v.idx()) +
+                     (m.mesh.status(f).deleted() ? 7 : 0);
+    return decimo::bench::RoundsRun{st.seconds, st.removed, st.parallel_removed, digest};
+}
+
 // --order rounds against the queue on the same mesh: `make` builds it in the child.
 template <class Make> void rounds_case(const char* name, int reps, int threads, Make make) {
     in_child([=] {
@@ -144,13 +154,27 @@ template <class Make> void rounds_case(const char* name, int reps, int threads, 
             if (rounds) o.order = Order::Rounds, o.threads = t;
             SurfaceDecimator dec(m, o);
             dec.run();
-            size_t digest = 0;
-            for (auto f : m.mesh.faces())
-                for (auto v : m.mesh.fv_range(f))
-                    digest = digest * 1000003u + static_cast<size_t>(v.idx()) +
-                             (m.mesh.status(f).deleted() ? 7 : 0);
-            const DecimateStats& st = dec.stats();
-            return decimo::bench::RoundsRun{st.seconds, st.removed, st.parallel_removed, digest};
+            return summary(m, dec.stats());
+        });
+    });
+}
+
+// --order priority --threads N (greedy rounds) against one at a time, to 15% of the
+// vertices with `criterion`.
+template <class Make>
+void greedy_case(const char* name, const char* criterion, int reps, int threads, Make make) {
+    in_child([=] {
+        const SurfaceMesh input = make();
+        decimo::bench::rounds_row(name, reps, threads, [&](bool rounds, int t) {
+            SurfaceMesh m = input;
+            DecimateOptions o;
+            o.criterion = criterion;
+            o.order = Order::Priority;
+            o.target_ratio = 0.15;
+            if (rounds) o.threads = t;
+            SurfaceDecimator dec(m, o);
+            dec.run();
+            return summary(m, dec.stats());
         });
     });
 }
@@ -188,7 +212,7 @@ int main(int argc, char** argv) {
                 "%d alternated runs; same result: rounds on 1 and on %d threads give the same "
                 "mesh\n",
                 quick ? 1 : 3, threads);
-    decimo::bench::rounds_header(threads);
+    decimo::bench::rounds_header(threads, "queue");
     for (int n :
          quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000, 1000000}) {
         const std::string name = "disk " + std::to_string(n) + " (pathological)";
@@ -196,6 +220,15 @@ int main(int argc, char** argv) {
     }
     rounds_case("torus 100k tris (plane 0.001, features)", quick ? 1 : 3, threads,
                 [] { return build_surface(testing::make_torus(250, 200), "torus"); });
+    std::printf("\nGreedy rounds (--order priority --threads N) against one vertex at a time, to "
+                "15%% of the vertices, medians of %d alternated runs\n",
+                quick ? 1 : 3);
+    decimo::bench::rounds_header(threads, "one at a time");
+    for (const char* criterion : {"quadric", "plane"}) {
+        const std::string name = std::string("torus 100k tris (") + criterion + ")";
+        greedy_case(name.c_str(), criterion, quick ? 1 : 3, threads,
+                    [] { return build_surface(testing::make_torus(250, 200), "torus"); });
+    }
     std::printf("\nViewer-style run (undo history, 1 ms batches) against run(), best / median\n");
     std::printf("| case | run() s | viewer-style s | ratio |\n|---|---|---|---|\n");
     history_case(quick ? 10000 : 200000, quick ? 1 : 5);

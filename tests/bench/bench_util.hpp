@@ -59,11 +59,12 @@ template <class Run> void rounds_row(const char* name, int reps, int threads, Ru
                 r1.digest == rn.digest ? "yes" : "NO");
 }
 
-inline void rounds_header(int threads) {
-    std::printf("| case | removed | queue s | rounds 1 thread s | rounds %d threads s | speed-up "
-                "vs 1 thread | vs queue | removed in parts | same result |\n"
+// `baseline`: what the one-at-a-time run is called (the queue, or the greedy order).
+inline void rounds_header(int threads, const char* baseline) {
+    std::printf("| case | removed | %s s | rounds 1 thread s | rounds %d threads s | speed-up "
+                "vs 1 thread | vs %s | removed in parts | same result |\n"
                 "|---|---|---|---|---|---|---|---|---|\n",
-                threads);
+                baseline, threads, baseline);
 }
 
 } // namespace decimo::bench

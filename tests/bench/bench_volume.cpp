@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     std::printf("\nParallel rounds (--order rounds) against the one-at-a-time passes, medians of "
                 "%d alternated runs\n",
                 quick ? 1 : 3);
-    decimo::bench::rounds_header(threads);
+    decimo::bench::rounds_header(threads, "queue");
     for (int n : quick ? std::vector<int>{2000} : std::vector<int>{20000, 100000})
         in_child([=] { rounds_case(n, quick ? 1 : 3, threads); });
     return 0;
