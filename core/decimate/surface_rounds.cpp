@@ -1,7 +1,9 @@
-// `--order rounds` for planar and surface meshes: rounds of spatial parts decimated in
+// Parallel rounds for planar and surface meshes: rounds of spatial parts decimated in
 // parallel (see parts.hpp for why that is safe and deterministic), each round with half the
-// parts and its cuts shifted, down to two parts; then the one-at-a-time queue for the
-// vertices the parts' frontiers kept.
+// parts and its cuts shifted, down to two parts. `--order rounds` runs the queue's passes
+// in each part, then the one-at-a-time queue for the vertices the parts' frontiers kept;
+// `--order priority --threads N` (greedy rounds, below) the greedy order up to a price
+// limit per round, then the greedy heap.
 #include "decimate/parts.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "geometry/curve_keys.hpp"
