@@ -186,3 +186,53 @@ TEST(QuadricError, AStarOnlyTheFallbackFillsIsStillRemoved) {
     EXPECT_TRUE(check_surface(m).valid);
     EXPECT_EQ(m.mesh.n_vertices(), 23u);
 }
+
+// The viewer's undo: a removal's quadric share is taken back with it. Removals made and
+// undone in reverse leave every price as a criterion made fresh on the mesh prices it; without the
+// take-back, the loop vertices of the undone removals keep v's planes and price dearer.
+TEST(QuadricError, UndoTakesBackWhatARemovalHandedOn) {
+    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
+    auto criterion = make_quadric(kUnlimited, m);
+    criterion->keep_undo();
+    RemovalOptions opt;
+    opt.best_fill = true;
+    SurfaceRemover remover;
+    std::vector<RemovalUndo> undos;
+    for (int v = 0; v < 600; v += 5) {
+        if (remover.plan(m, TriMesh::VertexHandle(v), opt, criterion.get(), nullptr) !=
+            Reason::None)
+            continue;
+        remover.apply(m, criterion.get());
+        RemovalUndo u;
+        u.vertex = v;
+        u.boundary = remover.star().boundary;
+        for (auto h : remover.star().loop)
+            u.loop.push_back(h.idx());
+        undos.push_back(u);
+    }
+    ASSERT_GT(undos.size(), 50u);
+    for (auto u = undos.rbegin(); u != undos.rend(); ++u) {
+        criterion->unremoved();
+        undo_removal(m, *u);
+    }
+    auto fresh = make_quadric(kUnlimited, m);
+    int compared = 0;
+    for (int v = 0; v < 700; ++v) {
+        Star s;
+        if (gather_star(m, TriMesh::VertexHandle(v), s) != StarStatus::Ok) continue;
+        const int d = static_cast<int>(s.loop.size());
+        for (int apex = 0; apex < d; ++apex) {
+            std::vector<std::array<int, 3>> tris;
+            for (int i = 1; i + 1 < d; ++i)
+                tris.push_back({s.loop[apex].idx(), s.loop[(apex + i) % d].idx(),
+                                s.loop[(apex + i + 1) % d].idx()});
+            // The undone faces come back under new indices, so a fresh criterion sums the
+            // planes in another order: equal up to rounding.
+            const double want = fresh->cost(m, s, tris, kUnlimited);
+            EXPECT_NEAR(criterion->cost(m, s, tris, kUnlimited), want, 1e-12 * (1 + want))
+                << "vertex " << v;
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 3000);
+}

@@ -40,6 +40,11 @@ class Criterion {
     virtual double tolerance() const { return kUnlimited; }
     // After a removal was applied: the new faces, in the order of the planned triangles.
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}
+    // With undo history kept: take back the state the last removed() call not yet taken
+    // back made (last in, first out), so that an undone removal leaves no trace. Criteria
+    // whose state is the star alone have nothing to take back.
+    virtual void keep_undo() {}
+    virtual void unremoved() {}
 };
 
 // Every interior vertex is a candidate [2, Pathological].

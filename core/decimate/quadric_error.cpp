@@ -21,7 +21,9 @@
 #include "decimate/criteria.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace decimo {
 
@@ -137,8 +139,24 @@ class QuadricError final : public Criterion {
 
     void removed(const SurfaceMesh&, const Star& s, std::span<const TriMesh::FaceHandle>) override {
         const Quadric q = q_[s.v.idx()];
+        if (keep_undo_) {
+            Undo u{count_, {}};
+            for (int i = 0; i < count_; ++i)
+                u.before[i] = {share_[i].vertex, q_[share_[i].vertex]};
+            undo_.push_back(u);
+        }
         for (int i = 0; i < count_; ++i)
             q_[share_[i].vertex].add(q, share_[i].weight);
+    }
+    // The corners' quadrics as they were, not the share subtracted: exact, so a run after
+    // undos prices as if the undone removals never happened.
+    void keep_undo() override { keep_undo_ = true; }
+    void unremoved() override {
+        if (undo_.empty()) return;
+        const Undo& u = undo_.back();
+        for (int i = 0; i < u.count; ++i)
+            q_[u.before[i].first] = u.before[i].second;
+        undo_.pop_back();
     }
 
   private:
@@ -151,6 +169,12 @@ class QuadricError final : public Criterion {
     // edges apart, so no two threads touch one entry.
     std::vector<Quadric> q_;
     double mean_area_ = 1;
+    struct Undo {
+        int count;
+        std::array<std::pair<int, Quadric>, 3> before;
+    };
+    bool keep_undo_ = false;
+    std::vector<Undo> undo_; // one per removal, with undo history kept
     // Of the last cost() call on this thread: where v's quadric goes. A removal is planned
     // and applied on one thread, so per thread is per removal.
     inline static thread_local Share share_[3]{};

@@ -103,6 +103,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         throw std::invalid_argument(
             "parallel rounds do not work with the criterion 'original': it carries the removed "
             "points from removal to removal for the whole mesh (use one thread)");
+    if (opt_.keep_history)
+        for (auto& c : criteria_)
+            c->keep_undo();
     stats_.region_vertices.assign(opt_.regions.size(), 0);
     for (int v = 0; v < n; ++v)
         if (winner[v] >= 0 && !tm.status(TriMesh::VertexHandle(v)).deleted())
@@ -495,6 +498,7 @@ bool SurfaceDecimator::undo() {
     history_.erase(trailer - d, history_.end());
     --history_entries_;
     evaluated_ = -1; // the mesh changes under any pricing plan
+    criterion_for(u.vertex)->unremoved();
     faces_alive_ += undo_removal(m_, u);
     ++alive_;
     --stats_.removed;
