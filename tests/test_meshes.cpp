@@ -18,6 +18,24 @@ void add_tri(RawMesh& m, int a, int b, int c) {
 
 } // namespace
 
+RawMesh make_wavy_sphere(int subdivisions) {
+    RawMesh r = make_sphere(subdivisions);
+    for (auto& p : r.points) {
+        const double k = 1 + 0.1 * std::sin(5 * p.x) * std::cos(4 * p.y) + 0.05 * std::sin(9 * p.z);
+        p = {p.x * k, p.y * k, p.z * k};
+    }
+    return r;
+}
+
+std::vector<std::array<int, 3>> fan_of(const Star& s, int apex) {
+    const int d = static_cast<int>(s.loop.size());
+    std::vector<std::array<int, 3>> tris;
+    for (int i = 1; i + 1 < d; ++i)
+        tris.push_back(
+            {s.loop[apex].idx(), s.loop[(apex + i) % d].idx(), s.loop[(apex + i + 1) % d].idx()});
+    return tris;
+}
+
 RawMesh make_sphere(int subdivisions) {
     RawMesh m;
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;

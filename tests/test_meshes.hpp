@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mesh/raw_mesh.hpp"
+#include "mesh/star.hpp"
 
 #include <array>
 #include <cstdint>
@@ -10,7 +11,9 @@
 
 namespace decimo::testing {
 
-RawMesh make_sphere(int subdivisions);           // icosphere, genus 0, closed
+RawMesh make_sphere(int subdivisions); // icosphere, genus 0, closed
+// The icosphere with waves of a tenth of its radius: curved everywhere, detail to lose.
+RawMesh make_wavy_sphere(int subdivisions);
 RawMesh make_torus(int nu, int nv);              // genus 1, closed
 RawMesh make_sheet(int nx, int ny, double wave); // one boundary loop
 // A plate of voxels with square through-holes: genus = holes, sharp edges, flat faces.
@@ -20,6 +23,10 @@ RawMesh make_bracket(int holes, int res);
 // Triangles (three indices each) as a sorted list, each rotated to start at its smallest
 // index: equal lists mean the same faces with the same orientation.
 std::vector<std::array<int, 3>> canonical_triangles(const std::vector<int>& faces);
+
+// The fan of s's loop from loop vertex `apex`, in global vertex ids (what a criterion's
+// cost() takes).
+std::vector<std::array<int, 3>> fan_of(const Star& s, int apex);
 
 // The unit cube's 8 corners plus uniform random points inside (volume tests and benchmark).
 std::vector<Vec3d> make_cube_points(int n, uint64_t seed);

@@ -11,7 +11,6 @@
 #include "mesh/mesh_check.hpp"
 #include "test_meshes.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
 
 using namespace decimo;
@@ -135,25 +134,10 @@ TEST(ParallelRounds, QuadricIsTheSameForAnyThreadCount) {
 // input close to the one-at-a-time greedy order's: within 1.4x (measured: quadric 1.01x,
 // plane 1.31x, whose star-only prices fall more often as loops change).
 TEST(ParallelRounds, GreedyRoundsAreTheSameForAnyThreadCountAndNearTheGreedyOrder) {
-    RawMesh raw = decimo::testing::make_sphere(5);
-    for (auto& p : raw.points) {
-        const double k = 1 + 0.1 * std::sin(5 * p.x) * std::cos(4 * p.y) + 0.05 * std::sin(9 * p.z);
-        p = {p.x * k, p.y * k, p.z * k};
-    }
-    TriangleSurface input;
-    input.points = raw.points;
-    for (size_t f = 0; f < raw.face_count(); ++f) {
-        const int* q = &raw.indices[raw.face_offsets[f]];
-        input.triangles.push_back({q[0], q[1], q[2]});
-    }
-    const SurfaceMesh mesh = build_surface(raw, "wavy");
+    const SurfaceMesh mesh = build_surface(decimo::testing::make_wavy_sphere(5), "wavy");
+    const TriangleSurface input = triangle_surface(mesh);
     auto hausdorff = [&](const SurfaceMesh& m) {
-        TriangleSurface s;
-        std::vector<int> f;
-        compact_surface(m, s.points, f);
-        for (size_t i = 0; i < f.size(); i += 3)
-            s.triangles.push_back({f[i], f[i + 1], f[i + 2]});
-        const DistanceReport r = surface_distance(input, s, 50000, 1);
+        const DistanceReport r = surface_distance(input, triangle_surface(m), 50000, 1);
         return r.hausdorff() / r.diagonal_a;
     };
     for (const char* criterion : {"quadric", "plane"}) {

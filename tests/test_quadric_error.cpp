@@ -19,31 +19,11 @@ using namespace decimo::testing;
 namespace {
 
 RawMesh wavy_sphere() {
-    RawMesh r = make_sphere(4);
-    for (auto& p : r.points) {
-        const double k = 1 + 0.1 * std::sin(5 * p.x) * std::cos(4 * p.y) + 0.05 * std::sin(9 * p.z);
-        p = {p.x * k, p.y * k, p.z * k};
-    }
-    return r;
+    return make_wavy_sphere(4);
 }
 
-TriangleSurface surface_of(const RawMesh& raw) { // a triangle soup as read
-    TriangleSurface s;
-    s.points = raw.points;
-    for (size_t f = 0; f < raw.face_count(); ++f) {
-        const int* q = &raw.indices[raw.face_offsets[f]];
-        s.triangles.push_back({q[0], q[1], q[2]});
-    }
-    return s;
-}
-
-TriangleSurface surface_of(const SurfaceMesh& m) {
-    TriangleSurface s;
-    std::vector<int> f;
-    compact_surface(m, s.points, f);
-    for (size_t i = 0; i < f.size(); i += 3)
-        s.triangles.push_back({f[i], f[i + 1], f[i + 2]});
-    return s;
+TriangleSurface surface_of(const RawMesh& raw) { // the input as loaded
+    return triangle_surface(build_surface(raw, "input"));
 }
 
 } // namespace
@@ -82,13 +62,10 @@ TEST(QuadricError, PriceIsTheCornerShareOfTheStarsPlanes) {
             return e;
         };
         for (int apex = 0; apex < d; ++apex) {
-            std::vector<std::array<int, 3>> tris;
+            const auto tris = fan_of(s, apex);
             double expected = -1;
-            for (int i = 1; i + 1 < d; ++i) {
-                const int ia = s.loop[apex].idx(), ib = s.loop[(apex + i) % d].idx(),
-                          ic = s.loop[(apex + i + 1) % d].idx();
-                tris.push_back({ia, ib, ic});
-                const Vec3d a = at(ia), b = at(ib), c = at(ic);
+            for (const auto& t : tris) {
+                const Vec3d a = at(t[0]), b = at(t[1]), c = at(t[2]);
                 const double whole = dot(n, cross(sub(b, a), sub(c, a)));
                 const double la = dot(n, cross(sub(b, pv), sub(c, pv))) / whole;
                 const double lb = dot(n, cross(sub(c, pv), sub(a, pv))) / whole;
@@ -125,7 +102,7 @@ TEST(QuadricError, KeepsACurvedSurfaceCloserThanThePlaneDistance) {
         const CheckReport check = check_surface(m);
         EXPECT_TRUE(check.valid);
         EXPECT_EQ(check.genus, 0);
-        const DistanceReport r = surface_distance(input, surface_of(m), 100000, 1);
+        const DistanceReport r = surface_distance(input, triangle_surface(m), 100000, 1);
         hausdorff[k] = r.hausdorff() / r.diagonal_a;
         mean[k] = 0.5 * (r.a_to_b.mean + r.b_to_a.mean) / r.diagonal_a;
     }
@@ -149,7 +126,7 @@ TEST(QuadricError, FlatPartsGoFreeAndDeepRunsStayValid) {
         SurfaceDecimator dec(m, o);
         dec.run();
         EXPECT_GT(dec.stats().removed, static_cast<long long>(raw.points.size()) / 2);
-        const DistanceReport r = surface_distance(surface_of(raw), surface_of(m), 20000, 1);
+        const DistanceReport r = surface_distance(surface_of(raw), triangle_surface(m), 20000, 1);
         EXPECT_LT(r.hausdorff(), 1e-9 * r.diagonal_a);
     }
     for (const RawMesh& in : {raw, wavy_sphere()}) {
@@ -220,12 +197,8 @@ TEST(QuadricError, UndoTakesBackWhatARemovalHandedOn) {
     for (int v = 0; v < 700; ++v) {
         Star s;
         if (gather_star(m, TriMesh::VertexHandle(v), s) != StarStatus::Ok) continue;
-        const int d = static_cast<int>(s.loop.size());
-        for (int apex = 0; apex < d; ++apex) {
-            std::vector<std::array<int, 3>> tris;
-            for (int i = 1; i + 1 < d; ++i)
-                tris.push_back({s.loop[apex].idx(), s.loop[(apex + i) % d].idx(),
-                                s.loop[(apex + i + 1) % d].idx()});
+        for (int apex = 0; apex < static_cast<int>(s.loop.size()); ++apex) {
+            const auto tris = fan_of(s, apex);
             // The undone faces come back under new indices, so a fresh criterion sums the
             // planes in another order: equal up to rounding.
             const double want = fresh->cost(m, s, tris, kUnlimited);

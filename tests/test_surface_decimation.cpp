@@ -508,12 +508,8 @@ TEST(SurfaceDecimation, OriginalCostIsTheTwoSidedDistanceInAnyOrder) {
     for (int v = 0; v < 400; v += 10) {
         Star s;
         ASSERT_EQ(gather_star(m, TriMesh::VertexHandle(v), s), StarStatus::Ok);
-        const int d = static_cast<int>(s.loop.size());
-        for (int apex = 0; apex < d; ++apex) {
-            std::vector<std::array<int, 3>> tris;
-            for (int i = 1; i + 1 < d; ++i)
-                tris.push_back({s.loop[apex].idx(), s.loop[(apex + i) % d].idx(),
-                                s.loop[(apex + i + 1) % d].idx()});
+        for (int apex = 0; apex < static_cast<int>(s.loop.size()); ++apex) {
+            auto tris = fan_of(s, apex);
             const double e = brute(s, tris);
             cases.push_back({s, std::move(tris), e});
         }

@@ -114,9 +114,12 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                 star_min_angle_, smallest_angle_deg(pv, m.mesh.point(star_.loop[i]),
                                                     m.mesh.point(star_.loop[next_in_loop(i, d)])));
     }
-    // Angles are compared by their cosines, computed once per plan.
-    normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
-    floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
+    // Angles are compared by their cosines, computed once per plan (surfaces only: planar
+    // fills have no 3D angle to bound).
+    if (m.kind == MeshKind::Surface) {
+        normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
+        floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
+    }
     // The candidate fills of each patch, checked as they are made or, deferred, as the
     // choice reaches them.
     first_fill_enough_ =
