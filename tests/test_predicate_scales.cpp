@@ -138,3 +138,51 @@ TEST(PredicateScales, InsphereMatchesGmpOnNearlyCosphericalPoints) {
         EXPECT_GT(tested, n * 9 / 10) << "scale " << s;
     }
 }
+
+// The *_in_range forms skip the range check, so in_filter_range must refuse every point set
+// whose differences could under- or overflow; where it accepts, they must match GMP.
+TEST(PredicateScales, InRangeFormsMatchGmpWhereverTheRangeCheckLetsThemRun) {
+    const int n = case_count();
+    int accepted_scales = 0;
+    for (double s : kScales) {
+        Generator g{std::mt19937_64(5), s};
+        int bad = 0, accepted = 0;
+        for (int k = 0; k < n; ++k) {
+            const double cx = g.coord(), cy = g.coord(), r = s * (0.1 + std::fabs(g.unit(g.rng)));
+            Vec2 p[4];
+            for (auto& q : p) {
+                const double t = 3.14159 * g.unit(g.rng);
+                q = {cx + r * std::cos(t), cy + r * std::sin(t)};
+            }
+            if (orient2d(p[0], p[1], p[2]) < 0) std::swap(p[0], p[1]);
+            if (g.move(k)) p[3] = {g.jitter(p[3].x), g.jitter(p[3].y)};
+            if (!in_filter_range(p)) continue;
+            ++accepted;
+            const int in = sign_incircle(p[0], p[1], p[2], p[3]);
+            const int sos = incircle_sos_in_range(p[0], p[1], p[2], p[3], 0, 1, 2, 3);
+            bad +=
+                (in != 0 && sos != in) || sos != incircle_sos(p[0], p[1], p[2], p[3], 0, 1, 2, 3);
+            // Three of the points, made nearly collinear, for orient2d.
+            const double t = g.unit(g.rng);
+            Vec2 c{p[0].x + t * (p[1].x - p[0].x), p[0].y + t * (p[1].y - p[0].y)};
+            if (g.move(k)) c = {g.jitter(c.x), g.jitter(c.y)};
+            const Vec2 q[3] = {p[0], p[1], c};
+            if (in_filter_range(q))
+                bad += orient2d_in_range(p[0], p[1], c) != sign_orient2d(p[0], p[1], c);
+        }
+        EXPECT_EQ(bad, 0) << "scale " << s;
+        // Coordinates near 1e-30 (2^-100) or 1e64 are outside the range; 1 and 1e30 inside.
+        if (s == 1.0 || s == 1e30) {
+            EXPECT_GT(accepted, n * 9 / 10) << "scale " << s;
+        }
+        if (s <= 1e-30 || s >= 1e64) {
+            EXPECT_LT(accepted, n / 100) << "scale " << s;
+        }
+        accepted_scales += accepted > 0;
+    }
+    EXPECT_GE(accepted_scales, 2);
+    // Zero is always in range; a lone tiny coordinate is not.
+    const Vec2 zero[2] = {{0, 0}, {1, 0}}, tiny[2] = {{1e-40, 0}, {1, 0}};
+    EXPECT_TRUE(in_filter_range(zero));
+    EXPECT_FALSE(in_filter_range(tiny));
+}

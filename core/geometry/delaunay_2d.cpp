@@ -61,11 +61,14 @@ bool Delaunay2D::conflicts(const Triangle& tr, int p) const {
         // Ghost (inf, x, y) in some rotation: the outside of hull edge x -> y is its left.
         int x = a < 0 ? b : b < 0 ? c : a;
         int y = a < 0 ? c : b < 0 ? a : b;
-        int o = orient2d(pts_[x], pts_[y], q);
+        int o = in_range_ ? orient2d_in_range(pts_[x], pts_[y], q) : orient2d(pts_[x], pts_[y], q);
         if (o > 0) return true;
         return o == 0 && strictly_between(pts_[x], pts_[y], q);
     }
-    return incircle_sos(pts_[a], pts_[b], pts_[c], q, ids_[a], ids_[b], ids_[c], ids_[p]) > 0;
+    return (in_range_ ? incircle_sos_in_range(pts_[a], pts_[b], pts_[c], q, ids_[a], ids_[b],
+                                              ids_[c], ids_[p])
+                      : incircle_sos(pts_[a], pts_[b], pts_[c], q, ids_[a], ids_[b], ids_[c],
+                                     ids_[p])) > 0;
 }
 
 int Delaunay2D::locate_scan(int p) const {
@@ -203,6 +206,7 @@ bool Delaunay2D::build_in_order(std::span<const Vec2> points, std::span<const in
     // The walk's coin restarts too, so a triangulation does not depend on the builds before
     // it (parallel rounds build loops on whichever thread is free).
     rng_ = 12345;
+    in_range_ = in_filter_range(points);
     const int n = static_cast<int>(order.size());
     reserve(points.size());
     if (n < 3) return false;

@@ -75,7 +75,8 @@ class Delaunay2D {
     size_t fan_count_ = 0;
     std::vector<int> start_at_; // per vertex+1: the fan triangle whose edge starts there
     int last_ = 0;
-    uint32_t rng_ = 0; // set by build_in_order()
+    uint32_t rng_ = 0;      // set by build_in_order()
+    bool in_range_ = false; // the points pass in_filter_range: the predicates skip the check
 };
 
 // Hilbert-curve order of the points, for cache-friendly insertion and for candidate order.

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <span>
 
 namespace decimo {
 
@@ -31,6 +32,15 @@ inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 // incircle with the symbolic perturbation; never returns 0 when orient2d(a, b, c) != 0.
 inline int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia,
                         int64_t ib, int64_t ic, int64_t id);
+
+// The filters trust a floating-point sign only where no product underflows or overflows,
+// which the forms above check on every call, at a cost like the determinant's own. A
+// caller that runs many predicates on one small point set checks its coordinates once
+// here and, if they pass, calls the *_in_range forms, which skip that check.
+inline bool in_filter_range(std::span<const Vec2> points);
+inline int orient2d_in_range(const Vec2& a, const Vec2& b, const Vec2& c);
+inline int incircle_sos_in_range(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d,
+                                 int64_t ia, int64_t ib, int64_t ic, int64_t id);
 
 struct Vec3d {
     double x = 0, y = 0, z = 0;
@@ -86,17 +96,19 @@ template <class... D> inline bool filter_safe(double d, D... rest) {
 }
 } // namespace detail
 
-inline int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+namespace detail {
+template <bool kCheckRange> inline int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
     const double acx = a.x - c.x, bcy = b.y - c.y, acy = a.y - c.y, bcx = b.x - c.x;
     double detleft = acx * bcy;
     double detright = acy * bcx;
     double det = detleft - detright;
-    double bound = detail::kOrient2dBound * (std::fabs(detleft) + std::fabs(detright));
-    if ((det > bound || -det > bound) && detail::filter_safe(acx, bcy, acy, bcx))
-        return detail::sign_of(det);
-    return detail::orient2d_uncertain(a, b, c);
+    double bound = kOrient2dBound * (std::fabs(detleft) + std::fabs(detright));
+    if ((det > bound || -det > bound) && (!kCheckRange || filter_safe(acx, bcy, acy, bcx)))
+        return sign_of(det);
+    return orient2d_uncertain(a, b, c);
 }
 
+template <bool kCheckRange>
 inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
     double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
     double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
@@ -110,15 +122,48 @@ inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) 
     double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
                        (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                        (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-    double bound = detail::kIncircleBound * permanent;
-    if ((det > bound || -det > bound) && detail::filter_safe(adx, bdx, cdx, ady, bdy, cdy))
-        return detail::sign_of(det);
-    return detail::incircle_uncertain(a, b, c, d);
+    double bound = kIncircleBound * permanent;
+    if ((det > bound || -det > bound) &&
+        (!kCheckRange || filter_safe(adx, bdx, cdx, ady, bdy, cdy)))
+        return sign_of(det);
+    return incircle_uncertain(a, b, c, d);
+}
+} // namespace detail
+
+inline int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return detail::orient2d<true>(a, b, c);
+}
+
+inline int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    return detail::incircle<true>(a, b, c, d);
 }
 
 inline int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, int64_t ia,
                         int64_t ib, int64_t ic, int64_t id) {
     int s = incircle(a, b, c, d);
+    return s != 0 ? s : detail::incircle_tie(a, b, c, d, ia, ib, ic, id);
+}
+
+// A coordinate that is 0 or of magnitude in [2^-97, 2^149] is a multiple of 2^-149 (its
+// last bit is worth at least that), so the difference of two such is 0 or at least 2^-149,
+// and at most 2^150: the range filter_safe asks of every difference.
+inline bool in_filter_range(std::span<const Vec2> points) {
+    bool ok = true;
+    for (const Vec2& p : points)
+        for (double c : {p.x, p.y}) {
+            const double m = std::fabs(c);
+            ok &= (m == 0) | ((m >= 0x1p-97) & (m <= 0x1p149));
+        }
+    return ok;
+}
+
+inline int orient2d_in_range(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return detail::orient2d<false>(a, b, c);
+}
+
+inline int incircle_sos_in_range(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d,
+                                 int64_t ia, int64_t ib, int64_t ic, int64_t id) {
+    int s = detail::incircle<false>(a, b, c, d);
     return s != 0 ? s : detail::incircle_tie(a, b, c, d, ia, ib, ic, id);
 }
 

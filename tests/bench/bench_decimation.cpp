@@ -197,14 +197,29 @@ int main(int argc, char** argv) {
         history_case(200000, 5);
         return 0;
     }
+    // --planar N[,N...]: only the planar table, at those sizes (for profiling the removal).
+    std::vector<int> planar_sizes =
+        quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000, 1000000};
+    const bool planar_only = argc > 2 && std::string(argv[1]) == "--planar";
+    if (planar_only) {
+        planar_sizes.clear();
+        for (const char* s = argv[2]; *s;) {
+            char* end = nullptr;
+            const long n = std::strtol(s, &end, 10);
+            if (end == s) break;
+            planar_sizes.push_back(static_cast<int>(n));
+            s = *end == ',' ? end + 1 : end;
+        }
+    }
     std::printf(
         "Planar pathological decimation of random disks (thesis Figures 7.2/7.3, 7.8-7.10)\n");
     std::printf("| case         | removed  | seconds | removals/s | block min | block med | block "
                 "max | mean local tris | peak MB | B/vertex |\n");
     std::printf("|--------------|----------|---------|-----------|-----------|-----------|---------"
                 "--|------|--------|--------|\n");
-    for (int n : quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 200000, 1000000})
+    for (int n : planar_sizes)
         planar_case(n);
+    if (planar_only) return 0;
     std::printf("\nSurface decimation\n");
     surface_case();
     const int threads = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
