@@ -209,3 +209,35 @@ TEST(QuadricError, UndoTakesBackWhatARemovalHandedOn) {
     }
     EXPECT_GT(compared, 3000);
 }
+
+// The same through the decimator, as the viewer's undo runs it: after its removals are
+// undone, every vertex must be priced as by a decimator made fresh on the restored mesh.
+TEST(QuadricError, DecimatorUndoLeavesThePricesOfAFreshRun) {
+    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
+    DecimateOptions o;
+    o.criterion = "quadric";
+    o.order = Order::Priority;
+    o.target_ratio = 0.05; // no tolerance: every vertex is priced
+    o.keep_history = true;
+    SurfaceDecimator dec(m, o);
+    int removed = 0;
+    for (int k = 0; k < 400 && removed < 150; ++k)
+        removed += dec.step() == Outcome::Removed;
+    ASSERT_EQ(removed, 150);
+    for (int k = 0; k < removed; ++k)
+        ASSERT_TRUE(dec.undo());
+    SurfaceMesh restored = m;
+    SurfaceDecimator fresh(restored, o);
+    int compared = 0;
+    StepRecord a, b;
+    for (int v = 0; v < static_cast<int>(m.mesh.n_vertices()); v += 3) {
+        const Reason ra = dec.preview(v, a), rb = fresh.preview(v, b);
+        ASSERT_EQ(ra, rb) << "vertex " << v;
+        if (ra != Reason::None) continue;
+        // Rebuilt faces sum the planes in another order, and the price is the root of a
+        // quadric's value, which cancels where the surface is nearly flat: 1e-9 apart.
+        EXPECT_NEAR(a.cost, b.cost, 1e-7 * b.cost + 1e-12) << "vertex " << v;
+        ++compared;
+    }
+    EXPECT_GT(compared, 100);
+}
