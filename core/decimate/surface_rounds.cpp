@@ -327,10 +327,6 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
         std::nth_element(priced.begin(), priced.begin() + (wanted - 1), priced.end(),
                          [](const Entry& a, const Entry& b) { return b > a; });
         const Entry limit = priced[wanted - 1];
-        for (PartWork& w : work)
-            w.quota = std::count_if(w.queue.begin(), w.queue.end(), [&](int v) {
-                return !(Entry{cost_[v], v, 0, false} > limit);
-            });
         tbb::parallel_for(
             0, count,
             [&](int p) {
@@ -349,7 +345,9 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
 }
 
 // One part of a greedy round: cheapest first up to `limit`, stale prices renewed when they
-// come up, at most w.quota removals.
+// come up. No quota is needed: a vertex is priced again only when it comes up under the
+// limit, so every removal is of a vertex that was under it as the round began, and the
+// round makes at most `wanted` removals in all.
 void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& frontier,
                                          SurfaceRemover& r, SurfaceRemover& pricer,
                                          const Entry& limit) {
@@ -357,7 +355,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (int v : w.queue)
         heap.push({cost_[v], v, version_[v], false});
-    while (!heap.empty() && w.removed < w.quota) {
+    while (!heap.empty()) {
         const Entry e = heap.top();
         heap.pop();
         const int v = e.v;
