@@ -6,6 +6,7 @@ add_library(decimo_core STATIC
   geometry/planar_embedding.cpp
   geometry/predicates.cpp
   geometry/simple_polygon.cpp
+  geometry/star_delaunay_2d.cpp
   geometry/surface_distance.cpp
   geometry/triangle_bvh.cpp
   mesh/generate.cpp

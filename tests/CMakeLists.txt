@@ -9,6 +9,7 @@ add_executable(decimo_tests
   test_predicates.cpp
   test_predicate_scales.cpp
   test_classify.cpp
+  test_star_delaunay.cpp
   test_polygon_fallback.cpp
   test_planar_decimation.cpp
   test_surface_decimation.cpp

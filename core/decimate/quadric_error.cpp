@@ -52,6 +52,45 @@ struct Quadric {
     }
 };
 
+// Vertex id -> loop index for the loop last priced on this thread. cost() runs for every
+// candidate fill of one star in a row, so the table is built once per star; a scan per
+// corner took a tenth of a run, most of it in the scan's unpredictable exit.
+struct LoopIndex {
+    static constexpr int kMaxLoop = 64; // longer loops are scanned
+    static constexpr uint32_t kMask = 2 * kMaxLoop - 1;
+    int d = 0;
+    int ids[kMaxLoop];
+    int key[2 * kMaxLoop];
+    uint8_t value[2 * kMaxLoop];
+
+    static uint32_t slot(int id) { return (uint32_t(id) * 0x9E3779B1u >> 9) & kMask; }
+    // Whether ids now index this loop; false for a loop too long for the table.
+    bool index(const std::vector<TriMesh::VertexHandle>& loop) {
+        const int n = static_cast<int>(loop.size());
+        if (n > kMaxLoop) return false;
+        bool same = n == d;
+        for (int i = 0; i < n && same; ++i)
+            same = ids[i] == loop[i].idx();
+        if (same) return true;
+        d = n;
+        std::fill(key, key + 2 * kMaxLoop, -1);
+        for (int i = 0; i < n; ++i) {
+            ids[i] = loop[i].idx();
+            uint32_t k = slot(ids[i]);
+            while (key[k] >= 0)
+                k = (k + 1) & kMask;
+            key[k] = ids[i], value[k] = static_cast<uint8_t>(i);
+        }
+        return true;
+    }
+    int find(int id) const {
+        uint32_t k = slot(id);
+        while (key[k] != id)
+            k = (k + 1) & kMask;
+        return value[k];
+    }
+};
+
 class QuadricError final : public Criterion {
   public:
     QuadricError(double tol, const SurfaceMesh& m) : tol_(tol), q_(m.mesh.n_vertices()) {
@@ -101,11 +140,14 @@ class QuadricError final : public Criterion {
             // The fill triangle over v: the one whose projection onto the average plane
             // (the star's 2D frame) holds v's, taken as the one where v's smallest
             // barycentric coordinate is largest (a tie on an edge, or v just outside after
-            // rounding). The loop is a few vertices long: a scan finds each corner's place.
-            const int d = static_cast<int>(s.loop.size());
+            // rounding). Each corner's place in the loop comes from a small hash table: a
+            // scan per corner cost a tenth of a run, most of it in its unpredictable exit.
+            LoopIndex& index = loop_index_;
+            const bool indexed = index.index(s.loop);
             auto at = [&](int id) -> const Vec2& {
-                int i = 0;
-                while (i + 1 < d && s.loop[i].idx() != id)
+                if (indexed) return s.loop2d[index.find(id)];
+                size_t i = 0;
+                while (i + 1 < s.loop.size() && s.loop[i].idx() != id)
                     ++i;
                 return s.loop2d[i];
             };
@@ -179,6 +221,7 @@ class QuadricError final : public Criterion {
     // and applied on one thread, so per thread is per removal.
     inline static thread_local Share share_[3]{};
     inline static thread_local int count_ = 0;
+    inline static thread_local LoopIndex loop_index_;
 };
 
 } // namespace

@@ -2,6 +2,7 @@
 
 #include "decimate/loop_fills.hpp"
 #include "decimate/polygon_fallback.hpp"
+#include "geometry/star_delaunay_2d.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -262,18 +263,26 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         int e[2] = {i, next_in_loop(i, n)};
         patch_keys_.push_back(face_key(e, 2));
     }
-    // Scanning every triangle to locate a point is fastest for the usual loops of a few
-    // dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk short.
     Reason reason = Reason::None;
-    const bool have_dt =
-        dt_.build(p.p2d, ids_, n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
     // The record shows the first patch's tessellation and stacks (the whole loop unless
     // the loop is split at a feature).
     std::vector<std::array<int, 3>>& local = which == 0 ? local_ : scratch_tris_;
     Classification& cls = which == 0 ? classification_ : classification2_;
     local.clear();
+    // A whole loop is usually star-shaped about the vertex in the plane (always, for
+    // planar input): then cut and flip make the same triangles as Bowyer-Watson, with a
+    // seventh fewer instructions per planar removal.
+    const bool whole = patch_count_ == 1 && !p.open;
+    bool have_dt = whole && star_delaunay(p.p2d, ids_, star_.v2d, local);
+    if (!have_dt) {
+        // Scanning every triangle to locate a point is fastest for the usual loops of a
+        // few dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk
+        // short.
+        have_dt =
+            dt_.build(p.p2d, ids_, n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
+        if (have_dt) dt_.finite_triangles(local);
+    }
     if (have_dt) {
-        dt_.finite_triangles(local);
         flat_.clear();
         for (auto& t : local)
             flat_.insert(flat_.end(), t.begin(), t.end());

@@ -1,0 +1,144 @@
+// The cut-and-flip Delaunay of a star-shaped loop against Bowyer-Watson (Delaunay2D) on the
+// same points and ids: where it accepts a loop it must make exactly the same triangles, since
+// the perturbed Delaunay triangulation is unique; where it refuses, Delaunay2D takes over.
+#include "geometry/delaunay_2d.hpp"
+#include "geometry/star_delaunay_2d.hpp"
+#include "io/surface_io.hpp"
+#include "mesh/generate.hpp"
+#include "mesh/star.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace decimo;
+
+namespace {
+
+using Tris = std::vector<std::array<int, 3>>;
+
+Tris canonical(Tris t) {
+    for (auto& x : t)
+        std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
+    std::sort(t.begin(), t.end());
+    return t;
+}
+
+// 1 if star_delaunay accepts the loop (and then must agree), 0 if it refuses.
+int agrees_with_bowyer_watson(const std::vector<Vec2>& loop, const std::vector<int64_t>& ids,
+                              const Vec2& kernel) {
+    Tris star, bw;
+    if (!star_delaunay(loop, ids, kernel, star)) return 0;
+    Delaunay2D dt;
+    EXPECT_TRUE(dt.build(loop, ids, Delaunay2D::Locate::Scan));
+    dt.finite_triangles(bw);
+    EXPECT_EQ(canonical(star), canonical(bw)) << loop.size() << " points";
+    return 1;
+}
+
+} // namespace
+
+TEST(StarDelaunay, MatchesBowyerWatsonOnRandomStarShapedLoops) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int accepted = 0, tried = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const int n = 3 + static_cast<int>(rng() % 30);
+        // Angles spread round the kernel with no gap of half a turn, radii at random: star-
+        // shaped and mostly not convex, so the hull has pockets outside the loop.
+        std::vector<double> angle(n);
+        for (int i = 0; i < n; ++i)
+            angle[i] = 2 * M_PI * (i + 0.8 * unit(rng)) / n;
+        std::vector<Vec2> loop(n);
+        std::vector<int64_t> ids(n);
+        for (int i = 0; i < n; ++i) {
+            const double r = 0.1 + unit(rng);
+            loop[i] = {r * std::cos(angle[i]) + 3, r * std::sin(angle[i]) - 2};
+            ids[i] = static_cast<int64_t>(rng() % 1000000);
+        }
+        ++tried;
+        accepted += agrees_with_bowyer_watson(loop, ids, {3, -2});
+    }
+    std::printf("%d of %d random loops by cut and flip\n", accepted, tried);
+    EXPECT_GT(accepted, tried * 95 / 100);
+}
+
+// All points on one circle: every in-circle test ties and the ids decide.
+TEST(StarDelaunay, MatchesBowyerWatsonOnCocircularLoops) {
+    std::mt19937_64 rng(8);
+    int accepted = 0;
+    for (int n = 4; n <= 32; ++n)
+        for (int rep = 0; rep < 20; ++rep) {
+            std::vector<Vec2> loop(n);
+            std::vector<int64_t> ids(n);
+            for (int i = 0; i < n; ++i) {
+                // Integer points on x^2 + y^2 = 5^2 * 13^2 would be exact; the regular
+                // polygon's rounded points are near-ties, which exercise the exact path too.
+                loop[i] = {std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n)};
+                ids[i] = static_cast<int64_t>(rng() % 1000);
+            }
+            accepted += agrees_with_bowyer_watson(loop, ids, {0.01, -0.02});
+        }
+    EXPECT_GT(accepted, 29 * 20 * 9 / 10);
+    // Exactly cocircular: the 12 integer points of x^2 + y^2 = 25.
+    const std::vector<Vec2> exact = {{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
+                                     {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+    for (int rep = 0; rep < 50; ++rep) {
+        std::vector<int64_t> ids(exact.size());
+        for (auto& id : ids)
+            id = static_cast<int64_t>(rng() % 100);
+        std::sort(ids.begin(), ids.end());
+        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+        if (ids.size() != exact.size()) continue;
+        std::shuffle(ids.begin(), ids.end(), rng);
+        EXPECT_EQ(agrees_with_bowyer_watson(exact, ids, {0.5, 0.25}), 1);
+    }
+}
+
+TEST(StarDelaunay, MatchesBowyerWatsonOnTheStarsOfADelaunayDiskAndAGrid) {
+    for (bool grid : {false, true}) {
+        RawMesh raw;
+        if (grid) {
+            for (int y = 0; y < 30; ++y)
+                for (int x = 0; x < 30; ++x)
+                    raw.points.push_back({double(x), double(y), 0});
+        } else {
+            raw.points = generate_disk(3000, 4);
+        }
+        const SurfaceMesh m = build_surface(raw, grid ? "grid" : "disk");
+        int accepted = 0, stars = 0;
+        Star s;
+        for (auto v : m.mesh.vertices()) {
+            if (gather_star(m, v, s) != StarStatus::Ok || s.boundary) continue;
+            std::vector<int64_t> ids;
+            for (auto h : s.loop)
+                ids.push_back(h.idx());
+            ++stars;
+            accepted += agrees_with_bowyer_watson(s.loop2d, ids, s.v2d);
+        }
+        std::printf("%s: %d of %d stars by cut and flip\n", grid ? "grid" : "disk", accepted,
+                    stars);
+        // A grid's stars have collinear loop points, where a cut may be refused.
+        EXPECT_GT(accepted, grid ? stars / 4 : stars * 99 / 100) << (grid ? "grid" : "disk");
+    }
+}
+
+TEST(StarDelaunay, RefusesLoopsThatAreNotStarShapedAroundTheKernel) {
+    std::vector<Vec2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const std::vector<int64_t> ids = {0, 1, 2, 3};
+    Tris out;
+    EXPECT_TRUE(star_delaunay(square, ids, {0.5, 0.4}, out));
+    EXPECT_FALSE(star_delaunay(square, ids, {2, 0.5}, out)); // kernel outside
+    std::reverse(square.begin(), square.end());
+    EXPECT_FALSE(star_delaunay(square, ids, {0.5, 0.4}, out)); // clockwise
+    // Twice round the kernel: every edge turns counter-clockwise, but the loop is not simple.
+    std::vector<Vec2> twice;
+    std::vector<int64_t> ids2;
+    for (int i = 0; i < 10; ++i) {
+        twice.push_back({std::cos(4 * M_PI * i / 10), std::sin(4 * M_PI * i / 10) + 0.001 * i});
+        ids2.push_back(i);
+    }
+    EXPECT_FALSE(star_delaunay(twice, ids2, {0, 0}, out));
+}
