@@ -1,6 +1,7 @@
 // The cut-and-flip Delaunay of a star-shaped loop against Bowyer-Watson (Delaunay2D) on the
 // same points and ids: where it accepts a loop it must make exactly the same triangles, since
 // the perturbed Delaunay triangulation is unique; where it refuses, Delaunay2D takes over.
+#include "decimate/classify.hpp"
 #include "geometry/delaunay_2d.hpp"
 #include "geometry/star_delaunay_2d.hpp"
 #include "io/surface_io.hpp"
@@ -141,4 +142,45 @@ TEST(StarDelaunay, RefusesLoopsThatAreNotStarShapedAroundTheKernel) {
         ids2.push_back(i);
     }
     EXPECT_FALSE(star_delaunay(twice, ids2, {0, 0}, out));
+}
+
+// The ids the triangulation hands the classifier must classify as the thesis's keys do, on
+// one Classifier used both ways in turn (its scratch must not leak from one call to the next).
+TEST(StarDelaunay, ItsFaceIdsClassifyAsTheKeysDo) {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> unit(0, 1);
+    Classifier classifier;
+    int compared = 0, pockets = 0;
+    for (int k = 0; k < 5000; ++k) {
+        const int n = 3 + static_cast<int>(rng() % 14);
+        std::vector<Vec2> loop(n);
+        std::vector<int64_t> ids(n);
+        for (int i = 0; i < n; ++i) {
+            const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n, r = 0.2 + unit(rng);
+            loop[i] = {r * std::cos(angle), r * std::sin(angle)};
+            ids[i] = static_cast<int64_t>(rng() % 1000000);
+        }
+        Tris tris;
+        std::vector<int> face_ids;
+        if (!star_delaunay(loop, ids, {0, 0}, tris, &face_ids)) continue;
+        std::vector<int> flat;
+        for (const auto& t : tris)
+            flat.insert(flat.end(), t.begin(), t.end());
+        std::vector<uint64_t> keys;
+        for (int i = 0; i < n; ++i) {
+            const int e[2] = {i, (i + 1) % n};
+            keys.push_back(face_key(e, 2));
+        }
+        Classification by_keys, by_ids;
+        classifier.classify_by_ids(3, face_ids, n, by_ids); // after the last loop's keys
+        classifier.classify(3, flat, keys, by_keys);
+        EXPECT_EQ(by_ids.failure, by_keys.failure) << n << " points";
+        EXPECT_EQ(by_ids.valid, by_keys.valid);
+        EXPECT_EQ(by_ids.phase1, by_keys.phase1);
+        EXPECT_EQ(by_ids.phase2, by_keys.phase2);
+        ++compared;
+        pockets += tris.size() > size_t(n - 2);
+    }
+    EXPECT_GT(compared, 4000);
+    EXPECT_GT(pockets, compared / 2); // most loops are not convex: Exterior stacks are met
 }

@@ -59,10 +59,6 @@ void Classifier::classify_simplices(std::span<const int> simplices,
     const int count = static_cast<int>(simplices.size()) / vps;
     constexpr int fps = vps; // an n-simplex has n+1 faces, one opposite each vertex
     const size_t slots = static_cast<size_t>(count) * fps;
-    out.failure = ClassifyFailure::None;
-    out.phase1.resize(count);
-    out.phase2.resize(count);
-    out.valid.clear();
 
     // A table at least twice the number of keys, emptied by bumping the stamp.
     int bits = 4;
@@ -85,13 +81,8 @@ void Classifier::classify_simplices(std::span<const int> simplices,
     bool repeated_loop_face = false;
     for (uint64_t key : loop_faces)
         if (face_id(key) != next_id_ - 1) repeated_loop_face = true;
-    // Per face id: how many new simplices have the face, and how many Valid ones. Ids are
-    // dense, so plain arrays; the counting below is branch-free because whether a face is
-    // a loop face is as good as random to the branch predictor.
-    sharing_.assign(loops + slots, 0);
-    valid_uses_.assign(loops + slots, 0);
 
-    // Steps 2-3: a key for every face of every new simplex; count loop-face sharing.
+    // Steps 2-3: a key for every face of every new simplex.
     face_of_.resize(slots);
     int face[4];
     for (int s = 0; s < count; ++s) {
@@ -99,11 +90,42 @@ void Classifier::classify_simplices(std::span<const int> simplices,
         for (int f = 0; f < fps; ++f) {
             for (int i = 0; i < vps - 1; ++i)
                 face[i] = v[i < f ? i : i + 1];
-            int id = face_id(face_key(face, vps - 1));
-            face_of_[static_cast<size_t>(s) * fps + f] = id;
-            ++sharing_[id];
+            face_of_[static_cast<size_t>(s) * fps + f] = face_id(face_key(face, vps - 1));
         }
     }
+    run_stacks<vps>(count, loops, next_id_, repeated_loop_face, out, seeds);
+}
+
+void Classifier::classify_by_ids(int vps, std::span<const int> face_ids, int loops,
+                                 Classification& out) {
+    face_of_.assign(face_ids.begin(), face_ids.end());
+    int faces = loops;
+    for (int id : face_ids)
+        faces = std::max(faces, id + 1);
+    const int count = static_cast<int>(face_ids.size()) / vps;
+    if (vps == 3)
+        run_stacks<3>(count, loops, faces, false, out, {});
+    else if (vps == 4)
+        run_stacks<4>(count, loops, faces, false, out, {});
+    else
+        throw std::invalid_argument("classify: simplices of 3 or 4 vertices only");
+}
+
+template <int vps>
+void Classifier::run_stacks(int count, int loops, int faces, bool repeated_loop_face,
+                            Classification& out, std::span<const int> seeds) {
+    constexpr int fps = vps;
+    out.failure = ClassifyFailure::None;
+    out.phase1.resize(count);
+    out.phase2.resize(count);
+    out.valid.clear();
+    // Per face id: how many new simplices have the face, and how many Valid ones. Ids are
+    // dense, so plain arrays; the counting below is branch-free because whether a face is
+    // a loop face is as good as random to the branch predictor.
+    sharing_.assign(faces, 0);
+    valid_uses_.assign(faces, 0);
+    for (size_t k = 0; k < static_cast<size_t>(count) * fps; ++k)
+        ++sharing_[face_of_[k]];
 
     // Step 4: the failure case, a loop face missing from the local tessellation.
     bool missing = repeated_loop_face;
@@ -194,7 +216,7 @@ void Classifier::classify_simplices(std::span<const int> simplices,
             return;
         }
     }
-    for (int id = loops; id < next_id_; ++id) {
+    for (int id = loops; id < faces; ++id) {
         if (valid_uses_[id] & 1) { // an odd count leaves the face open
             out.failure = ClassifyFailure::InteriorFacesOpen;
             return;

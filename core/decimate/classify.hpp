@@ -74,6 +74,13 @@ class Classifier {
                   std::span<const uint64_t> loop_faces, Classification& out,
                   std::span<const int> seeds = {});
 
+    // The same classification where the faces' dense ids are known already, from a
+    // triangulation that keeps its adjacency (the cut-and-flip local Delaunay): no key is
+    // hashed. face_ids[s * vertices_per_simplex + f] is the id of face f of simplex s (the
+    // face opposite its vertex f); the loop faces are 0 .. loops-1, in loop order.
+    void classify_by_ids(int vertices_per_simplex, std::span<const int> face_ids, int loops,
+                         Classification& out);
+
   private:
     // Dense ids for face keys through a small open-addressing table; the thesis's integer
     // keys make each lookup one multiply and, almost always, one probe.
@@ -81,6 +88,10 @@ class Classifier {
     template <int vertices_per_simplex>
     void classify_simplices(std::span<const int> simplices, std::span<const uint64_t> loop_faces,
                             Classification& out, std::span<const int> seeds);
+    // Steps 4-9 on face_of_, ids below `faces`.
+    template <int vertices_per_simplex>
+    void run_stacks(int count, int loops, int faces, bool repeated_loop_face, Classification& out,
+                    std::span<const int> seeds);
 
     struct Slot {
         uint64_t key = 0;

@@ -273,7 +273,8 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     // planar input): then cut and flip make the same triangles as Bowyer-Watson, with a
     // seventh fewer instructions per planar removal.
     const bool whole = patch_count_ == 1 && !p.open;
-    bool have_dt = whole && star_delaunay(p.p2d, ids_, star_.v2d, local);
+    const bool star_shaped = whole && star_delaunay(p.p2d, ids_, star_.v2d, local, &face_ids_);
+    bool have_dt = star_shaped;
     if (!have_dt) {
         // Scanning every triangle to locate a point is fastest for the usual loops of a
         // few dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk
@@ -282,7 +283,10 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
             dt_.build(p.p2d, ids_, n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
         if (have_dt) dt_.finite_triangles(local);
     }
-    if (have_dt) {
+    if (star_shaped) {
+        classifier_.classify_by_ids(3, face_ids_, n, cls); // the adjacency gives the ids
+        if (which == 0) loop_keys_ = patch_keys_;
+    } else if (have_dt) {
         flat_.clear();
         for (auto& t : local)
             flat_.insert(flat_.end(), t.begin(), t.end());

@@ -115,6 +115,7 @@ class SurfaceRemover {
     std::vector<int64_t> ids_;
     std::vector<std::array<int, 3>> local_; // local Delaunay triangles, loop-local
     std::vector<int> flat_;                 // same, flattened for the classifier
+    std::vector<int> face_ids_;             // their edges' ids, from the cut-and-flip Delaunay
     std::vector<uint64_t> loop_keys_;
     std::vector<std::array<int, 3>> chosen_;  // loop-local triangles to insert
     std::vector<std::array<int, 3>> planned_; // global ids

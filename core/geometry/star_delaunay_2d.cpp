@@ -47,7 +47,7 @@ template <bool kInRange> int orient(const Vec2& a, const Vec2& b, const Vec2& c)
 
 template <bool kInRange>
 bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
-                 std::vector<std::array<int, 3>>& out) {
+                 std::vector<std::array<int, 3>>& out, std::vector<int>* face_ids) {
     const int n = static_cast<int>(loop.size());
     const Vec2* p = loop.data();
 
@@ -134,18 +134,41 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
         T.push(c, a), T.push(a, d), T.push(d, b), T.push(b, c);
     }
     out.assign(T.tri.begin(), T.tri.begin() + T.count);
+    if (face_ids) {
+        // The classifier's dense face ids: loop edge i -> i+1 is i, the others n, n+1, ...
+        // numbered in `queued`, which the flips left all zero.
+        face_ids->resize(3 * static_cast<size_t>(T.count));
+        int others = 0;
+        for (int t = 0; t < T.count; ++t)
+            for (int f = 0; f < 3; ++f) { // face f is the edge opposite vertex f
+                int a = T.tri[t][f == 0 ? 1 : 0], b = T.tri[t][f == 2 ? 1 : 2];
+                if (a > b) std::swap(a, b);
+                int id;
+                if (b == a + 1) {
+                    id = a;
+                } else if (a == 0 && b == n - 1) {
+                    id = n - 1;
+                } else {
+                    uint8_t& slot = T.queued[a * kMax + b];
+                    if (!slot) slot = static_cast<uint8_t>(++others);
+                    id = n + slot - 1;
+                }
+                (*face_ids)[3 * t + f] = id;
+            }
+    }
     return true;
 }
 
 } // namespace
 
 bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
-                   std::vector<std::array<int, 3>>& out) {
+                   std::vector<std::array<int, 3>>& out, std::vector<int>* face_ids) {
     const int n = static_cast<int>(loop.size());
     if (n < 3 || n > kMax) return false;
     const Vec2 k[1] = {kernel};
-    return in_filter_range(loop) && in_filter_range(k) ? triangulate<true>(loop, ids, kernel, out)
-                                                       : triangulate<false>(loop, ids, kernel, out);
+    return in_filter_range(loop) && in_filter_range(k)
+               ? triangulate<true>(loop, ids, kernel, out, face_ids)
+               : triangulate<false>(loop, ids, kernel, out, face_ids);
 }
 
 } // namespace decimo

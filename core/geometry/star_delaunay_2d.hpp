@@ -28,8 +28,10 @@ constexpr int kStarDelaunayMaxPoints = 32;
 // the kernel (every loop edge turning counter-clockwise about it, once round), when it has
 // more than kStarDelaunayMaxPoints points, or when a cut or flip meets three collinear
 // points; the caller then uses Delaunay2D, which handles every case. On success `out`
-// holds the finite triangles, counter-clockwise, as indices into loop.
+// holds the finite triangles, counter-clockwise, as indices into loop, and `face_ids` (if
+// given) their edges' ids as Classifier::classify_by_ids takes them: three per triangle,
+// edge f opposite vertex f, loop edge i -> i+1 being id i.
 bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
-                   std::vector<std::array<int, 3>>& out);
+                   std::vector<std::array<int, 3>>& out, std::vector<int>* face_ids = nullptr);
 
 } // namespace decimo
