@@ -548,3 +548,47 @@ TEST(SurfaceDecimation, PricingOnlyGivesTheFullPlansCost) {
         EXPECT_GT(compared, 100) << criterion->name();
     }
 }
+
+// The priority order applies a vertex's kept pricing fill without planning again, but a
+// removal that is not a neighbour's can still make one of that fill's diagonals an edge:
+// on an octahedron, removing the south pole with the diagonal +x -x makes that edge, and the
+// north pole's kept fill (the same diagonal) must then be refused, not applied twice over.
+TEST(SurfaceDecimation, AKeptFillIsRefusedWhereARemovalElsewhereMadeItsDiagonal) {
+    RawMesh raw;
+    raw.points = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int i = 0; i < 4; ++i) {
+        const int j = (i + 1) % 4;
+        for (int f : {i, j, 4})
+            raw.indices.push_back(f);
+        raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
+        for (int f : {j, i, 5})
+            raw.indices.push_back(f);
+        raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
+    }
+    SurfaceMesh m = build_surface(raw, "octahedron");
+    RemovalOptions opt;
+    SurfaceRemover north, south;
+    ASSERT_EQ(north.plan(m, TriMesh::VertexHandle(4), opt, nullptr, nullptr), Reason::None);
+    SurfaceRemover::KeptChoice kept;
+    ASSERT_TRUE(north.keep_choice(kept));
+    ASSERT_EQ(kept.count, 2);
+    // The north fill's diagonal, as loop indices of the north star.
+    std::array<int, 2> diagonal{-1, -1};
+    for (int k = 0; k < kept.count; ++k)
+        for (int e = 0; e < 3; ++e) {
+            const int i = kept.tris[k][e], j = kept.tris[k][(e + 1) % 3];
+            if ((i + 1) % 4 != j && (j + 1) % 4 != i) diagonal = {i, j};
+        }
+    ASSERT_GE(diagonal[0], 0);
+    const int a = north.star().loop[diagonal[0]].idx(), b = north.star().loop[diagonal[1]].idx();
+    // The south pole goes with a fill along the same diagonal (the loop is the same square,
+    // and the ids break the co-circular tie the same way).
+    ASSERT_EQ(south.plan(m, TriMesh::VertexHandle(5), opt, nullptr, nullptr), Reason::None);
+    south.apply(m, nullptr);
+    bool same = false;
+    for (auto h : m.mesh.voh_range(TriMesh::VertexHandle(a)))
+        same |= m.mesh.to_vertex_handle(h).idx() == b;
+    ASSERT_TRUE(same) << "the south fill took the other diagonal";
+    SurfaceRemover again;
+    EXPECT_FALSE(again.replan(m, TriMesh::VertexHandle(4), opt, nullptr, kept));
+}

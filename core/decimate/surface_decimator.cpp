@@ -174,6 +174,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     version_.assign(n, 0);
     cost_.assign(n, 0.0);
     corner_.assign(n, 0);
+    if (opt_.order == Order::Priority) {
+        kept_.assign(n, SurfaceRemover::KeptChoice{});
+        kept_version_.assign(n, 0);
+    }
     evaluator_.set_pricing_only(true);
     unfeatured_ = removal_;
     unfeatured_.features = nullptr;
@@ -238,11 +242,22 @@ bool SurfaceDecimator::price(int v, SurfaceRemover& pricer) {
             return false;
         corner_[v] = 1;
         cost_[v] = kCornerPenalty * pricer.cost();
+        keep(v, pricer);
         return true;
     }
     if (r != Reason::None) return false;
     cost_[v] = pricer.cost();
+    keep(v, pricer);
     return true;
+}
+
+// Keeps the fill of v's pricing plan, if that plan weighed every fill as a removal's does.
+void SurfaceDecimator::keep(int v, const SurfaceRemover& pricer) {
+    if (kept_.empty()) return;
+    if (pricer.planned_in_full() && pricer.keep_choice(kept_[v]))
+        kept_version_[v] = version_[v];
+    else
+        kept_[v].count = 0;
 }
 
 // After a neighbour's removal v's cost is stale. Pricing it again at once would plan every
@@ -264,6 +279,7 @@ bool SurfaceDecimator::next_candidate(int& v) {
                 continue;
             }
             v = e.v;
+            popped_version_ = e.version;
             ++version_[e.v]; // consumed; a neighbour's removal pushes it again
             return true;
         }
@@ -356,6 +372,9 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         std::swap(remover_, evaluator_);
         remover_.set_pricing_only(false);
         evaluator_.set_pricing_only(true);
+    } else if (!record && !kept_.empty() && kept_version_[v] == popped_version_ &&
+               remover_.replan(m_, h, corner ? unfeatured_ : removal_, crit, kept_[v])) {
+        // Priced with a full plan on this same star: its fill, priced again, and applied.
     } else {
         r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
     }
@@ -506,10 +525,13 @@ bool SurfaceDecimator::undo() {
     --stats_.paths[path];
     finished_ = false;
     redo_.push_back(u.vertex);
-    // The vertex is a candidate again, first in line.
-    if (opt_.order == Order::Priority)
+    // The vertex is a candidate again, first in line; its loop's stars changed, so their
+    // prices (and kept fills) are stale.
+    if (opt_.order == Order::Priority) {
+        for (int w : u.loop)
+            if (candidate(w)) mark_stale(w);
         push_priority(u.vertex);
-    else
+    } else
         current_.push_front(u.vertex);
     return true;
 }

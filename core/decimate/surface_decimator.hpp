@@ -103,6 +103,7 @@ class SurfaceDecimator {
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
     // Prices v with `pricer` (cost_, corner_); whether v can go now.
     bool price(int v, SurfaceRemover& pricer);
+    void keep(int v, const SurfaceRemover& pricer);
     // --order priority --threads N (surface_rounds.cpp): greedy rounds in parallel parts,
     // then the heap for the rest; the heap is built there, not in the constructor.
     void run_priority_rounds();
@@ -125,6 +126,12 @@ class SurfaceDecimator {
     // The vertex evaluator_ planned last, while that plan still holds (no removal since):
     // when it comes off the heap at once, its plan is applied instead of made again.
     int evaluated_ = -1;
+    // Priority order: the fill each vertex's last pricing plan chose, valid while its
+    // version is the one it was priced at (a neighbour's removal or undo bumps it), so that
+    // a vertex that comes off the heap later is applied without planning it again.
+    std::vector<SurfaceRemover::KeptChoice> kept_;
+    std::vector<uint32_t> kept_version_;
+    uint32_t popped_version_ = 0; // of the entry next_candidate() took last
     void note_error();
     void note_feature_line();
     bool relax_features();

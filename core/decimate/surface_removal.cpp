@@ -47,6 +47,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                             const RemovalOptions& opt, Criterion* criterion, StepRecord* record) {
     path_ = RemovalPath::None;
     cost_ = 0;
+    replanned_ = false;
     classification_.failure = ClassifyFailure::None;
     classification_.phase1.clear();
     classification_.phase2.clear();
@@ -142,6 +143,95 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         if (reason == Reason::None) reason = choose(m, opt, criterion);
     }
     return finish(reason);
+}
+
+namespace {
+uint32_t loop_hash(const std::vector<TriMesh::VertexHandle>& loop) {
+    uint32_t h = 2166136261u; // FNV-1a over the ids
+    for (auto v : loop)
+        h = (h ^ static_cast<uint32_t>(v.idx())) * 16777619u;
+    return h;
+}
+} // namespace
+
+bool SurfaceRemover::keep_choice(KeptChoice& out) const {
+    out.count = 0;
+    const size_t d = star_.loop.size();
+    if (path_ == RemovalPath::None || star_.boundary || d > kMaxKept || chosen_.size() != d - 2)
+        return false;
+    for (size_t k = 0; k < chosen_.size(); ++k)
+        for (int e = 0; e < 3; ++e)
+            out.tris[k][e] = static_cast<uint8_t>(chosen_[k][e]);
+    out.count = static_cast<uint8_t>(chosen_.size());
+    out.path = path_;
+    out.local = static_cast<uint8_t>(std::min<size_t>(local_triangle_count(), 255));
+    out.loop_hash = loop_hash(star_.loop);
+    return true;
+}
+
+bool SurfaceRemover::replan(const SurfaceMesh& m, TriMesh::VertexHandle v,
+                            const RemovalOptions& opt, Criterion* criterion,
+                            const KeptChoice& kept) {
+    path_ = RemovalPath::None;
+    cost_ = 0;
+    patch_count_ = 0;
+    local_.clear();
+    loop_keys_.clear();
+    classification_.failure = ClassifyFailure::None;
+    classification_.phase1.clear();
+    classification_.phase2.clear();
+    classification_.valid.clear();
+    if (kept.count == 0 || m.mesh.status(v).deleted()) return false;
+    if (gather_star(m, v, star_) != StarStatus::Ok || star_.boundary) return false;
+    if (star_.loop.size() != size_t(kept.count) + 2 || loop_hash(star_.loop) != kept.loop_hash)
+        return false;
+    if (patches_.size() < 2) patches_.resize(2), candidates_.resize(2), candidate_count_.resize(2);
+    Reason reason = Reason::None;
+    // The feature split sets what the criterion reads of the star (the line, its ends).
+    if (m.kind == MeshKind::Surface && opt.features && opt.features->any() &&
+        split_at_feature(m, opt, reason) && reason != Reason::None)
+        return false;
+    if (criterion && !criterion->accepts(m, star_)) return false;
+    chosen_.clear();
+    planned_.clear();
+    for (int k = 0; k < kept.count; ++k) {
+        const auto& t = kept.tris[k];
+        chosen_.push_back({t[0], t[1], t[2]});
+        planned_.push_back(
+            {star_.loop[t[0]].idx(), star_.loop[t[1]].idx(), star_.loop[t[2]].idx()});
+    }
+    // The checks that look beyond the star: a removal elsewhere may have made one of the
+    // fill's diagonals an edge since (the rest of check() reads the star alone).
+    if (!new_edges_free(m)) return false;
+    const double extra = opt.attribute_weights.empty() ? 0.0 : attribute_error(m, opt);
+    cost_ = (criterion ? criterion->cost(m, star_, planned_, kUnlimited) : 0.0) + extra;
+    if (criterion && cost_ > criterion->tolerance()) return false;
+    path_ = kept.path;
+    replanned_ = true;
+    replanned_local_ = kept.local;
+    return true;
+}
+
+bool SurfaceRemover::new_edges_free(const SurfaceMesh& m) const {
+    const int d = static_cast<int>(star_.loop.size());
+    auto vh = [&](int i) { return star_.loop[i]; };
+    for (const auto& t : chosen_) {
+        if (doubles_side_face(m, vh(t[0]).idx(), vh(t[1]).idx(), vh(t[2]).idx())) return false;
+        for (int e = 0; e < 3; ++e) {
+            const int i = t[e], j = t[(e + 1) % 3];
+            const bool loop_edge = j == next_in_loop(i, d) || i == next_in_loop(j, d);
+            if (!loop_edge && (halfedge_between(m.mesh, vh(i), vh(j)).is_valid() ||
+                               on_side_edge(m, vh(i).idx(), vh(j).idx())))
+                return false;
+            if (loop_edge && d == 3) { // the face across must not be this triangle reversed
+                auto h = halfedge_between(m.mesh, vh(j), vh(i));
+                if (h.is_valid() && !m.mesh.is_boundary(h) &&
+                    m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h)) == vh(t[(e + 2) % 3]))
+                    return false;
+            }
+        }
+    }
+    return true;
 }
 
 // A vertex on exactly two feature edges is split along them into two halves; a corner (one

@@ -63,16 +63,37 @@ class SurfaceRemover {
     // Whether the last plan weighed every fill (so it is the plan a full remover makes).
     bool planned_in_full() const { return !first_fill_enough_; }
 
+    // The fill a plan chose, in loop indices, kept to apply it later without planning again:
+    // the priority order prices every vertex with a full plan and removes it, often much
+    // later, on the same star. Loops longer than kMaxKept are planned again.
+    static constexpr int kMaxKept = 12;
+    struct KeptChoice {
+        std::array<std::array<uint8_t, 3>, kMaxKept - 2> tris;
+        uint8_t count = 0; // 0: nothing kept
+        RemovalPath path = RemovalPath::None;
+        uint8_t local = 0;      // the plan's local Delaunay triangles, for the statistics
+        uint32_t loop_hash = 0; // of the loop's vertex ids in order: the star it was for
+    };
+    // The last successful plan's choice; false (and `out` emptied) if it cannot be kept.
+    bool keep_choice(KeptChoice& out) const;
+    // Plans v with a choice kept from an earlier plan of the same star (the caller knows
+    // nothing around v changed since): the star, its feature split and the criterion's
+    // price of that fill only. False if the star does not take the choice; plan() then.
+    bool replan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
+                Criterion* criterion, const KeptChoice& kept);
+
     RemovalPath path() const { return path_; }
     double cost() const { return cost_; } // the planned fill's error by the criterion
     ClassifyFailure classify_failure() const { return classification_.failure; }
     const Star& star() const { return star_; }
-    size_t local_triangle_count() const { return local_.size(); }
+    size_t local_triangle_count() const { return replanned_ ? replanned_local_ : local_.size(); }
     // Faces the last apply() created or reused (the star's faces are the others it touched).
     const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
 
   private:
     bool pricing_only_ = false;
+    bool replanned_ = false; // the last plan was replan()'s
+    size_t replanned_local_ = 0;
     bool first_fill_enough_ = false; // of this plan: see set_pricing_only()
     // Of this plan: fills are checked only when choose() reaches them, cheapest first. For
     // a criterion that prices fills, a check (the diagonals' edge searches, normals,
@@ -107,6 +128,8 @@ class SurfaceRemover {
     void assemble(const std::vector<size_t>& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void rewire_interior(TriMesh& mesh);
+    // chosen_'s new edges are not edges of the mesh (nor of its side faces) yet.
+    bool new_edges_free(const SurfaceMesh& m) const;
 
     Star star_;
     Delaunay2D dt_;
