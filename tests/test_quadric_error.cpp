@@ -189,8 +189,9 @@ TEST(QuadricError, UndoTakesBackWhatARemovalHandedOn) {
     }
     ASSERT_GT(undos.size(), 50u);
     for (auto u = undos.rbegin(); u != undos.rend(); ++u) {
-        criterion->unremoved();
-        undo_removal(m, *u);
+        std::vector<TriMesh::FaceHandle> deleted, restored;
+        undo_removal(m, *u, &deleted, &restored);
+        criterion->unremoved(deleted, restored);
     }
     auto fresh = make_quadric(kUnlimited, m);
     int compared = 0;

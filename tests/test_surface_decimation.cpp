@@ -592,3 +592,51 @@ TEST(SurfaceDecimation, AKeptFillIsRefusedWhereARemovalElsewhereMadeItsDiagonal)
     SurfaceRemover again;
     EXPECT_FALSE(again.replan(m, TriMesh::VertexHandle(4), opt, nullptr, kept));
 }
+
+// Undo gives the undone vertex's loop new stars; their kept fills must not be applied to
+// them. A priority run with undos in the middle must end as a valid surface of its genus.
+TEST(SurfaceDecimation, APriorityRunWithUndosInTheMiddleStaysValid) {
+    for (const char* criterion : {"quadric", "original"}) {
+        SurfaceMesh m = build_surface(make_wavy_sphere(4), "wavy");
+        DecimateOptions o;
+        o.criterion = criterion;
+        o.order = Order::Priority;
+        o.target_ratio = 0.1;
+        o.keep_history = true;
+        SurfaceDecimator dec(m, o);
+        for (int round = 0; round < 6; ++round) {
+            for (int k = 0; k < 120; ++k)
+                dec.step();
+            for (int k = 0; k < 60; ++k)
+                dec.undo();
+        }
+        dec.run();
+        const CheckReport check = check_surface(m);
+        EXPECT_TRUE(check.valid) << criterion;
+        EXPECT_EQ(check.genus, 0) << criterion;
+        EXPECT_EQ(dec.vertex_count(), std::llround(0.1 * static_cast<double>(m.mesh.n_vertices())))
+            << criterion;
+    }
+}
+
+// Undo hands the removed star's carried points back to its faces, so `original` still bounds
+// the distance of every original vertex after a run with undos in the middle.
+TEST(SurfaceDecimation, OriginalKeepsItsBoundThroughUndos) {
+    RawMesh raw = make_sheet(50, 50, 0.3);
+    const double tol = 0.004, diag = diagonal(raw);
+    SurfaceMesh m = build_surface(raw, "sheet");
+    DecimateOptions o;
+    o.criterion = "original";
+    o.tolerance = tol;
+    o.keep_history = true;
+    SurfaceDecimator dec(m, o);
+    for (int round = 0; round < 8; ++round) {
+        for (int k = 0; k < 200; ++k)
+            dec.step();
+        for (int k = 0; k < 150; ++k)
+            dec.undo();
+    }
+    dec.run();
+    EXPECT_GT(dec.stats().removed, 500);
+    EXPECT_LE(max_distance_to(raw, m), tol * diag * (1 + 1e-9));
+}

@@ -113,6 +113,11 @@ class OriginalDistance final : public Criterion {
 
     void removed(const SurfaceMesh&, const Star& s,
                  std::span<const TriMesh::FaceHandle> fresh) override {
+        if (keep_undo_) {
+            undo_.emplace_back();
+            for (auto f : s.faces)
+                undo_.back().push_back(std::move(carried_[f.idx()]));
+        }
         for (auto f : s.faces) {
             carried_[f.idx()].clear();
             carried_[f.idx()].shrink_to_fit();
@@ -123,7 +128,26 @@ class OriginalDistance final : public Criterion {
             carried_[fresh[owner_[i]].idx()].push_back(points_[i]);
     }
 
+    // Undo puts the star's faces back under new indices; they take back what the old ones
+    // carried, and the removal's faces (gone now) carry nothing.
+    void keep_undo() override { keep_undo_ = true; }
+    void unremoved(std::span<const TriMesh::FaceHandle> deleted,
+                   std::span<const TriMesh::FaceHandle> restored) override {
+        if (undo_.empty()) return;
+        for (auto f : deleted)
+            if (static_cast<size_t>(f.idx()) < carried_.size()) carried_[f.idx()].clear();
+        std::vector<std::vector<int>>& before = undo_.back();
+        for (size_t k = 0; k < restored.size() && k < before.size(); ++k) {
+            const size_t f = static_cast<size_t>(restored[k].idx());
+            if (f >= carried_.size()) carried_.resize(f + 1);
+            carried_[f] = std::move(before[k]);
+        }
+        undo_.pop_back();
+    }
+
   private:
+    bool keep_undo_ = false;
+    std::vector<std::vector<std::vector<int>>> undo_; // per removal: its star faces' points
     // The largest squared distance from the samples of new triangle t (corners c) to the
     // original surface, exact where it exceeds `enough2` (the caller's largest so far);
     // at or below that, an upper bound (a query may stop at any original triangle that

@@ -42,9 +42,14 @@ class Criterion {
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}
     // With undo history kept: take back the state the last removed() call not yet taken
     // back made (last in, first out), so that an undone removal leaves no trace. Criteria
-    // whose state is the star alone have nothing to take back.
+    // whose state is the star alone have nothing to take back. Called after the mesh is
+    // put back: `deleted` are the faces the undo took away (what the removal made),
+    // `restored` the star's faces made again, in the order of the removed star's faces.
     virtual void keep_undo() {}
-    virtual void unremoved() {}
+    virtual void unremoved(std::span<const TriMesh::FaceHandle> deleted,
+                           std::span<const TriMesh::FaceHandle> restored) {
+        (void)deleted, (void)restored;
+    }
 };
 
 // Every interior vertex is a candidate [2, Pathological].

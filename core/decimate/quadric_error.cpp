@@ -193,7 +193,8 @@ class QuadricError final : public Criterion {
     // The corners' quadrics as they were, not the share subtracted: exact, so a run after
     // undos prices as if the undone removals never happened.
     void keep_undo() override { keep_undo_ = true; }
-    void unremoved() override {
+    void unremoved(std::span<const TriMesh::FaceHandle>,
+                   std::span<const TriMesh::FaceHandle>) override {
         if (undo_.empty()) return;
         const Undo& u = undo_.back();
         for (int i = 0; i < u.count; ++i)

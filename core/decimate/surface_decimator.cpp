@@ -517,8 +517,9 @@ bool SurfaceDecimator::undo() {
     history_.erase(trailer - d, history_.end());
     --history_entries_;
     evaluated_ = -1; // the mesh changes under any pricing plan
-    criterion_for(u.vertex)->unremoved();
-    faces_alive_ += undo_removal(m_, u);
+    std::vector<TriMesh::FaceHandle> deleted, restored;
+    faces_alive_ += undo_removal(m_, u, &deleted, &restored);
+    criterion_for(u.vertex)->unremoved(deleted, restored);
     ++alive_;
     --stats_.removed;
     if (!u.boundary) --stats_.removed_interior;

@@ -817,7 +817,8 @@ void SurfaceRemover::fill_record(const SurfaceMesh& m, StepRecord& r) const {
     r.path = path_;
 }
 
-int undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
+int undo_removal(SurfaceMesh& m, const RemovalUndo& undo, std::vector<TriMesh::FaceHandle>* deleted,
+                 std::vector<TriMesh::FaceHandle>* restored) {
     TriMesh& mesh = m.mesh;
     const int d = static_cast<int>(undo.loop.size());
     const int old_count = undo.boundary ? d - 1 : d;
@@ -868,6 +869,8 @@ int undo_removal(SurfaceMesh& m, const RemovalUndo& undo) {
     }
     label_new_faces(m, values, added);
     if (!m.corner_attributes.empty()) label_new_corners(m, corners, added);
+    if (deleted) *deleted = inside;
+    if (restored) *restored = added;
     return old_count - static_cast<int>(inside.size());
 }
 

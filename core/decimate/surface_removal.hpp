@@ -172,7 +172,9 @@ class SurfaceRemover {
 // Puts a removed vertex back: deletes the faces inside its loop (those its removal made)
 // and re-adds the old star. Exact, because positions never change. Returns the change in
 // the number of faces.
-int undo_removal(SurfaceMesh& m, const RemovalUndo& undo);
+int undo_removal(SurfaceMesh& m, const RemovalUndo& undo,
+                 std::vector<TriMesh::FaceHandle>* deleted = nullptr,
+                 std::vector<TriMesh::FaceHandle>* restored = nullptr);
 
 // Gives the faces a removal or an undo made the value their star had, per face attribute.
 void label_new_faces(SurfaceMesh& m, const std::vector<double>& star_values,
