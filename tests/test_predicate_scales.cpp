@@ -39,6 +39,17 @@ struct Generator {
     double coord() { return scale * unit(rng); }
     // Half the cases leave the computed degenerate point as rounded, half move it by ulps.
     bool move(int k) const { return k % 2 == 1; }
+    // Case k: four points on one circle as rounded, the first three counter-clockwise, the
+    // fourth moved by ulps in half the cases.
+    void cocircular(int k, Vec2 (&p)[4]) {
+        const double cx = coord(), cy = coord(), r = scale * (0.1 + std::fabs(unit(rng)));
+        for (auto& q : p) {
+            const double t = 3.14159 * unit(rng);
+            q = {cx + r * std::cos(t), cy + r * std::sin(t)};
+        }
+        if (orient2d(p[0], p[1], p[2]) < 0) std::swap(p[0], p[1]);
+        if (move(k)) p[3] = {jitter(p[3].x), jitter(p[3].y)};
+    }
 };
 
 } // namespace
@@ -76,14 +87,8 @@ TEST(PredicateScales, IncircleMatchesGmpOnNearlyCocircularPoints) {
         Generator g{std::mt19937_64(2), s};
         int bad = 0, zero = 0;
         for (int k = 0; k < n; ++k) {
-            const double cx = g.coord(), cy = g.coord(), r = s * (0.1 + std::fabs(g.unit(g.rng)));
             Vec2 p[4];
-            for (auto& q : p) {
-                const double t = 3.14159 * g.unit(g.rng);
-                q = {cx + r * std::cos(t), cy + r * std::sin(t)};
-            }
-            if (orient2d(p[0], p[1], p[2]) < 0) std::swap(p[0], p[1]);
-            if (g.move(k)) p[3] = {g.jitter(p[3].x), g.jitter(p[3].y)};
+            g.cocircular(k, p);
             const int want = sign_incircle(p[0], p[1], p[2], p[3]);
             bad += incircle(p[0], p[1], p[2], p[3]) != want;
             zero += want == 0;
@@ -148,14 +153,8 @@ TEST(PredicateScales, InRangeFormsMatchGmpWhereverTheRangeCheckLetsThemRun) {
         Generator g{std::mt19937_64(5), s};
         int bad = 0, accepted = 0;
         for (int k = 0; k < n; ++k) {
-            const double cx = g.coord(), cy = g.coord(), r = s * (0.1 + std::fabs(g.unit(g.rng)));
             Vec2 p[4];
-            for (auto& q : p) {
-                const double t = 3.14159 * g.unit(g.rng);
-                q = {cx + r * std::cos(t), cy + r * std::sin(t)};
-            }
-            if (orient2d(p[0], p[1], p[2]) < 0) std::swap(p[0], p[1]);
-            if (g.move(k)) p[3] = {g.jitter(p[3].x), g.jitter(p[3].y)};
+            g.cocircular(k, p);
             if (!in_filter_range(p)) continue;
             ++accepted;
             const int in = sign_incircle(p[0], p[1], p[2], p[3]);
