@@ -640,3 +640,48 @@ TEST(SurfaceDecimation, OriginalKeepsItsBoundThroughUndos) {
     EXPECT_GT(dec.stats().removed, 500);
     EXPECT_LE(max_distance_to(raw, m), tol * diag * (1 + 1e-9));
 }
+
+// A criterion that prices the star alone (plane) ranks the fills by shape and checks them
+// best first; it must choose what checking every fill chooses. The reference is a criterion
+// that says it prices the fill but gives every fill the same price, so the plan weighs
+// each fill in turn.
+TEST(SurfaceDecimation, ShapeRankedChoiceIsTheChoiceOfCheckingEveryFill) {
+    struct SamePriceForEveryFill final : Criterion {
+        std::string name() const override { return "same"; }
+        double value(const SurfaceMesh&, const Star&) const override { return 0; }
+        bool accepts(const SurfaceMesh&, const Star&) const override { return true; }
+        bool prices_fill() const override { return true; }
+        double cost(const SurfaceMesh&, const Star&, NewTriangles, double) override { return 0; }
+    };
+    int compared = 0, not_delaunay = 0;
+    for (const RawMesh& raw : {make_wavy_sphere(4), make_bracket(6, 10)}) {
+        // Coarsened first: the input's small stars are nearly always best filled by the
+        // local Delaunay, where ranking has nothing to do.
+        SurfaceMesh m = build_surface(raw, "mesh");
+        DecimateOptions coarsen;
+        coarsen.target_ratio = 0.3;
+        SurfaceDecimator(m, coarsen).run();
+        FeatureEdges features;
+        features.find(m.mesh, 30);
+        RemovalOptions opt;
+        opt.best_fill = true;
+        opt.features = &features;
+        auto plane = make_plane(kUnlimited);
+        SamePriceForEveryFill same;
+        SurfaceRemover ranked, every;
+        StepRecord a, b;
+        for (auto v : m.mesh.vertices()) {
+            const Reason ra = ranked.plan(m, v, opt, plane.get(), &a);
+            const Reason rb = every.plan(m, v, opt, &same, &b);
+            ASSERT_EQ(ra, rb) << "vertex " << v.idx();
+            if (ra != Reason::None) continue;
+            EXPECT_EQ(a.inserted, b.inserted) << "vertex " << v.idx();
+            EXPECT_EQ(a.path, b.path) << "vertex " << v.idx();
+            ++compared;
+            not_delaunay += a.path != RemovalPath::Delaunay;
+        }
+    }
+    std::printf("%d plans compared, %d not the local Delaunay\n", compared, not_delaunay);
+    EXPECT_GT(compared, 1000);
+    EXPECT_GE(not_delaunay, 10); // fans and shape fills win too
+}

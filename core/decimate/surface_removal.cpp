@@ -126,10 +126,15 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     // choice reaches them.
     first_fill_enough_ =
         pricing_only_ && !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
+    // A criterion that prices the star alone gives every fill one cost, so the choice is
+    // the best-shaped fill that passes its checks: fills are ranked by shape and checked
+    // in that order, and the first to pass is the choice (surfaces, where shape chooses).
+    shape_ranked_ = !first_fill_enough_ && m.kind == MeshKind::Surface && patch_count_ == 1 &&
+                    !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
     // One patch only: with two, each patch's fills are weighed with the other's best
     // held, which needs that one checked first.
-    defer_checks_ =
-        !first_fill_enough_ && criterion && criterion->prices_fill() && patch_count_ == 1;
+    defer_checks_ = shape_ranked_ || (!first_fill_enough_ && criterion &&
+                                      criterion->prices_fill() && patch_count_ == 1);
     for (size_t k = 0; k < patch_count_; ++k) {
         reason = gather_candidates(m, opt, k);
         if (reason != Reason::None) return finish(reason);
@@ -334,6 +339,8 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         if (!defer_checks_) {
             Reason r = check(m, opt, p, tris, shape);
             if (r != Reason::None) return r;
+        } else if (shape_ranked_) {
+            shape = shape_of(m, p, tris);
         }
         if (out.size() <= count) out.resize(count + 1);
         out[count].tris.assign(tris.begin(), tris.end());
@@ -446,7 +453,22 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
     Reason refused = Reason::None; // why the last fill checked here failed
     best_pick_ = pick_;
     bool state_is_best = false; // the last evaluate() was the best fill's, so it stands
-    for (size_t k = 0; k < patch_count_; ++k) {
+    if (shape_ranked_) {
+        // One patch, one cost: the best-shaped fill that passes (the first of equal
+        // shapes), as the loop below would find it after checking every fill.
+        order_.clear();
+        for (size_t c = 0; c < candidate_count_[0]; ++c)
+            order_.push_back({-candidates_[0][c].shape, c});
+        std::sort(order_.begin(), order_.end());
+        for (const auto& [negative_shape, c] : order_) {
+            pick_[0] = c;
+            if (!passes(m, opt, 0, c, refused)) continue;
+            best_cost = evaluate(kUnlimited), best_shape = -negative_shape, best_pick_ = pick_;
+            state_is_best = true;
+            break;
+        }
+    }
+    for (size_t k = 0; k < patch_count_ && !shape_ranked_; ++k) {
         // Cheapest first by a lower bound (what the criterion prices before its costly
         // part: bound 0), so that most fills are dropped on that bound alone. A single
         // candidate (planar input, the thesis's fill) needs no order.
@@ -549,6 +571,16 @@ void SurfaceRemover::assemble(const std::vector<size_t>& pick) {
                                 star_.loop[p.idx[t[2]]].idx()});
         }
     }
+}
+
+// Minus the cosine of the fill's smallest angle, as check() measures it (surfaces).
+double SurfaceRemover::shape_of(const SurfaceMesh& m, const Patch& p,
+                                std::span<const std::array<int, 3>> tris) const {
+    double worst_cos = -1;
+    auto point = [&](int i) -> const Vec3& { return m.mesh.point(star_.loop[p.idx[i]]); };
+    for (const auto& t : tris)
+        worst_cos = std::max(worst_cos, smallest_angle_cos(point(t[0]), point(t[1]), point(t[2])));
+    return -worst_cos;
 }
 
 Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,

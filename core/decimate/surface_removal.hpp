@@ -99,7 +99,8 @@ class SurfaceRemover {
     // a criterion that prices fills, a check (the diagonals' edge searches, normals,
     // angles) costs more than the price, and most fills lose on price alone.
     bool defer_checks_ = false;
-    bool all_refused_ = false; // the last choose() found no fill passing its checks
+    bool shape_ranked_ = false; // of this plan: every fill costs the same (see plan())
+    bool all_refused_ = false;  // the last choose() found no fill passing its checks
     // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
     struct Patch {
         std::vector<int> idx; // loop indices, counter-clockwise
@@ -121,6 +122,8 @@ class SurfaceRemover {
     Reason gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt, size_t which);
     Reason check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
                  std::span<const std::array<int, 3>> tris, double& shape);
+    double shape_of(const SurfaceMesh& m, const Patch& p,
+                    std::span<const std::array<int, 3>> tris) const;
     Reason choose(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
     bool passes(const SurfaceMesh& m, const RemovalOptions& opt, size_t patch, size_t c,
                 Reason& refused);
