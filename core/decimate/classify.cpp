@@ -93,27 +93,27 @@ void Classifier::classify_simplices(std::span<const int> simplices,
             face_of_[static_cast<size_t>(s) * fps + f] = face_id(face_key(face, vps - 1));
         }
     }
-    run_stacks<vps>(count, loops, next_id_, repeated_loop_face, out, seeds);
+    run_stacks<vps>(face_of_.data(), count, loops, next_id_, repeated_loop_face, out, seeds);
 }
 
 void Classifier::classify_by_ids(int vps, std::span<const int> face_ids, int loops,
                                  Classification& out) {
-    face_of_.assign(face_ids.begin(), face_ids.end());
     int faces = loops;
     for (int id : face_ids)
         faces = std::max(faces, id + 1);
     const int count = static_cast<int>(face_ids.size()) / vps;
     if (vps == 3)
-        run_stacks<3>(count, loops, faces, false, out, {});
+        run_stacks<3>(face_ids.data(), count, loops, faces, false, out, {});
     else if (vps == 4)
-        run_stacks<4>(count, loops, faces, false, out, {});
+        run_stacks<4>(face_ids.data(), count, loops, faces, false, out, {});
     else
         throw std::invalid_argument("classify: simplices of 3 or 4 vertices only");
 }
 
 template <int vps>
-void Classifier::run_stacks(int count, int loops, int faces, bool repeated_loop_face,
-                            Classification& out, std::span<const int> seeds) {
+void Classifier::run_stacks(const int* face_of, int count, int loops, int faces,
+                            bool repeated_loop_face, Classification& out,
+                            std::span<const int> seeds) {
     constexpr int fps = vps;
     out.failure = ClassifyFailure::None;
     out.phase1.resize(count);
@@ -125,7 +125,7 @@ void Classifier::run_stacks(int count, int loops, int faces, bool repeated_loop_
     sharing_.assign(faces, 0);
     valid_uses_.assign(faces, 0);
     for (size_t k = 0; k < static_cast<size_t>(count) * fps; ++k)
-        ++sharing_[face_of_[k]];
+        ++sharing_[face_of[k]];
 
     // Step 4: the failure case, a loop face missing from the local tessellation.
     bool missing = repeated_loop_face;
@@ -145,12 +145,12 @@ void Classifier::run_stacks(int count, int loops, int faces, bool repeated_loop_
     auto accept = [&](int s) {
         out.valid.push_back(s);
         for (int f = 0; f < fps; ++f)
-            ++valid_uses_[face_of_[static_cast<size_t>(s) * fps + f]];
+            ++valid_uses_[face_of[static_cast<size_t>(s) * fps + f]];
     };
     for (int s = 0; s < count; ++s) {
         bool exclusive = false, touches_loop = false;
         for (int f = 0; f < fps; ++f) {
-            int id = face_of_[static_cast<size_t>(s) * fps + f];
+            int id = face_of[static_cast<size_t>(s) * fps + f];
             bool on_loop = id < loops;
             touches_loop |= on_loop;
             exclusive |= on_loop & (sharing_[id] == 1);
@@ -185,7 +185,7 @@ void Classifier::run_stacks(int count, int loops, int faces, bool repeated_loop_
         for (int s : stack) {
             bool joins = false;
             for (int f = 0; f < fps; ++f) {
-                int id = face_of_[static_cast<size_t>(s) * fps + f];
+                int id = face_of[static_cast<size_t>(s) * fps + f];
                 joins |= (id >= loops) & ((valid_uses_[id] & 1) != 0);
             }
             if (joins) {

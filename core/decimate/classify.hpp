@@ -61,6 +61,13 @@ struct Classification {
     std::vector<Stack> phase2; // per simplex, after Phase 2 (what is not Valid is rejected)
     std::vector<int> valid;    // simplex indices in the order they went on the Valid stack
     bool ok() const { return failure == ClassifyFailure::None; }
+    // Empty again, keeping the vectors' capacity from one plan to the next.
+    void clear() {
+        failure = ClassifyFailure::None;
+        phase1.clear();
+        phase2.clear();
+        valid.clear();
+    }
 };
 
 // Scratch buffers live in the object, so repeated calls do not allocate once warm.
@@ -88,10 +95,11 @@ class Classifier {
     template <int vertices_per_simplex>
     void classify_simplices(std::span<const int> simplices, std::span<const uint64_t> loop_faces,
                             Classification& out, std::span<const int> seeds);
-    // Steps 4-9 on face_of_, ids below `faces`.
+    // Steps 4-9 on the faces' ids (face_of, vertices_per_simplex per simplex), all below
+    // `faces`.
     template <int vertices_per_simplex>
-    void run_stacks(int count, int loops, int faces, bool repeated_loop_face, Classification& out,
-                    std::span<const int> seeds);
+    void run_stacks(const int* face_of, int count, int loops, int faces, bool repeated_loop_face,
+                    Classification& out, std::span<const int> seeds);
 
     struct Slot {
         uint64_t key = 0;

@@ -45,18 +45,7 @@ double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                             const RemovalOptions& opt, Criterion* criterion, StepRecord* record) {
-    path_ = RemovalPath::None;
-    cost_ = 0;
-    replanned_ = false;
-    classification_.failure = ClassifyFailure::None;
-    classification_.phase1.clear();
-    classification_.phase2.clear();
-    classification_.valid.clear();
-    local_.clear();
-    planned_.clear();
-    chosen_.clear();
-    loop_keys_.clear();
-    patch_count_ = 0;
+    begin_plan();
     if (record) {
         record->clear();
         record->candidate = v.idx();
@@ -80,7 +69,6 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     if (st == StarStatus::Degenerate) return finish(Reason::ProjectionDegenerate);
     const int d = static_cast<int>(star_.loop.size());
 
-    if (patches_.size() < 2) patches_.resize(2), candidates_.resize(2), candidate_count_.resize(2);
     Reason reason = Reason::None;
     if (star_.boundary) {
         // Boundary decimation: distance to the edge through the two boundary neighbours.
@@ -150,6 +138,20 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     return finish(reason);
 }
 
+// What a plan starts from: no choice, no tessellation, no patches (room for two).
+void SurfaceRemover::begin_plan() {
+    path_ = RemovalPath::None;
+    cost_ = 0;
+    replanned_ = false;
+    classification_.clear();
+    local_.clear();
+    planned_.clear();
+    chosen_.clear();
+    loop_keys_.clear();
+    patch_count_ = 0;
+    if (patches_.size() < 2) patches_.resize(2), candidates_.resize(2), candidate_count_.resize(2);
+}
+
 namespace {
 uint32_t loop_hash(const std::vector<TriMesh::VertexHandle>& loop) {
     uint32_t h = 2166136261u; // FNV-1a over the ids
@@ -177,28 +179,17 @@ bool SurfaceRemover::keep_choice(KeptChoice& out) const {
 bool SurfaceRemover::replan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                             const RemovalOptions& opt, Criterion* criterion,
                             const KeptChoice& kept) {
-    path_ = RemovalPath::None;
-    cost_ = 0;
-    patch_count_ = 0;
-    local_.clear();
-    loop_keys_.clear();
-    classification_.failure = ClassifyFailure::None;
-    classification_.phase1.clear();
-    classification_.phase2.clear();
-    classification_.valid.clear();
+    begin_plan();
     if (kept.count == 0 || m.mesh.status(v).deleted()) return false;
     if (gather_star(m, v, star_) != StarStatus::Ok || star_.boundary) return false;
     if (star_.loop.size() != size_t(kept.count) + 2 || loop_hash(star_.loop) != kept.loop_hash)
         return false;
-    if (patches_.size() < 2) patches_.resize(2), candidates_.resize(2), candidate_count_.resize(2);
     Reason reason = Reason::None;
     // The feature split sets what the criterion reads of the star (the line, its ends).
     if (m.kind == MeshKind::Surface && opt.features && opt.features->any() &&
         split_at_feature(m, opt, reason) && reason != Reason::None)
         return false;
     if (criterion && !criterion->accepts(m, star_)) return false;
-    chosen_.clear();
-    planned_.clear();
     for (int k = 0; k < kept.count; ++k) {
         const auto& t = kept.tris[k];
         chosen_.push_back({t[0], t[1], t[2]});
@@ -901,9 +892,10 @@ int undo_removal(SurfaceMesh& m, const RemovalUndo& undo, std::vector<TriMesh::F
     }
     label_new_faces(m, values, added);
     if (!m.corner_attributes.empty()) label_new_corners(m, corners, added);
-    if (deleted) *deleted = inside;
-    if (restored) *restored = added;
-    return old_count - static_cast<int>(inside.size());
+    const int change = old_count - static_cast<int>(inside.size());
+    if (deleted) *deleted = std::move(inside);
+    if (restored) *restored = std::move(added);
+    return change;
 }
 
 } // namespace decimo

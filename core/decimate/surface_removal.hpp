@@ -130,6 +130,7 @@ class SurfaceRemover {
     double attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const;
     void assemble(const std::vector<size_t>& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
+    void begin_plan();
     void rewire_interior(TriMesh& mesh);
     // chosen_'s new edges are not edges of the mesh (nor of its side faces) yet.
     bool new_edges_free(const SurfaceMesh& m) const;

@@ -244,11 +244,7 @@ Reason VolumeRemover::plan(const TetMesh& m, int v, const VolumeRemovalOptions& 
     star_min_dihedral_ = star_min_radius_ratio_ = -1;
     chosen_.clear();
     local_.clear();
-    // Cleared, not reassigned: the vectors keep their capacity from one plan to the next.
-    classification_.failure = ClassifyFailure::None;
-    classification_.phase1.clear();
-    classification_.phase2.clear();
-    classification_.valid.clear();
+    classification_.clear();
     auto finish = [&](Reason r) {
         if (record) {
             fill_record(m, *record);
