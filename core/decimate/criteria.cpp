@@ -2,6 +2,7 @@
 
 #include "geometry/surface_distance.hpp"
 #include "geometry/triangle_bvh.hpp"
+#include "geometry/vec3d_ops.hpp"
 #include "mesh/triangle_hash.hpp"
 
 #include <algorithm>
@@ -65,6 +66,7 @@ class OriginalDistance final : public Criterion {
         // query may stop at any original triangle that near.
         const double floor = 1e-6 * bounding_box_diagonal(pts);
         floor2_ = floor * floor;
+        tie2_ = 1e-12 * floor2_;
         side2_.resize(std::bit_ceil(std::clamp<size_t>(4 * tris.size(), 1024, size_t(1) << 21)));
         original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
@@ -85,19 +87,38 @@ class OriginalDistance final : public Criterion {
         }
         owner_.resize(points_.size());
         corners_.clear();
-        for (const auto& t : tris)
-            corners_.push_back({to3d(m.mesh.point(TriMesh::VertexHandle(t[0]))),
-                                to3d(m.mesh.point(TriMesh::VertexHandle(t[1]))),
-                                to3d(m.mesh.point(TriMesh::VertexHandle(t[2])))});
+        boxes_.clear();
+        for (const auto& t : tris) {
+            const std::array<Vec3d, 3> c{to3d(m.mesh.point(TriMesh::VertexHandle(t[0]))),
+                                         to3d(m.mesh.point(TriMesh::VertexHandle(t[1]))),
+                                         to3d(m.mesh.point(TriMesh::VertexHandle(t[2])))};
+            corners_.push_back(c);
+            boxes_.push_back(
+                {Vec3d{std::min({c[0].x, c[1].x, c[2].x}), std::min({c[0].y, c[1].y, c[2].y}),
+                       std::min({c[0].z, c[1].z, c[2].z})},
+                 Vec3d{std::max({c[0].x, c[1].x, c[2].x}), std::max({c[0].y, c[1].y, c[2].y}),
+                       std::max({c[0].z, c[1].z, c[2].z})}});
+        }
         double worst2 = 0;
+        int guess = 0;
         for (size_t i = 0; i < points_.size(); ++i) {
             const Vec3d p = to3d(m.mesh.point(TriMesh::VertexHandle(points_[i])));
-            double best = kUnlimited;
-            for (size_t t = 0; t < corners_.size(); ++t) {
+            // Each point goes to its nearest triangle, the first of equal distances. The
+            // previous point's triangle (points of one old face lie close together) gives
+            // a bound first, so that most triangles are dropped on their boxes alone; the
+            // margin keeps a rounding tie from being dropped.
+            const auto& g = corners_[guess];
+            double best = point_triangle_distance2(p, g[0], g[1], g[2]);
+            int owner = guess;
+            for (int t = 0; t < static_cast<int>(corners_.size()); ++t) {
+                if (t == guess) continue;
+                const double low = box_distance2(p, boxes_[t][0], boxes_[t][1]);
+                if (low > best * (1 + 1e-9) + tie2_) continue;
                 const auto& c = corners_[t];
                 const double d2 = point_triangle_distance2(p, c[0], c[1], c[2]);
-                if (d2 < best) best = d2, owner_[i] = static_cast<int>(t);
+                if (d2 < best || (d2 == best && t < owner)) best = d2, owner = t;
             }
+            owner_[i] = guess = owner;
             worst2 = std::max(worst2, best);
         }
         if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
@@ -195,8 +216,10 @@ class OriginalDistance final : public Criterion {
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
     std::vector<int> points_, owner_;       // of the last cost() call
     std::vector<std::array<Vec3d, 3>> corners_;
-    int hint_ = -1; // the original triangle the last side-2 query found
+    std::vector<std::array<Vec3d, 2>> boxes_; // of corners_: lower, upper
+    int hint_ = -1;                           // the original triangle the last side-2 query found
     double floor2_ = 0;
+    double tie2_ = 0; // below rounding at the diagonal's scale
 };
 
 class ScalarField final : public Criterion {

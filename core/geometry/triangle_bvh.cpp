@@ -17,13 +17,6 @@ double norm2(const Vec3d& a) {
     return dot(a, a);
 }
 
-// Squared distance from p to the box [lo, hi]; 0 inside.
-double box_distance2(const Vec3d& p, const Vec3d& lo, const Vec3d& hi) {
-    auto axis = [](double x, double l, double h) { return x < l ? l - x : x > h ? x - h : 0.0; };
-    const double dx = axis(p.x, lo.x, hi.x), dy = axis(p.y, lo.y, hi.y), dz = axis(p.z, lo.z, hi.z);
-    return dx * dx + dy * dy + dz * dz;
-}
-
 constexpr int kLeafSize = 4;
 
 } // namespace

@@ -15,5 +15,12 @@ inline Vec3d cross(const Vec3d& a, const Vec3d& b) {
 inline double dot(const Vec3d& a, const Vec3d& b) {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
+// Squared distance from p to the box [lo, hi]; 0 inside. A lower bound of the distance to
+// anything inside the box, at a fraction of a triangle's cost.
+inline double box_distance2(const Vec3d& p, const Vec3d& lo, const Vec3d& hi) {
+    auto axis = [](double x, double l, double h) { return x < l ? l - x : x > h ? x - h : 0.0; };
+    const double dx = axis(p.x, lo.x, hi.x), dy = axis(p.y, lo.y, hi.y), dz = axis(p.z, lo.z, hi.z);
+    return dx * dx + dy * dy + dz * dz;
+}
 
 } // namespace decimo
