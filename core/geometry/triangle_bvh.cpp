@@ -97,8 +97,9 @@ double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2, int*
         const double d2 = point_triangle_distance2(p, points_[q[0]], points_[q[1]], points_[q[2]]);
         if (d2 < best) best = d2, best_t = t;
     };
+    int tried = -1; // the hint, visited already
     if (hint && *hint >= 0 && *hint < static_cast<int>(triangles_.size())) {
-        visit(*hint);
+        visit(tried = *hint);
         if (best <= enough2) return best;
     }
     // Each entry keeps its box's distance, computed once when its parent ordered it.
@@ -115,7 +116,7 @@ double TriangleBvh::nearest2(const Vec3d& p, double bound2, double enough2, int*
         const Node& n = nodes_[e.node];
         if (n.count) {
             for (int t = n.first; t < n.first + n.count; ++t)
-                visit(t);
+                if (t != tried) visit(t);
             if (best <= enough2) break;
             continue;
         }
