@@ -2,6 +2,7 @@
 // brute force over the planes; carried from removal to removal, it keeps a curved surface
 // closer to the input than the star-only plane distance at the same vertex count.
 #include "decimate/criteria.hpp"
+#include "decimate/feature_edges.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "decimate/surface_removal.hpp"
 #include "geometry/surface_distance.hpp"
@@ -241,4 +242,46 @@ TEST(QuadricError, DecimatorUndoLeavesThePricesOfAFreshRun) {
         ++compared;
     }
     EXPECT_GT(compared, 100);
+}
+
+// The greedy order keys a vertex not yet priced by the quadric's lower bound (the
+// cheapest neighbour's collapse), and plans it only when that key comes to the top; a
+// bound above a fill's price would hold a cheap vertex back. Every plan's price must be
+// at least the bound: on a bracket (crease vertices priced along their feature line) and
+// on a wavy sheet with boundary decimation (boundary chords), before any removal and
+// after a third of the vertices went (quadrics handed on).
+TEST(QuadricError, NoFillCostsLessThanTheLowerBound) {
+    for (const RawMesh& raw : {make_bracket(2, 4), make_sheet(24, 24, 0.3)}) {
+        SurfaceMesh m = build_surface(raw, "in");
+        auto criterion = make_quadric(kUnlimited, m);
+        FeatureEdges features;
+        features.find(m.mesh, 30);
+        RemovalOptions opt;
+        opt.best_fill = true;
+        opt.features = &features;
+        opt.boundary_tolerance = 0.05;
+        SurfaceRemover remover;
+        int compared = 0, removed = 0;
+        auto compare_all = [&] {
+            for (auto v : m.mesh.vertices()) {
+                if (m.mesh.status(v).deleted()) continue;
+                if (remover.plan(m, v, opt, criterion.get(), nullptr) != Reason::None) continue;
+                const double low = criterion->lower_bound(m, v);
+                EXPECT_GE(remover.cost(), low * (1 - 1e-12)) << "vertex " << v.idx();
+                ++compared;
+            }
+        };
+        compare_all();
+        const int n = static_cast<int>(m.mesh.n_vertices());
+        for (int v = 0; v < n; v += 3) {
+            const TriMesh::VertexHandle h(v);
+            if (m.mesh.status(h).deleted()) continue;
+            if (remover.plan(m, h, opt, criterion.get(), nullptr) != Reason::None) continue;
+            remover.apply(m, criterion.get());
+            ++removed;
+        }
+        compare_all();
+        EXPECT_GT(removed, n / 5);
+        EXPECT_GT(compared, n);
+    }
 }

@@ -37,6 +37,13 @@ class Criterion {
     }
     // Whether cost() depends on the triangles, not on the star alone.
     virtual bool prices_fill() const { return false; }
+    // A lower bound of cost() over every fill of v's star as the mesh is now, cheap next
+    // to planning the removal, or NaN if the criterion has none. The greedy order keys
+    // vertices not yet priced by it, and stale ones by it where it exceeds their old
+    // price, so that a vertex is planned when it comes to the top of the heap.
+    virtual double lower_bound(const SurfaceMesh&, TriMesh::VertexHandle) const {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
     virtual double tolerance() const { return kUnlimited; }
     // After a removal was applied: the new faces, in the order of the planned triangles.
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}

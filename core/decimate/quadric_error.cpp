@@ -179,6 +179,17 @@ class QuadricError final : public Criterion {
         return std::sqrt(e / mean_area_);
     }
 
+    // Every fill weighs Q_v at corners that are v's neighbours, with weights that sum to
+    // one (the corners of the triangle over v, or a segment's two ends), so no fill costs
+    // less than the cheapest neighbour: that neighbour's fan, meshoptimizer's collapse cost.
+    double lower_bound(const SurfaceMesh& m, TriMesh::VertexHandle v) const override {
+        const Quadric& q = q_[v.idx()];
+        double low = INFINITY;
+        for (auto w : m.mesh.vv_range(v))
+            low = std::min(low, q.sum2(m.mesh.point(w)));
+        return std::isfinite(low) ? std::sqrt(low / mean_area_) : NAN;
+    }
+
     void removed(const SurfaceMesh&, const Star& s, std::span<const TriMesh::FaceHandle>) override {
         const Quadric q = q_[s.v.idx()];
         if (keep_undo_) {

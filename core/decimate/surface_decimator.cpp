@@ -194,8 +194,18 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         fresh_.assign(n, 0); // priced by the rounds, in parallel
         heap_pending_ = true;
     } else if (opt_.order == Order::Priority) {
-        for (int v : order)
-            push_priority(v);
+        // With a lower bound even the first pricing waits for the top of the heap: most
+        // vertices see a neighbour go before they get there. quadric to 85% and 95% on
+        // four CGAL meshes: 1.3-1.7x faster, Hausdorff distance 0.82-1.09x.
+        for (int v : order) {
+            const double low = criterion_for(v)->lower_bound(m_, TriMesh::VertexHandle(v));
+            if (std::isnan(low)) {
+                push_priority(v);
+            } else {
+                ++version_[v];
+                heap_.push({low, v, version_[v], true});
+            }
+        }
     } else {
         current_.assign(order.begin(), order.end());
     }
@@ -260,14 +270,16 @@ void SurfaceDecimator::keep(int v, const SurfaceRemover& pricer) {
         kept_[v].count = 0;
 }
 
-// After a neighbour's removal v's cost is stale. Pricing it again at once would plan every
-// loop vertex of every removal; instead it is queued under its old cost, marked stale, and
-// priced when it comes to the top (lazy re-evaluation: costs here mostly grow as points
-// accumulate, so the old cost is a good lower bound and the order stays greedy).
+// After a neighbour's removal v's price is stale. Pricing it again at once would plan every
+// loop vertex of every removal; instead it is queued, marked stale, and priced when it comes
+// to the top (lazy re-evaluation), keyed by its old price (prices here mostly grow as points
+// and quadrics accumulate) or by the criterion's lower bound where that is larger.
 void SurfaceDecimator::mark_stale(int v) {
+    const double low = criterion_for(v)->lower_bound(m_, TriMesh::VertexHandle(v));
     ++version_[v];
-    heap_.push({cost_[v], v, version_[v], true});
+    heap_.push({std::isnan(low) ? cost_[v] : std::max(low, cost_[v]), v, version_[v], true});
 }
+
 bool SurfaceDecimator::next_candidate(int& v) {
     if (opt_.order == Order::Priority) {
         while (!heap_.empty()) {

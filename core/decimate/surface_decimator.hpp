@@ -95,7 +95,9 @@ class SurfaceDecimator {
         double value;
         int v;
         uint32_t version;
-        bool stale; // the cost before a neighbour changed the star: price again when popped
+        // Not v's price on the star as it is (the price before a neighbour changed the
+        // star, or a lower bound): price again when popped.
+        bool stale;
         bool operator>(const Entry& o) const {
             return value > o.value || (value == o.value && v > o.v);
         }
