@@ -194,9 +194,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         fresh_.assign(n, 0); // priced by the rounds, in parallel
         heap_pending_ = true;
     } else if (opt_.order == Order::Priority) {
-        // With a lower bound even the first pricing waits for the top of the heap: most
-        // vertices see a neighbour go before they get there. quadric to 85% and 95% on
-        // four CGAL meshes: 1.3-1.7x faster, Hausdorff distance 0.82-1.09x.
+        // With a lower bound even the first pricing waits for the top of the heap. With
+        // the bound in the stale keys too (mark_stale), quadric to 85% and 95% on four
+        // CGAL meshes ran 1.3-1.7x faster at 0.82-1.09x the Hausdorff distance; the
+        // stale keys made most of it, the first pricing left to the top another 5-15%.
         for (int v : order) {
             const double low = criterion_for(v)->lower_bound(m_, TriMesh::VertexHandle(v));
             if (std::isnan(low)) {
