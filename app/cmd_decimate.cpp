@@ -276,7 +276,8 @@ std::function<int()> add_decimate(CLI::App& app) {
     c->add_option(
          "--criterion", a->criterion,
          "pathological | plane | original | quadric | scalar; tets: pathological | quality | "
-         "scalar, or a comma list (all must hold)")
+         "scalar, or a comma list (all must hold). Default: pathological for planar and tets, "
+         "plane for surfaces, quadric for a surface run to a target without --tolerance")
         ->check(
             [](const std::string& list) -> std::string {
                 const auto names = criterion_list(list);

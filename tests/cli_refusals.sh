@@ -108,4 +108,12 @@ if ! cmp -s "$WORK/tgt-default.off" "$WORK/tgt-priority.off" || cmp -s "$WORK/tg
 else
   echo "ok target order: priority by default"
 fi
+# ... priced by the error quadrics (README: a third to a half of plane's Hausdorff distance).
+"$DECIMO" decimate "$SURF" "$WORK/tgt-quadric.off" --target-ratio 0.3 --criterion quadric --quiet
+"$DECIMO" decimate "$SURF" "$WORK/tgt-plane.off" --target-ratio 0.3 --criterion plane --quiet
+if ! cmp -s "$WORK/tgt-default.off" "$WORK/tgt-quadric.off" || cmp -s "$WORK/tgt-default.off" "$WORK/tgt-plane.off"; then
+  echo "FAIL target criterion: a run to a target without a tolerance was not priced by quadric"; status=1
+else
+  echo "ok target criterion: quadric by default"
+fi
 exit $status

@@ -659,6 +659,7 @@ TEST(SurfaceDecimation, ShapeRankedChoiceIsTheChoiceOfCheckingEveryFill) {
         // local Delaunay, where ranking has nothing to do.
         SurfaceMesh m = build_surface(raw, "mesh");
         DecimateOptions coarsen;
+        coarsen.criterion = "plane"; // its slivers leave stars that fans and shapes win
         coarsen.target_ratio = 0.3;
         SurfaceDecimator(m, coarsen).run();
         FeatureEdges features;
