@@ -11,17 +11,26 @@ void fan_fill(int n, int apex, std::vector<std::array<int, 3>>& out) {
         out.push_back({apex, (apex + k) % n, (apex + k + 1) % n});
 }
 
-double smallest_angle_cos(const Vec3& a, const Vec3& b, const Vec3& c) {
-    // The smallest angle is opposite the shortest side; the law of cosines gives it.
-    const double ab = (b - a).sqrnorm(), bc = (c - b).sqrnorm(), ca = (a - c).sqrnorm();
+namespace {
+
+// The smallest angle's cosine from the squared sides and the squared cross product of two
+// of them: the smallest angle is opposite the shortest side, and the law of cosines gives
+// it; a degenerate triangle counts as the worst.
+double smallest_angle_cos(double ab, double bc, double ca, double cross2) {
     double opposite = ab, s1 = bc, s2 = ca;
     if (bc < opposite) opposite = bc, s1 = ab, s2 = ca;
     if (ca < opposite) opposite = ca, s1 = ab, s2 = bc;
     const double den = 2 * std::sqrt(s1 * s2);
     if (!(den > 0)) return 1;
-    const double area2 = OpenMesh::cross(b - a, c - a).sqrnorm();
-    if (!(area2 > 0)) return 1;
+    if (!(cross2 > 0)) return 1;
     return std::clamp((s1 + s2 - opposite) / den, -1.0, 1.0);
+}
+
+} // namespace
+
+double smallest_angle_cos(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return smallest_angle_cos((b - a).sqrnorm(), (c - b).sqrnorm(), (a - c).sqrnorm(),
+                              OpenMesh::cross(b - a, c - a).sqrnorm());
 }
 
 double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -37,10 +46,16 @@ void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& o
     // angle, the sum that breaks ties, and the apex k of the triangle (i, k, j). Angles are
     // measured as minus their cosine (increasing with the angle): no arc cosine for the
     // n^3 / 6 triangles.
-    scratch.assign(static_cast<size_t>(3) * n * n, 0.0);
+    scratch.assign(static_cast<size_t>(4) * n * n, 0.0);
     auto worst = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3]; };
     auto total = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 1]; };
     auto apex = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 2]; };
+    // The squared sides, once per pair instead of three per triangle (p_j - p_i is
+    // p_i - p_j negated, so one square serves both ways and the angles come out the same).
+    double* side2 = scratch.data() + size_t(3) * n * n;
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            side2[i * n + j] = side2[j * n + i] = (p[j] - p[i]).sqrnorm();
     for (int i = 0; i + 1 < n; ++i)
         worst(i, i + 1) = 1, total(i, i + 1) = 0; // an edge: no angle, nothing to lose
     for (int len = 2; len < n; ++len)
@@ -49,7 +64,9 @@ void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& o
             double best_w = -INFINITY, best_s = -INFINITY;
             int best_k = i + 1;
             for (int k = i + 1; k < j; ++k) {
-                const double q = -smallest_angle_cos(p[i], p[k], p[j]);
+                const double q =
+                    -smallest_angle_cos(side2[i * n + k], side2[k * n + j], side2[j * n + i],
+                                        OpenMesh::cross(p[k] - p[i], p[j] - p[i]).sqrnorm());
                 const double w = std::min({worst(i, k), worst(k, j), q});
                 const double s = total(i, k) + total(k, j) + q;
                 if (w > best_w || (w == best_w && s > best_s)) best_w = w, best_s = s, best_k = k;
