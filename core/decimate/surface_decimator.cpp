@@ -283,9 +283,14 @@ void SurfaceDecimator::keep(int v, const SurfaceRemover& pricer) {
 // to the top (lazy re-evaluation), keyed by its old price (prices here mostly grow as points
 // and quadrics accumulate) or by the criterion's lower bound where that is larger.
 void SurfaceDecimator::mark_stale(int v) {
-    const double low = criterion_for(v)->lower_bound(m_, TriMesh::VertexHandle(v));
+    const double key = bound_key(v);
     ++version_[v];
-    heap_.push({std::isnan(low) ? cost_[v] : std::max(low, cost_[v]), v, version_[v], true});
+    heap_.push({std::isnan(key) ? cost_[v] : key, v, version_[v], true});
+}
+
+double SurfaceDecimator::bound_key(int v) {
+    const double low = criterion_for(v)->lower_bound(m_, TriMesh::VertexHandle(v));
+    return std::isnan(low) ? low : std::max(low, cost_[v]);
 }
 
 bool SurfaceDecimator::next_candidate(int& v) {

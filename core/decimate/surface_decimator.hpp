@@ -113,7 +113,11 @@ class SurfaceDecimator {
     void run_priority_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r,
                            SurfaceRemover& pricer, const Entry& limit);
     bool heap_pending_ = false;
-    std::vector<char> fresh_; // greedy rounds: cost_ is v's price on the mesh as it is
+    // Greedy rounds: whether cost_ is v's price on the mesh as it is (kPriced), a key from
+    // the criterion's lower bound that v is priced at when it comes up (kBounded), or
+    // neither (kStale: priced, or bounded, before the round uses it).
+    enum Fresh : char { kStale = 0, kPriced = 1, kBounded = 2 };
+    std::vector<char> fresh_;
     std::vector<uint32_t> version_;
     std::vector<double> cost_;  // the last price of each vertex
     std::vector<char> corner_;  // priced as a corner let go (soft corners)
@@ -124,6 +128,10 @@ class SurfaceDecimator {
     // and with no soft corners the features pinned the scan at 2.7%.
     static constexpr double kCornerPenalty = 2;
     void mark_stale(int v);
+    // The key of a vertex whose price is stale, from the criterion's lower bound: the larger
+    // of the bound and the old price; NaN if the criterion has no bound.
+    double bound_key(int v);
+    void key_or_price(int v, SurfaceRemover& pricer);
     SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
     // The vertex evaluator_ planned last, while that plan still holds (no removal since):
     // when it comes off the heap at once, its plan is applied instead of made again.

@@ -241,11 +241,12 @@ void SurfaceDecimator::run_rounds_in_arena() {
 }
 
 // `--order priority --threads N`: the greedy order in parallel rounds. A round prices every
-// candidate that owns its two rings in its part (in parallel), takes the price C of the
-// k-th cheapest over all parts, k a third of the removals still wanted, and lets each
-// part remove its vertices cheapest first, pricing stale ones again as they come up, until
-// the cheapest left costs more than C. Removals in different parts do not change each
-// other's prices, so a part does what the one-at-a-time greedy order does in it while that
+// candidate that owns its two rings in its part (in parallel; a criterion with a lower
+// bound keys stale ones by it instead, as the one-at-a-time order does), takes the key C
+// of the k-th cheapest over all parts, k a third of the removals still wanted, and lets
+// each part remove its vertices cheapest first, pricing stale and bound-keyed ones as they
+// come up, until the cheapest left costs more than C. Removals in different parts do not change
+// each other's prices, so a part does what the one-at-a-time greedy order does in it while that
 // order's prices stay under C; only the interleaving differs. Each part may make as many
 // removals as it had candidates at or under C, so a round never passes the target. The
 // parts depend on the mesh alone and the limit on the prices, so the result is the same
@@ -254,8 +255,8 @@ void SurfaceDecimator::run_rounds_in_arena() {
 void SurfaceDecimator::run_priority_rounds() {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
     with_threads(stats_.threads, [&] { run_priority_rounds_in_arena(); });
-    // The tail's heap: the prices still fresh, the rest priced now (in parallel: nothing
-    // changes the mesh meanwhile), in vertex order.
+    // The tail's heap: the prices and bound keys still fresh, the rest keyed or priced now
+    // (in parallel: nothing changes the mesh meanwhile), in vertex order.
     std::vector<int> order(m_.mesh.n_vertices());
     std::iota(order.begin(), order.end(), 0);
     keep_in_parallel(order, [&](int v) { return candidate(v); });
@@ -265,13 +266,24 @@ void SurfaceDecimator::run_priority_rounds() {
             SurfaceRemover& pricer = pricers.local();
             for (size_t i = range.begin(); i < range.end(); ++i) {
                 const int v = order[i];
-                if (!fresh_[v]) ++version_[v], fresh_[v] = price(v, pricer);
+                if (fresh_[v] == kStale) key_or_price(v, pricer);
             }
         });
     });
     for (int v : order)
-        if (fresh_[v]) heap_.push({cost_[v], v, version_[v], false});
+        if (fresh_[v] != kStale) heap_.push({cost_[v], v, version_[v], fresh_[v] == kBounded});
     heap_pending_ = false;
+}
+
+// A stale vertex keyed by its criterion's lower bound where it has one (priced when it
+// comes up), else priced now.
+void SurfaceDecimator::key_or_price(int v, SurfaceRemover& pricer) {
+    const double key = bound_key(v);
+    ++version_[v];
+    if (!std::isnan(key))
+        cost_[v] = key, fresh_[v] = kBounded;
+    else
+        fresh_[v] = price(v, pricer) ? kPriced : kStale;
 }
 
 void SurfaceDecimator::run_priority_rounds_in_arena() {
@@ -304,8 +316,8 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
                 for (int v : q) {
                     const TriMesh::VertexHandle h(v);
                     if (tm.is_boundary(h) || !owns_two_rings(tm, h, cuts.frontier)) continue;
-                    if (!fresh_[v]) ++version_[v], fresh_[v] = price(v, pricer);
-                    if (fresh_[v]) q[kept++] = v;
+                    if (fresh_[v] == kStale) key_or_price(v, pricer);
+                    if (fresh_[v] != kStale) q[kept++] = v;
                 }
                 q.resize(kept);
             },
@@ -314,7 +326,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
         std::vector<Entry> priced;
         for (const PartWork& w : work)
             for (int v : w.queue)
-                priced.push_back({cost_[v], v, version_[v], false});
+                priced.push_back({cost_[v], v, version_[v], fresh_[v] == kBounded});
         // A third of what is still wanted: prices move as the mesh coarsens (they rise,
         // and some fall as a loop's fills change), so a limit set now for the whole goal
         // would let the parts take removals the greedy order leaves for later. (The whole
@@ -354,7 +366,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
     const TriMesh& tm = m_.mesh;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (int v : w.queue)
-        heap.push({cost_[v], v, version_[v], false});
+        heap.push({cost_[v], v, version_[v], fresh_[v] == kBounded});
     while (!heap.empty()) {
         const Entry e = heap.top();
         heap.pop();
@@ -365,12 +377,12 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         if (tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
         if (e.stale) {
             ++version_[v];
-            fresh_[v] = price(v, pricer);
-            if (fresh_[v]) heap.push({cost_[v], v, version_[v], false});
+            fresh_[v] = price(v, pricer) ? kPriced : kStale;
+            if (fresh_[v] == kPriced) heap.push({cost_[v], v, version_[v], false});
             continue;
         }
         ++w.attempts;
-        ++version_[v], fresh_[v] = 0; // consumed
+        ++version_[v], fresh_[v] = kStale; // consumed
         Criterion* crit = criterion_for(v);
         const Reason reason = r.plan(m_, h, corner_[v] ? unfeatured_ : removal_, crit, nullptr);
         w.local_simplices += static_cast<long long>(r.local_triangle_count());
@@ -384,7 +396,10 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         for (auto x : r.star().loop) {
             const int a = x.idx();
             if (!candidate(a)) continue;
-            ++version_[a], fresh_[a] = 0;
+            const double key = bound_key(a);
+            ++version_[a];
+            fresh_[a] = std::isnan(key) ? kStale : kBounded;
+            if (!std::isnan(key)) cost_[a] = key;
             heap.push({cost_[a], a, version_[a], true});
         }
     }
