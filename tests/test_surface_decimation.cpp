@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <random>
 #include <thread>
@@ -685,4 +686,42 @@ TEST(SurfaceDecimation, ShapeRankedChoiceIsTheChoiceOfCheckingEveryFill) {
     std::printf("%d plans compared, %d not the local Delaunay\n", compared, not_delaunay);
     EXPECT_GT(compared, 1000);
     EXPECT_GE(not_delaunay, 10); // fans and shape fills win too
+}
+
+// CGAL's octahedron.off to 20%: with both apexes removed the square between them would be
+// covered twice, face on face, which `decimo check` calls inverted. A fill may not fold
+// flat onto the face across a loop edge, so another vertex goes instead.
+TEST(SurfaceDecimation, NoFillFoldsOntoTheFaceAcrossItsLoop) {
+    RawMesh raw;
+    raw.points = {{0, 0, 2}, {2, 0, 0}, {0, 2, 0}, {-2, 0, 0}, {0, -2, 0}, {0, 0, -2}};
+    for (std::initializer_list<int> f : {std::initializer_list<int>{1, 0, 4},
+                                         {4, 0, 3},
+                                         {3, 0, 2},
+                                         {2, 0, 1},
+                                         {1, 5, 2},
+                                         {2, 5, 3},
+                                         {3, 5, 4},
+                                         {4, 5, 1}}) {
+        raw.indices.insert(raw.indices.end(), f);
+        raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
+    }
+    for (const char* criterion : {"quadric", "plane", "original"}) {
+        SurfaceMesh m = build_surface(raw, "octahedron");
+        DecimateOptions o;
+        o.criterion = criterion;
+        o.order = Order::Priority; // as the CLI runs to a target
+        o.target_ratio = 0.2;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        EXPECT_EQ(dec.stats().removed, 2) << criterion;
+        // Checked as `decimo check` reads the file: a flat result loads as planar.
+        const std::string path = (std::filesystem::temp_directory_path() /
+                                  ("decimo-octahedron-" + std::string(criterion) + ".off"))
+                                     .string();
+        save_surface(m, path);
+        const CheckReport check = check_surface(load_surface(path));
+        std::filesystem::remove(path);
+        EXPECT_TRUE(check.valid) << criterion << ": "
+                                 << (check.problems.empty() ? "" : check.problems[0]);
+    }
 }

@@ -574,6 +574,9 @@ double SurfaceRemover::shape_of(const SurfaceMesh& m, const Patch& p,
     return -worst_cos;
 }
 
+// Faces across an edge whose normals differ by more than this lie on each other.
+constexpr double kFoldCos = -0.9999998; // 179.96 degrees
+
 Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
                              std::span<const std::array<int, 3>> tris, double& shape) {
     const int n = static_cast<int>(p.idx.size());
@@ -601,12 +604,24 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
                        &pc = m.mesh.point(vh(t[2]));
             const Vec3 nn = OpenMesh::cross(pb - pa, pc - pa);
             if (!(OpenMesh::dot(nn, p.normal) > 0)) return Reason::Flipped;
-            for (int e = 0; e < 3 && opt.max_normal_change < 180; ++e) {
+            for (int e = 0; e < 3; ++e) {
                 const int i = t[e], j = t[(e + 1) % 3];
                 if (j != next_in_loop(i, n) || (p.open && i == n - 1)) continue;
-                const Vec3 no = OpenMesh::cross(m.mesh.point(vh(i)) - pv, m.mesh.point(vh(j)) - pv);
-                if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
-                    return Reason::Quality;
+                const Vec3 &pi = m.mesh.point(vh(i)), &pj = m.mesh.point(vh(j));
+                if (opt.max_normal_change < 180) {
+                    const Vec3 no = OpenMesh::cross(pi - pv, pj - pv);
+                    if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
+                        return Reason::Quality;
+                }
+                // Nor may it fold flat onto the face across the loop edge: the last two
+                // removals of an octahedron's apexes would leave a square covered twice.
+                const auto h = halfedge_between(m.mesh, vh(j), vh(i));
+                if (!h.is_valid() || m.mesh.is_boundary(h)) continue;
+                const Vec3& pf =
+                    m.mesh.point(m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h)));
+                const Vec3 nf = OpenMesh::cross(pi - pj, pf - pj);
+                if (OpenMesh::dot(nn, nf) < kFoldCos * nn.norm() * nf.norm())
+                    return Reason::Flipped;
             }
             const double cos_angle = smallest_angle_cos(pa, pb, pc);
             worst_cos = std::max(worst_cos, cos_angle);
