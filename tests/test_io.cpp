@@ -68,6 +68,20 @@ TEST(IO, PointSetIsTriangulated) {
     fs::remove(p);
 }
 
+// A comment may follow a number with no space between, as in CGAL's mesh_with_colors.off;
+// the colours before it are read.
+TEST(IO, CommentsGluedToANumber) {
+    std::string p = temp_path("glued.off");
+    std::ofstream(p) << "COFF\n4 2 0\n0 0 0 0.9 0 0#red\n1 0 0 0 0 0.9#blue\n1 1 0 0.9 0 0\n"
+                        "0 1 0 0 0.9 0\n3 0 1 2#first\n3 0 2 3\n";
+    SurfaceMesh m = load_surface(p);
+    EXPECT_EQ(m.mesh.n_faces(), 2u);
+    RawMesh r = read_raw_surface(p);
+    ASSERT_EQ(r.attributes.size(), 3u);
+    EXPECT_DOUBLE_EQ(r.attributes[2].values[1], 0.9);
+    fs::remove(p);
+}
+
 // A point set with a material (an OBJ of v lines and a usemtl, found by fuzzing) is
 // triangulated; its face labels have no faces to follow and are not carried.
 TEST(IO, PointSetWithAMaterialIsTriangulatedWithoutIt) {

@@ -44,7 +44,8 @@ std::string next_token(Tokens& tk, const std::string& path, const char* what) {
     return std::string(t);
 }
 
-// A tokenizer over text that skips whitespace and '#' comments.
+// A tokenizer over text that skips whitespace and '#' comments. A comment may follow a
+// number with no space between (CGAL's mesh_with_colors.off has "0#red").
 bool Tokens::next(std::string_view& tok) {
     for (;;) {
         while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos])))
@@ -58,7 +59,7 @@ bool Tokens::next(std::string_view& tok) {
     }
     if (pos >= s.size()) return false;
     size_t b = pos;
-    while (pos < s.size() && !std::isspace(static_cast<unsigned char>(s[pos])))
+    while (pos < s.size() && !std::isspace(static_cast<unsigned char>(s[pos])) && s[pos] != '#')
         ++pos;
     tok = std::string_view(s).substr(b, pos - b);
     return true;
