@@ -177,3 +177,33 @@ TEST(InputDefects, AMoebiusStripKeepsItsWinding) {
     compact_surface(m, p, f);
     EXPECT_EQ(f.size() / 3, raw.face_count());
 }
+
+// Two fans of four triangles that touch at one vertex (a pinch, as in CGAL's pig.stl),
+// their faces given in several orders: the boundary is two loops, one per sheet, whatever
+// the order OpenMesh met the faces in. Following OpenMesh's boundary links through the
+// pinch made one loop of the two here, and on pig.stl a count that changed with the order.
+TEST(InputDefects, TopologyAtAPinchDoesNotDependOnFaceOrder) {
+    RawMesh base;
+    base.points = {{0, 0, 0},  {1, 0, 0},   {1, 1, 0},  {0, 1, 0}, {-1, 1, 0},
+                   {-1, 0, 0}, {-1, -1, 0}, {0, -1, 0}, {1, -1, 0}};
+    // Sheet A round the pinch 0 from 1 to 5 (upper half), sheet B from 5 to 1 (lower half)
+    // through other vertices: 0 is shared, nothing else.
+    base.points.push_back({-1, -1.2, 0}); // 9
+    base.points.push_back({1, -1.2, 0});  // 10
+    const std::vector<std::array<int, 3>> faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4},  {0, 4, 5},
+                                                   {0, 6, 9}, {0, 9, 7}, {0, 7, 10}, {0, 10, 8}};
+    for (const std::vector<int>& order : {std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7},
+                                          {4, 5, 6, 7, 0, 1, 2, 3},
+                                          {0, 4, 1, 5, 2, 6, 3, 7},
+                                          {7, 3, 6, 2, 5, 1, 4, 0}}) {
+        RawMesh raw = base;
+        for (int f : order)
+            add_face(raw, {faces[f][0], faces[f][1], faces[f][2]});
+        const SurfaceMesh m = build_surface(raw, "pinch");
+        int c, b, g;
+        topology_summary(m, c, b, g);
+        EXPECT_EQ(c, 1);
+        EXPECT_EQ(b, 2);
+        EXPECT_EQ(g, 0);
+    }
+}

@@ -123,15 +123,38 @@ std::vector<std::string> compare_with_reference(const SurfaceMesh& reference,
     return problems;
 }
 
+// Counted with every pinched vertex split into its fans, as if the sheets that touch there
+// were apart: OpenMesh links the boundary halfedges at such a vertex in the order the faces
+// came, so following its next pointers there gave counts that changed with face order
+// (CGAL's pig.stl: 416 boundary loops as loaded, 414 after a removal that changed no fan).
 void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops, int& genus) {
     const TriMesh& mesh = m.mesh;
     long long V = 0, E = 0, F = 0;
+    // The next boundary halfedge after h (a -> b) in h's fan at b: round b from b -> a
+    // through the faces until the boundary.
+    auto next_in_fan = [&](TriMesh::HalfedgeHandle h) {
+        auto g = mesh.opposite_halfedge_handle(h);
+        for (;;) {
+            g = mesh.opposite_halfedge_handle(mesh.prev_halfedge_handle(g));
+            if (mesh.is_boundary(g)) return g;
+        }
+    };
+    for (auto v : mesh.vertices()) {
+        if (mesh.status(v).deleted() || mesh.is_isolated(v)) continue;
+        int fans = 0; // one per outgoing boundary halfedge; an interior vertex has one
+        for (auto h : mesh.voh_range(v))
+            fans += mesh.is_boundary(h);
+        V += std::max(fans, 1);
+    }
+    for (auto e : mesh.edges())
+        if (!mesh.status(e).deleted()) ++E;
+    // Components as the user sees them, through shared vertices; the genus counts sheets
+    // that meet at a vertex alone apart (through faces that share an edge), as their split
+    // vertices are.
     std::vector<int> comp(mesh.n_vertices(), -1);
     components = 0;
     for (auto v : mesh.vertices()) {
-        if (mesh.status(v).deleted() || mesh.is_isolated(v)) continue;
-        ++V;
-        if (comp[v.idx()] >= 0) continue;
+        if (mesh.status(v).deleted() || mesh.is_isolated(v) || comp[v.idx()] >= 0) continue;
         std::vector<TriMesh::VertexHandle> stack{v};
         comp[v.idx()] = components;
         while (!stack.empty()) {
@@ -142,24 +165,36 @@ void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops
         }
         ++components;
     }
-    for (auto e : mesh.edges())
-        if (!mesh.status(e).deleted()) ++E;
-    for (auto f : mesh.faces())
-        if (!mesh.status(f).deleted()) ++F;
+    std::vector<int> sheet(mesh.n_faces(), -1);
+    long long sheets = 0;
+    for (auto f : mesh.faces()) {
+        if (mesh.status(f).deleted()) continue;
+        ++F;
+        if (sheet[f.idx()] >= 0) continue;
+        std::vector<TriMesh::FaceHandle> stack{f};
+        sheet[f.idx()] = 1;
+        while (!stack.empty()) {
+            auto g = stack.back();
+            stack.pop_back();
+            for (auto u : mesh.ff_range(g))
+                if (sheet[u.idx()] < 0) sheet[u.idx()] = 1, stack.push_back(u);
+        }
+        ++sheets;
+    }
     std::vector<char> seen(mesh.n_halfedges(), 0);
     boundary_loops = 0;
     for (auto h : mesh.halfedges()) {
         if (mesh.status(h).deleted() || !mesh.is_boundary(h) || seen[h.idx()]) continue;
         ++boundary_loops;
-        auto g = h;
+        TriMesh::HalfedgeHandle g = h;
         do {
             seen[g.idx()] = 1;
-            g = mesh.next_halfedge_handle(g);
+            g = next_in_fan(g);
         } while (g != h && !seen[g.idx()]);
     }
-    // chi = V - E + F = 2C - 2g - b (summed over components)
+    // chi = V - E + F = 2C - 2g - b (summed over the sheets)
     long long chi = V - E + F;
-    genus = static_cast<int>((2 * components - boundary_loops - chi) / 2);
+    genus = static_cast<int>((2 * sheets - boundary_loops - chi) / 2);
 }
 
 CheckReport check_surface(const SurfaceMesh& m) {
