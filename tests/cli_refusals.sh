@@ -98,22 +98,23 @@ if ! grep -Eq 'paths: delaunay [0-9]+, fallback [0-9]+, collapse 0; regions: cor
 else
   echo "ok summary: $(tail -1 "$WORK/err")"
 fi
-# A surface run to a target with no tolerance goes cheapest first (DESIGN.md section 4): the
-# default order is then priority, not the input-order queue.
+# default_is WHAT SAME OTHER: the default run to a target (tgt-default.off) is the run with
+# the options SAME, not the one with OTHER.
+default_is() {
+  # shellcheck disable=SC2086
+  "$DECIMO" decimate "$SURF" "$WORK/tgt-same.off" --target-ratio 0.3 $2 --quiet
+  # shellcheck disable=SC2086
+  "$DECIMO" decimate "$SURF" "$WORK/tgt-other.off" --target-ratio 0.3 $3 --quiet
+  if ! cmp -s "$WORK/tgt-default.off" "$WORK/tgt-same.off" || cmp -s "$WORK/tgt-default.off" "$WORK/tgt-other.off"; then
+    echo "FAIL target $1: a run to a target without a tolerance did not take $2"; status=1
+  else
+    echo "ok target $1: $2 by default"
+  fi
+}
 "$DECIMO" decimate "$SURF" "$WORK/tgt-default.off" --target-ratio 0.3 --quiet
-"$DECIMO" decimate "$SURF" "$WORK/tgt-priority.off" --target-ratio 0.3 --order priority --quiet
-"$DECIMO" decimate "$SURF" "$WORK/tgt-queue.off" --target-ratio 0.3 --order queue --quiet
-if ! cmp -s "$WORK/tgt-default.off" "$WORK/tgt-priority.off" || cmp -s "$WORK/tgt-default.off" "$WORK/tgt-queue.off"; then
-  echo "FAIL target order: a run to a target without a tolerance did not take the priority order"; status=1
-else
-  echo "ok target order: priority by default"
-fi
+# A surface run to a target with no tolerance goes cheapest first (DESIGN.md section 4): the
+# default order is then priority, not the input-order queue ...
+default_is order "--order priority" "--order queue"
 # ... priced by the error quadrics (README: a third to a half of plane's Hausdorff distance).
-"$DECIMO" decimate "$SURF" "$WORK/tgt-quadric.off" --target-ratio 0.3 --criterion quadric --quiet
-"$DECIMO" decimate "$SURF" "$WORK/tgt-plane.off" --target-ratio 0.3 --criterion plane --quiet
-if ! cmp -s "$WORK/tgt-default.off" "$WORK/tgt-quadric.off" || cmp -s "$WORK/tgt-default.off" "$WORK/tgt-plane.off"; then
-  echo "FAIL target criterion: a run to a target without a tolerance was not priced by quadric"; status=1
-else
-  echo "ok target criterion: quadric by default"
-fi
+default_is criterion "--criterion quadric" "--criterion plane"
 exit $status
