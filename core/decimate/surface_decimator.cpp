@@ -206,12 +206,12 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         // CGAL meshes ran 1.3-1.7x faster at 0.82-1.09x the Hausdorff distance; the
         // stale keys made most of it, the first pricing left to the top another 5-15%.
         for (int v : order) {
-            const double low = criterion_for(v)->lower_bound(m_, TriMesh::VertexHandle(v));
-            if (std::isnan(low)) {
+            const double key = bound_key(v); // the bound alone: cost_ is 0 yet
+            if (std::isnan(key)) {
                 push_priority(v);
             } else {
                 ++version_[v];
-                heap_.push({low, v, version_[v], true});
+                heap_.push({key, v, version_[v], true});
             }
         }
     } else {

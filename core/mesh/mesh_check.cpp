@@ -134,10 +134,12 @@ void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops
     // through the faces until the boundary.
     auto next_in_fan = [&](TriMesh::HalfedgeHandle h) {
         auto g = mesh.opposite_halfedge_handle(h);
-        for (;;) {
+        // A fan that starts at a boundary edge ends at one; the bound guards a corrupt mesh.
+        for (size_t k = 0; k < mesh.n_halfedges(); ++k) {
             g = mesh.opposite_halfedge_handle(mesh.prev_halfedge_handle(g));
             if (mesh.is_boundary(g)) return g;
         }
+        return h;
     };
     for (auto v : mesh.vertices()) {
         if (mesh.status(v).deleted() || mesh.is_isolated(v)) continue;

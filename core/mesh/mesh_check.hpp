@@ -36,7 +36,8 @@ std::vector<std::array<double, 6>> boundary_edge_set(const SurfaceMesh& m);
 std::vector<std::string> compare_with_reference(const SurfaceMesh& reference,
                                                 const SurfaceMesh& result);
 
-// Counts connected components, boundary loops and the genus (Euler characteristic).
+// Counts connected components (through shared vertices), boundary loops and the genus
+// (Euler characteristic), with each pinch vertex split into its fans.
 void topology_summary(const SurfaceMesh& m, int& components, int& boundary_loops, int& genus);
 
 } // namespace decimo
