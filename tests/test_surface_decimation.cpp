@@ -119,6 +119,16 @@ void expect_preserved(const RawMesh& raw, const DecimateOptions& opt, long long*
     if (removed) *removed = removals;
 }
 
+// The viewer's way of working: `rounds` times, `steps` removals and then `undos` of them.
+void step_and_undo(SurfaceDecimator& dec, int rounds, int steps, int undos) {
+    for (int round = 0; round < rounds; ++round) {
+        for (int k = 0; k < steps; ++k)
+            dec.step();
+        for (int k = 0; k < undos; ++k)
+            dec.undo();
+    }
+}
+
 } // namespace
 
 TEST(SurfaceDecimation, SpherePlaneCriterion) {
@@ -605,12 +615,7 @@ TEST(SurfaceDecimation, APriorityRunWithUndosInTheMiddleStaysValid) {
         o.target_ratio = 0.1;
         o.keep_history = true;
         SurfaceDecimator dec(m, o);
-        for (int round = 0; round < 6; ++round) {
-            for (int k = 0; k < 120; ++k)
-                dec.step();
-            for (int k = 0; k < 60; ++k)
-                dec.undo();
-        }
+        step_and_undo(dec, 6, 120, 60);
         dec.run();
         const CheckReport check = check_surface(m);
         EXPECT_TRUE(check.valid) << criterion;
@@ -631,12 +636,7 @@ TEST(SurfaceDecimation, OriginalKeepsItsBoundThroughUndos) {
     o.tolerance = tol;
     o.keep_history = true;
     SurfaceDecimator dec(m, o);
-    for (int round = 0; round < 8; ++round) {
-        for (int k = 0; k < 200; ++k)
-            dec.step();
-        for (int k = 0; k < 150; ++k)
-            dec.undo();
-    }
+    step_and_undo(dec, 8, 200, 150);
     dec.run();
     EXPECT_GT(dec.stats().removed, 500);
     EXPECT_LE(max_distance_to(raw, m), tol * diag * (1 + 1e-9));

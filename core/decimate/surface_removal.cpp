@@ -41,6 +41,34 @@ double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+// A new edge a-b that is an edge of the mesh or of its side faces already.
+bool edge_taken(const SurfaceMesh& m, TriMesh::VertexHandle a, TriMesh::VertexHandle b) {
+    return halfedge_between(m.mesh, a, b).is_valid() || on_side_edge(m, a.idx(), b.idx());
+}
+
+// The third vertex of the face across loop edge a -> b (the face of b -> a), or an invalid
+// handle where the edge is on the boundary.
+TriMesh::VertexHandle far_across(const TriMesh& mesh, TriMesh::VertexHandle a,
+                                 TriMesh::VertexHandle b) {
+    const auto h = halfedge_between(mesh, b, a);
+    if (!h.is_valid() || mesh.is_boundary(h)) return TriMesh::VertexHandle();
+    return mesh.to_vertex_handle(mesh.next_halfedge_handle(h));
+}
+
+// Faces across an edge whose normals differ by more than this lie on each other.
+constexpr double kFoldCos = -0.9999998; // 179.96 degrees
+
+// Whether a new triangle of normal nn on loop edge a -> b folds flat onto the face across
+// it: the last two removals of an octahedron's apexes would leave a square covered twice.
+bool folds_across(const TriMesh& mesh, TriMesh::VertexHandle a, TriMesh::VertexHandle b,
+                  const Vec3& nn) {
+    const TriMesh::VertexHandle f = far_across(mesh, a, b);
+    if (!f.is_valid()) return false;
+    const Vec3 &pa = mesh.point(a), &pb = mesh.point(b);
+    const Vec3 nf = OpenMesh::cross(pa - pb, mesh.point(f) - pb);
+    return OpenMesh::dot(nn, nf) < kFoldCos * nn.norm() * nf.norm();
+}
+
 } // namespace
 
 Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
@@ -197,8 +225,9 @@ bool SurfaceRemover::replan(const SurfaceMesh& m, TriMesh::VertexHandle v,
             {star_.loop[t[0]].idx(), star_.loop[t[1]].idx(), star_.loop[t[2]].idx()});
     }
     // The checks that look beyond the star: a removal elsewhere may have made one of the
-    // fill's diagonals an edge since (the rest of check() reads the star alone).
-    if (!new_edges_free(m)) return false;
+    // fill's diagonals an edge since, or changed a face across its loop (the rest of
+    // check() reads the star alone).
+    if (!fits_outside(m)) return false;
     const double extra = opt.attribute_weights.empty() ? 0.0 : attribute_error(m, opt);
     cost_ = (criterion ? criterion->cost(m, star_, planned_, kUnlimited) : 0.0) + extra;
     if (criterion && cost_ > criterion->tolerance()) return false;
@@ -208,23 +237,22 @@ bool SurfaceRemover::replan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     return true;
 }
 
-bool SurfaceRemover::new_edges_free(const SurfaceMesh& m) const {
+bool SurfaceRemover::fits_outside(const SurfaceMesh& m) const {
     const int d = static_cast<int>(star_.loop.size());
     auto vh = [&](int i) { return star_.loop[i]; };
     for (const auto& t : chosen_) {
         if (doubles_side_face(m, vh(t[0]).idx(), vh(t[1]).idx(), vh(t[2]).idx())) return false;
+        const Vec3 nn = OpenMesh::cross(m.mesh.point(vh(t[1])) - m.mesh.point(vh(t[0])),
+                                        m.mesh.point(vh(t[2])) - m.mesh.point(vh(t[0])));
         for (int e = 0; e < 3; ++e) {
             const int i = t[e], j = t[(e + 1) % 3];
-            const bool loop_edge = j == next_in_loop(i, d) || i == next_in_loop(j, d);
-            if (!loop_edge && (halfedge_between(m.mesh, vh(i), vh(j)).is_valid() ||
-                               on_side_edge(m, vh(i).idx(), vh(j).idx())))
-                return false;
-            if (loop_edge && d == 3) { // the face across must not be this triangle reversed
-                auto h = halfedge_between(m.mesh, vh(j), vh(i));
-                if (h.is_valid() && !m.mesh.is_boundary(h) &&
-                    m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h)) == vh(t[(e + 2) % 3]))
-                    return false;
+            if (j != next_in_loop(i, d)) {
+                if (i < j && edge_taken(m, vh(i), vh(j))) return false; // each diagonal once
+                continue;
             }
+            // The face across must not be this triangle reversed, nor lie under it.
+            if (d == 3 && far_across(m.mesh, vh(i), vh(j)) == vh(t[(e + 2) % 3])) return false;
+            if (m.kind == MeshKind::Surface && folds_across(m.mesh, vh(i), vh(j), nn)) return false;
         }
     }
     return true;
@@ -574,9 +602,6 @@ double SurfaceRemover::shape_of(const SurfaceMesh& m, const Patch& p,
     return -worst_cos;
 }
 
-// Faces across an edge whose normals differ by more than this lie on each other.
-constexpr double kFoldCos = -0.9999998; // 179.96 degrees
-
 Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
                              std::span<const std::array<int, 3>> tris, double& shape) {
     const int n = static_cast<int>(p.idx.size());
@@ -607,21 +632,13 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
             for (int e = 0; e < 3; ++e) {
                 const int i = t[e], j = t[(e + 1) % 3];
                 if (j != next_in_loop(i, n) || (p.open && i == n - 1)) continue;
-                const Vec3 &pi = m.mesh.point(vh(i)), &pj = m.mesh.point(vh(j));
                 if (opt.max_normal_change < 180) {
-                    const Vec3 no = OpenMesh::cross(pi - pv, pj - pv);
+                    const Vec3 no =
+                        OpenMesh::cross(m.mesh.point(vh(i)) - pv, m.mesh.point(vh(j)) - pv);
                     if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
                         return Reason::Quality;
                 }
-                // Nor may it fold flat onto the face across the loop edge: the last two
-                // removals of an octahedron's apexes would leave a square covered twice.
-                const auto h = halfedge_between(m.mesh, vh(j), vh(i));
-                if (!h.is_valid() || m.mesh.is_boundary(h)) continue;
-                const Vec3& pf =
-                    m.mesh.point(m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h)));
-                const Vec3 nf = OpenMesh::cross(pi - pj, pf - pj);
-                if (OpenMesh::dot(nn, nf) < kFoldCos * nn.norm() * nf.norm())
-                    return Reason::Flipped;
+                if (folds_across(m.mesh, vh(i), vh(j), nn)) return Reason::Flipped;
             }
             const double cos_angle = smallest_angle_cos(pa, pb, pc);
             worst_cos = std::max(worst_cos, cos_angle);
@@ -636,19 +653,14 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
             if (chord) loop_edge = false; // the closing chord is new
             // A diagonal is shared by two new triangles, once in each direction; the chord
             // has one.
-            if (!loop_edge && (i < j || chord) &&
-                (halfedge_between(m.mesh, vh(i), vh(j)).is_valid() ||
-                 on_side_edge(m, vh(i).idx(), vh(j).idx())))
+            if (!loop_edge && (i < j || chord) && edge_taken(m, vh(i), vh(j)))
                 return Reason::EdgeExists;
             if (loop_edge && n == 3 && !p.open) {
                 // The face across this loop edge must not be the new triangle reversed
                 // (a degree-3 vertex on a tetrahedron-like part of a closed surface).
                 // For d > 3 every new triangle has a diagonal, checked above.
-                auto h = halfedge_between(m.mesh, vh(j), vh(i));
-                if (h.is_valid() && !m.mesh.is_boundary(h)) {
-                    auto far = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
-                    if (far == vh(t[(e + 2) % 3])) return Reason::EdgeExists;
-                }
+                if (far_across(m.mesh, vh(i), vh(j)) == vh(t[(e + 2) % 3]))
+                    return Reason::EdgeExists;
             }
         }
     }

@@ -132,8 +132,10 @@ class SurfaceRemover {
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void begin_plan();
     void rewire_interior(TriMesh& mesh);
-    // chosen_'s new edges are not edges of the mesh (nor of its side faces) yet.
-    bool new_edges_free(const SurfaceMesh& m) const;
+    // The checks of chosen_ that read beyond the star, which removals elsewhere change: its
+    // new edges are not edges of the mesh (nor of its side faces) yet, and no triangle
+    // folds onto the face across its loop edge.
+    bool fits_outside(const SurfaceMesh& m) const;
 
     Star star_;
     Delaunay2D dt_;
