@@ -74,7 +74,8 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # decimo-view under Xvfb (xvfb, xauth and xdotool come from scripts/setup-deps.sh).
 foreach(case open_step_undo_save run_then_undo volume_preview region_freeze phase_step_screenshot xdotool_step_button script_error bad_file_keeps_mesh
-             volume_run box_region volume_freeze front_only idle_sleeps xdotool_target_count stats_plots framing dark_theme before_after large_file)
+             volume_run box_region volume_freeze front_only idle_sleeps xdotool_target_count stats_plots framing dark_theme before_after large_file
+             parallel_run)
   add_test(NAME gui.${case}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gui_test.sh $<TARGET_FILE:decimo-view> $<TARGET_FILE:decimo>
                    $<TARGET_FILE:image_diff> ${PROJECT_SOURCE_DIR} ${case})

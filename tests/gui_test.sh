@@ -345,6 +345,39 @@ EOS
   [ "$(count_vertices "$W/big-out.off")" -eq 400000 ] || fail "the second open gave $(count_vertices "$W/big-out.off") vertices"
   echo "progress shown, cancel kept the torus, the second open has 400000 vertices"
   ;;
+parallel_run)
+  # The panel's parallel orders run the CLI's engine: the same mesh as `decimo decimate`
+  # with --order rounds or priority --threads N (whatever the thread count), with no undo
+  # history; a volume's rounds too.
+  "$DECIMO" generate disk 30000 "$W/disk.off" --seed 3
+  "$DECIMO" generate ball 12000 "$W/ball.mesh" --seed 3
+  cat > "$W/s" <<EOS
+criterion pathological
+order rounds
+run --target-ratio 0.2
+undo 5
+save $W/rounds.off
+reset
+order priority 1
+run --target-ratio 0.2
+save $W/greedy.off
+open $W/ball.mesh
+order rounds
+run
+save $W/ball-out.mesh
+quit
+EOS
+  xrun "$VIEW" "$W/disk.off" --script "$W/s" 2> "$W/err.txt" || { cat "$W/err.txt"; fail "script failed"; }
+  "$DECIMO" decimate "$W/disk.off" "$W/rounds-cli.off" --criterion pathological --order rounds --threads 3 --target-ratio 0.2 --stats "$W/st.json" > /dev/null
+  grep -q '"parallel_removed": *[1-9]' "$W/st.json" || fail "the CLI run made no parallel removal"
+  cmp -s "$W/rounds.off" "$W/rounds-cli.off" || fail "the viewer's rounds differ from the CLI's (or undo took some back)"
+  "$DECIMO" decimate "$W/disk.off" "$W/greedy-cli.off" --criterion pathological --order priority --threads 2 --target-ratio 0.2 > /dev/null
+  cmp -s "$W/greedy.off" "$W/greedy-cli.off" || fail "the viewer's greedy rounds differ from the CLI's"
+  "$DECIMO" decimate "$W/ball.mesh" "$W/ball-cli.mesh" --order rounds --threads 2 > /dev/null
+  cmp -s "$W/ball-out.mesh" "$W/ball-cli.mesh" || fail "the viewer's volume rounds differ from the CLI's"
+  "$DECIMO" check "$W/ball-out.mesh" --reference "$W/ball.mesh" > /dev/null || fail "the volume is invalid"
+  echo "rounds, greedy rounds and volume rounds: the CLI's meshes"
+  ;;
 *) fail "unknown case $CASE" ;;
 esac
 echo "gui $CASE ok"

@@ -172,6 +172,48 @@ TEST(ParallelRounds, GreedyRoundsAreTheSameForAnyThreadCountAndNearTheGreedyOrde
     }
 }
 
+// The viewer runs the rounds through run_for, in batches, with a hook between rounds that
+// may stop them (its Stop button). Run to the end, that is the CLI's run(); stopped after
+// the first round, the one-at-a-time tail still reaches the target with a valid mesh.
+TEST(ParallelRounds, RunForInBatchesIsTheCliRunAndCanStopBetweenRounds) {
+    const SurfaceMesh mesh = build_surface(decimo::testing::make_wavy_sphere(6), "wavy");
+    const long long target = static_cast<long long>(mesh.mesh.n_vertices()) / 5;
+    for (int priority = 0; priority < 2; ++priority) {
+        DecimateOptions opt;
+        opt.criterion = "quadric";
+        opt.order = priority ? Order::Priority : Order::Rounds;
+        opt.threads = 2;
+        opt.target_vertices = target;
+        SurfaceMesh expected = mesh;
+        SurfaceDecimator run(expected, opt);
+        run.run();
+        for (bool stop : {false, true}) {
+            SurfaceMesh m = mesh;
+            opt.report_changes = true;
+            SurfaceDecimator dec(m, opt);
+            EXPECT_TRUE(dec.rounds_pending());
+            int rounds = 0, batches = 0;
+            auto between = [&] { return ++rounds, !stop; };
+            while (!dec.run_for(0.001, target, between))
+                ++batches;
+            EXPECT_FALSE(dec.rounds_pending());
+            EXPECT_EQ(dec.vertex_count(), target);
+            EXPECT_TRUE(check_surface(m).valid);
+            std::vector<int> changed;
+            bool structural = false;
+            dec.take_changed_faces(changed, structural);
+            EXPECT_TRUE(structural) << "the rounds changed faces all over";
+            if (stop) {
+                EXPECT_EQ(rounds, 1) << "priority " << priority;
+                EXPECT_GT(batches, 0) << "priority " << priority << ": the tail did the rest";
+            } else {
+                EXPECT_GT(rounds, 1) << "priority " << priority;
+                EXPECT_EQ(face_slots(m), face_slots(expected)) << "priority " << priority;
+            }
+        }
+    }
+}
+
 TEST(ParallelRounds, OriginalCriterionIsRefused) {
     SurfaceMesh m = build_surface(decimo::testing::make_sphere(3), "sphere");
     DecimateOptions opt;
@@ -208,6 +250,38 @@ TEST(ParallelRounds, VolumeIsTheSameForAnyThreadCountAndStaysDelaunay) {
             EXPECT_EQ(tets, tets1) << threads << " threads";
             EXPECT_EQ(st.removed, removed1);
         }
+    }
+}
+
+// Volumes too: run_for with a hook is run(), and a hook that stops after the first round
+// leaves the tail to finish.
+TEST(ParallelRounds, VolumeRunForIsTheCliRunAndCanStopBetweenRounds) {
+    TetMesh input = tetrahedralize(generate_ball_points(12000, 3), "ball");
+    ASSERT_EQ(finish_tet_mesh(input), "");
+    DecimateOptions opt;
+    opt.order = Order::Rounds;
+    opt.threads = 2;
+    TetMesh expected = input;
+    VolumeDecimator run(expected, opt);
+    run.run();
+    for (bool stop : {false, true}) {
+        TetMesh m = input;
+        VolumeDecimator dec(m, opt);
+        int rounds = 0;
+        while (!dec.run_for(0.001, 0, [&] { return ++rounds, !stop; })) {
+        }
+        EXPECT_FALSE(dec.rounds_pending());
+        EXPECT_TRUE(check_volume(m).empty());
+        EXPECT_EQ(count_non_delaunay_faces(m), 0);
+        if (stop) {
+            EXPECT_EQ(rounds, 1);
+            EXPECT_LT(dec.stats().parallel_removed, run.stats().parallel_removed);
+        } else {
+            EXPECT_GT(rounds, 1);
+            EXPECT_EQ(m.tets, expected.tets);
+            EXPECT_EQ(m.alive, expected.alive);
+        }
+        EXPECT_EQ(dec.stats().removed, run.stats().removed);
     }
 }
 

@@ -14,7 +14,9 @@ namespace {
 
 const char* kCriteria[] = {"pathological", "plane", "original", "quadric"};
 const char* kVolumeCriteria[] = {"pathological", "quality", "scalar", "quality,scalar"};
-const char* kOrders[] = {"queue", "shuffle", "priority"};
+// The last two are parallel: --order rounds, and --order priority --threads N.
+const char* kOrders[] = {"queue", "shuffle", "priority", "rounds", "priority rounds"};
+constexpr int kPriorityRounds = 4;
 
 // Where the last item is, by label, for tests that click or measure it.
 void note_item(PanelState& p, const char* label) {
@@ -140,9 +142,21 @@ void decimation_section(Viewer& v, PanelState& p) {
     ImGui::SameLine();
     changed |= ImGui::InputFloat("##tol", &p.tolerance, 0, 0, "%.5f");
     tip("The criterion's bound, as a fraction of the bounding-box diagonal");
-    changed |= ImGui::Combo("order", &p.order, kOrders, 3);
+    // Set elsewhere too (a script): the combo shows what runs.
+    p.order = v.options.order == Order::Priority && v.options.threads > 0
+                  ? kPriorityRounds
+                  : static_cast<int>(v.options.order);
+    if (v.options.threads > 0) p.threads = v.options.threads;
+    changed |= ImGui::Combo("order", &p.order, kOrders, 5);
     tip("queue: the thesis's passes in vertex order; shuffle: a seeded random order; "
-        "priority: least cost first");
+        "priority: least cost first; rounds: the queue's order in spatial parts on several "
+        "threads; priority rounds: the greedy order in parallel rounds. The parallel two "
+        "give the same mesh for any thread count and keep no undo history");
+    if (p.order >= static_cast<int>(Order::Rounds)) {
+        changed |= ImGui::SliderInt("threads", &p.threads, 1,
+                                    std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+        tip("Threads a parallel run decimates on; by default one core is left to drawing");
+    }
     changed |= ImGui::Checkbox("fallback", &v.options.fallback);
     tip("When the thesis's fill fails: the constrained fallback (surfaces), seeding, "
         "collapse and flips (volumes)");
@@ -168,12 +182,14 @@ void decimation_section(Viewer& v, PanelState& p) {
                                      ? std::clamp(p.min_dihedral, 0.0f, 70.5f)
                                      : static_cast<float>(NAN);
         v.options.tolerance = p.use_tolerance ? p.tolerance : NAN;
-        v.options.order = static_cast<Order>(p.order);
+        v.options.order = p.order == kPriorityRounds ? Order::Priority : static_cast<Order>(p.order);
+        v.options.threads = p.order >= static_cast<int>(Order::Rounds) ? p.threads : 0;
         v.options.boundary_tolerance = p.boundary ? p.boundary_tolerance : NAN;
         v.options.fill = p.fill == 0 ? Fill::Delaunay : Fill::Best;
         v.options.feature_angle = p.features ? std::clamp(p.feature_angle, 0.0f, 180.0f) : 180.0;
         v.apply_options();
-        v.status = "options applied (undo history starts again)";
+        v.status = v.options.keep_history ? "options applied (undo history starts again)"
+                                          : "options applied (a parallel order: no undo history)";
     }
     ImGui::Separator();
     if (button(p, "Step")) v.step();

@@ -5,8 +5,10 @@
 #include "settings.hpp"
 #include "viewer.hpp"
 
+#include <algorithm>
 #include <map>
 #include <string>
+#include <thread>
 
 namespace decimo::view {
 
@@ -28,7 +30,9 @@ struct PanelState {
     int volume_criterion = 0; // index into kVolumeCriteria
     bool use_min_dihedral = false;
     float min_dihedral = 15;
-    int order = 0;
+    int order = 0; // index into kOrders
+    // Parallel orders: one core is left to drawing.
+    int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
     float tolerance = 0.001f;
     bool use_tolerance = false;
     bool boundary = false;

@@ -76,6 +76,20 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
             v.options.tolerance = w.size() > 2 ? number(w, 2) : NAN;
             v.apply_options();
             if (v.options.criterion != w[1]) return "criterion " + w[1] + ": " + v.status;
+        } else if (cmd == "order") {
+            // The panel's order, applied: THREADS makes rounds and priority parallel.
+            const std::string usage = "order queue|shuffle|priority|rounds [THREADS]";
+            if (w.size() < 2) return usage;
+            const int threads = w.size() > 2 ? static_cast<int>(number(w, 2)) : 0;
+            if (threads < 0 || (w[1] != "rounds" && w[1] != "priority" && threads > 0))
+                return usage;
+            v.options.order = w[1] == "queue"      ? Order::Queue
+                              : w[1] == "shuffle"  ? Order::Shuffle
+                              : w[1] == "priority" ? Order::Priority
+                              : w[1] == "rounds"   ? Order::Rounds
+                                                   : throw std::runtime_error(usage);
+            v.options.threads = threads;
+            v.apply_options();
         } else if (cmd == "run") {
             long long target = 0;
             if (w.size() >= 3 && w[1] == "--target-ratio")

@@ -1,7 +1,8 @@
 // decimo-view scripts: one command per line, run one per frame in the real window so a
 // test sees what a user sees. Errors stop the viewer with the line number.
-//   open PATH | open-async PATH | cancel-load | wait-load | criterion NAME [TOL] | step [N] | phase-step | run
-//   [--target-ratio R | --target-vertices N] undo [N] | redo [N] | reset | select-rect X0 Y0 X1 Y1
+//   open PATH | open-async PATH | cancel-load | wait-load | criterion NAME [TOL] | order NAME
+//   [THREADS] | step [N] | phase-step | run [--target-ratio R | --target-vertices N] | undo [N]
+//   | redo [N] | reset | select-rect X0 Y0 X1 Y1
 //   | select-lasso X Y X Y ... select-brush X Y R | select-clear | region-shape vertices|box|sphere
 //   region freeze | region plane TOL | region original TOL
 //   save-regions PATH | load-regions PATH | pick X Y | preview | commit | discard

@@ -156,9 +156,17 @@ void Viewer::install(std::unique_ptr<SurfaceMesh> fresh, std::unique_ptr<TetMesh
 void Viewer::apply_options() {
     stop_run();
     mesh_full_dirty_ = true; // a new decimator does not know what the old one changed
+    // Parallel rounds keep no undo history (their parts would have to record one each).
+    // Volumes have no greedy rounds.
+    const bool parallel = options.order == Order::Rounds ||
+                          (!volume_ && options.order == Order::Priority && options.threads > 0);
+    options.keep_history = !parallel;
+    options.report_changes = true;
+    // One core is left to drawing.
+    if (parallel && options.threads <= 0)
+        options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
     if (volume_) {
         options.regions = regions;
-        options.keep_history = true;
         try {
             volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
         } catch (const std::exception& e) {
@@ -171,7 +179,6 @@ void Viewer::apply_options() {
     }
     if (!mesh_) return;
     options.regions = regions;
-    options.keep_history = true;
     try {
         decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
     } catch (const std::exception& e) {
@@ -230,16 +237,27 @@ void Viewer::start_run(long long target_vertices) {
     stats_copy_ = *live_stats();
     vertex_count_copy_ = live_vertex_count();
     stop_request_ = false;
+    // Before the worker exists, so the main thread never waits for a round's lock.
+    worker_in_rounds_ = decimator_ ? decimator_->rounds_pending() : volume_decimator_->rounds_pending();
+    rounds_vertex_count_ = vertex_count_copy_;
+    // A run on more threads than one leaves the cores to the scheduler: its own threads
+    // (oneTBB's) already leave one core to drawing.
+    split_cores_ = !worker_in_rounds_ || options.threads <= 1;
     worker_ = std::thread(&Viewer::run_worker, this);
 }
 
 bool Viewer::run_batch(double seconds) {
-    return decimator_ ? decimator_->run_for(seconds, run_target_)
-                      : volume_decimator_->run_for(seconds, run_target_);
+    // Between rounds: the count for the window, and the Stop button's request.
+    auto between_rounds = [this] {
+        rounds_vertex_count_ = live_vertex_count();
+        return !stop_request_;
+    };
+    return decimator_ ? decimator_->run_for(seconds, run_target_, between_rounds)
+                      : volume_decimator_->run_for(seconds, run_target_, between_rounds);
 }
 
 void Viewer::run_worker() {
-    keep_others_off_this_core(affinity_);
+    if (split_cores_) keep_others_off_this_core(affinity_);
     // Batches of about a millisecond, so the main thread waits at most that long.
     bool finished = false;
     while (!finished && !stop_request_) {
@@ -247,6 +265,7 @@ void Viewer::run_worker() {
             std::this_thread::yield();
         std::lock_guard<std::mutex> lock(mutex_);
         finished = run_batch(0.001);
+        worker_in_rounds_ = false; // the first batch made them all
     }
     worker_done_ = true;
     if (finished && on_worker_done) on_worker_done();
@@ -317,7 +336,9 @@ void Viewer::phase_step() {
 void Viewer::run_slice(double budget) {
     if (!running_ || !live_stats()) return;
     bool finished = false;
-    if (worker_.joinable()) {
+    if (worker_.joinable() && worker_in_rounds_) {
+        vertex_count_copy_ = rounds_vertex_count_; // the rounds hold the mesh
+    } else if (worker_.joinable()) {
         finished = worker_done_;
         std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
         lock_for_main(lock);
@@ -608,6 +629,7 @@ void Viewer::set_up_axis(int choice) {
 }
 
 void Viewer::fit_now(int width, int height) {
+    if (worker_in_rounds_) return; // it reads the mesh: when the rounds end
     orbit.planar = meta_.planar;
     orbit.up_axis = up_choice_ ? up_choice_ : render::detect_up_axis(meta_.lo, meta_.hi);
     render::Camera view = orbit.camera();
@@ -901,7 +923,9 @@ void Viewer::draw(int width, int height) {
     // While running, rebuild at most every 0.25 s and never more than a tenth of the time,
     // so decimation keeps the frame.
     bool scene_rebuilt = false;
-    if (scene_dirty_ && (!running_ || t - last_rebuild_ > std::max(0.25, 10 * rebuild_cost_))) {
+    // The rounds of a parallel run hold the mesh: the picture waits for their end.
+    if (scene_dirty_ && !worker_in_rounds_ &&
+        (!running_ || t - last_rebuild_ > std::max(0.25, 10 * rebuild_cost_))) {
         scene_rebuilt = true;
         render::SceneOptions so = scene_options;
         so.focus = false;

@@ -63,7 +63,10 @@ class Viewer {
     void phase_step(); // Phase 1, then Phase 2, then the inserted triangles
     // A run decimates on a worker thread, so the window keeps its frame rate and the run
     // its speed (2 cores: one decimates, one draws). With steps_per_frame > 0 it steps on
-    // the main thread instead, that many per frame, for watching it slowly.
+    // the main thread instead, that many per frame, for watching it slowly. A run in
+    // parallel rounds (options.order rounds, or priority with options.threads > 0) keeps
+    // no undo history; while its rounds last the window shows the mesh as it was and the
+    // vertex count, since a round holds the mesh until it ends.
     void start_run(long long target_vertices);
     void stop_run(); // waits for the worker; every editing action calls it first
     bool running() const { return running_; }
@@ -209,8 +212,14 @@ class Viewer {
     // to read them (once per frame, and to rebuild the scene).
     std::thread worker_;
     RunAffinity affinity_; // the worker's core is its own while it runs
+    bool split_cores_ = true; // whether it does (a run on one thread)
     std::mutex mutex_;
     std::atomic<bool> stop_request_{false}, worker_done_{false}, main_waiting_{false};
+    // Set from the start of a run in parallel rounds until they end; meanwhile the main
+    // thread does not wait for the lock (a round can take seconds) and reads the count the
+    // worker leaves after each round.
+    std::atomic<bool> worker_in_rounds_{false};
+    std::atomic<long long> rounds_vertex_count_{0};
     DecimateStats stats_copy_;
     long long vertex_count_copy_ = 0;
     std::vector<int> selected_; // original vertex ids, sorted

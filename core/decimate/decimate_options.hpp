@@ -39,7 +39,8 @@ struct DecimateOptions {
     double min_radius_ratio = 0; // 0: off
     std::string scalar_property;
     double scalar_tolerance = NAN;
-    bool keep_history = false; // undo/redo (the GUI)
+    bool keep_history = false;   // undo/redo (the GUI)
+    bool report_changes = false; // surfaces: the faces each removal changed (the GUI redraws them)
     // Surfaces: an edge whose faces' normals differ by more than this is a feature; 180
     // turns features off (the thesis). NaN: 30 for surfaces.
     double feature_angle = NAN;

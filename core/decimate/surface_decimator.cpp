@@ -197,6 +197,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         std::mt19937_64 rng(opt_.seed);
         std::shuffle(order.begin(), order.end(), rng);
     }
+    rounds_pending_ = opt_.order == Order::Rounds;
     if (opt_.order == Order::Priority && opt_.threads > 0) {
         fresh_.assign(n, 0); // priced by the rounds, in parallel
         heap_pending_ = true;
@@ -373,7 +374,9 @@ void SurfaceDecimator::requeue_neighbours() {
 
 Outcome SurfaceDecimator::step(StepRecord* record) {
     if (finished_) return Outcome::Finished;
-    if (heap_pending_) run_priority_rounds(); // a caller that steps without run()
+    // A caller that steps without run() (the viewer's Step) takes one vertex: the greedy
+    // heap is built, with no round.
+    if (heap_pending_) run_priority_rounds(alive_, {});
     // run() times the whole loop; single steps (the GUI) time themselves.
     const bool timed = !in_run_;
     auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
@@ -462,23 +465,11 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     long long goal = std::max<long long>(0, alive_ - target_);
     long long tick = 0;
     in_run_ = true;
-    auto t0 = batch_start_ = std::chrono::steady_clock::now();
-    if (opt_.order == Order::Rounds || heap_pending_) {
-        if (heap_pending_)
-            run_priority_rounds();
-        else
-            run_rounds();
-        const auto t1 = std::chrono::steady_clock::now();
-        const double seconds = std::chrono::duration<double>(t1 - t0).count();
-        // One rate for the rounds' blocks of 500: they ran at once, not one after another.
-        for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
-            stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds
-                                                     : 0);
-        busy_seconds_ += seconds;
-        block_busy_start_ = busy_seconds_;
-        t0 = batch_start_ = t1;
+    if (rounds_pending()) {
+        run_parallel(target_, {});
         if (progress) progress(stats_.removed, goal);
     }
+    const auto t0 = batch_start_ = std::chrono::steady_clock::now();
     while (step(nullptr) != Outcome::Finished) {
         if (progress && ++tick % 4096 == 0) progress(stats_.removed, goal);
     }
@@ -487,7 +478,32 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     if (progress) progress(stats_.removed, goal);
 }
 
-bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
+void SurfaceDecimator::run_parallel(long long stop_at,
+                                    const std::function<bool()>& between_rounds) {
+    const bool was_in_run = in_run_;
+    in_run_ = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (heap_pending_)
+        run_priority_rounds(stop_at, between_rounds);
+    else
+        run_rounds(stop_at, between_rounds);
+    rounds_pending_ = false;
+    const auto t1 = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(t1 - t0).count();
+    // One rate for the rounds' blocks of 500: they ran at once, not one after another.
+    for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
+        stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds : 0);
+    busy_seconds_ += seconds;
+    block_busy_start_ = busy_seconds_;
+    in_run_ = was_in_run;
+}
+
+bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices,
+                               const std::function<bool()>& between_rounds) {
+    if (rounds_pending()) {
+        run_parallel(std::max(target_, stop_at_vertices), between_rounds);
+        return finished_ || alive_ <= stop_at_vertices;
+    }
     in_run_ = true; // one timing for the batch instead of one per step
     const auto t0 = batch_start_ = std::chrono::steady_clock::now();
     const bool over = timed_batch(
@@ -498,7 +514,7 @@ bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices) {
 }
 
 void SurfaceDecimator::note_changed_faces() {
-    if (!opt_.keep_history) return; // batch runs: nobody redraws
+    if (!opt_.report_changes) return; // batch runs: nobody redraws
     // An interior removal reuses star faces for its new ones; a boundary removal appends
     // faces, and a full refresh is simpler.
     for (auto f : remover_.star().faces)

@@ -37,12 +37,20 @@ class SurfaceDecimator {
     // Steps for about `seconds` (the clock is read every 32 steps), or until at most
     // `stop_at_vertices` remain or nothing is left: one timing for the batch instead of
     // one per step. True when decimation is over. For the viewer's run thread.
-    bool run_for(double seconds, long long stop_at_vertices);
+    // A run in parallel rounds (--order rounds, or priority with threads) makes all its
+    // rounds in the first call, however long they take: a round cannot stop half way.
+    // between_rounds, if given, is called after each round; false stops the rounds, and
+    // later calls go on one vertex at a time.
+    bool run_for(double seconds, long long stop_at_vertices,
+                 const std::function<bool()>& between_rounds = {});
+    // Whether the next run() or run_for() starts with parallel rounds.
+    bool rounds_pending() const { return rounds_pending_ || heap_pending_; }
 
-    // Face indices changed since the last call (removed, reused or added), so a viewer can
-    // update only those; `structural` is set when faces were appended or re-created
-    // (undo, boundary removals) and a full refresh is simpler. `out` is swapped in, so the
-    // two buffers keep their capacity between calls.
+    // With options.report_changes: face indices changed since the last call (removed,
+    // reused or added), so a viewer can update only those; `structural` is set when faces
+    // were appended or re-created (undo, boundary removals, parallel rounds) and a full
+    // refresh is simpler. `out` is swapped in, so the two buffers keep their capacity
+    // between calls.
     void take_changed_faces(std::vector<int>& out, bool& structural);
 
     bool undo(); // the last removal; false if none
@@ -67,8 +75,11 @@ class SurfaceDecimator {
     // --order rounds (surface_rounds.cpp): parallel parts, then the queue for the rest.
     struct PartWork;
     bool rounds_allowed() const;
-    void run_rounds();
-    void run_rounds_in_arena();
+    // The rounds stop at `stop_at` vertices, or when between_rounds returns false.
+    void run_parallel(long long stop_at, const std::function<bool()>& between_rounds);
+    void run_rounds(long long stop_at, const std::function<bool()>& between_rounds);
+    void run_rounds_in_arena(long long stop_at, const std::function<bool()>& between_rounds);
+    bool rounds_pending_ = false; // --order rounds, until run() or run_for() makes them
     void run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r);
     void note_part_removal(PartWork& w, const SurfaceRemover& r);
     void size_attributes_for_parts();
@@ -108,8 +119,9 @@ class SurfaceDecimator {
     void keep(int v, const SurfaceRemover& pricer);
     // --order priority --threads N (surface_rounds.cpp): greedy rounds in parallel parts,
     // then the heap for the rest; the heap is built there, not in the constructor.
-    void run_priority_rounds();
-    void run_priority_rounds_in_arena();
+    void run_priority_rounds(long long stop_at, const std::function<bool()>& between_rounds);
+    void run_priority_rounds_in_arena(long long stop_at,
+                                      const std::function<bool()>& between_rounds);
     void run_priority_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r,
                            SurfaceRemover& pricer, const Entry& limit);
     bool heap_pending_ = false;

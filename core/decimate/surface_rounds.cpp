@@ -187,15 +187,18 @@ void SurfaceDecimator::merge_parts(const std::vector<PartWork>& work) {
         stats_.max_error = std::max(stats_.max_error, w.max_error);
         error_sum_ += w.error_sum;
     }
+    // The parts' removals changed faces all over the mesh: a full refresh.
+    if (opt_.report_changes) structural_change_ = true;
     ++stats_.passes;
 }
 
-void SurfaceDecimator::run_rounds() {
+void SurfaceDecimator::run_rounds(long long stop_at, const std::function<bool()>& between_rounds) {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
-    with_threads(stats_.threads, [&] { run_rounds_in_arena(); });
+    with_threads(stats_.threads, [&] { run_rounds_in_arena(stop_at, between_rounds); });
 }
 
-void SurfaceDecimator::run_rounds_in_arena() {
+void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
+                                           const std::function<bool()>& between_rounds) {
     const TriMesh& tm = m_.mesh;
     // The run's order: what is queued, then what waits for a change.
     std::vector<int> order(current_.begin(), current_.end());
@@ -213,18 +216,18 @@ void SurfaceDecimator::run_rounds_in_arena() {
         // kept have long edges across the emptied part beside them, and a larger part can
         // hold their rings.
         int count = parts;
-        for (int round = 0; alive_ > target_; ++round) {
+        for (int round = 0; alive_ > stop_at; ++round) {
             // What is left of the run's order: only candidates are cut and queued.
             keep_in_parallel(order, [&](int v) { return candidate(v); });
             cuts.cut(tm, order, count, round % 2 == 1);
             work.assign(count, PartWork{});
             // With a target, each part takes its share of the removals still wanted.
-            queue_parts(order, cuts.part, waiting_flag_, dirty_, alive_ - target_, work);
+            queue_parts(order, cuts.part, waiting_flag_, dirty_, alive_ - stop_at, work);
             tbb::parallel_for(
                 0, count, [&](int p) { run_part(work[p], cuts.frontier, removers.local()); },
                 tbb::simple_partitioner());
             merge_parts(work);
-            if (count == kMinParts) break;
+            if ((between_rounds && !between_rounds()) || count == kMinParts) break;
             count = std::max(kMinParts, count / 2);
         }
     }
@@ -252,9 +255,9 @@ void SurfaceDecimator::run_rounds_in_arena() {
 // parts depend on the mesh alone and the limit on the prices, so the result is the same
 // for any number of threads. The sequential greedy order finishes (the tail), from the
 // prices the rounds left.
-void SurfaceDecimator::run_priority_rounds() {
+void SurfaceDecimator::run_priority_rounds(long long stop_at, const std::function<bool()>& between_rounds) {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
-    with_threads(stats_.threads, [&] { run_priority_rounds_in_arena(); });
+    with_threads(stats_.threads, [&] { run_priority_rounds_in_arena(stop_at, between_rounds); });
     // The tail's heap: the prices and bound keys still fresh, the rest keyed or priced now
     // (in parallel: nothing changes the mesh meanwhile), in vertex order.
     std::vector<int> order(m_.mesh.n_vertices());
@@ -286,20 +289,21 @@ void SurfaceDecimator::key_or_price(int v, SurfaceRemover& pricer) {
         fresh_[v] = price(v, pricer) ? kPriced : kStale;
 }
 
-void SurfaceDecimator::run_priority_rounds_in_arena() {
+void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
+                                                    const std::function<bool()>& between_rounds) {
     const TriMesh& tm = m_.mesh;
     std::vector<int> order(tm.n_vertices());
     std::iota(order.begin(), order.end(), 0);
     keep_in_parallel(order, [&](int v) { return candidate(v); });
     const int parts = part_count(static_cast<long long>(order.size()));
-    if (parts <= 1) return;
+    if (parts <= 1 || alive_ <= stop_at) return;
     size_attributes_for_parts();
     Cuts cuts(m_);
     std::vector<PartWork> work;
     tbb::enumerable_thread_specific<SurfaceRemover> removers;
     tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
     int count = parts, last_rounds = 0;
-    for (int round = 0; alive_ > target_; ++round) {
+    for (int round = 0; alive_ > stop_at; ++round) {
         keep_in_parallel(order, [&](int v) { return candidate(v); });
         cuts.cut(tm, order, count, round % 2 == 1);
         work.assign(count, PartWork{});
@@ -334,7 +338,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
         // queue's 0.14%; a half, a third, a quarter: 0.21%, 0.14%, 0.14%, with a third
         // the fastest of the last two.)
         const long long wanted =
-            std::min<long long>((alive_ - target_ + 2) / 3, static_cast<long long>(priced.size()));
+            std::min<long long>((alive_ - stop_at + 2) / 3, static_cast<long long>(priced.size()));
         if (wanted <= 0) break;
         std::nth_element(priced.begin(), priced.begin() + (wanted - 1), priced.end(),
                          [](const Entry& a, const Entry& b) { return b > a; });
@@ -351,6 +355,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena() {
         const long long done =
             std::accumulate(work.begin(), work.end(), 0LL,
                             [](long long s, const PartWork& w) { return s + w.removed; });
+        if (between_rounds && !between_rounds()) break;
         if (count == kMinParts && (8 * done < wanted || ++last_rounds > kLastGreedyRounds)) break;
         count = std::max(kMinParts, count / 2);
     }

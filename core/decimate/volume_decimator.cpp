@@ -63,7 +63,8 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     target_ = opt_.target_vertices >= 0 ? opt_.target_vertices
               : opt_.target_ratio >= 0  ? std::llround(opt_.target_ratio * alive_)
                                         : 0;
-    if (opt_.order == Order::Rounds && !rounds_allowed())
+    rounds_pending_ = opt_.order == Order::Rounds;
+    if (rounds_pending_ && !rounds_allowed())
         throw std::invalid_argument(
             opt_.keep_history ? "--order rounds keeps no undo history"
                               : "--order rounds does not work with the criterion 'scalar': it "
@@ -225,17 +226,8 @@ Outcome VolumeDecimator::step(StepRecord* record) {
 
 void VolumeDecimator::run(const std::function<void(long long, long long)>& progress) {
     long long goal = std::max<long long>(0, alive_ - target_), tick = 0;
-    if (opt_.order == Order::Rounds) {
-        const auto t0 = std::chrono::steady_clock::now();
-        run_rounds();
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        // One rate for the rounds' blocks of 500: they ran at once, not one after another.
-        for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
-            stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds
-                                                     : 0);
-        seconds_ += seconds;
-        block_start_ = seconds_;
+    if (rounds_pending_) {
+        run_parallel(target_, {});
         if (progress) progress(stats_.removed, goal);
     }
     while (step(nullptr) != Outcome::Finished)
@@ -243,7 +235,12 @@ void VolumeDecimator::run(const std::function<void(long long, long long)>& progr
     if (progress) progress(stats_.removed, goal);
 }
 
-bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices) {
+bool VolumeDecimator::run_for(double seconds, long long stop_at_vertices,
+                              const std::function<bool()>& between_rounds) {
+    if (rounds_pending_) {
+        run_parallel(std::max(target_, stop_at_vertices), between_rounds);
+        return finished_ || alive_ <= stop_at_vertices;
+    }
     return timed_batch(
         seconds, [&] { return alive_ <= stop_at_vertices || step(nullptr) == Outcome::Finished; });
 }

@@ -24,7 +24,12 @@ class VolumeDecimator {
     void run(const std::function<void(long long, long long)>& progress = {});
     // Steps for about `seconds` (the clock is read every 32 steps), or until at most
     // `stop_at_vertices` remain or nothing is left; true when decimation is over.
-    bool run_for(double seconds, long long stop_at_vertices);
+    // --order rounds makes all its rounds in the first call, calling between_rounds (if
+    // given) after each; false stops the rounds, and later calls go on one at a time.
+    bool run_for(double seconds, long long stop_at_vertices,
+                 const std::function<bool()>& between_rounds = {});
+    // Whether the next run() or run_for() starts with parallel rounds.
+    bool rounds_pending() const { return rounds_pending_; }
     const DecimateStats& stats();
     long long vertex_count() const { return alive_; }
     // With options.keep_history (the GUI): undo the last removal exactly, redo it.
@@ -41,8 +46,10 @@ class VolumeDecimator {
     struct PartScratch;
     bool rounds_allowed() const;
     bool owns_two_rings(int v, const std::vector<char>& frontier, PartScratch& s) const;
-    void run_rounds();
-    void run_rounds_in_arena();
+    // The rounds stop at `stop_at` vertices, or when between_rounds returns false.
+    void run_parallel(long long stop_at, const std::function<bool()>& between_rounds);
+    void run_rounds_in_arena(long long stop_at, const std::function<bool()>& between_rounds);
+    bool rounds_pending_ = false; // --order rounds, until run() or run_for() makes them
     void run_part(PartWork& w, const std::vector<char>& frontier, PartScratch& s);
     Reason not_a_candidate(int v) const;
     bool candidate(int v) const;

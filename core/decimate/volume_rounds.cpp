@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 
 namespace decimo {
 
@@ -118,12 +119,21 @@ void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, P
     }
 }
 
-void VolumeDecimator::run_rounds() {
+void VolumeDecimator::run_parallel(long long stop_at, const std::function<bool()>& between_rounds) {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
-    with_threads(stats_.threads, [&] { run_rounds_in_arena(); });
+    const auto t0 = std::chrono::steady_clock::now();
+    with_threads(stats_.threads, [&] { run_rounds_in_arena(stop_at, between_rounds); });
+    rounds_pending_ = false;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // One rate for the rounds' blocks of 500: they ran at once, not one after another.
+    for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
+        stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds : 0);
+    seconds_ += seconds;
+    block_start_ = seconds_;
 }
 
-void VolumeDecimator::run_rounds_in_arena() {
+void VolumeDecimator::run_rounds_in_arena(long long stop_at, const std::function<bool()>& between_rounds) {
     const int n = static_cast<int>(m_.points.size());
     std::vector<int> order(current_.begin(), current_.end());
     order.insert(order.end(), waiting_.begin(), waiting_.end());
@@ -156,7 +166,7 @@ void VolumeDecimator::run_rounds_in_arena() {
         // two-part rounds put their shifted cuts right into the slabs the last cuts left.
         const std::vector<int> first_candidates = order;
         int count = parts;
-        for (int round = 0, last_rounds = 0; alive_ > target_; ++round) {
+        for (int round = 0, last_rounds = 0; alive_ > stop_at; ++round) {
             keep_in_parallel(order, [&](int v) { return candidate(v); });
             const long long queued = static_cast<long long>(order.size()), removed = stats_.removed;
             // After the first two-part round its cut, a plane of the curve's first split, is
@@ -167,7 +177,7 @@ void VolumeDecimator::run_rounds_in_arena() {
                       part);
             mark_frontier(m_, part, frontier);
             work.assign(count, PartWork{});
-            queue_parts(order, part, waiting_flag_, dirty_, alive_ - target_, work);
+            queue_parts(order, part, waiting_flag_, dirty_, alive_ - stop_at, work);
             tbb::parallel_for(
                 0, count, [&](int p) { run_part(work[p], frontier, scratch.local()); },
                 tbb::simple_partitioner());
@@ -183,6 +193,7 @@ void VolumeDecimator::run_rounds_in_arena() {
             // frontier, whose stars only grow in the sequential tail (on a 100k cube the
             // tail was 14% of the removals and 28% of the time; on a 20k cube, whose first
             // two-part round took 232 of 9196 after four parts, 44%).
+            if (between_rounds && !between_rounds()) break;
             if (count == kMinParts &&
                 (++last_rounds > kLastRounds ||
                  (last_rounds > 1 && (stats_.removed - removed) * 8 < queued)))

@@ -115,7 +115,7 @@ void history_case(int n, int reps) {
             {
                 SurfaceMesh m = loaded;
                 DecimateOptions o;
-                o.keep_history = true;
+                o.keep_history = o.report_changes = true;
                 SurfaceDecimator dec(m, o);
                 auto t0 = std::chrono::steady_clock::now();
                 bool structural = false;
