@@ -153,8 +153,9 @@ void decimation_section(Viewer& v, PanelState& p) {
         "threads; priority rounds: the greedy order in parallel rounds. The parallel two "
         "give the same mesh for any thread count and keep no undo history");
     if (p.order >= static_cast<int>(Order::Rounds)) {
-        changed |= ImGui::SliderInt("threads", &p.threads, 1,
-                                    std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+        changed |=
+            ImGui::SliderInt("threads", &p.threads, 1,
+                             std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
         tip("Threads a parallel run decimates on; by default one core is left to drawing");
     }
     changed |= ImGui::Checkbox("fallback", &v.options.fallback);
@@ -182,7 +183,8 @@ void decimation_section(Viewer& v, PanelState& p) {
                                      ? std::clamp(p.min_dihedral, 0.0f, 70.5f)
                                      : static_cast<float>(NAN);
         v.options.tolerance = p.use_tolerance ? p.tolerance : NAN;
-        v.options.order = p.order == kPriorityRounds ? Order::Priority : static_cast<Order>(p.order);
+        v.options.order =
+            p.order == kPriorityRounds ? Order::Priority : static_cast<Order>(p.order);
         v.options.threads = p.order >= static_cast<int>(Order::Rounds) ? p.threads : 0;
         v.options.boundary_tolerance = p.boundary ? p.boundary_tolerance : NAN;
         v.options.fill = p.fill == 0 ? Fill::Delaunay : Fill::Best;

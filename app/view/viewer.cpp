@@ -238,7 +238,8 @@ void Viewer::start_run(long long target_vertices) {
     vertex_count_copy_ = live_vertex_count();
     stop_request_ = false;
     // Before the worker exists, so the main thread never waits for a round's lock.
-    worker_in_rounds_ = decimator_ ? decimator_->rounds_pending() : volume_decimator_->rounds_pending();
+    worker_in_rounds_ =
+        decimator_ ? decimator_->rounds_pending() : volume_decimator_->rounds_pending();
     rounds_vertex_count_ = vertex_count_copy_;
     // A run on more threads than one leaves the cores to the scheduler: its own threads
     // (oneTBB's) already leave one core to drawing.

@@ -211,7 +211,7 @@ class Viewer {
     // The worker owns the mesh and decimator while it runs; the main thread takes mutex_
     // to read them (once per frame, and to rebuild the scene).
     std::thread worker_;
-    RunAffinity affinity_; // the worker's core is its own while it runs
+    RunAffinity affinity_;    // the worker's core is its own while it runs
     bool split_cores_ = true; // whether it does (a run on one thread)
     std::mutex mutex_;
     std::atomic<bool> stop_request_{false}, worker_done_{false}, main_waiting_{false};

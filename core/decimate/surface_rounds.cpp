@@ -255,7 +255,8 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
 // parts depend on the mesh alone and the limit on the prices, so the result is the same
 // for any number of threads. The sequential greedy order finishes (the tail), from the
 // prices the rounds left.
-void SurfaceDecimator::run_priority_rounds(long long stop_at, const std::function<bool()>& between_rounds) {
+void SurfaceDecimator::run_priority_rounds(long long stop_at,
+                                           const std::function<bool()>& between_rounds) {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
     with_threads(stats_.threads, [&] { run_priority_rounds_in_arena(stop_at, between_rounds); });
     // The tail's heap: the prices and bound keys still fresh, the rest keyed or priced now

@@ -133,7 +133,8 @@ void VolumeDecimator::run_parallel(long long stop_at, const std::function<bool()
     block_start_ = seconds_;
 }
 
-void VolumeDecimator::run_rounds_in_arena(long long stop_at, const std::function<bool()>& between_rounds) {
+void VolumeDecimator::run_rounds_in_arena(long long stop_at,
+                                          const std::function<bool()>& between_rounds) {
     const int n = static_cast<int>(m_.points.size());
     std::vector<int> order(current_.begin(), current_.end());
     order.insert(order.end(), waiting_.begin(), waiting_.end());
