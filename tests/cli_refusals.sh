@@ -87,6 +87,8 @@ expect greedy-rounds-original "--order priority --threads does not work with --c
   "$DECIMO" decimate "$SURF" "$WORK/out.off" --order priority --threads 2 --criterion original
 expect greedy-rounds-tets "--threads with --order priority applies to surface and planar meshes" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority --threads 2
+expect priority-tets "--order priority applies to surface and planar meshes (tets: queue, shuffle or rounds)" \
+  "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority
 expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order rounds --criterion scalar
 

@@ -85,6 +85,33 @@ TEST(Volume, Random6kRemovesNearlyAllInterior) {
     EXPECT_GE(r.removed * 1000, r.interior * 999);
 }
 
+// --order shuffle takes the vertices in a seeded random order (it was once taken for the
+// queue without a word): the seed decides the mesh, and it stays valid and Delaunay.
+// There is no greedy order for tets, and asking for one is refused.
+TEST(Volume, ShuffleOrderIsSeededAndPriorityIsRefused) {
+    const TetMesh input = mesh_of(cube_points(2000, 4));
+    auto run = [&](Order order, uint64_t seed) {
+        TetMesh m = input;
+        DecimateOptions o;
+        o.order = order;
+        o.seed = seed;
+        o.target_ratio = 0.5;
+        VolumeDecimator dec(m, o);
+        dec.run();
+        EXPECT_TRUE(check_volume(m).empty());
+        EXPECT_EQ(count_non_delaunay_faces(m), 0);
+        return m.tets;
+    };
+    const auto queue = run(Order::Queue, 1), a = run(Order::Shuffle, 1);
+    EXPECT_NE(a, queue);
+    EXPECT_EQ(run(Order::Shuffle, 1), a);
+    EXPECT_NE(run(Order::Shuffle, 2), a);
+    TetMesh m = input;
+    DecimateOptions o;
+    o.order = Order::Priority;
+    EXPECT_THROW(VolumeDecimator(m, o), std::invalid_argument);
+}
+
 TEST(Volume, RegularGridCosphericalEverywhere) {
     std::vector<Vec3d> p;
     for (int z = 0; z < 8; ++z)

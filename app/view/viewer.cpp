@@ -165,27 +165,25 @@ void Viewer::apply_options() {
     // One core is left to drawing.
     if (parallel && options.threads <= 0)
         options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
-    if (volume_) {
-        options.regions = regions;
-        try {
-            volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
-        } catch (const std::exception& e) {
-            // A surface criterion left from the last mesh, or scalar without a field.
-            status = e.what();
-            options.criterion.clear();
-            volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
-        }
-        return;
-    }
-    if (!mesh_) return;
     options.regions = regions;
+    // Options the mesh refuses (a surface criterion left from the last mesh, scalar
+    // without a field, an order tets do not have, original in rounds) give way to the
+    // default criterion and order; the status line says why.
+    auto make = [&] {
+        if (volume_)
+            volume_decimator_ = std::make_unique<VolumeDecimator>(*volume_, options);
+        else if (mesh_)
+            decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
+    };
     try {
-        decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
+        make();
     } catch (const std::exception& e) {
         status = e.what();
         options.criterion.clear();
-        options.regions = regions;
-        decimator_ = std::make_unique<SurfaceDecimator>(*mesh_, options);
+        options.order = Order::Queue;
+        options.threads = 0;
+        options.keep_history = true;
+        make();
     }
 }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 
 namespace decimo {
@@ -63,6 +64,9 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     target_ = opt_.target_vertices >= 0 ? opt_.target_vertices
               : opt_.target_ratio >= 0  ? std::llround(opt_.target_ratio * alive_)
                                         : 0;
+    if (opt_.order == Order::Priority)
+        throw std::invalid_argument("--order priority applies to surface and planar meshes "
+                                    "(tets: queue, shuffle or rounds)");
     rounds_pending_ = opt_.order == Order::Rounds;
     if (rounds_pending_ && !rounds_allowed())
         throw std::invalid_argument(
@@ -77,6 +81,10 @@ VolumeDecimator::VolumeDecimator(TetMesh& mesh, const DecimateOptions& options)
     kept_edges_ = kept_edge_keys(m_);
     for (int v = 0; v < n; ++v)
         if (candidate(v)) current_.push_back(v);
+    if (opt_.order == Order::Shuffle) {
+        std::mt19937_64 rng(opt_.seed);
+        std::shuffle(current_.begin(), current_.end(), rng);
+    }
 }
 
 // The removal options for a criterion list, all of which must hold.
