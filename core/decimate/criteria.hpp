@@ -37,6 +37,9 @@ class Criterion {
     }
     // Whether cost() depends on the triangles, not on the star alone.
     virtual bool prices_fill() const { return false; }
+    // Whether cost() is exact whatever the bound (it never stops early), so a price taken
+    // with bound 0 to rank the fills need not be taken again.
+    virtual bool exact_at_any_bound() const { return false; }
     // A lower bound of cost() over every fill of v's star as the mesh is now, cheap next
     // to planning the removal, or NaN if the criterion has none. The greedy order keys
     // vertices not yet priced by it, and stale ones by it where it exceeds their old

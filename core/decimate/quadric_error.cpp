@@ -116,6 +116,7 @@ class QuadricError final : public Criterion {
     }
     std::string name() const override { return "quadric"; }
     bool prices_fill() const override { return true; }
+    bool exact_at_any_bound() const override { return true; }
     double value(const SurfaceMesh&, const Star& s) const override {
         return s.feature ? s.feature_distance : s.plane_distance;
     }

@@ -492,6 +492,7 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
         // part: bound 0), so that most fills are dropped on that bound alone. A single
         // candidate (planar input, the thesis's fill) needs no order.
         const bool rank = criterion && candidate_count_[k] > 1;
+        const bool ranked_exactly = rank && criterion->exact_at_any_bound();
         order_.clear();
         for (size_t c = 0; c < candidate_count_[k]; ++c) {
             pick_ = best_pick_;
@@ -508,13 +509,16 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
             if (!passes(m, opt, k, c, refused)) continue;
             const double shape = smallest();
             // A fill no better-shaped need only be priced until it cannot win.
-            const double cost = evaluate(first                ? kUnlimited
-                                         : shape > best_shape ? best_cost + slack
-                                                              : best_cost - slack);
+            const double cost = ranked_exactly ? low
+                                : evaluate(first                ? kUnlimited
+                                           : shape > best_shape ? best_cost + slack
+                                                                : best_cost - slack);
             const bool cheaper = first || cost < best_cost - slack;
             const bool tie = !cheaper && cost <= best_cost + slack;
-            state_is_best = cheaper || (tie && shape > best_shape);
-            if (state_is_best) best_cost = cost, best_shape = shape, best_pick_ = pick_;
+            const bool best = cheaper || (tie && shape > best_shape);
+            // A price from the ranking left the criterion's state at the last fill ranked.
+            state_is_best = best && !ranked_exactly;
+            if (best) best_cost = cost, best_shape = shape, best_pick_ = pick_;
         }
     }
     all_refused_ = best_shape == kNoFill; // only when checks were deferred
