@@ -202,6 +202,10 @@ void check_before_work(const DecimateArgs& a) {
         volume_only(a.scalar_tolerance, "--scalar-tolerance");
         if (a.allow_increase)
             throw InputError(a.in, "--allow-element-increase applies to tetrahedral meshes only");
+        if (a.criterion != "scalar" && !a.scalar_property.empty())
+            throw InputError(a.in, "--scalar-property needs --criterion scalar");
+        if (a.criterion != "scalar" && !std::isnan(a.scalar_threshold))
+            throw InputError(a.in, "--scalar-threshold needs --criterion scalar");
         if (a.criterion == "pathological" && !std::isnan(a.tolerance))
             throw InputError(a.in, "--tolerance does not apply to --criterion pathological");
     }
@@ -212,6 +216,20 @@ int run_decimate(const DecimateArgs& a) {
     DecimateOptions opt = options_from(a); // the regions file's own errors, still before reading
     if (is_volume_path(a.in)) return run_volume(a, opt);
     SurfaceMesh mesh = load_surface(a.in, a.scalar_property, a.weld);
+    if (mesh.kind == MeshKind::Planar) {
+        // These shape the fills of a 3D surface; planar input keeps the thesis's Delaunay
+        // fill (so a Delaunay mesh stays Delaunay), and has no creases or normals to turn.
+        auto surface_only = [&](bool given, const char* option) {
+            if (given)
+                throw InputError(a.in, std::string(option) +
+                                           " applies to 3D surfaces: planar input keeps its "
+                                           "Delaunay fill");
+        };
+        surface_only(!a.fill.empty(), "--fill");
+        surface_only(!std::isnan(a.feature_angle), "--feature-angle");
+        surface_only(!std::isnan(a.min_angle), "--min-angle");
+        surface_only(!std::isnan(a.max_normal_change), "--max-normal-change");
+    }
     // DESIGN section 4: with a target and no tolerance a surface's vertices go in criterion
     // order, cheapest first. The queue order would sweep the mesh in input order to the
     // target (a torus to 15%: 2% of the diagonal against 0.02%).

@@ -87,6 +87,18 @@ expect greedy-rounds-original "--order priority --threads does not work with --c
   "$DECIMO" decimate "$SURF" "$WORK/out.off" --order priority --threads 2 --criterion original
 expect greedy-rounds-tets "--threads with --order priority applies to surface and planar meshes" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority --threads 2
+# Options that would change nothing are refused rather than ignored.
+expect planar-min-angle "--min-angle applies to 3D surfaces: planar input keeps its Delaunay fill" \
+  "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --min-angle 20
+expect planar-fill "--fill applies to 3D surfaces" "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --fill best
+expect planar-feature-angle "--feature-angle applies to 3D surfaces" \
+  "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --feature-angle 40
+expect planar-normal-change "--max-normal-change applies to 3D surfaces" \
+  "$DECIMO" decimate "$PLANAR" "$WORK/out.off" --max-normal-change 45
+expect surface-scalar-property "--scalar-property needs --criterion scalar" \
+  "$DECIMO" decimate "$SURF" "$WORK/out.off" --scalar-property height
+expect surface-scalar-threshold "--scalar-threshold needs --criterion scalar" \
+  "$DECIMO" decimate "$SURF" "$WORK/out.off" --scalar-threshold 0.5
 expect priority-tets "--order priority applies to surface and planar meshes (tets: queue, shuffle or rounds)" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority
 expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
