@@ -123,8 +123,10 @@ std::function<int()> add_distance(CLI::App& app) {
     c->add_option("A", a->a, "first surface (percentages are of its bounding-box diagonal)")
         ->required();
     c->add_option("B", a->b, "second surface")->required();
-    c->add_option("--samples", a->samples, "area samples per direction (vertices are added)")
-        ->check(CLI::Range(0LL, 1000000000LL));
+    // At least one: the mean and RMS are over the area samples (vertices count for the max).
+    c->add_option("--samples", a->samples,
+                  "area samples per direction, at least 1 (vertices are added for the max)")
+        ->check(CLI::Range(1LL, 1000000000LL));
     c->add_option("--seed", a->seed, "sampling seed");
     c->add_flag("--json", a->json, "print JSON");
     c->add_option("--colors", a->colors,
