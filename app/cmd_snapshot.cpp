@@ -28,7 +28,7 @@ namespace {
 struct SnapshotArgs {
     std::string in, out, view = "both", overlay, camera, criterion, clip = "auto", color_by,
                          up = "auto";
-    int width = 800, height = 600, steps = 0, phase = 2;
+    int width = 800, height = 600, steps = 0, phase = 0; // phase 0: not given (2)
     double tolerance = NAN, feature_angle = NAN;
     std::string fill;
     bool quiet = false, include_rejected = false, dark = false;
@@ -93,9 +93,32 @@ int render_and_write(const SnapshotArgs& a, const render::Scene& scene, render::
     return render_and_write(a, std::vector<render::Scene>{scene}, cam, have_camera, t0);
 }
 
+// Options that would change nothing are refused, as decimate refuses them, before any
+// reading: the removal's options without --steps, the surface ones on tets (their steps
+// take every interior vertex), the volume ones on surfaces.
+void refuse_idle_options(const SnapshotArgs& a) {
+    auto refuse = [&](bool given, const std::string& what) {
+        if (given) throw InputError(a.in, what);
+    };
+    const bool volume = is_volume_path(a.in);
+    const bool surface_step_options = !a.criterion.empty() || !std::isnan(a.tolerance) ||
+                                      !std::isnan(a.feature_angle) || !a.fill.empty();
+    refuse(volume && surface_step_options,
+           "--criterion, --tolerance, --feature-angle and --fill apply to surfaces (a tet "
+           "mesh's --steps take any interior vertex)");
+    refuse(!volume && a.clip != "auto", "--clip applies to tetrahedral meshes");
+    refuse(!volume && !a.color_by.empty(), "--color-by applies to tetrahedral meshes");
+    if (a.steps > 0) return;
+    refuse(surface_step_options, "--criterion, --tolerance, --feature-angle and --fill need --steps");
+    refuse(a.include_rejected, "--include-rejected needs --steps");
+    refuse(!a.overlay.empty(), "--overlay draws a removal: it needs --steps");
+    refuse(a.phase != 0, "--phase draws a removal: it needs --steps");
+}
+
 int run_snapshot(const SnapshotArgs& a) {
     require_input_file(a.in);
     require_output_path(a.out);
+    refuse_idle_options(a);
     // llvmpipe allocates large buffers per frame; keeping them off mmap is ~3x faster.
     decimo::render::tune_malloc_for_llvmpipe();
     auto t0 = std::chrono::steady_clock::now();
@@ -115,7 +138,7 @@ int run_snapshot(const SnapshotArgs& a) {
         else if (!item.empty())
             throw InputError(a.out, "unknown overlay '" + item + "' (loop, circles, stacks)");
     }
-    so.overlays.phase = a.phase;
+    so.overlays.phase = a.phase ? a.phase : 2;
     so.dark = a.dark;
     render::Camera cam;
     bool have_camera = !a.camera.empty();

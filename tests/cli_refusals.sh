@@ -42,6 +42,10 @@ expect output-extension "surface output needs" "$DECIMO" decimate "$WORK/truncat
 expect stats-dir-missing "$WORK/no/s.json: output directory" "$DECIMO" decimate "$SURF" "$WORK/out.off" --stats "$WORK/no/s.json"
 expect snapshot-dir-missing "output directory" "$DECIMO" snapshot "$SURF" "$WORK/no/out.png"
 expect snapshot-compare-volume "not tet meshes" "$DECIMO" snapshot "$VOL" "$WORK/out.png" --compare "$SURF"
+expect snapshot-criterion-no-steps "--fill need --steps" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --criterion plane
+expect snapshot-overlay-no-steps "--overlay draws a removal: it needs --steps" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --overlay loop
+expect snapshot-tet-criterion "--fill apply to surfaces" "$DECIMO" snapshot "$VOL" "$WORK/out.png" --steps 3 --criterion plane
+expect snapshot-surface-clip "--clip applies to tetrahedral meshes" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --clip x
 expect snapshot-error-map-missing "missing.off" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --error-map "$WORK/missing.off"
 
 # Options that do not apply to the input's kind.
