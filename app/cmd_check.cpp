@@ -59,6 +59,12 @@ int run_check_volume(const CheckArgs& a) {
 int run_check(const CheckArgs& a) {
     require_input_file(a.in);
     if (!a.reference.empty()) require_input_file(a.reference);
+    if (!a.reference.empty() && is_volume_path(a.in) != is_volume_path(a.reference))
+        throw InputError(a.reference, std::string("the reference must be a ") +
+                                          (is_volume_path(a.in) ? "tet mesh" : "surface") +
+                                          " like the mesh checked");
+    if (is_volume_path(a.in) && a.weld)
+        throw InputError(a.in, "--weld applies to surfaces (a tet mesh shares its vertices)");
     if (is_volume_path(a.in)) return run_check_volume(a);
     SurfaceMesh m = load_surface(a.in, "", a.weld);
     if (a.delaunay && m.kind != MeshKind::Planar)

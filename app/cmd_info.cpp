@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "io/input_error.hpp"
 #include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
@@ -46,6 +47,10 @@ int run_info_volume(const std::string& in, const std::string& boundary_out) {
 int run_info(const std::string& in, const std::string& boundary_out, bool weld) {
     require_input_file(in);
     if (!boundary_out.empty()) require_output_path(boundary_out);
+    if (!is_volume_path(in) && !boundary_out.empty())
+        throw InputError(in, "--boundary writes a tet mesh's boundary surface; this is a surface");
+    if (is_volume_path(in) && weld)
+        throw InputError(in, "--weld applies to surfaces (a tet mesh shares its vertices)");
     if (is_volume_path(in)) return run_info_volume(in, boundary_out);
     SurfaceMesh m = load_surface(in, "", weld);
     const TriMesh& t = m.mesh;

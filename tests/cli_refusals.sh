@@ -46,6 +46,10 @@ expect snapshot-criterion-no-steps "--fill need --steps" "$DECIMO" snapshot "$SU
 expect snapshot-overlay-no-steps "--overlay draws a removal: it needs --steps" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --overlay loop
 expect snapshot-tet-criterion "--fill apply to surfaces" "$DECIMO" snapshot "$VOL" "$WORK/out.png" --steps 3 --criterion plane
 expect snapshot-surface-clip "--clip applies to tetrahedral meshes" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --clip x
+expect info-boundary-surface "--boundary writes a tet mesh's boundary surface" "$DECIMO" info "$SURF" --boundary "$WORK/out.off"
+expect info-weld-tets "--weld applies to surfaces" "$DECIMO" info "$VOL" --weld
+expect check-weld-tets "--weld applies to surfaces" "$DECIMO" check "$VOL" --weld
+expect check-reference-kind "the reference must be a surface like the mesh checked" "$DECIMO" check "$SURF" --reference "$VOL"
 expect snapshot-error-map-missing "missing.off" "$DECIMO" snapshot "$SURF" "$WORK/out.png" --error-map "$WORK/missing.off"
 
 # Options that do not apply to the input's kind.
