@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace decimo::cli {
@@ -29,7 +30,7 @@ struct DecimateArgs {
     std::string fill;
     std::vector<std::string> attribute_weights; // NAME=W
     long long target_vertices = -1;
-    uint64_t seed = 1;
+    std::optional<uint64_t> seed; // --order shuffle only
     int threads = 0;
     bool allow_increase = false, no_fallback = false, quiet = false, overwrite = false;
     bool weld = false;
@@ -107,7 +108,7 @@ DecimateOptions options_from(const DecimateArgs& a) {
                 : a.order == "rounds"   ? Order::Rounds
                                         : Order::Queue;
     opt.threads = a.threads;
-    opt.seed = a.seed;
+    opt.seed = a.seed.value_or(1);
     opt.fallback = !a.no_fallback;
     opt.allow_element_increase = a.allow_increase;
     opt.scalar_threshold = a.scalar_threshold;
@@ -140,6 +141,8 @@ void check_before_work(const DecimateArgs& a) {
     if (!a.stats.empty()) require_output_path(a.stats);
     if (same_file(a.in, a.out) && !a.overwrite)
         throw InputError(a.out, "output is the input file; pass --overwrite-input to replace it");
+    if (a.seed && a.order != "shuffle")
+        throw InputError(a.in, "--seed needs --order shuffle (no other order is random)");
     const bool greedy_rounds = a.order == "priority" && a.threads > 0;
     if (a.order == "rounds" || greedy_rounds)
         for (const std::string& c : criterion_list(a.criterion))

@@ -109,6 +109,7 @@ expect surface-scalar-threshold "--scalar-threshold needs --criterion scalar" \
   "$DECIMO" decimate "$SURF" "$WORK/out.off" --scalar-threshold 0.5
 # The mean is over the area samples: none would print a mean of 0.
 expect distance-no-samples "--samples" "$DECIMO" distance "$SURF" "$SURF" --samples 0
+expect seed-without-shuffle "--seed needs --order shuffle" "$DECIMO" decimate "$SURF" "$WORK/out.off" --seed 4
 expect priority-tets "--order priority applies to surface and planar meshes (tets: queue, shuffle or rounds)" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority
 expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
