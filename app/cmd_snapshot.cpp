@@ -109,7 +109,8 @@ void refuse_idle_options(const SnapshotArgs& a) {
     refuse(!volume && a.clip != "auto", "--clip applies to tetrahedral meshes");
     refuse(!volume && !a.color_by.empty(), "--color-by applies to tetrahedral meshes");
     if (a.steps > 0) return;
-    refuse(surface_step_options, "--criterion, --tolerance, --feature-angle and --fill need --steps");
+    refuse(surface_step_options,
+           "--criterion, --tolerance, --feature-angle and --fill need --steps");
     refuse(a.include_rejected, "--include-rejected needs --steps");
     refuse(!a.overlay.empty(), "--overlay draws a removal: it needs --steps");
     refuse(a.phase != 0, "--phase draws a removal: it needs --steps");

@@ -229,11 +229,14 @@ void decimation_section(Viewer& v, PanelState& p) {
         ImGui::ProgressBar(done, ImVec2(-1, 0), buf);
     }
     if (v.running() && button(p, "Cancel")) v.stop_run();
+    // The parallel orders keep no undo history.
+    ImGui::BeginDisabled(!v.options.keep_history);
     if (button(p, "Undo")) v.undo();
     tip("Put the last removal back (Ctrl+Z)");
     ImGui::SameLine();
     if (button(p, "Redo")) v.redo();
     tip("Remove it again (Ctrl+Y)");
+    ImGui::EndDisabled();
     ImGui::SameLine();
     if (button(p, "Reset")) v.reset();
     tip("Back to the mesh as loaded");

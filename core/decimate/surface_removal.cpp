@@ -510,9 +510,9 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
             const double shape = smallest();
             // A fill no better-shaped need only be priced until it cannot win.
             const double cost = ranked_exactly ? low
-                                : evaluate(first                ? kUnlimited
-                                           : shape > best_shape ? best_cost + slack
-                                                                : best_cost - slack);
+                                               : evaluate(first                ? kUnlimited
+                                                          : shape > best_shape ? best_cost + slack
+                                                                               : best_cost - slack);
             const bool cheaper = first || cost < best_cost - slack;
             const bool tie = !cheaper && cost <= best_cost + slack;
             const bool best = cheaper || (tie && shape > best_shape);
