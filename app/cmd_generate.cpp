@@ -32,6 +32,12 @@ int generate_volume(const GenerateArgs& a) {
 
 int run_generate(const GenerateArgs& a) {
     require_output_path(a.out);
+    if (a.dense_circle > 0 && a.shape != "disk")
+        throw InputError(a.out, "--dense-circle applies to the disk");
+    if (a.dense_circle > a.n)
+        throw InputError(a.out, "--dense-circle " + std::to_string(a.dense_circle) +
+                                    " is more than the " + std::to_string(a.n) +
+                                    " points (the circle would be cut short)");
     std::vector<Vec3d> pts;
     if (a.shape == "disk")
         pts = generate_disk(a.n, a.seed, a.dense_circle);

@@ -110,6 +110,8 @@ expect surface-scalar-threshold "--scalar-threshold needs --criterion scalar" \
 # The mean is over the area samples: none would print a mean of 0.
 expect distance-no-samples "--samples" "$DECIMO" distance "$SURF" "$SURF" --samples 0
 expect seed-without-shuffle "--seed needs --order shuffle" "$DECIMO" decimate "$SURF" "$WORK/out.off" --seed 4
+expect generate-dense-cube "--dense-circle applies to the disk" "$DECIMO" generate cube 100 "$WORK/out.node" --dense-circle 10
+expect generate-dense-too-many "--dense-circle 200 is more than the 100 points" "$DECIMO" generate disk 100 "$WORK/out.off" --dense-circle 200
 expect priority-tets "--order priority applies to surface and planar meshes (tets: queue, shuffle or rounds)" \
   "$DECIMO" decimate "$VOL" "$WORK/out.mesh" --order priority
 expect rounds-scalar-tets "--order rounds does not work with --criterion scalar" \
