@@ -458,6 +458,9 @@ void stats_window(Viewer& v, PanelState& p) {
                 paths += std::string(p == 1 ? " " : ", ") + to_string(RemovalPath(p)) + " " +
                          std::to_string(s.paths[p]);
         ImGui::TextUnformatted(paths.c_str());
+        if (s.parallel_removed)
+            ImGui::Text("%lld removed in parallel parts on %d thread%s", s.parallel_removed,
+                        s.threads, s.threads == 1 ? "" : "s");
         for (int r = 1; r < kReasonCount; ++r)
             if (s.rejected[r])
                 ImGui::Text("  rejected %s: %lld", to_string(static_cast<Reason>(r)),
