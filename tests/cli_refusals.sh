@@ -141,7 +141,18 @@ default_is() {
 "$DECIMO" decimate "$SURF" "$WORK/tgt-default.off" --target-ratio 0.3 --quiet
 # A surface run to a target with no tolerance goes cheapest first (DESIGN.md section 4): the
 # default order is then priority, not the input-order queue ...
-default_is order "--order priority" "--order queue"
+default_is order "--order priority --threads 2" "--order queue"
 # ... priced by the error quadrics (README: a third to a half of plane's Hausdorff distance).
 default_is criterion "--criterion quadric" "--criterion plane"
+# ... in greedy rounds on every core, which a mesh large enough for parts shows: a wavy
+# 120 x 120 height field (14400 vertices). The same mesh as on 2 threads, another than the
+# one-at-a-time greedy order's.
+awk 'BEGIN { n = 120; print "OFF"; print n * n, 2 * (n - 1) * (n - 1), 0
+  for (j = 0; j < n; ++j) for (i = 0; i < n; ++i) print i / n, j / n, 0.05 * sin(9 * i / n) * cos(7 * j / n)
+  for (j = 0; j + 1 < n; ++j) for (i = 0; i + 1 < n; ++i) { a = j * n + i
+    print 3, a, a + 1, a + n + 1; print 3, a, a + n + 1, a + n } }' > "$WORK/wavy.off"
+SURF=$WORK/wavy.off
+"$DECIMO" decimate "$SURF" "$WORK/tgt-default.off" --target-ratio 0.3 --quiet --stats "$WORK/tgt.json"
+default_is threads "--order priority --threads 2 --criterion quadric" "--order priority --criterion quadric"
+grep -q '"parallel_removed": *[1-9]' "$WORK/tgt.json" || { echo "FAIL target threads: no removal in parallel parts"; status=1; }
 exit $status
