@@ -131,8 +131,9 @@ TEST(ParallelRounds, QuadricIsTheSameForAnyThreadCount) {
 
 // --order priority --threads N: greedy rounds. The same faces for 1, 2 and 3 threads, the
 // target met exactly, most removals in the parts, and the two-sided distance to the
-// input close to the one-at-a-time greedy order's: within 1.4x (measured: quadric 1.01x,
-// plane 1.31x, whose star-only prices fall more often as loops change).
+// input close to the one-at-a-time greedy order's: within 1.4x (measured with parts of
+// 2048: quadric 0.76x, plane 1.38x, whose star-only prices fall more often as loops
+// change; with parts of 4096 0.74x and 1.22x).
 TEST(ParallelRounds, GreedyRoundsAreTheSameForAnyThreadCountAndNearTheGreedyOrder) {
     const SurfaceMesh mesh = build_surface(decimo::testing::make_wavy_sphere(5), "wavy");
     const TriangleSurface input = triangle_surface(mesh);

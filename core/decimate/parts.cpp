@@ -6,8 +6,9 @@
 
 namespace decimo {
 
-int part_count(long long vertices) {
-    return static_cast<int>(std::clamp<long long>(vertices / 4096, 1, 64));
+int part_count(long long vertices, long long per_part) {
+    if (vertices < 2 * kPartVertices) return 1;
+    return static_cast<int>(std::clamp<long long>(vertices / per_part, 1, 64));
 }
 
 void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> members, int count,

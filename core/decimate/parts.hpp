@@ -22,10 +22,11 @@
 
 namespace decimo {
 
-// The first round's part count for `vertices` candidates: ranges of at least 4096
-// vertices (a part's frontier, where it cannot remove, is then a small share of it), at
-// most 64 parts.
-int part_count(long long vertices);
+// The first round's part count for `vertices` candidates: ranges of `per_part` vertices
+// (a part's frontier, where it cannot remove, is then a small share of it), at most 64
+// parts, and one part below 2 * kPartVertices candidates.
+constexpr long long kPartVertices = 4096;
+int part_count(long long vertices, long long per_part = kPartVertices);
 
 // part[v] for every vertex from its space-filling-curve key (curve_keys.hpp; a range of
 // keys is a compact patch): `count` ranges of keys holding about as many of `members`

@@ -29,6 +29,12 @@ namespace {
 constexpr int kMinParts = 2;
 // Greedy rounds: at most this many two-part rounds after the halving ones.
 constexpr int kLastGreedyRounds = 8;
+// Greedy rounds cut finer than the queue's: parts of 2048 candidates where a mesh has parts
+// at all. Against 4096, to 15% with quadric on 2 threads (best of 7): fandisk_large 0.171 s
+// against 0.197 s (7 parts, not 3), refined_elephant 0.469 against 0.498, armadillo 0.339
+// against 0.344, with Hausdorff 0.97-1.01x at 85% and 95%. (On mech-holes-shark, 5246
+// vertices, two parts of 2048 took its 95% run from 14.4% to 16.9%: it stays one part.)
+constexpr long long kGreedyPartVertices = 2048;
 
 // Calls visit(w) for each neighbour w of a until it returns false; false if it did.
 template <class Visit>
@@ -296,7 +302,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
     std::vector<int> order(tm.n_vertices());
     std::iota(order.begin(), order.end(), 0);
     keep_in_parallel(order, [&](int v) { return candidate(v); });
-    const int parts = part_count(static_cast<long long>(order.size()));
+    const int parts = part_count(static_cast<long long>(order.size()), kGreedyPartVertices);
     if (parts <= 1 || alive_ <= stop_at) return;
     size_attributes_for_parts();
     Cuts cuts(m_);
