@@ -15,8 +15,8 @@
 #include <fstream>
 #include <memory>
 #include <optional>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 
 namespace decimo::cli {
 
@@ -238,7 +238,8 @@ int run_decimate(const DecimateArgs& a) {
     // order, cheapest first. The queue order would sweep the mesh in input order to the
     // target (a torus to 15%: 2% of the diagonal against 0.02%).
     const bool has_target = a.target_vertices >= 0 || a.target_ratio >= 0;
-    if (a.order.empty() && has_target && std::isnan(a.tolerance) && mesh.kind == MeshKind::Surface) {
+    if (a.order.empty() && has_target && std::isnan(a.tolerance) &&
+        mesh.kind == MeshKind::Surface) {
         opt.order = Order::Priority;
         // In greedy rounds on every core: the same mesh for any thread count, and on four
         // CGAL meshes at 85% and 95% within 0.92-1.02x of the one-at-a-time order's
@@ -247,7 +248,8 @@ int run_decimate(const DecimateArgs& a) {
         bool original = a.criterion == "original";
         for (const Region& g : opt.regions)
             original |= g.criterion == "original";
-        if (!original) opt.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+        if (!original)
+            opt.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     }
     if (!a.regions.empty()) validate_regions(opt.regions, mesh.mesh.n_vertices(), false, a.regions);
     if (!a.quiet)

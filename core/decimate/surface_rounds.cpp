@@ -396,7 +396,12 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         ++w.attempts;
         ++version_[v], fresh_[v] = kStale; // consumed
         Criterion* crit = criterion_for(v);
-        const Reason reason = r.plan(m_, h, corner_[v] ? unfeatured_ : removal_, crit, nullptr);
+        const RemovalOptions& opt = corner_[v] ? unfeatured_ : removal_;
+        // Priced on this same star (its version is the price's): the fill that pricing
+        // chose, priced again and applied, as the one-at-a-time order does.
+        const Reason reason = kept_version_[v] == e.version && r.replan(m_, h, opt, crit, kept_[v])
+                                  ? Reason::None
+                                  : r.plan(m_, h, opt, crit, nullptr);
         w.local_simplices += static_cast<long long>(r.local_triangle_count());
         w.loop_vertices += static_cast<long long>(r.star().loop.size());
         if (reason != Reason::None) {
