@@ -44,6 +44,9 @@ std::string summary_tail(const DecimateStats& st, const std::vector<Region>& reg
         if (st.paths[p] || p <= int(RemovalPath::Collapse))
             s += std::string(p == 1 ? " " : ", ") + to_string(RemovalPath(p)) + " " +
                  std::to_string(st.paths[p]);
+    if (st.parallel_removed)
+        s += "; " + std::to_string(st.parallel_removed) + " in parallel parts on " +
+             std::to_string(st.threads) + (st.threads == 1 ? " thread" : " threads");
     if (st.features_relaxed_at >= 0)
         s += "; features let go at " + std::to_string(st.features_relaxed_at) +
              " vertices to reach the target";
