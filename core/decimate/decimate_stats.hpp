@@ -46,6 +46,12 @@ struct DecimateStats {
     std::optional<TetQuality> quality_initial, quality_final; // final: once a run is over
 
     double removals_per_second() const { return seconds > 0 ? removed / seconds : 0; }
+    // After parallel rounds that took `rounds_seconds`: one rate for all their blocks of
+    // 500, since they ran at once, not one after another.
+    void add_parallel_block_rates(double rounds_seconds) {
+        for (long long b = 0; b < parallel_removed / 500; ++b)
+            block_rates.push_back(rounds_seconds > 0 ? parallel_removed / rounds_seconds : 0);
+    }
     std::string to_json() const;
 };
 

@@ -208,12 +208,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         // stale keys made most of it, the first pricing left to the top another 5-15%.
         for (int v : order) {
             const double key = bound_key(v); // the bound alone: cost_ is 0 yet
-            if (std::isnan(key)) {
+            if (std::isnan(key))
                 push_priority(v);
-            } else {
-                ++version_[v];
-                heap_.push({key, v, version_[v], true});
-            }
+            else
+                push_stale(v, key);
         }
     } else {
         current_.assign(order.begin(), order.end());
@@ -285,8 +283,12 @@ void SurfaceDecimator::keep(int v, const SurfaceRemover& pricer) {
 // and quadrics accumulate) or by the criterion's lower bound where that is larger.
 void SurfaceDecimator::mark_stale(int v) {
     const double key = bound_key(v);
+    push_stale(v, std::isnan(key) ? cost_[v] : key);
+}
+
+void SurfaceDecimator::push_stale(int v, double key) {
     ++version_[v];
-    heap_.push({std::isnan(key) ? cost_[v] : key, v, version_[v], true});
+    heap_.push({key, v, version_[v], true});
 }
 
 double SurfaceDecimator::bound_key(int v) {
@@ -490,9 +492,7 @@ void SurfaceDecimator::run_parallel(long long stop_at,
     rounds_pending_ = false;
     const auto t1 = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(t1 - t0).count();
-    // One rate for the rounds' blocks of 500: they ran at once, not one after another.
-    for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
-        stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds : 0);
+    stats_.add_parallel_block_rates(seconds);
     busy_seconds_ += seconds;
     block_busy_start_ = busy_seconds_;
     in_run_ = was_in_run;

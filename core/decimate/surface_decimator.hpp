@@ -140,9 +140,13 @@ class SurfaceDecimator {
     // and with no soft corners the features pinned the scan at 2.7%.
     static constexpr double kCornerPenalty = 2;
     void mark_stale(int v);
+    void push_stale(int v, double key); // queued under `key`, priced when it comes up
     // The key of a vertex whose price is stale, from the criterion's lower bound: the larger
     // of the bound and the old price; NaN if the criterion has no bound.
     double bound_key(int v);
+    // Greedy rounds: v's price is stale; keyed by the bound (kBounded, cost_ the key) where
+    // the criterion has one, else kStale. Both take a new version.
+    void rekey(int v);
     void key_or_price(int v, SurfaceRemover& pricer);
     SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
     // The vertex evaluator_ planned last, while that plan still holds (no removal since):

@@ -288,12 +288,15 @@ void SurfaceDecimator::run_priority_rounds(long long stop_at,
 // A stale vertex keyed by its criterion's lower bound where it has one (priced when it
 // comes up), else priced now.
 void SurfaceDecimator::key_or_price(int v, SurfaceRemover& pricer) {
+    rekey(v);
+    if (fresh_[v] == kStale) fresh_[v] = price(v, pricer) ? kPriced : kStale;
+}
+
+void SurfaceDecimator::rekey(int v) {
     const double key = bound_key(v);
     ++version_[v];
-    if (!std::isnan(key))
-        cost_[v] = key, fresh_[v] = kBounded;
-    else
-        fresh_[v] = price(v, pricer) ? kPriced : kStale;
+    fresh_[v] = std::isnan(key) ? kStale : kBounded;
+    if (!std::isnan(key)) cost_[v] = key;
 }
 
 void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
@@ -413,10 +416,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         for (auto x : r.star().loop) {
             const int a = x.idx();
             if (!candidate(a)) continue;
-            const double key = bound_key(a);
-            ++version_[a];
-            fresh_[a] = std::isnan(key) ? kStale : kBounded;
-            if (!std::isnan(key)) cost_[a] = key;
+            rekey(a);
             heap.push({cost_[a], a, version_[a], true});
         }
     }

@@ -126,9 +126,7 @@ void VolumeDecimator::run_parallel(long long stop_at, const std::function<bool()
     rounds_pending_ = false;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // One rate for the rounds' blocks of 500: they ran at once, not one after another.
-    for (long long b = 0; b < stats_.parallel_removed / 500; ++b)
-        stats_.block_rates.push_back(seconds > 0 ? double(stats_.parallel_removed) / seconds : 0);
+    stats_.add_parallel_block_rates(seconds);
     seconds_ += seconds;
     block_start_ = seconds_;
 }
