@@ -22,6 +22,47 @@ double area(const SurfaceMesh& m) {
     return check_surface(m).area;
 }
 
+// A slotted Delaunay disk with edges flipped to make it far from Delaunay.
+SurfaceMesh flipped_slotted_disk() {
+    // A disk with a thin slot cut into it: a non-convex boundary whose long edges the
+    // local Delaunay tessellation of the last loops misses, whatever the order.
+    const std::vector<Vec3d> pts = generate_disk(1500, 9);
+    std::vector<int> tri;
+    delaunay_faces(pts, tri);
+    RawMesh raw;
+    raw.points = pts;
+    for (size_t f = 0; f < tri.size(); f += 3) {
+        const double cx = (pts[tri[f]].x + pts[tri[f + 1]].x + pts[tri[f + 2]].x) / 3;
+        const double cy = (pts[tri[f]].y + pts[tri[f + 1]].y + pts[tri[f + 2]].y) / 3;
+        if (cx > -0.2 && std::fabs(cy) < 0.04) continue;
+        raw.indices.insert(raw.indices.end(), {tri[f], tri[f + 1], tri[f + 2]});
+        raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
+    }
+    SurfaceMesh m = build_surface(raw, "slotted disk");
+    // Three sweeps of flips make it far from Delaunay; a last one makes edges between
+    // two boundary vertices (the far corners of a convex quad across the slot or the
+    // rim), which outlive every removal.
+    auto p = [&](TriMesh::VertexHandle v) {
+        auto q = m.mesh.point(v);
+        return Vec2{q[0], q[1]};
+    };
+    for (int sweep = 0; sweep < 4; ++sweep)
+        for (auto e : m.mesh.edges()) {
+            if (!m.mesh.is_flip_ok(e)) continue;
+            auto h = m.mesh.halfedge_handle(e, 0);
+            auto a = m.mesh.from_vertex_handle(h), b = m.mesh.to_vertex_handle(h);
+            auto c = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
+            auto d = m.mesh.to_vertex_handle(
+                m.mesh.next_halfedge_handle(m.mesh.opposite_halfedge_handle(h)));
+            const bool wanted = sweep < 3 ? (e.idx() + sweep) % 2 == 0
+                                          : m.mesh.is_boundary(c) && m.mesh.is_boundary(d);
+            // only flip convex quads, so the mesh stays a valid triangulation
+            if (wanted && orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0)
+                m.mesh.flip(e);
+        }
+    return m;
+}
+
 } // namespace
 
 TEST(PlanarDecimation, Disk2kStaysDelaunayAfterEveryRemoval) {
@@ -104,45 +145,7 @@ TEST(PlanarDecimation, ShuffleAndTargetStopExactly) {
 TEST(PlanarDecimation, NonDelaunayInputIsEmptiedByTheThesisPathAlone) {
     // Flip edges of a slotted Delaunay disk to make it far from Delaunay, then decimate
     // with and without the fallback: both stay valid and keep the area.
-    auto make = [] {
-        // A disk with a thin slot cut into it: a non-convex boundary whose long edges the
-        // local Delaunay tessellation of the last loops misses, whatever the order.
-        const std::vector<Vec3d> pts = generate_disk(1500, 9);
-        std::vector<int> tri;
-        delaunay_faces(pts, tri);
-        RawMesh raw;
-        raw.points = pts;
-        for (size_t f = 0; f < tri.size(); f += 3) {
-            const double cx = (pts[tri[f]].x + pts[tri[f + 1]].x + pts[tri[f + 2]].x) / 3;
-            const double cy = (pts[tri[f]].y + pts[tri[f + 1]].y + pts[tri[f + 2]].y) / 3;
-            if (cx > -0.2 && std::fabs(cy) < 0.04) continue;
-            raw.indices.insert(raw.indices.end(), {tri[f], tri[f + 1], tri[f + 2]});
-            raw.face_offsets.push_back(static_cast<int>(raw.indices.size()));
-        }
-        SurfaceMesh m = build_surface(raw, "slotted disk");
-        // Three sweeps of flips make it far from Delaunay; a last one makes edges between
-        // two boundary vertices (the far corners of a convex quad across the slot or the
-        // rim), which outlive every removal.
-        auto p = [&](TriMesh::VertexHandle v) {
-            auto q = m.mesh.point(v);
-            return Vec2{q[0], q[1]};
-        };
-        for (int sweep = 0; sweep < 4; ++sweep)
-            for (auto e : m.mesh.edges()) {
-                if (!m.mesh.is_flip_ok(e)) continue;
-                auto h = m.mesh.halfedge_handle(e, 0);
-                auto a = m.mesh.from_vertex_handle(h), b = m.mesh.to_vertex_handle(h);
-                auto c = m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h));
-                auto d = m.mesh.to_vertex_handle(
-                    m.mesh.next_halfedge_handle(m.mesh.opposite_halfedge_handle(h)));
-                const bool wanted = sweep < 3 ? (e.idx() + sweep) % 2 == 0
-                                              : m.mesh.is_boundary(c) && m.mesh.is_boundary(d);
-                // only flip convex quads, so the mesh stays a valid triangulation
-                if (wanted && orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0)
-                    m.mesh.flip(e);
-            }
-        return m;
-    };
+    auto make = flipped_slotted_disk;
     SurfaceMesh a = make(), b = make();
     ASSERT_GT(count_non_delaunay_edges(a), 0);
     const double a0 = area(a);
@@ -253,4 +256,42 @@ TEST(PlanarDecimation, RunForStopsAtTheVertexCountAndAccountsItsTime) {
     // Nothing left to do at that count: further batches return at once.
     EXPECT_TRUE(dec.run_for(0.0005, stop_at));
     EXPECT_EQ(dec.stats().removed, 1000);
+}
+
+// Where every spoke of a star is locally Delaunay, a removal fills the loop with its
+// constrained Delaunay triangulation directly (star_delaunay_inside); a step drawn for the
+// viewer builds the thesis's whole tessellation and its stacks. Both runs must make the same
+// mesh, on a Delaunay disk (the shortcut everywhere), a grid (cocircular: the ids decide)
+// and a disk flipped far from Delaunay (the shortcut here and there, rejections between).
+TEST(PlanarDecimation, TheSpokeShortcutMakesTheThesisMesh) {
+    auto triangles = [](const SurfaceMesh& m) {
+        std::vector<std::array<int, 3>> out;
+        for (auto f : m.mesh.faces()) {
+            std::array<int, 3> t;
+            int k = 0;
+            for (auto v : m.mesh.fv_range(f))
+                t[k++] = v.idx();
+            std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+            out.push_back(t);
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    const SurfaceMesh meshes[] = {from_points(generate_disk(3000, 21)),
+                                  from_points(generate_grid(30, 25)), flipped_slotted_disk()};
+    DecimateOptions no_fallback; // else the fallback fills what the stacks refuse at once
+    no_fallback.fallback = false;
+    for (const SurfaceMesh& input : meshes) {
+        SurfaceMesh shortcut = input, thesis = input;
+        SurfaceDecimator fast(shortcut, no_fallback);
+        fast.run();
+        SurfaceDecimator slow(thesis, no_fallback);
+        StepRecord rec;
+        while (slow.step(&rec) != Outcome::Finished) {
+        }
+        EXPECT_EQ(fast.stats().removed, slow.stats().removed);
+        EXPECT_EQ(fast.stats().rejected, slow.stats().rejected);
+        EXPECT_EQ(triangles(shortcut), triangles(thesis));
+        EXPECT_TRUE(check_surface(shortcut).valid);
+    }
 }

@@ -184,3 +184,66 @@ TEST(StarDelaunay, ItsFaceIdsClassifyAsTheKeysDo) {
     EXPECT_GT(compared, 4000);
     EXPECT_GT(pockets, compared / 2); // most loops are not convex: Exterior stacks are met
 }
+
+// star_delaunay_inside takes a loop only where every spoke is locally Delaunay; there the
+// thesis's stacks on star_delaunay's whole tessellation must keep exactly its triangles.
+// Random kernels inside random star-shaped loops meet the condition now and then, and
+// where the stacks miss a loop face (a loop edge not Delaunay among the loop's points) it
+// must refuse; the stars of a Delaunay disk meet it always.
+TEST(StarDelaunay, InsideOnlyIsWhatTheStacksKeep) {
+    std::mt19937_64 rng(10);
+    std::uniform_real_distribution<double> unit(0, 1);
+    Classifier classifier;
+    int missing = 0; // loops whose stacks miss a loop face
+    auto agrees = [&](const std::vector<Vec2>& loop, const std::vector<int64_t>& ids,
+                      const Vec2& kernel, int64_t kernel_id) {
+        Tris inside, whole;
+        std::vector<int> face_ids;
+        Classification c;
+        if (star_delaunay(loop, ids, kernel, whole, &face_ids)) {
+            classifier.classify_by_ids(3, face_ids, static_cast<int>(loop.size()), c);
+            missing += c.failure == ClassifyFailure::LoopFaceMissing;
+        }
+        if (!star_delaunay_inside(loop, ids, kernel, kernel_id, inside)) return 0;
+        EXPECT_FALSE(whole.empty());
+        EXPECT_TRUE(c.ok()) << loop.size() << " points";
+        Tris kept;
+        for (int s : c.valid)
+            kept.push_back(whole[s]);
+        EXPECT_EQ(canonical(inside), canonical(kept)) << loop.size() << " points";
+        return 1;
+    };
+    int accepted = 0, tried = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const int n = 3 + static_cast<int>(rng() % 12);
+        std::vector<Vec2> loop(n);
+        std::vector<int64_t> ids(n);
+        for (int i = 0; i < n; ++i) {
+            const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n, r = 0.05 + 2 * unit(rng) * unit(rng);
+            loop[i] = {r * std::cos(angle), r * std::sin(angle)};
+            ids[i] = static_cast<int64_t>(rng() % 1000000);
+        }
+        ++tried;
+        accepted += agrees(loop, ids, {0.2 * unit(rng), 0.2 * unit(rng)}, 1000000);
+    }
+    std::printf("%d of %d random loops with locally Delaunay spokes\n", accepted, tried);
+    std::printf("%d of all miss a loop face\n", missing);
+    EXPECT_GT(accepted, tried / 20);
+    EXPECT_GT(missing, tried / 100); // the refusals that matter were met
+    const SurfaceMesh m = [] {
+        RawMesh raw;
+        raw.points = generate_disk(3000, 4);
+        return build_surface(raw, "disk");
+    }();
+    int stars = 0, by_inside = 0;
+    Star s;
+    for (auto v : m.mesh.vertices()) {
+        if (gather_star(m, v, s) != StarStatus::Ok || s.boundary) continue;
+        std::vector<int64_t> ids;
+        for (auto h : s.loop)
+            ids.push_back(h.idx());
+        ++stars;
+        by_inside += agrees(s.loop2d, ids, s.v2d, v.idx());
+    }
+    EXPECT_EQ(by_inside, stars);
+}

@@ -74,6 +74,7 @@ bool folds_across(const TriMesh& mesh, TriMesh::VertexHandle a, TriMesh::VertexH
 Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                             const RemovalOptions& opt, Criterion* criterion, StepRecord* record) {
     begin_plan();
+    recording_ = record != nullptr;
     if (record) {
         record->clear();
         record->candidate = v.idx();
@@ -373,51 +374,60 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     ids_.resize(n);
     for (int i = 0; i < n; ++i)
         ids_[i] = star_.loop[p.idx[i]].idx();
-    // Loop faces in patch-local indices; for an open patch the last is the chord.
-    patch_keys_.clear();
-    for (int i = 0; i < n; ++i) {
-        int e[2] = {i, next_in_loop(i, n)};
-        patch_keys_.push_back(face_key(e, 2));
-    }
     Reason reason = Reason::None;
     // The record shows the first patch's tessellation and stacks (the whole loop unless
     // the loop is split at a feature).
     std::vector<std::array<int, 3>>& local = which == 0 ? local_ : scratch_tris_;
-    Classification& cls = which == 0 ? classification_ : classification2_;
     local.clear();
-    // A whole loop is usually star-shaped about the vertex in the plane (always, for
-    // planar input): then cut and flip make the same triangles as Bowyer-Watson, with a
-    // seventh fewer instructions per planar removal.
     const bool whole = patch_count_ == 1 && !p.open;
-    const bool star_shaped = whole && star_delaunay(p.p2d, ids_, star_.v2d, local, &face_ids_);
-    bool have_dt = star_shaped;
-    if (!have_dt) {
-        // Scanning every triangle to locate a point is fastest for the usual loops of a
-        // few dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk
-        // short.
-        have_dt =
-            dt_.build(p.p2d, ids_, n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
-        if (have_dt) dt_.finite_triangles(local);
-    }
-    if (star_shaped) {
-        classifier_.classify_by_ids(3, face_ids_, n, cls); // the adjacency gives the ids
-        if (which == 0) loop_keys_ = patch_keys_;
-    } else if (have_dt) {
-        flat_.clear();
-        for (auto& t : local)
-            flat_.insert(flat_.end(), t.begin(), t.end());
-        classifier_.classify(3, flat_, patch_keys_, cls);
-        if (which == 0) loop_keys_ = patch_keys_;
+    if (whole && !recording_ &&
+        star_delaunay_inside(p.p2d, ids_, star_.v2d, star_.v.idx(), local)) {
+        // Every spoke is locally Delaunay (always, in a Delaunay planar mesh): the stacks
+        // would keep exactly the loop's constrained Delaunay triangulation, made here
+        // without the hull's pockets and the stacks. A step drawn for the viewer takes the
+        // thesis's path, to show them.
+        reason = add(local, RemovalPath::Delaunay);
     } else {
-        cls.failure = ClassifyFailure::LoopFaceMissing;
-    }
-    if (have_dt && cls.ok()) {
-        chosen_.clear();
-        for (int s : cls.valid)
-            chosen_.push_back(local[s]);
-        reason = add(chosen_, RemovalPath::Delaunay);
-    } else {
-        reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
+        // Loop faces in patch-local indices; for an open patch the last is the chord.
+        patch_keys_.clear();
+        for (int i = 0; i < n; ++i) {
+            int e[2] = {i, next_in_loop(i, n)};
+            patch_keys_.push_back(face_key(e, 2));
+        }
+        Classification& cls = which == 0 ? classification_ : classification2_;
+        // A whole loop is usually star-shaped about the vertex in the plane (always, for
+        // planar input): then cut and flip make the same triangles as Bowyer-Watson, with a
+        // seventh fewer instructions per planar removal.
+        const bool star_shaped = whole && star_delaunay(p.p2d, ids_, star_.v2d, local, &face_ids_);
+        bool have_dt = star_shaped;
+        if (!have_dt) {
+            // Scanning every triangle to locate a point is fastest for the usual loops of a
+            // few dozen vertices, but d^2 for a vertex of high degree; loop order keeps a walk
+            // short.
+            have_dt = dt_.build(p.p2d, ids_,
+                                n > 64 ? Delaunay2D::Locate::Walk : Delaunay2D::Locate::Scan);
+            if (have_dt) dt_.finite_triangles(local);
+        }
+        if (star_shaped) {
+            classifier_.classify_by_ids(3, face_ids_, n, cls); // the adjacency gives the ids
+            if (which == 0) loop_keys_ = patch_keys_;
+        } else if (have_dt) {
+            flat_.clear();
+            for (auto& t : local)
+                flat_.insert(flat_.end(), t.begin(), t.end());
+            classifier_.classify(3, flat_, patch_keys_, cls);
+            if (which == 0) loop_keys_ = patch_keys_;
+        } else {
+            cls.failure = ClassifyFailure::LoopFaceMissing;
+        }
+        if (have_dt && cls.ok()) {
+            chosen_.clear();
+            for (int s : cls.valid)
+                chosen_.push_back(local[s]);
+            reason = add(chosen_, RemovalPath::Delaunay);
+        } else {
+            reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
+        }
     }
     const bool surface = m.kind == MeshKind::Surface;
     if (first_fill_enough_ && count) return Reason::None;

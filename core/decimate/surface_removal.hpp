@@ -92,6 +92,7 @@ class SurfaceRemover {
 
   private:
     bool pricing_only_ = false;
+    bool recording_ = false; // this plan fills a StepRecord: the thesis's path, stacks shown
     bool replanned_ = false; // the last plan was replan()'s
     size_t replanned_local_ = 0;
     bool first_fill_enough_ = false; // of this plan: see set_pricing_only()

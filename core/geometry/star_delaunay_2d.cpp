@@ -45,9 +45,12 @@ template <bool kInRange> int orient(const Vec2& a, const Vec2& b, const Vec2& c)
     return kInRange ? orient2d_in_range(a, b, c) : orient2d(a, b, c);
 }
 
-template <bool kInRange>
+// kInside: the loop's constrained Delaunay triangulation alone, and only where every spoke
+// from the kernel (id kernel_id) is locally Delaunay (see the header).
+template <bool kInRange, bool kInside>
 bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
-                 std::vector<std::array<int, 3>>& out, std::vector<int>* face_ids) {
+                 int64_t kernel_id, std::vector<std::array<int, 3>>& out,
+                 std::vector<int>* face_ids) {
     const int n = static_cast<int>(loop.size());
     const Vec2* p = loop.data();
 
@@ -60,6 +63,18 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
         crossings += p[i].y < kernel.y && p[j].y >= kernel.y;
     }
     if (crossings != 1) return false;
+    if constexpr (kInside) {
+        // Spoke to i, between the star's triangles (kernel, i, i+1) and (kernel, i-1, i):
+        // i-1 must lie outside the first one's circle.
+        for (int i = 0; i < n; ++i) {
+            const int a = i == 0 ? n - 1 : i - 1, c = i + 1 == n ? 0 : i + 1;
+            const int s = kInRange ? incircle_sos_in_range(kernel, p[i], p[c], p[a], kernel_id,
+                                                           ids[i], ids[c], ids[a])
+                                   : incircle_sos(kernel, p[i], p[c], p[a], kernel_id, ids[i],
+                                                  ids[c], ids[a]);
+            if (s >= 0) return false;
+        }
+    }
 
     Triangulation T(n);
     int next[kMax], prev[kMax];
@@ -95,7 +110,7 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
     // (a, b, i) outside the loop, and the chain stays star-shaped around the kernel. The
     // hull keeps its collinear points, as Delaunay2D's does.
     relink();
-    for (int left = n, i = 0, since = 0; since < left;) {
+    for (int left = n, i = 0, since = 0; !kInside && since < left;) {
         const int a = prev[i], b = next[i];
         if (orient<kInRange>(p[a], p[i], p[b]) < 0) {
             if (!T.add(a, b, i)) return false;
@@ -110,7 +125,8 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
     }
 
     // Lawson's flips until every interior edge is locally Delaunay, with the ids' tie-break:
-    // the result is then the Delaunay triangulation itself.
+    // the result is then the Delaunay triangulation itself (without the pockets, the
+    // constrained one: a loop edge has no triangle across to flip with).
     for (int flips = 0; T.top > 0;) {
         const auto [a, b] = T.stack[--T.top];
         T.queued[a * kMax + b] = 0;
@@ -134,7 +150,7 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
         T.push(c, a), T.push(a, d), T.push(d, b), T.push(b, c);
     }
     out.assign(T.tri.begin(), T.tri.begin() + T.count);
-    if (face_ids) {
+    if (!kInside && face_ids) {
         // The classifier's dense face ids: loop edge i -> i+1 is i, the others n, n+1, ...
         // numbered in `queued`, which the flips left all zero.
         face_ids->resize(3 * static_cast<size_t>(T.count));
@@ -167,8 +183,19 @@ bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, con
     if (n < 3 || n > kMax) return false;
     const Vec2 k[1] = {kernel};
     return in_filter_range(loop) && in_filter_range(k)
-               ? triangulate<true>(loop, ids, kernel, out, face_ids)
-               : triangulate<false>(loop, ids, kernel, out, face_ids);
+               ? triangulate<true, false>(loop, ids, kernel, -1, out, face_ids)
+               : triangulate<false, false>(loop, ids, kernel, -1, out, face_ids);
+}
+
+bool star_delaunay_inside(std::span<const Vec2> loop, std::span<const int64_t> ids,
+                          const Vec2& kernel, int64_t kernel_id,
+                          std::vector<std::array<int, 3>>& out) {
+    const int n = static_cast<int>(loop.size());
+    if (n < 3 || n > kMax) return false;
+    const Vec2 k[1] = {kernel};
+    return in_filter_range(loop) && in_filter_range(k)
+               ? triangulate<true, true>(loop, ids, kernel, kernel_id, out, nullptr)
+               : triangulate<false, true>(loop, ids, kernel, kernel_id, out, nullptr);
 }
 
 } // namespace decimo

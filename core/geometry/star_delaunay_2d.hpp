@@ -34,4 +34,26 @@ constexpr int kStarDelaunayMaxPoints = 32;
 bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
                    std::vector<std::array<int, 3>>& out, std::vector<int>* face_ids = nullptr);
 
+// The triangles of star_delaunay's result that lie inside the loop, made without the
+// pockets, where that is provably all the thesis's stacks would keep: when every spoke from
+// the kernel (the removed vertex, perturbation id kernel_id) is locally Delaunay in the
+// star, i.e. loop[i-1] lies strictly outside the circle through kernel, loop[i], loop[i+1].
+//
+// Why that suffices: lift the points to the paraboloid (perturbed by the ids). Locally
+// Delaunay spokes make the lifted star convex around the kernel, so the plane of each
+// lifted star triangle (kernel, loop[i], loop[i+1]) passes below every other lifted loop
+// point: the circle through the kernel, loop[i] and loop[i+1] holds no loop point, so loop
+// edge i is an edge of the loop's Delaunay triangulation. With every loop edge there, no
+// loop face is missing, the stacks keep exactly the triangles inside the loop, and those
+// are the loop's constrained Delaunay triangulation, which cutting ears and flipping
+// inside the loop makes. A mesh whose interior edges are all locally Delaunay (a Delaunay
+// planar mesh) meets the condition at every interior vertex.
+//
+// Returns false, with `out` unspecified, where the condition fails or star_delaunay would
+// (not star-shaped, too long, three collinear points): the caller then takes the thesis's
+// path. On success `out` holds the n - 2 triangles, counter-clockwise, as indices into loop.
+bool star_delaunay_inside(std::span<const Vec2> loop, std::span<const int64_t> ids,
+                          const Vec2& kernel, int64_t kernel_id,
+                          std::vector<std::array<int, 3>>& out);
+
 } // namespace decimo
