@@ -354,19 +354,20 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     std::vector<Candidate>& out = candidates_[which];
     size_t& count = candidate_count_[which];
     count = 0;
-    auto add = [&](std::span<const std::array<int, 3>> tris, RemovalPath path) {
-        double shape = 0;
-        if (!defer_checks_) {
+    // valid: the fill is known to pass check() (its shape then is the planar one, -1).
+    auto add = [&](std::span<const std::array<int, 3>> tris, RemovalPath path, bool valid = false) {
+        double shape = -1;
+        if (!valid && !defer_checks_) {
             Reason r = check(m, opt, p, tris, shape);
             if (r != Reason::None) return r;
-        } else if (shape_ranked_) {
+        } else if (!valid && shape_ranked_) {
             shape = shape_of(m, p, tris);
         }
         if (out.size() <= count) out.resize(count + 1);
         out[count].tris.assign(tris.begin(), tris.end());
         out[count].path = path;
         out[count].shape = shape;
-        out[count].checked = !defer_checks_;
+        out[count].checked = valid || !defer_checks_;
         out[count].verdict = Reason::None;
         ++count;
         return Reason::None;
@@ -385,8 +386,11 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         // Every spoke is locally Delaunay (always, in a Delaunay planar mesh): the stacks
         // would keep exactly the loop's constrained Delaunay triangulation, made here
         // without the hull's pockets and the stacks. A step drawn for the viewer takes the
-        // thesis's path, to show them.
-        reason = add(local, RemovalPath::Delaunay);
+        // thesis's path, to show them. In a verified planar embedding this fill passes
+        // check() by construction: n - 2 counter-clockwise triangles (exact predicates) that
+        // tile the loop, and no diagonal can be an edge outside the star.
+        reason =
+            add(local, RemovalPath::Delaunay, m.kind == MeshKind::Planar && m.planar_embedding);
     } else {
         // Loop faces in patch-local indices; for an open patch the last is the chord.
         patch_keys_.clear();
@@ -466,7 +470,7 @@ bool SurfaceRemover::passes(const SurfaceMesh& m, const RemovalOptions& opt, siz
 // best held.
 Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
                               Criterion* criterion) {
-    pick_.assign(patch_count_, 0);
+    pick_ = {0, 0};
     auto smallest = [&] { // the worst shape of the picked fills
         double a = 1;
         for (size_t k = 0; k < patch_count_; ++k)
@@ -593,7 +597,7 @@ double SurfaceRemover::attribute_error(const SurfaceMesh& m, const RemovalOption
 }
 
 // chosen_ (loop-local) and planned_ (global ids) for one candidate per patch.
-void SurfaceRemover::assemble(const std::vector<size_t>& pick) {
+void SurfaceRemover::assemble(const Pick& pick) {
     chosen_.clear();
     planned_.clear();
     for (size_t k = 0; k < patch_count_; ++k) {

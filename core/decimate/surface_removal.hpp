@@ -91,6 +91,8 @@ class SurfaceRemover {
     const std::vector<TriMesh::FaceHandle>& fresh_faces() const { return fresh_; }
 
   private:
+    // The candidate picked for each patch (a loop split at a feature has two).
+    using Pick = std::array<size_t, 2>;
     bool pricing_only_ = false;
     bool recording_ = false; // this plan fills a StepRecord: the thesis's path, stacks shown
     bool replanned_ = false; // the last plan was replan()'s
@@ -129,7 +131,7 @@ class SurfaceRemover {
     bool passes(const SurfaceMesh& m, const RemovalOptions& opt, size_t patch, size_t c,
                 Reason& refused);
     double attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const;
-    void assemble(const std::vector<size_t>& pick);
+    void assemble(const Pick& pick);
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void begin_plan();
     void rewire_interior(TriMesh& mesh);
@@ -172,7 +174,7 @@ class SurfaceRemover {
     std::vector<double> shape_scratch_;
     std::vector<Vec3> patch_points_;
     std::vector<uint64_t> patch_keys_;
-    std::vector<size_t> pick_, best_pick_;
+    Pick pick_{}, best_pick_{};
     std::vector<std::pair<double, size_t>> order_; // (lower bound of cost, candidate)
 };
 

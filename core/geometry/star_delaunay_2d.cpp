@@ -147,7 +147,12 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
         T.edge(a, b) = T.edge(b, a) = 0;
         T.edge(a, d) = T.edge(d, c) = static_cast<uint8_t>(t + 1); // c -> a stays t's
         T.edge(b, c) = T.edge(c, d) = static_cast<uint8_t>(u + 1); // d -> b stays u's
-        T.push(c, a), T.push(a, d), T.push(d, b), T.push(b, c);
+        // Without pockets a loop edge has nothing across it: no need to queue it.
+        auto push = [&](int x, int y) {
+            const int gap = x > y ? x - y : y - x;
+            if (!kInside || (gap != 1 && gap != n - 1)) T.push(x, y);
+        };
+        push(c, a), push(a, d), push(d, b), push(b, c);
     }
     out.assign(T.tri.begin(), T.tri.begin() + T.count);
     if (!kInside && face_ids) {
