@@ -60,6 +60,7 @@ SurfaceMesh flipped_slotted_disk() {
             if (wanted && orient2d(p(c), p(a), p(d)) > 0 && orient2d(p(d), p(b), p(c)) > 0)
                 m.mesh.flip(e);
         }
+    m.planar_delaunay.set(false); // what load verified no longer holds
     return m;
 }
 
@@ -294,4 +295,49 @@ TEST(PlanarDecimation, TheSpokeShortcutMakesTheThesisMesh) {
         EXPECT_EQ(triangles(shortcut), triangles(thesis));
         EXPECT_TRUE(check_surface(shortcut).valid);
     }
+}
+
+// The load verifies that a planar mesh is Delaunay, and so its removals skip the spoke
+// tests. A removal by any fill but an interior star's Delaunay one clears that (here
+// boundary decimation, cleared to be safe), so a later run tests spokes again and still
+// makes the thesis's mesh.
+TEST(PlanarDecimation, TheDelaunayFlagIsVerifiedAtLoadAndClearedByOtherFills) {
+    SurfaceMesh disk = from_points(generate_disk(3000, 22));
+    EXPECT_TRUE(disk.planar_delaunay.get());
+    SurfaceMesh flipped = flipped_slotted_disk();
+    const std::string path = ::testing::TempDir() + "flipped_disk.off";
+    save_surface(flipped, path);
+    EXPECT_FALSE(load_surface(path).planar_delaunay.get());
+
+    DecimateOptions boundary;
+    boundary.boundary_tolerance = 0.2;
+    boundary.target_vertices = 300;
+    SurfaceDecimator first(disk, boundary);
+    first.run();
+    ASSERT_GT(first.stats().removed - first.stats().removed_interior, 0);
+    EXPECT_FALSE(disk.planar_delaunay.get());
+
+    auto triangles = [](const SurfaceMesh& m) {
+        std::vector<std::array<int, 3>> out;
+        for (auto f : m.mesh.faces()) {
+            std::array<int, 3> t;
+            int k = 0;
+            for (auto v : m.mesh.fv_range(f))
+                t[k++] = v.idx();
+            std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+            out.push_back(t);
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    DecimateOptions no_fallback;
+    no_fallback.fallback = false;
+    SurfaceMesh shortcut = disk, thesis = disk;
+    SurfaceDecimator fast(shortcut, no_fallback);
+    fast.run();
+    SurfaceDecimator slow(thesis, no_fallback);
+    StepRecord rec;
+    while (slow.step(&rec) != Outcome::Finished) {
+    }
+    EXPECT_EQ(triangles(shortcut), triangles(thesis));
 }

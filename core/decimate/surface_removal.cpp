@@ -381,8 +381,10 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     std::vector<std::array<int, 3>>& local = which == 0 ? local_ : scratch_tris_;
     local.clear();
     const bool whole = patch_count_ == 1 && !p.open;
+    const bool planar = m.kind == MeshKind::Planar;
+    const StarFacts known{planar && m.planar_delaunay.get(), planar && m.planar_in_filter_range};
     if (whole && !recording_ &&
-        star_delaunay_inside(p.p2d, ids_, star_.v2d, star_.v.idx(), local)) {
+        star_delaunay_inside(p.p2d, ids_, star_.v2d, star_.v.idx(), local, known)) {
         // Every spoke is locally Delaunay (always, in a Delaunay planar mesh): the stacks
         // would keep exactly the loop's constrained Delaunay triangulation, made here
         // without the hull's pockets and the stacks. A step drawn for the viewer takes the
@@ -756,6 +758,9 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
     label_new_faces(m, star_values_, fresh_);
     if (!m.corner_attributes.empty()) label_new_corners(m, star_corners_, fresh_);
     if (criterion) criterion->removed(m, star_, fresh_);
+    // Only an interior star's Delaunay fill keeps a Delaunay mesh Delaunay.
+    if ((star_.boundary || path_ != RemovalPath::Delaunay) && m.planar_delaunay.get())
+        m.planar_delaunay.set(false);
 }
 
 // Replaces the star of an interior vertex in place. A degree-d star has d faces and d

@@ -46,10 +46,11 @@ template <bool kInRange> int orient(const Vec2& a, const Vec2& b, const Vec2& c)
 }
 
 // kInside: the loop's constrained Delaunay triangulation alone, and only where every spoke
-// from the kernel (id kernel_id) is locally Delaunay (see the header).
+// from the kernel (id kernel_id) is locally Delaunay (see the header), tested unless the
+// caller knows it.
 template <bool kInRange, bool kInside>
 bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
-                 int64_t kernel_id, std::vector<std::array<int, 3>>& out,
+                 int64_t kernel_id, bool test_spokes, std::vector<std::array<int, 3>>& out,
                  std::vector<int>* face_ids) {
     const int n = static_cast<int>(loop.size());
     const Vec2* p = loop.data();
@@ -63,7 +64,7 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
         crossings += p[i].y < kernel.y && p[j].y >= kernel.y;
     }
     if (crossings != 1) return false;
-    if constexpr (kInside) {
+    if (kInside && test_spokes) {
         // Spoke to i, between the star's triangles (kernel, i, i+1) and (kernel, i-1, i):
         // i-1 must lie outside the first one's circle.
         for (int i = 0; i < n; ++i) {
@@ -109,7 +110,7 @@ bool triangulate(std::span<const Vec2> loop, std::span<const int64_t> ids, const
     // The pockets between the loop and its hull: a reflex vertex i closes the triangle
     // (a, b, i) outside the loop, and the chain stays star-shaped around the kernel. The
     // hull keeps its collinear points, as Delaunay2D's does.
-    relink();
+    if (!kInside) relink();
     for (int left = n, i = 0, since = 0; !kInside && since < left;) {
         const int a = prev[i], b = next[i];
         if (orient<kInRange>(p[a], p[i], p[b]) < 0) {
@@ -188,19 +189,20 @@ bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, con
     if (n < 3 || n > kMax) return false;
     const Vec2 k[1] = {kernel};
     return in_filter_range(loop) && in_filter_range(k)
-               ? triangulate<true, false>(loop, ids, kernel, -1, out, face_ids)
-               : triangulate<false, false>(loop, ids, kernel, -1, out, face_ids);
+               ? triangulate<true, false>(loop, ids, kernel, -1, false, out, face_ids)
+               : triangulate<false, false>(loop, ids, kernel, -1, false, out, face_ids);
 }
 
 bool star_delaunay_inside(std::span<const Vec2> loop, std::span<const int64_t> ids,
                           const Vec2& kernel, int64_t kernel_id,
-                          std::vector<std::array<int, 3>>& out) {
+                          std::vector<std::array<int, 3>>& out, const StarFacts& known) {
     const int n = static_cast<int>(loop.size());
     if (n < 3 || n > kMax) return false;
     const Vec2 k[1] = {kernel};
-    return in_filter_range(loop) && in_filter_range(k)
-               ? triangulate<true, true>(loop, ids, kernel, kernel_id, out, nullptr)
-               : triangulate<false, true>(loop, ids, kernel, kernel_id, out, nullptr);
+    const bool in_range = known.in_filter_range || (in_filter_range(loop) && in_filter_range(k));
+    const bool test = !known.spokes_delaunay;
+    return in_range ? triangulate<true, true>(loop, ids, kernel, kernel_id, test, out, nullptr)
+                    : triangulate<false, true>(loop, ids, kernel, kernel_id, test, out, nullptr);
 }
 
 } // namespace decimo

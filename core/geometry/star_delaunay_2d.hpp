@@ -52,8 +52,14 @@ bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, con
 // Returns false, with `out` unspecified, where the condition fails or star_delaunay would
 // (not star-shaped, too long, three collinear points): the caller then takes the thesis's
 // path. On success `out` holds the n - 2 triangles, counter-clockwise, as indices into loop.
+//
+// What the caller may know of every star of its mesh, so that no star tests it again.
+struct StarFacts {
+    bool spokes_delaunay = false; // every spoke is locally Delaunay (a Delaunay mesh)
+    bool in_filter_range = false; // every coordinate is in the predicates' filter range
+};
 bool star_delaunay_inside(std::span<const Vec2> loop, std::span<const int64_t> ids,
                           const Vec2& kernel, int64_t kernel_id,
-                          std::vector<std::array<int, 3>>& out);
+                          std::vector<std::array<int, 3>>& out, const StarFacts& known = {});
 
 } // namespace decimo

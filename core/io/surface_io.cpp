@@ -4,6 +4,7 @@
 #include "geometry/planar_embedding.hpp"
 #include "io/input_error.hpp"
 #include "io/load_progress.hpp"
+#include "mesh/mesh_check.hpp"
 #include "mesh/soup_topology.hpp"
 
 #include <OpenMesh/Core/System/omstream.hh>
@@ -371,6 +372,15 @@ SurfaceMesh build_surface(const RawMesh& raw, const std::string& path, bool weld
         if (mesh.is_isolated(v)) out.frozen[v.idx()] = 1;
     out.planar_orientation = signed_area < 0 ? -1 : 1;
     out.planar_embedding = out.side_faces.empty() && is_planar_embedding(out);
+    if (out.kind == MeshKind::Planar) {
+        out.planar_delaunay.set(count_non_delaunay_edges(out) == 0);
+        bool in_range = true;
+        for (auto v : mesh.vertices()) {
+            const Vec2 p[1] = {{mesh.point(v)[0], mesh.point(v)[1]}};
+            in_range = in_range && in_filter_range(p);
+        }
+        out.planar_in_filter_range = in_range;
+    }
     out.scalar = std::move(scalar);
     out.scalar_name = raw.scalar_name;
     return out;

@@ -11,6 +11,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include <string>
@@ -40,6 +41,21 @@ inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
 }
 
 enum class MeshKind { Planar, Surface, Volume };
+
+// A fact about a mesh that removals on several threads may each find broken and clear at
+// once. Relaxed: a removal reads it only for a star no other thread is changing, and the
+// rounds' end orders everything else. Copies take the value.
+struct ClearableFlag {
+    std::atomic<bool> on{false};
+    ClearableFlag() = default;
+    ClearableFlag(const ClearableFlag& o) : on(o.get()) {}
+    ClearableFlag& operator=(const ClearableFlag& o) {
+        set(o.get());
+        return *this;
+    }
+    bool get() const { return on.load(std::memory_order_relaxed); }
+    void set(bool v) { on.store(v, std::memory_order_relaxed); }
+};
 const char* to_string(MeshKind k);
 
 // A loaded triangle mesh and what was learned about it while loading.
@@ -51,6 +67,15 @@ struct SurfaceMesh {
     // Planar meshes only: verified at load to cover the plane at most once (see
     // planar_embedding.hpp); removals keep it so.
     bool planar_embedding = false;
+    // Planar meshes only, verified at load: every interior edge is locally Delaunay (by
+    // the ids' perturbation, as count_non_delaunay_edges tests), so every spoke is, and a
+    // removal need not test its spokes (star_delaunay_2d.hpp). Removals by the Delaunay
+    // fill keep it so; any other removal clears it. A program that edits the mesh itself
+    // must clear it (and planar_embedding) or verify them again.
+    ClearableFlag planar_delaunay;
+    // Planar meshes only: every coordinate is in the predicates' filter range
+    // (in_filter_range), so every star's is; coordinates never change.
+    bool planar_in_filter_range = false;
     // Vertices that must stay: members of degenerate or non-manifold input elements.
     std::vector<char> frozen;
     // Optional per-vertex scalar field (PLY property or side file), empty if none.
