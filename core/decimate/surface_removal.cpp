@@ -790,17 +790,27 @@ void SurfaceRemover::rewire_interior(TriMesh& mesh) {
     }
     // Diagonals reuse spoke edges 0 .. d-4.
     diagonals_.clear();
+    const bool table = d <= kTableLoop;
     auto halfedge_for = [&](int i, int j) {
         if (j == next_in_loop(i, d)) return loop_he_[i];
-        for (const auto& dg : diagonals_) {
-            if (dg.i == i && dg.j == j) return dg.h;
-            if (dg.i == j && dg.j == i) return mesh.opposite_halfedge_handle(dg.h);
+        if (table) {
+            if (const int h = diagonal_table_[i * kTableLoop + j]; h >= 0)
+                return TriMesh::HalfedgeHandle(h);
+        } else {
+            for (const auto& dg : diagonals_) {
+                if (dg.i == i && dg.j == j) return dg.h;
+                if (dg.i == j && dg.j == i) return mesh.opposite_halfedge_handle(dg.h);
+            }
         }
         auto e = mesh.edge_handle(spokes_[diagonals_.size()]);
         TriMesh::HalfedgeHandle h = mesh.halfedge_handle(e, 0);
         mesh.set_vertex_handle(h, star_.loop[j]);
         mesh.set_vertex_handle(mesh.opposite_halfedge_handle(h), star_.loop[i]);
         diagonals_.push_back({i, j, h});
+        if (table) {
+            diagonal_table_[i * kTableLoop + j] = h.idx();
+            diagonal_table_[j * kTableLoop + i] = mesh.opposite_halfedge_handle(h).idx();
+        }
         return h;
     };
     for (size_t k = 0; k < chosen_.size(); ++k) {
@@ -816,6 +826,10 @@ void SurfaceRemover::rewire_interior(TriMesh& mesh) {
         mesh.set_halfedge_handle(f, h[0]);
         fresh_.push_back(f);
     }
+    if (table)
+        for (const auto& dg : diagonals_)
+            diagonal_table_[dg.i * kTableLoop + dg.j] = diagonal_table_[dg.j * kTableLoop + dg.i] =
+                -1;
     for (int k = d - 2; k < d; ++k)
         mesh.status(star_.faces[k]).set_deleted(true);
     for (int k = d - 3; k < d; ++k) {

@@ -161,6 +161,15 @@ class SurfaceRemover {
         TriMesh::HalfedgeHandle h; // loop[i] -> loop[j]
     };
     std::vector<Diagonal> diagonals_;
+    // For loops of up to kTableLoop vertices, the halfedge loop[i] -> loop[j] of each
+    // diagonal at [i * kTableLoop + j] (-1: none yet), reset after each rewire: the search
+    // through diagonals_ was a sixth of a planar removal's rewiring.
+    static constexpr int kTableLoop = 16;
+    std::array<int, kTableLoop* kTableLoop> diagonal_table_ = [] {
+        std::array<int, kTableLoop * kTableLoop> t;
+        t.fill(-1);
+        return t;
+    }();
     RemovalPath path_ = RemovalPath::None;
     double cost_ = 0;
     double star_min_angle_ = 0;
