@@ -6,6 +6,7 @@ target_link_libraries(decimo_test_meshes PUBLIC decimo_core)
 target_include_directories(decimo_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(decimo_tests
+  test_curve_keys.cpp
   test_predicates.cpp
   test_predicate_scales.cpp
   test_classify.cpp

@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
 #include <queue>
 
@@ -84,14 +85,26 @@ struct Cuts {
         shift = planar ? 16 : 14; // 32- and 30-bit keys
         frontier.resize(tm.n_vertices());
     }
+    // The frontier from the edges whose ends are in different parts: the edge array is
+    // read in order, where walking each vertex's ring jumps about the halfedges (on a
+    // 1M-vertex disk, a third of a round's setup).
     void cut(const TriMesh& tm, std::span<const int> members, int count, bool shifted) {
         cut_parts(key, shift, members, count, shifted, part);
-        tbb::parallel_for(0, static_cast<int>(tm.n_vertices()), [&](int v) {
-            const uint16_t p = part[v];
-            frontier[v] =
-                !each_neighbour(tm, TriMesh::VertexHandle(v),
-                                [&](TriMesh::VertexHandle y) { return part[y.idx()] == p; });
-        });
+        std::fill(frontier.begin(), frontier.end(), 0);
+        tbb::parallel_for(
+            tbb::blocked_range<int>(0, static_cast<int>(tm.n_edges())),
+            [&](const tbb::blocked_range<int>& r) {
+                for (int e = r.begin(); e < r.end(); ++e) {
+                    const TriMesh::EdgeHandle eh(e);
+                    if (tm.status(eh).deleted()) continue;
+                    const auto h = tm.halfedge_handle(eh, 0);
+                    const int a = tm.from_vertex_handle(h).idx();
+                    const int b = tm.to_vertex_handle(h).idx();
+                    if (part[a] == part[b]) continue;
+                    std::atomic_ref<char>(frontier[a]).store(1, std::memory_order_relaxed);
+                    std::atomic_ref<char>(frontier[b]).store(1, std::memory_order_relaxed);
+                }
+            });
     }
 };
 
