@@ -32,11 +32,17 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 using Vec3 = OpenMesh::Vec3d;
 
 // Triangles around a vertex (valence - 1 on the boundary; counted, so non-manifold fans
-// come out right too).
+// come out right too): the outgoing halfedges that have a face, walked directly (OpenMesh's
+// face circulator took most of a 1M-vertex decimator's setup).
 inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
+    const TriMesh::HalfedgeHandle start = m.halfedge_handle(v);
+    if (!start.is_valid()) return 0;
     int n = 0;
-    for (auto it = m.cvf_begin(v); it != m.cvf_end(v); ++it)
-        ++n;
+    TriMesh::HalfedgeHandle h = start;
+    do {
+        n += m.face_handle(h).is_valid();
+        h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
+    } while (h != start);
     return n;
 }
 
