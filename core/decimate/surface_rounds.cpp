@@ -236,8 +236,11 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
         // hold their rings.
         int count = parts;
         for (int round = 0; alive_ > stop_at; ++round) {
-            // What is left of the run's order: only candidates are cut and queued.
-            keep_in_parallel(order, [&](int v) { return candidate(v); });
+            // What is left of the run's order: only candidates are cut and queued. (Before
+            // any removal the order is the constructor's, all candidates: a 1M-vertex
+            // disk's filter took 2% of its run on 2 threads.)
+            if (round > 0 || stats_.removed > 0)
+                keep_in_parallel(order, [&](int v) { return candidate(v); });
             cuts.cut(tm, order, count, round % 2 == 1);
             work.assign(count, PartWork{});
             // With a target, each part takes its share of the removals still wanted.
