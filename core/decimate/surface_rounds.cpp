@@ -1,6 +1,7 @@
 // Parallel rounds for planar and surface meshes: rounds of spatial parts decimated in
 // parallel (see parts.hpp for why that is safe and deterministic), each round with half the
-// parts and its cuts shifted, down to two parts. `--order rounds` runs the queue's passes
+// parts and its cuts shifted, down to two parts (a few such rounds, while they remove
+// enough). `--order rounds` runs the queue's passes
 // in each part, then the one-at-a-time queue for the vertices the parts' frontiers kept;
 // `--order priority --threads N` (greedy rounds, below) the greedy order up to a price
 // limit per round, then the greedy heap.
@@ -28,7 +29,9 @@ namespace {
 
 // Below this many parts a round is the sequential tail.
 constexpr int kMinParts = 2;
-// Greedy rounds: at most this many two-part rounds after the halving ones.
+// At most this many two-part rounds after the halving ones, in --order rounds and in the
+// greedy rounds.
+constexpr int kLastQueueRounds = 4;
 constexpr int kLastGreedyRounds = 8;
 // Greedy rounds cut finer than the queue's: parts of 2048 candidates where a mesh has parts
 // at all. Against 4096, to 15% with quadric on 2 threads (best of 7): fandisk_large 0.171 s
@@ -234,7 +237,7 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
         // Each round's parts are fewer (larger) and cut elsewhere: the vertices a frontier
         // kept have long edges across the emptied part beside them, and a larger part can
         // hold their rings.
-        int count = parts;
+        int count = parts, two_part_rounds = 0;
         for (int round = 0; alive_ > stop_at; ++round) {
             // What is left of the run's order: only candidates are cut and queued. (Before
             // any removal the order is the constructor's, all candidates: a 1M-vertex
@@ -248,8 +251,16 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
             tbb::parallel_for(
                 0, count, [&](int p) { run_part(work[p], cuts.frontier, removers.local()); },
                 tbb::simple_partitioner());
+            const long long before = alive_;
             merge_parts(work);
-            if ((between_rounds && !between_rounds()) || count == kMinParts) break;
+            if (between_rounds && !between_rounds()) break;
+            // Two-part rounds, their cuts shifted in turn, go on while one removes a quarter
+            // of what is left: the tail's last vertices have large loops, one at a time
+            // (a 1M-vertex disk's tail went from 6394 removals to 571: 1.63x -> 1.71x the
+            // queue on 2 threads).
+            if (count == kMinParts &&
+                (++two_part_rounds > kLastQueueRounds || 4 * (before - alive_) < before))
+                break;
             count = std::max(kMinParts, count / 2);
         }
     }
