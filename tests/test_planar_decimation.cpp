@@ -64,6 +64,41 @@ SurfaceMesh flipped_slotted_disk() {
     return m;
 }
 
+// The mesh's triangles, each from its smallest vertex id, sorted: the same set whatever
+// order the faces were made in.
+std::vector<std::array<int, 3>> sorted_triangles(const SurfaceMesh& m) {
+    std::vector<std::array<int, 3>> out;
+    for (auto f : m.mesh.faces()) {
+        std::array<int, 3> t;
+        int k = 0;
+        for (auto v : m.mesh.fv_range(f))
+            t[k++] = v.idx();
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        out.push_back(t);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// run() (the spoke shortcut wherever it holds) against a step-by-step run with a record
+// (always the thesis's tessellation and stacks), with the thesis's options: no fallback,
+// which would fill at once what the stacks refuse.
+void expect_run_is_stepped_thesis(const SurfaceMesh& input) {
+    DecimateOptions no_fallback;
+    no_fallback.fallback = false;
+    SurfaceMesh shortcut = input, thesis = input;
+    SurfaceDecimator fast(shortcut, no_fallback);
+    fast.run();
+    SurfaceDecimator slow(thesis, no_fallback);
+    StepRecord rec;
+    while (slow.step(&rec) != Outcome::Finished) {
+    }
+    EXPECT_EQ(fast.stats().removed, slow.stats().removed);
+    EXPECT_EQ(fast.stats().rejected, slow.stats().rejected);
+    EXPECT_EQ(sorted_triangles(shortcut), sorted_triangles(thesis));
+    EXPECT_TRUE(check_surface(shortcut).valid);
+}
+
 } // namespace
 
 TEST(PlanarDecimation, Disk2kStaysDelaunayAfterEveryRemoval) {
@@ -265,36 +300,10 @@ TEST(PlanarDecimation, RunForStopsAtTheVertexCountAndAccountsItsTime) {
 // mesh, on a Delaunay disk (the shortcut everywhere), a grid (cocircular: the ids decide)
 // and a disk flipped far from Delaunay (the shortcut here and there, rejections between).
 TEST(PlanarDecimation, TheSpokeShortcutMakesTheThesisMesh) {
-    auto triangles = [](const SurfaceMesh& m) {
-        std::vector<std::array<int, 3>> out;
-        for (auto f : m.mesh.faces()) {
-            std::array<int, 3> t;
-            int k = 0;
-            for (auto v : m.mesh.fv_range(f))
-                t[k++] = v.idx();
-            std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-            out.push_back(t);
-        }
-        std::sort(out.begin(), out.end());
-        return out;
-    };
     const SurfaceMesh meshes[] = {from_points(generate_disk(3000, 21)),
                                   from_points(generate_grid(30, 25)), flipped_slotted_disk()};
-    DecimateOptions no_fallback; // else the fallback fills what the stacks refuse at once
-    no_fallback.fallback = false;
-    for (const SurfaceMesh& input : meshes) {
-        SurfaceMesh shortcut = input, thesis = input;
-        SurfaceDecimator fast(shortcut, no_fallback);
-        fast.run();
-        SurfaceDecimator slow(thesis, no_fallback);
-        StepRecord rec;
-        while (slow.step(&rec) != Outcome::Finished) {
-        }
-        EXPECT_EQ(fast.stats().removed, slow.stats().removed);
-        EXPECT_EQ(fast.stats().rejected, slow.stats().rejected);
-        EXPECT_EQ(triangles(shortcut), triangles(thesis));
-        EXPECT_TRUE(check_surface(shortcut).valid);
-    }
+    for (const SurfaceMesh& input : meshes)
+        expect_run_is_stepped_thesis(input);
 }
 
 // The load verifies that a planar mesh is Delaunay, and so its removals skip the spoke
@@ -316,28 +325,5 @@ TEST(PlanarDecimation, TheDelaunayFlagIsVerifiedAtLoadAndClearedByOtherFills) {
     first.run();
     ASSERT_GT(first.stats().removed - first.stats().removed_interior, 0);
     EXPECT_FALSE(disk.planar_delaunay.get());
-
-    auto triangles = [](const SurfaceMesh& m) {
-        std::vector<std::array<int, 3>> out;
-        for (auto f : m.mesh.faces()) {
-            std::array<int, 3> t;
-            int k = 0;
-            for (auto v : m.mesh.fv_range(f))
-                t[k++] = v.idx();
-            std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-            out.push_back(t);
-        }
-        std::sort(out.begin(), out.end());
-        return out;
-    };
-    DecimateOptions no_fallback;
-    no_fallback.fallback = false;
-    SurfaceMesh shortcut = disk, thesis = disk;
-    SurfaceDecimator fast(shortcut, no_fallback);
-    fast.run();
-    SurfaceDecimator slow(thesis, no_fallback);
-    StepRecord rec;
-    while (slow.step(&rec) != Outcome::Finished) {
-    }
-    EXPECT_EQ(triangles(shortcut), triangles(thesis));
+    expect_run_is_stepped_thesis(disk);
 }

@@ -39,6 +39,19 @@ int agrees_with_bowyer_watson(const std::vector<Vec2>& loop, const std::vector<i
     return 1;
 }
 
+// f(star, its loop's ids) for every interior vertex's star.
+template <class F> void for_each_interior_star(const SurfaceMesh& m, F&& f) {
+    Star s;
+    std::vector<int64_t> ids;
+    for (auto v : m.mesh.vertices()) {
+        if (gather_star(m, v, s) != StarStatus::Ok || s.boundary) continue;
+        ids.clear();
+        for (auto h : s.loop)
+            ids.push_back(h.idx());
+        f(s, ids);
+    }
+}
+
 } // namespace
 
 TEST(StarDelaunay, MatchesBowyerWatsonOnRandomStarShapedLoops) {
@@ -110,15 +123,10 @@ TEST(StarDelaunay, MatchesBowyerWatsonOnTheStarsOfADelaunayDiskAndAGrid) {
         }
         const SurfaceMesh m = build_surface(raw, grid ? "grid" : "disk");
         int accepted = 0, stars = 0;
-        Star s;
-        for (auto v : m.mesh.vertices()) {
-            if (gather_star(m, v, s) != StarStatus::Ok || s.boundary) continue;
-            std::vector<int64_t> ids;
-            for (auto h : s.loop)
-                ids.push_back(h.idx());
+        for_each_interior_star(m, [&](const Star& s, const std::vector<int64_t>& ids) {
             ++stars;
             accepted += agrees_with_bowyer_watson(s.loop2d, ids, s.v2d);
-        }
+        });
         std::printf("%s: %d of %d stars by cut and flip\n", grid ? "grid" : "disk", accepted,
                     stars);
         // A grid's stars have collinear loop points, where a cut may be refused.
@@ -219,7 +227,8 @@ TEST(StarDelaunay, InsideOnlyIsWhatTheStacksKeep) {
         std::vector<Vec2> loop(n);
         std::vector<int64_t> ids(n);
         for (int i = 0; i < n; ++i) {
-            const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n, r = 0.05 + 2 * unit(rng) * unit(rng);
+            const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n,
+                         r = 0.05 + 2 * unit(rng) * unit(rng);
             loop[i] = {r * std::cos(angle), r * std::sin(angle)};
             ids[i] = static_cast<int64_t>(rng() % 1000000);
         }
@@ -236,14 +245,9 @@ TEST(StarDelaunay, InsideOnlyIsWhatTheStacksKeep) {
         return build_surface(raw, "disk");
     }();
     int stars = 0, by_inside = 0;
-    Star s;
-    for (auto v : m.mesh.vertices()) {
-        if (gather_star(m, v, s) != StarStatus::Ok || s.boundary) continue;
-        std::vector<int64_t> ids;
-        for (auto h : s.loop)
-            ids.push_back(h.idx());
+    for_each_interior_star(m, [&](const Star& s, const std::vector<int64_t>& ids) {
         ++stars;
-        by_inside += agrees(s.loop2d, ids, s.v2d, v.idx());
-    }
+        by_inside += agrees(s.loop2d, ids, s.v2d, s.v.idx());
+    });
     EXPECT_EQ(by_inside, stars);
 }
