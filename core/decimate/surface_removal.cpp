@@ -391,8 +391,7 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         // thesis's path, to show them. In a verified planar embedding this fill passes
         // check() by construction: n - 2 counter-clockwise triangles (exact predicates) that
         // tile the loop, and no diagonal can be an edge outside the star.
-        reason =
-            add(local, RemovalPath::Delaunay, m.kind == MeshKind::Planar && m.planar_embedding);
+        reason = add(local, RemovalPath::Delaunay, planar && m.planar_embedding);
     } else {
         // Loop faces in patch-local indices; for an open patch the last is the chord.
         patch_keys_.clear();

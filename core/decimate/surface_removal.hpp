@@ -163,7 +163,7 @@ class SurfaceRemover {
     std::vector<Diagonal> diagonals_;
     // For loops of up to kTableLoop vertices, the halfedge loop[i] -> loop[j] of each
     // diagonal at [i * kTableLoop + j] (-1: none yet), reset after each rewire: the search
-    // through diagonals_ was a sixth of a planar removal's rewiring.
+    // through diagonals_, its branches hard to predict, cost a planar removal 6%.
     static constexpr int kTableLoop = 16;
     std::array<int, kTableLoop* kTableLoop> diagonal_table_ = [] {
         std::array<int, kTableLoop * kTableLoop> t;

@@ -29,7 +29,7 @@ namespace {
 
 // Below this many parts a round is the sequential tail.
 constexpr int kMinParts = 2;
-// At most this many two-part rounds after the halving ones, in --order rounds and in the
+// At most this many two-part rounds after the halving ones: in --order rounds, and in the
 // greedy rounds.
 constexpr int kLastQueueRounds = 4;
 constexpr int kLastGreedyRounds = 8;
