@@ -58,14 +58,16 @@ TriMesh::VertexHandle far_across(const TriMesh& mesh, TriMesh::VertexHandle a,
 // Faces across an edge whose normals differ by more than this lie on each other.
 constexpr double kFoldCos = -0.9999998; // 179.96 degrees
 
-// Whether a new triangle of normal nn on loop edge a -> b folds flat onto the face across
-// it: the last two removals of an octahedron's apexes would leave a square covered twice.
-bool folds_across(const TriMesh& mesh, TriMesh::VertexHandle a, TriMesh::VertexHandle b,
-                  const Vec3& nn) {
-    const TriMesh::VertexHandle f = far_across(mesh, a, b);
-    if (!f.is_valid()) return false;
-    const Vec3 &pa = mesh.point(a), &pb = mesh.point(b);
-    const Vec3 nf = OpenMesh::cross(pa - pb, mesh.point(f) - pb);
+// Whether a new triangle of normal nn on the loop edge `loop_he` (a -> b, in the star)
+// folds flat onto the face across it: the last two removals of an octahedron's apexes would
+// leave a square covered twice.
+bool folds_across(const TriMesh& mesh, TriMesh::HalfedgeHandle loop_he, const Vec3& nn) {
+    const TriMesh::HalfedgeHandle across = mesh.opposite_halfedge_handle(loop_he);
+    if (mesh.is_boundary(across)) return false;
+    const Vec3 &pa = mesh.point(mesh.from_vertex_handle(loop_he)),
+               &pb = mesh.point(mesh.to_vertex_handle(loop_he));
+    const Vec3& pf = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(across)));
+    const Vec3 nf = OpenMesh::cross(pa - pb, pf - pb);
     return OpenMesh::dot(nn, nf) < kFoldCos * nn.norm() * nf.norm();
 }
 
@@ -253,7 +255,8 @@ bool SurfaceRemover::fits_outside(const SurfaceMesh& m) const {
             }
             // The face across must not be this triangle reversed, nor lie under it.
             if (d == 3 && far_across(m.mesh, vh(i), vh(j)) == vh(t[(e + 2) % 3])) return false;
-            if (m.kind == MeshKind::Surface && folds_across(m.mesh, vh(i), vh(j), nn)) return false;
+            if (m.kind == MeshKind::Surface && folds_across(m.mesh, star_.loop_halfedges[i], nn))
+                return false;
         }
     }
     return true;
@@ -657,7 +660,8 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
                     if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
                         return Reason::Quality;
                 }
-                if (folds_across(m.mesh, vh(i), vh(j), nn)) return Reason::Flipped;
+                if (folds_across(m.mesh, star_.loop_halfedges[p.idx[i]], nn))
+                    return Reason::Flipped;
             }
             const double cos_angle = smallest_angle_cos(pa, pb, pc);
             worst_cos = std::max(worst_cos, cos_angle);

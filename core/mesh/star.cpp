@@ -17,6 +17,7 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     star.feature = false;
     star.loop.clear();
     star.faces.clear();
+    star.loop_halfedges.clear();
     star.loop2d.clear();
     TriMesh::HalfedgeHandle h0 = mesh.halfedge_handle(v);
     if (!h0.is_valid()) return StarStatus::NonManifold;
@@ -32,6 +33,7 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
         if (star.boundary && h == h0) break;
         if (mesh.is_boundary(h)) return StarStatus::NonManifold; // a second gap
         star.faces.push_back(mesh.face_handle(h));
+        star.loop_halfedges.push_back(mesh.next_halfedge_handle(h));
         h = mesh.ccw_rotated_halfedge_handle(h);
         if (!star.boundary && h == h0) break;
         if (star.loop.size() > guard) return StarStatus::NonManifold;

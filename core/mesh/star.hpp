@@ -15,6 +15,9 @@ struct Star {
     bool boundary = false; // a boundary vertex: the loop is open, closed by a new chord
     std::vector<TriMesh::VertexHandle> loop;
     std::vector<TriMesh::FaceHandle> faces;
+    // loop[i] -> loop[i+1], the halfedge of face i on the loop: its opposite is the face
+    // across, which the checks read for every fill.
+    std::vector<TriMesh::HalfedgeHandle> loop_halfedges;
     Vec3 normal{0, 0, 0};      // unit normal of the average plane
     Vec3 centroid{0, 0, 0};    // area-weighted centroid of the star's triangles
     double area = 0;           // total area of the star's triangles
