@@ -34,6 +34,12 @@ constexpr int kStarDelaunayMaxPoints = 32;
 bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, const Vec2& kernel,
                    std::vector<std::array<int, 3>>& out, std::vector<int>* face_ids = nullptr);
 
+// What a caller may know of every star of its mesh (a verified Delaunay planar mesh).
+struct StarFacts {
+    bool spokes_delaunay = false; // every spoke is locally Delaunay
+    bool in_filter_range = false; // every coordinate is in the predicates' filter range
+};
+
 // The triangles of star_delaunay's result that lie inside the loop, made without the
 // pockets, where that is provably all the thesis's stacks would keep: when every spoke from
 // the kernel (the removed vertex, perturbation id kernel_id) is locally Delaunay in the
@@ -52,12 +58,7 @@ bool star_delaunay(std::span<const Vec2> loop, std::span<const int64_t> ids, con
 // Returns false, with `out` unspecified, where the condition fails or star_delaunay would
 // (not star-shaped, too long, three collinear points): the caller then takes the thesis's
 // path. On success `out` holds the n - 2 triangles, counter-clockwise, as indices into loop.
-//
-// What the caller may know of every star of its mesh, so that no star tests it again.
-struct StarFacts {
-    bool spokes_delaunay = false; // every spoke is locally Delaunay (a Delaunay mesh)
-    bool in_filter_range = false; // every coordinate is in the predicates' filter range
-};
+// `known` says what the caller knows of every star of its mesh, so that no star tests it.
 bool star_delaunay_inside(std::span<const Vec2> loop, std::span<const int64_t> ids,
                           const Vec2& kernel, int64_t kernel_id,
                           std::vector<std::array<int, 3>>& out, const StarFacts& known = {});

@@ -47,6 +47,7 @@ inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
 }
 
 enum class MeshKind { Planar, Surface, Volume };
+const char* to_string(MeshKind k);
 
 // A fact about a mesh that removals on several threads may each find broken and clear at
 // once. Relaxed: a removal reads it only for a star no other thread is changing, and the
@@ -62,7 +63,6 @@ struct ClearableFlag {
     bool get() const { return on.load(std::memory_order_relaxed); }
     void set(bool v) { on.store(v, std::memory_order_relaxed); }
 };
-const char* to_string(MeshKind k);
 
 // A loaded triangle mesh and what was learned about it while loading.
 struct SurfaceMesh {
