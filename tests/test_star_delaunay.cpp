@@ -39,6 +39,23 @@ int agrees_with_bowyer_watson(const std::vector<Vec2>& loop, const std::vector<i
     return 1;
 }
 
+// n points round the origin, their angles spread with no gap of half a turn and their radii
+// from radius(): star-shaped about the origin and mostly not convex, with random ids.
+struct RandomLoop {
+    std::vector<Vec2> points;
+    std::vector<int64_t> ids;
+};
+template <class Radius> RandomLoop random_star_loop(std::mt19937_64& rng, int n, Radius&& radius) {
+    std::uniform_real_distribution<double> unit(0, 1);
+    RandomLoop l{std::vector<Vec2>(n), std::vector<int64_t>(n)};
+    for (int i = 0; i < n; ++i) {
+        const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n, r = radius();
+        l.points[i] = {r * std::cos(angle), r * std::sin(angle)};
+        l.ids[i] = static_cast<int64_t>(rng() % 1000000);
+    }
+    return l;
+}
+
 // f(star, its loop's ids) for every interior vertex's star.
 template <class F> void for_each_interior_star(const SurfaceMesh& m, F&& f) {
     Star s;
@@ -161,13 +178,7 @@ TEST(StarDelaunay, ItsFaceIdsClassifyAsTheKeysDo) {
     int compared = 0, pockets = 0;
     for (int k = 0; k < 5000; ++k) {
         const int n = 3 + static_cast<int>(rng() % 14);
-        std::vector<Vec2> loop(n);
-        std::vector<int64_t> ids(n);
-        for (int i = 0; i < n; ++i) {
-            const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n, r = 0.2 + unit(rng);
-            loop[i] = {r * std::cos(angle), r * std::sin(angle)};
-            ids[i] = static_cast<int64_t>(rng() % 1000000);
-        }
+        const auto [loop, ids] = random_star_loop(rng, n, [&] { return 0.2 + unit(rng); });
         Tris tris;
         std::vector<int> face_ids;
         if (!star_delaunay(loop, ids, {0, 0}, tris, &face_ids)) continue;
@@ -224,14 +235,8 @@ TEST(StarDelaunay, InsideOnlyIsWhatTheStacksKeep) {
     int accepted = 0, tried = 0;
     for (int k = 0; k < 20000; ++k) {
         const int n = 3 + static_cast<int>(rng() % 12);
-        std::vector<Vec2> loop(n);
-        std::vector<int64_t> ids(n);
-        for (int i = 0; i < n; ++i) {
-            const double angle = 2 * M_PI * (i + 0.8 * unit(rng)) / n,
-                         r = 0.05 + 2 * unit(rng) * unit(rng);
-            loop[i] = {r * std::cos(angle), r * std::sin(angle)};
-            ids[i] = static_cast<int64_t>(rng() % 1000000);
-        }
+        const auto [loop, ids] =
+            random_star_loop(rng, n, [&] { return 0.05 + 2 * unit(rng) * unit(rng); });
         ++tried;
         accepted += agrees(loop, ids, {0.2 * unit(rng), 0.2 * unit(rng)}, 1000000);
     }
