@@ -773,29 +773,24 @@ void SurfaceRemover::apply(SurfaceMesh& m, Criterion* criterion) {
 // delete_vertex + add_face, which dominated the profile (allocation and searches).
 void SurfaceRemover::rewire_interior(TriMesh& mesh) {
     const int d = static_cast<int>(star_.loop.size());
+    // The loop halfedges loop[i] -> loop[i+1] as gather_star found them, and before them in
+    // their faces the spokes v -> loop[i], taken before any link changes.
+    const std::vector<TriMesh::HalfedgeHandle>& loop_he = star_.loop_halfedges;
     spokes_.resize(d);
-    loop_he_.resize(d);
-    {
-        // Outgoing spokes v -> loop[i], in loop order (gather_star started at halfedge(v)).
-        TriMesh::HalfedgeHandle h = mesh.halfedge_handle(star_.v);
-        for (int i = 0; i < d; ++i) {
-            spokes_[i] = h;
-            loop_he_[i] = mesh.next_halfedge_handle(h);
-            h = mesh.ccw_rotated_halfedge_handle(h);
-        }
-    }
+    for (int i = 0; i < d; ++i)
+        spokes_[i] = mesh.prev_halfedge_handle(loop_he[i]);
     // Loop vertices whose outgoing halfedge is a spoke get their loop halfedge instead.
     // (Such a vertex is interior: a boundary vertex's outgoing halfedge is on the boundary.)
     for (int i = 0; i < d; ++i) {
         TriMesh::VertexHandle a = star_.loop[i];
         if (mesh.halfedge_handle(a) == mesh.opposite_halfedge_handle(spokes_[i]))
-            mesh.set_halfedge_handle(a, loop_he_[i]);
+            mesh.set_halfedge_handle(a, loop_he[i]);
     }
     // Diagonals reuse spoke edges 0 .. d-4.
     diagonals_.clear();
     const bool table = d <= kTableLoop;
     auto halfedge_for = [&](int i, int j) {
-        if (j == next_in_loop(i, d)) return loop_he_[i];
+        if (j == next_in_loop(i, d)) return loop_he[i];
         if (table) {
             if (const int h = diagonal_table_[i * kTableLoop + j]; h >= 0)
                 return TriMesh::HalfedgeHandle(h);

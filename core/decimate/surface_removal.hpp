@@ -155,7 +155,7 @@ class SurfaceRemover {
     std::vector<TriMesh::FaceHandle> fresh_;
     std::vector<double> star_values_;                    // the star's face attribute values
     std::vector<std::pair<uint64_t, int>> star_corners_; // (attribute, vertex) key -> entry
-    std::vector<TriMesh::HalfedgeHandle> spokes_, loop_he_;
+    std::vector<TriMesh::HalfedgeHandle> spokes_;
     struct Diagonal {
         int i, j;
         TriMesh::HalfedgeHandle h; // loop[i] -> loop[j]
