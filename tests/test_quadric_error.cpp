@@ -3,6 +3,7 @@
 // closer to the input than the star-only plane distance at the same vertex count.
 #include "decimate/criteria.hpp"
 #include "decimate/feature_edges.hpp"
+#include "decimate/loop_fills.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "decimate/surface_removal.hpp"
 #include "geometry/surface_distance.hpp"
@@ -147,22 +148,35 @@ TEST(QuadricError, FlatPartsGoFreeAndDeepRunsStayValid) {
 
 // A star met on CGAL's armadillo (vertex 0 of the fixture, its two rings around it) where
 // the Delaunay fill, every fan and the best-shaped fill fail their checks and only the
-// constrained fallback fills the hole. With checks deferred, the remover must still get
-// there: a plan whose every fill is refused is made again with the checks up front.
+// constrained fallback fills the hole. With checks deferred (a criterion that prices fills:
+// `original` here), the remover must still get there: a plan whose every fill is refused is
+// made again with the checks up front. The quadric's least-cost fill (its cheapest triangle
+// and the best shape around it) is a triangulation none of those is, and passes.
 TEST(QuadricError, AStarOnlyTheFallbackFillsIsStillRemoved) {
-    SurfaceMesh m =
-        load_surface(std::string(DECIMO_SOURCE_DIR) + "/tests/data/fallback-only-star.off");
-    auto criterion = make_quadric(kUnlimited, m);
+    const std::string path = std::string(DECIMO_SOURCE_DIR) + "/tests/data/fallback-only-star.off";
     RemovalOptions opt;
     opt.best_fill = true;
+    {
+        SurfaceMesh m = load_surface(path);
+        auto criterion = make_original(kUnlimited, m);
+        SurfaceRemover remover;
+        ASSERT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
+                  Reason::None);
+        EXPECT_EQ(remover.path(), RemovalPath::Fallback);
+        remover.apply(m, criterion.get());
+        m.mesh.garbage_collection();
+        EXPECT_TRUE(check_surface(m).valid);
+        EXPECT_EQ(m.mesh.n_vertices(), 23u);
+    }
+    SurfaceMesh m = load_surface(path);
+    auto criterion = make_quadric(kUnlimited, m);
     SurfaceRemover remover;
     ASSERT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
               Reason::None);
-    EXPECT_EQ(remover.path(), RemovalPath::Fallback);
+    EXPECT_EQ(remover.path(), RemovalPath::LeastCost);
     remover.apply(m, criterion.get());
     m.mesh.garbage_collection();
     EXPECT_TRUE(check_surface(m).valid);
-    EXPECT_EQ(m.mesh.n_vertices(), 23u);
 }
 
 // The viewer's undo: a removal's quadric share is taken back with it. Removals made and
@@ -284,4 +298,72 @@ TEST(QuadricError, NoFillCostsLessThanTheLowerBound) {
         EXPECT_GT(removed, n / 5);
         EXPECT_GT(compared, n);
     }
+}
+
+namespace {
+
+// Every triangulation of the polygon lo..hi (closed by the edge hi-lo), by the apex k of
+// the triangle on that edge.
+std::vector<std::vector<std::array<int, 3>>> triangulations(int lo, int hi) {
+    if (hi - lo < 2) return {{}};
+    std::vector<std::vector<std::array<int, 3>>> out;
+    for (int k = lo + 1; k < hi; ++k)
+        for (const auto& left : triangulations(lo, k))
+            for (const auto& right : triangulations(k, hi)) {
+                out.push_back(left);
+                out.back().insert(out.back().end(), right.begin(), right.end());
+                out.back().push_back({lo, k, hi});
+            }
+    return out;
+}
+
+} // namespace
+
+// The least-cost fill: the cheapest triangle the quadric names, and the best shape around
+// it, costs no more than any triangulation of the loop (all of them, brute force, on the
+// stars of a sphere half decimated so that degrees vary), and holds that triangle.
+TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
+    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
+    {
+        DecimateOptions o;
+        o.criterion = "plane";
+        o.target_ratio = 0.5;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        m.mesh.garbage_collection();
+    }
+    auto criterion = make_quadric(kUnlimited, m);
+    Star star;
+    std::vector<std::array<int, 3>> fill, global;
+    std::vector<double> scratch;
+    std::vector<Vec3> points;
+    int stars = 0, by_degree[9] = {};
+    for (auto v : m.mesh.vertices()) {
+        if (gather_star(m, v, star) != StarStatus::Ok || star.loop.size() > 8) continue;
+        const int d = static_cast<int>(star.loop.size());
+        std::array<int, 3> t;
+        if (!criterion->cheapest_triangle(m, star, t)) continue;
+        points.clear();
+        for (auto w : star.loop)
+            points.push_back(m.mesh.point(w));
+        fill_around(points, t, fill, scratch);
+        ASSERT_EQ(fill.size(), size_t(d - 2));
+        EXPECT_EQ(fill.front(), t);
+        auto price = [&](const std::vector<std::array<int, 3>>& f) {
+            global.clear();
+            for (const auto& x : f)
+                global.push_back(
+                    {star.loop[x[0]].idx(), star.loop[x[1]].idx(), star.loop[x[2]].idx()});
+            return criterion->cost(m, star, global, kUnlimited);
+        };
+        const double least = price(fill);
+        double best = kUnlimited;
+        for (const auto& tris : triangulations(0, d - 1))
+            best = std::min(best, price(tris));
+        EXPECT_LE(least, best * (1 + 1e-9) + 1e-15) << "vertex " << v.idx() << ", degree " << d;
+        ++stars, ++by_degree[d];
+    }
+    EXPECT_GT(stars, 200);
+    EXPECT_GT(by_degree[4] + by_degree[5], 20);
+    EXPECT_GT(by_degree[7] + by_degree[8], 20);
 }

@@ -47,6 +47,13 @@ class Criterion {
     virtual double lower_bound(const SurfaceMesh&, TriMesh::VertexHandle) const {
         return std::numeric_limits<double>::quiet_NaN();
     }
+    // For a criterion whose cost() is set by one triangle of the fill alone (the quadric's:
+    // the triangle over v), the triangle of loop vertices (loop indices, counter-clockwise)
+    // that no fill can price below: any fill holding it is a least-cost fill. False where
+    // the criterion has no such triangle (the cost is the star's, or every triangle's).
+    virtual bool cheapest_triangle(const SurfaceMesh&, const Star&, std::array<int, 3>&) const {
+        return false;
+    }
     virtual double tolerance() const { return kUnlimited; }
     // After a removal was applied: the new faces, in the order of the planned triangles.
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}

@@ -37,11 +37,18 @@ double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
     return std::acos(smallest_angle_cos(a, b, c)) * (180.0 / M_PI);
 }
 
-void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& out,
-                     std::vector<double>& scratch) {
+namespace {
+
+// best_shape_fill of polygon p, its triangles appended to out with each index i written
+// as (from + i) % wrap: p may be an arc of a longer loop.
+void append_best_shape(std::span<const Vec3> p, int from, int wrap,
+                       std::vector<std::array<int, 3>>& out, std::vector<double>& scratch) {
     const int n = static_cast<int>(p.size());
-    out.clear();
     if (n < 3 || n > kMaxShapeLoop) return;
+    if (n == 3) { // one way (the arcs fill_around leaves are mostly this)
+        out.push_back({from % wrap, (from + 1) % wrap, (from + 2) % wrap});
+        return;
+    }
     // For the sub-polygon i..j (j > i + 1, closed by the chord i-j): the best smallest
     // angle, the sum that breaks ties, and the apex k of the triangle (i, k, j). Angles are
     // measured as minus their cosine (increasing with the angle): no arc cosine for the
@@ -81,9 +88,33 @@ void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& o
         const auto [i, j] = todo[--top];
         if (j - i < 2) continue;
         const int k = static_cast<int>(apex(i, j));
-        out.push_back({i, k, j});
+        out.push_back({(from + i) % wrap, (from + k) % wrap, (from + j) % wrap});
         todo[top++] = {i, k};
         todo[top++] = {k, j};
+    }
+}
+
+} // namespace
+
+void best_shape_fill(std::span<const Vec3> p, std::vector<std::array<int, 3>>& out,
+                     std::vector<double>& scratch) {
+    out.clear();
+    append_best_shape(p, 0, static_cast<int>(p.size()), out, scratch);
+}
+
+void fill_around(std::span<const Vec3> p, const std::array<int, 3>& t,
+                 std::vector<std::array<int, 3>>& out, std::vector<double>& scratch) {
+    const int n = static_cast<int>(p.size());
+    out.clear();
+    out.push_back(t);
+    Vec3 arc[kMaxShapeLoop];
+    for (int e = 0; e < 3; ++e) {
+        const int from = t[e], to = t[(e + 1) % 3];
+        const int len = (to - from + n) % n; // the arc's edges, closed by the chord to-from
+        if (len < 2) continue;
+        for (int k = 0; k <= len; ++k)
+            arc[k] = p[(from + k) % n];
+        append_best_shape(std::span<const Vec3>(arc, len + 1), from, n, out, scratch);
     }
 }
 

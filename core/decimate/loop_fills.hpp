@@ -24,6 +24,14 @@ constexpr int kMaxShapeLoop = 64;
 void best_shape_fill(std::span<const Vec3> polygon, std::vector<std::array<int, 3>>& out,
                      std::vector<double>& scratch);
 
+// A fill of the loop p holding triangle t (loop indices, increasing): t, and the
+// best-shaped triangulation (best_shape_fill) of each of the three arcs t cuts off. For a
+// criterion priced by one triangle (Criterion::cheapest_triangle) this is the least-cost
+// fill the dynamic programming over the polygon would find, and the best-shaped of
+// those, at the price of three small programs.
+void fill_around(std::span<const Vec3> p, const std::array<int, 3>& t,
+                 std::vector<std::array<int, 3>>& out, std::vector<double>& scratch);
+
 // The smallest interior angle of triangle abc, in degrees (0 for a degenerate one), and
 // its cosine (1 for a degenerate one), which orders angles without an arc cosine.
 double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c);

@@ -70,6 +70,8 @@ const char* to_string(RemovalPath p) {
         return "flips";
     case RemovalPath::LinkFlips:
         return "link_flips";
+    case RemovalPath::LeastCost:
+        return "least_cost";
     }
     return "unknown";
 }

@@ -91,6 +91,9 @@ struct LoopIndex {
     }
 };
 
+// The longest loop cheapest_triangle() prices (stack arrays of d^2).
+constexpr int kMaxCheapestLoop = 16;
+
 class QuadricError final : public Criterion {
   public:
     QuadricError(double tol, const SurfaceMesh& m) : tol_(tol), q_(m.mesh.n_vertices()) {
@@ -180,14 +183,62 @@ class QuadricError final : public Criterion {
         return std::sqrt(e / mean_area_);
     }
 
+    // The cost of a fill is that of its triangle over v, sum_i l_i Q_v(p_i) with l the
+    // barycentrics of v's projection. With r_i = p_i - v in the star's frame and
+    // C(i, j) = r_i x r_j, the barycentrics of triangle (i, j, k) are C(j, k), C(k, i) and
+    // C(i, j) over their sum: one cross product per pair of loop vertices prices every
+    // triangle of the loop, d^3 / 6 of them, in a few operations each.
+    bool cheapest_triangle(const SurfaceMesh& m, const Star& s,
+                           std::array<int, 3>& out) const override {
+        const int d = static_cast<int>(s.loop.size());
+        if (s.feature || s.boundary || d > kMaxCheapestLoop) return false;
+        const Quadric& q = q_[s.v.idx()];
+        double r[kMaxCheapestLoop][2], err[kMaxCheapestLoop], c[kMaxCheapestLoop][kMaxCheapestLoop];
+        for (int i = 0; i < d; ++i) {
+            r[i][0] = s.loop2d[i].x - s.v2d.x, r[i][1] = s.loop2d[i].y - s.v2d.y;
+            err[i] = q.sum2(m.mesh.point(s.loop[i]));
+        }
+        for (int i = 0; i < d; ++i)
+            for (int j = i + 1; j < d; ++j)
+                c[i][j] = r[i][0] * r[j][1] - r[i][1] * r[j][0];
+        // Loop order is counter-clockwise, so i < j < k is; v is in (i, j, k) when all
+        // three of C(i, j), C(j, k), C(k, i) = -C(i, k) are >= 0. Compared as cross
+        // multiplications: the weighted sum over W against the best so far.
+        double best_num = 0, best_w = 0;
+        bool found = false;
+        for (int i = 0; i < d; ++i)
+            for (int j = i + 1; j < d; ++j) {
+                const double cij = c[i][j];
+                if (cij < 0) continue;
+                for (int k = j + 1; k < d; ++k) {
+                    const double cjk = c[j][k], cki = -c[i][k];
+                    if (cjk < 0 || cki < 0) continue;
+                    const double w = cij + cjk + cki;
+                    if (!(w > 0)) continue;
+                    const double num = cjk * err[i] + cki * err[j] + cij * err[k];
+                    if (!found || num * best_w < best_num * w)
+                        best_num = num, best_w = w, out = {i, j, k}, found = true;
+                }
+            }
+        return found;
+    }
+
     // Every fill weighs Q_v at corners that are v's neighbours, with weights that sum to
     // one (the corners of the triangle over v, or a segment's two ends), so no fill costs
     // less than the cheapest neighbour: that neighbour's fan, meshoptimizer's collapse cost.
     double lower_bound(const SurfaceMesh& m, TriMesh::VertexHandle v) const override {
         const Quadric& q = q_[v.idx()];
+        const TriMesh& mesh = m.mesh;
         double low = INFINITY;
-        for (auto w : m.mesh.vv_range(v))
-            low = std::min(low, q.sum2(m.mesh.point(w)));
+        // The halfedges round v directly: the circulator's checks cost more than the prices
+        // (it is called for every loop vertex of every removal).
+        const TriMesh::HalfedgeHandle start = mesh.halfedge_handle(v);
+        if (!start.is_valid()) return NAN;
+        TriMesh::HalfedgeHandle h = start;
+        do {
+            low = std::min(low, q.sum2(mesh.point(mesh.to_vertex_handle(h))));
+            h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+        } while (h != start);
         return std::isfinite(low) ? std::sqrt(low / mean_area_) : NAN;
     }
 

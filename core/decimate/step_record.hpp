@@ -38,7 +38,8 @@ constexpr int kReasonCount = 15;
 // (ear clipping + flips), a collapse (volumes), a fan from one loop vertex (a half-edge
 // collapse onto it), the loop's best-shaped triangulation (dynamic programming) or edge
 // removals inside the star (volumes, volume_flips.hpp), or one of those after a flip of a
-// link edge (volumes, link_flips.hpp).
+// link edge (volumes, link_flips.hpp); for surfaces priced by one triangle (the quadric),
+// the least-cost fill around that triangle (loop_fills.hpp).
 enum class RemovalPath : uint8_t {
     None,
     Delaunay,
@@ -47,9 +48,10 @@ enum class RemovalPath : uint8_t {
     Fan,
     Shape,
     Flips,
-    LinkFlips
+    LinkFlips,
+    LeastCost
 };
-constexpr int kPathCount = 8;
+constexpr int kPathCount = 9;
 const char* to_string(RemovalPath p);
 
 struct Circle {

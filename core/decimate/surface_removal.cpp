@@ -68,7 +68,17 @@ bool folds_across(const TriMesh& mesh, TriMesh::HalfedgeHandle loop_he, const Ve
                &pb = mesh.point(mesh.to_vertex_handle(loop_he));
     const Vec3& pf = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(across)));
     const Vec3 nf = OpenMesh::cross(pa - pb, pf - pb);
-    return OpenMesh::dot(nn, nf) < kFoldCos * nn.norm() * nf.norm();
+    // dot < kFoldCos |nn| |nf| with kFoldCos < 0, squared: no root for the usual dot >= 0.
+    const double dn = OpenMesh::dot(nn, nf);
+    return dn < 0 && dn * dn > kFoldCos * kFoldCos * nn.sqrnorm() * nf.sqrnorm();
+}
+
+// Whether the angle between a and b exceeds the one whose cosine is `cos_limit`:
+// dot < cos_limit |a| |b|, compared squared so that no root is taken.
+bool turns_past(const Vec3& a, const Vec3& b, double cos_limit) {
+    const double dn = OpenMesh::dot(a, b);
+    const double bound2 = cos_limit * cos_limit * a.sqrnorm() * b.sqrnorm();
+    return cos_limit >= 0 ? dn < 0 || dn * dn < bound2 : dn < 0 && dn * dn > bound2;
 }
 
 } // namespace
@@ -141,6 +151,10 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
         floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
     }
+    if (cheapest_fill_passes(m, opt, criterion)) {
+        if (criterion && cost_ > criterion->tolerance()) return finish(Reason::Criterion);
+        return finish(Reason::None);
+    }
     // The candidate fills of each patch, checked as they are made or, deferred, as the
     // choice reaches them.
     first_fill_enough_ =
@@ -167,6 +181,34 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         if (reason == Reason::None) reason = choose(m, opt, criterion);
     }
     return finish(reason);
+}
+
+// Where the criterion names the triangle no fill can price below (the quadric's), the
+// fill around it: the least cost of every triangulation of the loop, so the choice among
+// the candidates below whenever it passes the checks (a fill of equal cost holds the same
+// triangle, and this one is the best-shaped of those). One check instead of a dozen fills
+// priced and ranked. A step drawn for the viewer, and every other loop, take the candidates.
+bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOptions& opt,
+                                          Criterion* criterion) {
+    const int d = static_cast<int>(star_.loop.size());
+    std::array<int, 3> t;
+    if (!opt.best_fill || recording_ || !criterion || m.kind != MeshKind::Surface ||
+        patch_count_ != 1 || star_.boundary || d > 12 || !opt.attribute_weights.empty() ||
+        !criterion->cheapest_triangle(m, star_, t))
+        return false;
+    patch_points_.clear();
+    for (auto v : star_.loop)
+        patch_points_.push_back(m.mesh.point(v));
+    fill_around(patch_points_, t, chosen_, shape_scratch_);
+    double shape; // not compared: no other fill costs as little
+    if (check(m, opt, patches_[0], chosen_, shape, false) != Reason::None) return false;
+    planned_.clear();
+    for (const auto& tri : chosen_)
+        planned_.push_back(
+            {star_.loop[tri[0]].idx(), star_.loop[tri[1]].idx(), star_.loop[tri[2]].idx()});
+    cost_ = criterion->cost(m, star_, planned_, kUnlimited);
+    path_ = RemovalPath::LeastCost;
+    return true;
 }
 
 // What a plan starts from: no choice, no tessellation, no patches (room for two).
@@ -625,7 +667,8 @@ double SurfaceRemover::shape_of(const SurfaceMesh& m, const Patch& p,
 }
 
 Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
-                             std::span<const std::array<int, 3>> tris, double& shape) {
+                             std::span<const std::array<int, 3>> tris, double& shape,
+                             bool want_shape) {
     const int n = static_cast<int>(p.idx.size());
     shape = 1;
     if (static_cast<int>(tris.size()) != n - 2) return Reason::CountMismatch;
@@ -657,15 +700,16 @@ Reason SurfaceRemover::check(const SurfaceMesh& m, const RemovalOptions& opt, co
                 if (opt.max_normal_change < 180) {
                     const Vec3 no =
                         OpenMesh::cross(m.mesh.point(vh(i)) - pv, m.mesh.point(vh(j)) - pv);
-                    if (OpenMesh::dot(nn, no) < normal_cos * nn.norm() * no.norm())
-                        return Reason::Quality;
+                    if (turns_past(nn, no, normal_cos)) return Reason::Quality;
                 }
                 if (folds_across(m.mesh, star_.loop_halfedges[p.idx[i]], nn))
                     return Reason::Flipped;
             }
-            const double cos_angle = smallest_angle_cos(pa, pb, pc);
-            worst_cos = std::max(worst_cos, cos_angle);
-            if (opt.min_angle > 0 && cos_angle > floor_cos) return Reason::Quality;
+            if (opt.min_angle > 0 || want_shape) {
+                const double cos_angle = smallest_angle_cos(pa, pb, pc);
+                worst_cos = std::max(worst_cos, cos_angle);
+                if (opt.min_angle > 0 && cos_angle > floor_cos) return Reason::Quality;
+            }
         }
         // A new edge between non-consecutive loop vertices must not exist already,
         // or OpenMesh would have to make it non-manifold.

@@ -122,9 +122,13 @@ class SurfaceRemover {
     };
     bool split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt, Reason& reason);
     void make_half(const SurfaceMesh& m, int from, int to, Patch& p);
+    bool cheapest_fill_passes(const SurfaceMesh& m, const RemovalOptions& opt,
+                              Criterion* criterion);
     Reason gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt, size_t which);
+    // The checks every fill passes. shape: minus the cosine of its smallest angle (surfaces,
+    // where want_shape or a --min-angle asks for it; 1 otherwise).
     Reason check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
-                 std::span<const std::array<int, 3>> tris, double& shape);
+                 std::span<const std::array<int, 3>> tris, double& shape, bool want_shape = true);
     double shape_of(const SurfaceMesh& m, const Patch& p,
                     std::span<const std::array<int, 3>> tris) const;
     Reason choose(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
