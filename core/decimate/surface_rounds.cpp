@@ -409,6 +409,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (int v : w.queue)
         heap.push({cost_[v], v, version_[v], fresh_[v] == kBounded});
+    int priced_last = -1; // the vertex whose plan the pricer holds, if nothing came between
     while (!heap.empty()) {
         const Entry e = heap.top();
         heap.pop();
@@ -420,6 +421,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         if (e.stale) {
             ++version_[v];
             fresh_[v] = price(v, pricer) ? kPriced : kStale;
+            priced_last = fresh_[v] == kPriced ? v : -1;
             if (fresh_[v] == kPriced) heap.push({cost_[v], v, version_[v], false});
             continue;
         }
@@ -427,20 +429,25 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         ++version_[v], fresh_[v] = kStale; // consumed
         Criterion* crit = criterion_for(v);
         const RemovalOptions& opt = corner_[v] ? unfeatured_ : removal_;
-        // Priced on this same star (its version is the price's): the fill that pricing
-        // chose, priced again and applied, as the one-at-a-time order does.
-        const Reason reason = kept_version_[v] == e.version && r.replan(m_, h, opt, crit, kept_[v])
-                                  ? Reason::None
-                                  : r.plan(m_, h, opt, crit, nullptr);
-        w.local_simplices += static_cast<long long>(r.local_triangle_count());
-        w.loop_vertices += static_cast<long long>(r.star().loop.size());
+        // Priced just now, nothing priced since (the heap's top once its price is known,
+        // the common case): the pricing plan is the removal's, as in the one-at-a-time
+        // order, criterion state included. Priced earlier on this same star (its version is
+        // the price's): the fill that pricing chose, priced again and applied.
+        const bool priced_now = v == priced_last && pricer.planned_in_full();
+        SurfaceRemover& doer = priced_now ? pricer : r;
+        priced_last = -1;
+        Reason reason = Reason::None;
+        if (!priced_now && !(kept_version_[v] == e.version && r.replan(m_, h, opt, crit, kept_[v])))
+            reason = r.plan(m_, h, opt, crit, nullptr);
+        w.local_simplices += static_cast<long long>(doer.local_triangle_count());
+        w.loop_vertices += static_cast<long long>(doer.star().loop.size());
         if (reason != Reason::None) {
             ++w.rejected[static_cast<int>(reason)];
             continue;
         }
-        r.apply(m_, crit);
-        note_part_removal(w, r);
-        for (auto x : r.star().loop) {
+        doer.apply(m_, crit);
+        note_part_removal(w, doer);
+        for (auto x : doer.star().loop) {
             const int a = x.idx();
             if (!candidate(a)) continue;
             rekey(a);

@@ -5,12 +5,6 @@
 
 namespace decimo {
 
-Vec2 project(const Star& s, const Vec3& p, MeshKind kind, int planar_orientation) {
-    if (kind == MeshKind::Planar) return {p[0], planar_orientation * p[1]};
-    Vec3 d = p - s.centroid;
-    return {OpenMesh::dot(d, s.axis_x), OpenMesh::dot(d, s.axis_y)};
-}
-
 StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star) {
     const TriMesh& mesh = m.mesh;
     star.v = v;

@@ -52,6 +52,11 @@ enum class StarStatus { Ok, NonManifold, Degenerate };
 // the input coordinates; surfaces use the average plane.
 StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star);
 
-Vec2 project(const Star& s, const Vec3& p, MeshKind kind, int planar_orientation);
+// Inline: it runs for every loop vertex of every plan.
+inline Vec2 project(const Star& s, const Vec3& p, MeshKind kind, int planar_orientation) {
+    if (kind == MeshKind::Planar) return {p[0], planar_orientation * p[1]};
+    const Vec3 d = p - s.centroid;
+    return {OpenMesh::dot(d, s.axis_x), OpenMesh::dot(d, s.axis_y)};
+}
 
 } // namespace decimo
