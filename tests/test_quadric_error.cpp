@@ -321,7 +321,8 @@ std::vector<std::vector<std::array<int, 3>>> triangulations(int lo, int hi) {
 
 // The least-cost fill: the cheapest triangle the quadric names, and the best shape around
 // it, costs no more than any triangulation of the loop (all of them, brute force, on the
-// stars of a sphere half decimated so that degrees vary), and holds that triangle.
+// stars of a sphere half decimated so that degrees vary), holds that triangle, and costs
+// what the quadric named with it.
 TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
     SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
     {
@@ -342,7 +343,8 @@ TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
         if (gather_star(m, v, star) != StarStatus::Ok || star.loop.size() > 8) continue;
         const int d = static_cast<int>(star.loop.size());
         std::array<int, 3> t;
-        if (!criterion->cheapest_triangle(m, star, t)) continue;
+        double named = 0;
+        if (!criterion->cheapest_triangle(m, star, t, named)) continue;
         points.clear();
         for (auto w : star.loop)
             points.push_back(m.mesh.point(w));
@@ -357,6 +359,7 @@ TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
             return criterion->cost(m, star, global, kUnlimited);
         };
         const double least = price(fill);
+        EXPECT_NEAR(named, least, 1e-12 * (1 + least));
         double best = kUnlimited;
         for (const auto& tris : triangulations(0, d - 1))
             best = std::min(best, price(tris));

@@ -49,9 +49,13 @@ class Criterion {
     }
     // For a criterion whose cost() is set by one triangle of the fill alone (the quadric's:
     // the triangle over v), the triangle of loop vertices (loop indices, counter-clockwise)
-    // that no fill can price below: any fill holding it is a least-cost fill. False where
-    // the criterion has no such triangle (the cost is the star's, or every triangle's).
-    virtual bool cheapest_triangle(const SurfaceMesh&, const Star&, std::array<int, 3>&) const {
+    // that no fill can price below, and its cost: any fill holding it is a least-cost fill.
+    // Leaves the criterion's state as cost() of such a fill would, so that one may be applied
+    // without pricing it again. False where the criterion has no such triangle (the cost is
+    // the star's, or every triangle's).
+    virtual bool cheapest_triangle(const SurfaceMesh&, const Star&, std::array<int, 3>&,
+                                   double& cost) {
+        (void)cost;
         return false;
     }
     virtual double tolerance() const { return kUnlimited; }

@@ -53,7 +53,9 @@ void append_best_shape(std::span<const Vec3> p, int from, int wrap,
     // angle, the sum that breaks ties, and the apex k of the triangle (i, k, j). Angles are
     // measured as minus their cosine (increasing with the angle): no arc cosine for the
     // n^3 / 6 triangles.
-    scratch.assign(static_cast<size_t>(4) * n * n, 0.0);
+    // Every entry read below is written first: no need to clear what the last call left.
+    if (scratch.size() < static_cast<size_t>(4) * n * n)
+        scratch.resize(static_cast<size_t>(4) * n * n);
     auto worst = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3]; };
     auto total = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 1]; };
     auto apex = [&](int i, int j) -> double& { return scratch[(size_t(i) * n + j) * 3 + 2]; };

@@ -188,8 +188,8 @@ class QuadricError final : public Criterion {
     // C(i, j) = r_i x r_j, the barycentrics of triangle (i, j, k) are C(j, k), C(k, i) and
     // C(i, j) over their sum: one cross product per pair of loop vertices prices every
     // triangle of the loop, d^3 / 6 of them, in a few operations each.
-    bool cheapest_triangle(const SurfaceMesh& m, const Star& s,
-                           std::array<int, 3>& out) const override {
+    bool cheapest_triangle(const SurfaceMesh& m, const Star& s, std::array<int, 3>& out,
+                           double& cost) override {
         const int d = static_cast<int>(s.loop.size());
         if (s.feature || s.boundary || d > kMaxCheapestLoop) return false;
         const Quadric& q = q_[s.v.idx()];
@@ -204,7 +204,7 @@ class QuadricError final : public Criterion {
         // Loop order is counter-clockwise, so i < j < k is; v is in (i, j, k) when all
         // three of C(i, j), C(j, k), C(k, i) = -C(i, k) are >= 0. Compared as cross
         // multiplications: the weighted sum over W against the best so far.
-        double best_num = 0, best_w = 0;
+        double best_num = 0, best_w = 0, best_l[3] = {};
         bool found = false;
         for (int i = 0; i < d; ++i)
             for (int j = i + 1; j < d; ++j) {
@@ -216,11 +216,19 @@ class QuadricError final : public Criterion {
                     const double w = cij + cjk + cki;
                     if (!(w > 0)) continue;
                     const double num = cjk * err[i] + cki * err[j] + cij * err[k];
-                    if (!found || num * best_w < best_num * w)
+                    if (!found || num * best_w < best_num * w) {
                         best_num = num, best_w = w, out = {i, j, k}, found = true;
+                        best_l[0] = cjk / w, best_l[1] = cki / w, best_l[2] = cij / w;
+                    }
                 }
             }
-        return found;
+        if (!found) return false;
+        // cost()'s share and price for a fill holding the triangle: v is inside it.
+        for (int e = 0; e < 3; ++e)
+            share_[e] = {s.loop[out[e]].idx(), best_l[e]};
+        count_ = 3;
+        cost = std::sqrt(std::max(0.0, best_num / best_w) / mean_area_);
+        return true;
     }
 
     // Every fill weighs Q_v at corners that are v's neighbours, with weights that sum to

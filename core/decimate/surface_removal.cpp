@@ -194,7 +194,7 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
     std::array<int, 3> t;
     if (!opt.best_fill || recording_ || !criterion || m.kind != MeshKind::Surface ||
         patch_count_ != 1 || star_.boundary || d > 12 || !opt.attribute_weights.empty() ||
-        !criterion->cheapest_triangle(m, star_, t))
+        !criterion->cheapest_triangle(m, star_, t, cost_))
         return false;
     patch_points_.clear();
     for (auto v : star_.loop)
@@ -206,8 +206,7 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
     for (const auto& tri : chosen_)
         planned_.push_back(
             {star_.loop[tri[0]].idx(), star_.loop[tri[1]].idx(), star_.loop[tri[2]].idx()});
-    cost_ = criterion->cost(m, star_, planned_, kUnlimited);
-    path_ = RemovalPath::LeastCost;
+    path_ = RemovalPath::LeastCost; // cost_ and the criterion's state are the triangle's
     return true;
 }
 
