@@ -370,3 +370,47 @@ TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
     EXPECT_GT(by_degree[4] + by_degree[5], 20);
     EXPECT_GT(by_degree[7] + by_degree[8], 20);
 }
+
+// The greedy order keys a vertex by its least-cost fill's price before pricing it in full
+// (SurfaceRemover::least_cost_bound): that key must never exceed the price a full plan
+// finds, and must be that price wherever the plan takes the least-cost fill, or the order
+// would take vertices out of turn.
+TEST(QuadricError, TheLeastCostKeyBoundsThePlanAndIsItWhereThePlanTakesThatFill) {
+    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
+    {
+        DecimateOptions o;
+        o.criterion = "plane";
+        o.target_ratio = 0.5;
+        SurfaceDecimator dec(m, o);
+        dec.run();
+        m.mesh.garbage_collection();
+    }
+    auto criterion = make_quadric(kUnlimited, m);
+    RemovalOptions opt;
+    opt.best_fill = true;
+    SurfaceRemover bounder, planner;
+    int equal = 0, below = 0;
+    for (auto v : m.mesh.vertices()) {
+        double key = 0;
+        if (!bounder.least_cost_bound(m, v, opt, criterion.get(), key)) continue;
+        if (planner.plan(m, v, opt, criterion.get(), nullptr) != Reason::None) continue;
+        const double cost = planner.cost();
+        EXPECT_LE(key, cost * (1 + 1e-9) + 1e-15) << "vertex " << v.idx();
+        if (planner.path() == RemovalPath::LeastCost) {
+            EXPECT_NEAR(key, cost, 1e-12 * (1 + cost)) << "vertex " << v.idx();
+            ++equal;
+        } else {
+            ++below;
+        }
+    }
+    EXPECT_GT(equal, 200);
+    // The armadillo star whose least-cost fill passes: its key is its price too.
+    SurfaceMesh f =
+        load_surface(std::string(DECIMO_SOURCE_DIR) + "/tests/data/fallback-only-star.off");
+    auto fc = make_quadric(kUnlimited, f);
+    double key = 0;
+    ASSERT_TRUE(bounder.least_cost_bound(f, TriMesh::VertexHandle(0), opt, fc.get(), key));
+    ASSERT_EQ(planner.plan(f, TriMesh::VertexHandle(0), opt, fc.get(), nullptr), Reason::None);
+    EXPECT_NEAR(key, planner.cost(), 1e-12 * (1 + key));
+    EXPECT_GT(below, 0); // a few stars whose least-cost fill fails its checks
+}

@@ -302,6 +302,18 @@ bool SurfaceDecimator::next_candidate(int& v) {
             Entry e = heap_.top();
             heap_.pop();
             if (e.version != version_[e.v] || !candidate(e.v)) continue;
+            // As the greedy rounds do (run_priority_part): a cheap bound gives way to the
+            // least-cost fill's price, and only that is priced in full.
+            double least = 0;
+            if (e.stale && !e.least &&
+                evaluator_.least_cost_bound(m_, TriMesh::VertexHandle(e.v), removal_,
+                                            criterion_for(e.v), least)) {
+                evaluated_ = -1; // the evaluator's plan is gone
+                ++version_[e.v];
+                if (least <= criterion_for(e.v)->tolerance())
+                    heap_.push({least, e.v, version_[e.v], true, true});
+                continue;
+            }
             if (e.stale) {
                 push_priority(e.v);
                 continue;

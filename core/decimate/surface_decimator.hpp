@@ -109,6 +109,10 @@ class SurfaceDecimator {
         // Not v's price on the star as it is (the price before a neighbour changed the
         // star, or a lower bound): price again when popped.
         bool stale;
+        // Of a stale entry: the key is the least-cost fill's price (SurfaceRemover::
+        // least_cost_bound), priced in full when popped; else a cheaper bound, which gives
+        // way to that key first where there is one.
+        bool least = false;
         bool operator>(const Entry& o) const {
             return value > o.value || (value == o.value && v > o.v);
         }
@@ -126,9 +130,11 @@ class SurfaceDecimator {
                            SurfaceRemover& pricer, const Entry& limit);
     bool heap_pending_ = false;
     // Greedy rounds: whether cost_ is v's price on the mesh as it is (kPriced), a key from
-    // the criterion's lower bound that v is priced at when it comes up (kBounded), or
-    // neither (kStale: priced, or bounded, before the round uses it).
-    enum Fresh : char { kStale = 0, kPriced = 1, kBounded = 2 };
+    // the criterion's lower bound that v is bounded again by its least-cost fill's price at
+    // when it comes up (kBounded), that least-cost key, v's price whenever that fill passes
+    // its checks, priced in full when it comes up (kLeast), or none of those (kStale:
+    // priced, or bounded, before the round uses it).
+    enum Fresh : char { kStale = 0, kPriced = 1, kBounded = 2, kLeast = 3 };
     std::vector<char> fresh_;
     std::vector<uint32_t> version_;
     std::vector<double> cost_;  // the last price of each vertex

@@ -193,8 +193,8 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
     const int d = static_cast<int>(star_.loop.size());
     std::array<int, 3> t;
     if (!opt.best_fill || recording_ || !criterion || m.kind != MeshKind::Surface ||
-        patch_count_ != 1 || star_.boundary || d > 12 || !opt.attribute_weights.empty() ||
-        !criterion->cheapest_triangle(m, star_, t, cost_))
+        patch_count_ != 1 || star_.boundary || d > kMaxLeastCostLoop ||
+        !opt.attribute_weights.empty() || !criterion->cheapest_triangle(m, star_, t, cost_))
         return false;
     patch_points_.clear();
     for (auto v : star_.loop)
@@ -208,6 +208,24 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
             {star_.loop[tri[0]].idx(), star_.loop[tri[1]].idx(), star_.loop[tri[2]].idx()});
     path_ = RemovalPath::LeastCost; // cost_ and the criterion's state are the triangle's
     return true;
+}
+
+bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v,
+                                      const RemovalOptions& opt, Criterion* criterion,
+                                      double& bound) {
+    begin_plan();
+    if (!opt.best_fill || !criterion || m.kind != MeshKind::Surface ||
+        !opt.attribute_weights.empty() || m.mesh.status(v).deleted() ||
+        (!m.frozen.empty() && m.frozen[v.idx()]))
+        return false;
+    if (gather_star(m, v, star_) != StarStatus::Ok || star_.boundary ||
+        star_.loop.size() > kMaxLeastCostLoop)
+        return false;
+    if (opt.features && opt.features->any())
+        for (auto w : star_.loop)
+            if (opt.features->contains(v.idx(), w.idx())) return false; // split, or a corner
+    std::array<int, 3> t;
+    return criterion->accepts(m, star_) && criterion->cheapest_triangle(m, star_, t, bound);
 }
 
 // What a plan starts from: no choice, no tessellation, no patches (room for two).

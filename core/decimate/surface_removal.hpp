@@ -51,6 +51,14 @@ class SurfaceRemover {
     Reason plan(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
                 Criterion* criterion, StepRecord* record);
 
+    // The least any fill of v's star can cost by the criterion (Criterion::cheapest_triangle),
+    // no fill made or checked: v's price whenever its least-cost fill passes the checks, and
+    // a lower bound of it always. False where there is none (a boundary or feature star, a
+    // loop longer than the least-cost fill takes, a criterion without a cheapest triangle).
+    // Leaves no plan.
+    bool least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
+                          Criterion* criterion, double& bound);
+
     // Applies the last successful plan. What undoing it takes is the star's vertex and
     // loop (RemovalUndo), still here until the next plan.
     void apply(SurfaceMesh& m, Criterion* criterion);
@@ -67,6 +75,8 @@ class SurfaceRemover {
     // the priority order prices every vertex with a full plan and removes it, often much
     // later, on the same star. Loops longer than kMaxKept are planned again.
     static constexpr int kMaxKept = 12;
+    // The longest loop the least-cost fill is tried on (the best-shaped fill's limit too).
+    static constexpr int kMaxLeastCostLoop = 12;
     struct KeptChoice {
         std::array<std::array<uint8_t, 3>, kMaxKept - 2> tris;
         uint8_t count = 0; // 0: nothing kept

@@ -308,7 +308,8 @@ void SurfaceDecimator::run_priority_rounds(long long stop_at,
         });
     });
     for (int v : order)
-        if (fresh_[v] != kStale) heap_.push({cost_[v], v, version_[v], fresh_[v] == kBounded});
+        if (fresh_[v] != kStale)
+            heap_.push({cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
     heap_pending_ = false;
 }
 
@@ -367,7 +368,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
         std::vector<Entry> priced;
         for (const PartWork& w : work)
             for (int v : w.queue)
-                priced.push_back({cost_[v], v, version_[v], fresh_[v] == kBounded});
+                priced.push_back({cost_[v], v, version_[v], fresh_[v] != kPriced});
         // A third of what is still wanted: prices move as the mesh coarsens (they rise,
         // and some fall as a loop's fills change), so a limit set now for the whole goal
         // would let the parts take removals the greedy order leaves for later. (The whole
@@ -408,7 +409,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
     const TriMesh& tm = m_.mesh;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (int v : w.queue)
-        heap.push({cost_[v], v, version_[v], fresh_[v] == kBounded});
+        heap.push({cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
     int priced_last = -1; // the vertex whose plan the pricer holds, if nothing came between
     while (!heap.empty()) {
         const Entry e = heap.top();
@@ -420,6 +421,20 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         if (tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
         if (e.stale) {
             ++version_[v];
+            priced_last = -1;
+            // A cheap bound first makes way for the least-cost fill's price (no fill made or
+            // checked), which is v's price nearly always: v is priced in full only when that
+            // comes up too, and then mostly removed at once with its pricing plan. Of the
+            // vertices priced only to be changed by a neighbour's removal before theirs, most
+            // now cost that key alone.
+            double least = 0;
+            if (fresh_[v] == kBounded &&
+                pricer.least_cost_bound(m_, h, removal_, criterion_for(v), least)) {
+                fresh_[v] = least <= criterion_for(v)->tolerance() ? kLeast : kStale;
+                cost_[v] = least;
+                if (fresh_[v] == kLeast) heap.push({least, v, version_[v], true, true});
+                continue;
+            }
             fresh_[v] = price(v, pricer) ? kPriced : kStale;
             priced_last = fresh_[v] == kPriced ? v : -1;
             if (fresh_[v] == kPriced) heap.push({cost_[v], v, version_[v], false});
