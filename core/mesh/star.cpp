@@ -71,22 +71,30 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
         return StarStatus::Ok;
     }
 
-    // Eq. 5.1: area-weighted normal and centroid of the star's triangles.
-    Vec3 n(0, 0, 0), c(0, 0, 0);
-    double area = 0;
-    for (size_t i = 0; i < static_cast<size_t>(star.face_count()); ++i) {
+    // Eq. 5.1: area-weighted normal and centroid of the star's triangles. In plain doubles,
+    // the centroid's thirds taken once at the end: OpenMesh's vector temporaries and three
+    // divisions per face were a sixth of a surface plan.
+    const double vx = pv[0], vy = pv[1], vz = pv[2];
+    double nx = 0, ny = 0, nz = 0, cx = 0, cy = 0, cz = 0, area = 0;
+    const int faces = star.face_count(), di = static_cast<int>(d);
+    for (int i = 0; i < faces; ++i) {
         const Vec3& a = mesh.point(star.loop[i]);
-        const Vec3& b = mesh.point(star.loop[(i + 1) % d]);
-        Vec3 cr = OpenMesh::cross(a - pv, b - pv);
-        double ai = 0.5 * cr.norm();
-        n += 0.5 * cr;
-        c += ai * (pv + a + b) / 3.0;
+        const Vec3& b = mesh.point(star.loop[next_in_loop(i, di)]);
+        const double ax = a[0] - vx, ay = a[1] - vy, az = a[2] - vz;
+        const double bx = b[0] - vx, by = b[1] - vy, bz = b[2] - vz;
+        const double crx = ay * bz - az * by, cry = az * bx - ax * bz, crz = ax * by - ay * bx;
+        const double ai = 0.5 * std::sqrt(crx * crx + cry * cry + crz * crz);
+        nx += crx, ny += cry, nz += crz;
+        // The triangle's centroid relative to v is (a + b - 2v) / 3 + v; summed as a + b
+        // relative to v, a third taken at the end.
+        cx += ai * (ax + bx), cy += ai * (ay + by), cz += ai * (az + bz);
         area += ai;
     }
-    double nl = n.norm();
+    const double nl = std::sqrt(nx * nx + ny * ny + nz * nz);
     if (!(nl > 0) || !(area > 0)) return StarStatus::Degenerate;
-    star.normal = n / nl;
-    star.centroid = c / area;
+    star.normal = Vec3(nx / nl, ny / nl, nz / nl);
+    const double third = 1.0 / (3.0 * area);
+    star.centroid = Vec3(vx + cx * third, vy + cy * third, vz + cz * third);
     star.area = area;
     star.plane_distance = std::fabs(OpenMesh::dot(star.normal, pv - star.centroid));
 
