@@ -5,6 +5,7 @@
 // feature edges (the feature line, straightened) becomes a feature in their place.
 #pragma once
 
+#include "mesh/huge_pages.hpp"
 #include "mesh/tri_mesh.hpp"
 
 #include <vector>
@@ -34,7 +35,7 @@ class FeatureEdges {
   private:
     // Per vertex, the other ends of its feature edges: a feature vertex has two or, at a
     // corner, a few, so a list beats a hash set and needs no lock.
-    std::vector<std::vector<int>> nb_;
+    HugeVector<std::vector<int>> nb_;
     bool any_ = false;
 };
 

@@ -19,6 +19,7 @@
 // of the area v's planes stand for, in mean faces. This prices a fill in a few dozen
 // operations where `original` measures distances to the input.
 #include "decimate/criteria.hpp"
+#include "mesh/huge_pages.hpp"
 
 #include <algorithm>
 #include <array>
@@ -281,7 +282,7 @@ class QuadricError final : public Criterion {
     double tol_;
     // Per vertex. Parallel rounds write only the loop vertices of removals at least three
     // edges apart, so no two threads touch one entry.
-    std::vector<Quadric> q_;
+    HugeVector<Quadric> q_;
     double mean_area_ = 1;
     struct Undo {
         int count;

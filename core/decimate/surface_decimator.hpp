@@ -8,6 +8,7 @@
 #include "decimate/decimate_stats.hpp"
 #include "decimate/step_record.hpp"
 #include "decimate/surface_removal.hpp"
+#include "mesh/huge_pages.hpp"
 
 #include <chrono>
 #include <deque>
@@ -136,8 +137,8 @@ class SurfaceDecimator {
     // priced, or bounded, before the round uses it).
     enum Fresh : char { kStale = 0, kPriced = 1, kBounded = 2, kLeast = 3 };
     std::vector<char> fresh_;
-    std::vector<uint32_t> version_;
-    std::vector<double> cost_;  // the last price of each vertex
+    HugeVector<uint32_t> version_;
+    HugeVector<double> cost_;   // the last price of each vertex
     std::vector<char> corner_;  // priced as a corner let go (soft corners)
     RemovalOptions unfeatured_; // removal_ without the features
     bool soft_corners_ = false;
@@ -161,8 +162,8 @@ class SurfaceDecimator {
     // Priority order: the fill each vertex's last pricing plan chose, valid while its
     // version is the one it was priced at (a neighbour's removal or undo bumps it), so that
     // a vertex that comes off the heap later is applied without planning it again.
-    std::vector<SurfaceRemover::KeptChoice> kept_;
-    std::vector<uint32_t> kept_version_;
+    HugeVector<SurfaceRemover::KeptChoice> kept_;
+    HugeVector<uint32_t> kept_version_;
     uint32_t popped_version_ = 0; // of the entry next_candidate() took last
     void note_error();
     void note_feature_line();

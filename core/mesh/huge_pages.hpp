@@ -1,0 +1,47 @@
+// An allocator for the large arrays a run fills end to end (per vertex, per face): it asks
+// the kernel for transparent huge pages where it gives them only on request (`madvise`
+// mode, Debian's default), so that first touching a few megabytes takes a few page faults
+// instead of a thousand. On the shared VMs measured a fault costs about 10 us: zeroing a
+// 3.5 MB array took 8.5 ms in 4 KB pages and 0.5 ms in huge pages, and the quadric
+// criterion's setup on a 44k-vertex mesh was mostly that. Small arrays, and kernels without
+// huge pages, get ordinary memory.
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <sys/mman.h>
+
+namespace decimo {
+
+template <class T> struct HugePageAllocator {
+    using value_type = T;
+    static constexpr size_t kHugePage = size_t(2) << 20;
+    static constexpr size_t kWorthIt = size_t(1) << 20; // below this, ordinary pages
+
+    HugePageAllocator() = default;
+    template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
+
+    T* allocate(size_t n) {
+        const size_t bytes = n * sizeof(T);
+        if (bytes < kWorthIt) return static_cast<T*>(::operator new(bytes));
+        const size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+        void* p = std::aligned_alloc(kHugePage, rounded);
+        if (!p) throw std::bad_alloc();
+        madvise(p, rounded, MADV_HUGEPAGE); // advice only: a refusal leaves 4 KB pages
+        return static_cast<T*>(p);
+    }
+    void deallocate(T* p, size_t n) {
+        if (n * sizeof(T) < kWorthIt)
+            ::operator delete(p);
+        else
+            std::free(p);
+    }
+    template <class U> bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
+template <class T> using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+} // namespace decimo
