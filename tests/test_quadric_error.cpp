@@ -154,29 +154,23 @@ TEST(QuadricError, FlatPartsGoFreeAndDeepRunsStayValid) {
 // and the best shape around it) is a triangulation none of those is, and passes.
 TEST(QuadricError, AStarOnlyTheFallbackFillsIsStillRemoved) {
     const std::string path = std::string(DECIMO_SOURCE_DIR) + "/tests/data/fallback-only-star.off";
-    RemovalOptions opt;
-    opt.best_fill = true;
-    {
+    auto removal_path = [&](bool quadric) { // vertex 0 removed: by which fill
         SurfaceMesh m = load_surface(path);
-        auto criterion = make_original(kUnlimited, m);
+        auto criterion = quadric ? make_quadric(kUnlimited, m) : make_original(kUnlimited, m);
+        RemovalOptions opt;
+        opt.best_fill = true;
         SurfaceRemover remover;
-        ASSERT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
+        EXPECT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
                   Reason::None);
-        EXPECT_EQ(remover.path(), RemovalPath::Fallback);
+        const RemovalPath p = remover.path();
         remover.apply(m, criterion.get());
         m.mesh.garbage_collection();
         EXPECT_TRUE(check_surface(m).valid);
         EXPECT_EQ(m.mesh.n_vertices(), 23u);
-    }
-    SurfaceMesh m = load_surface(path);
-    auto criterion = make_quadric(kUnlimited, m);
-    SurfaceRemover remover;
-    ASSERT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
-              Reason::None);
-    EXPECT_EQ(remover.path(), RemovalPath::LeastCost);
-    remover.apply(m, criterion.get());
-    m.mesh.garbage_collection();
-    EXPECT_TRUE(check_surface(m).valid);
+        return p;
+    };
+    EXPECT_EQ(removal_path(false), RemovalPath::Fallback);
+    EXPECT_EQ(removal_path(true), RemovalPath::LeastCost);
 }
 
 // The viewer's undo: a removal's quadric share is taken back with it. Removals made and
@@ -302,6 +296,18 @@ TEST(QuadricError, NoFillCostsLessThanTheLowerBound) {
 
 namespace {
 
+// The wavy sphere taken to half its vertices by `plane`, so that its stars' degrees vary.
+SurfaceMesh half_decimated_sphere() {
+    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
+    DecimateOptions o;
+    o.criterion = "plane";
+    o.target_ratio = 0.5;
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    m.mesh.garbage_collection();
+    return m;
+}
+
 // Every triangulation of the polygon lo..hi (closed by the edge hi-lo), by the apex k of
 // the triangle on that edge.
 std::vector<std::vector<std::array<int, 3>>> triangulations(int lo, int hi) {
@@ -324,15 +330,7 @@ std::vector<std::vector<std::array<int, 3>>> triangulations(int lo, int hi) {
 // stars of a sphere half decimated so that degrees vary), holds that triangle, and costs
 // what the quadric named with it.
 TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
-    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
-    {
-        DecimateOptions o;
-        o.criterion = "plane";
-        o.target_ratio = 0.5;
-        SurfaceDecimator dec(m, o);
-        dec.run();
-        m.mesh.garbage_collection();
-    }
+    SurfaceMesh m = half_decimated_sphere();
     auto criterion = make_quadric(kUnlimited, m);
     Star star;
     std::vector<std::array<int, 3>> fill, global;
@@ -376,15 +374,7 @@ TEST(QuadricError, TheLeastCostFillCostsNoMoreThanAnyTriangulation) {
 // finds, and must be that price wherever the plan takes the least-cost fill, or the order
 // would take vertices out of turn.
 TEST(QuadricError, TheLeastCostKeyBoundsThePlanAndIsItWhereThePlanTakesThatFill) {
-    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
-    {
-        DecimateOptions o;
-        o.criterion = "plane";
-        o.target_ratio = 0.5;
-        SurfaceDecimator dec(m, o);
-        dec.run();
-        m.mesh.garbage_collection();
-    }
+    SurfaceMesh m = half_decimated_sphere();
     auto criterion = make_quadric(kUnlimited, m);
     RemovalOptions opt;
     opt.best_fill = true;
