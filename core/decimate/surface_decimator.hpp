@@ -130,11 +130,11 @@ class SurfaceDecimator {
     void run_priority_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r,
                            SurfaceRemover& pricer, const Entry& limit);
     bool heap_pending_ = false;
-    // Greedy rounds: whether cost_ is v's price on the mesh as it is (kPriced), a key from
-    // the criterion's lower bound that v is bounded again by its least-cost fill's price at
-    // when it comes up (kBounded), that least-cost key, v's price whenever that fill passes
-    // its checks, priced in full when it comes up (kLeast), or none of those (kStale:
-    // priced, or bounded, before the round uses it).
+    // Greedy rounds: what cost_ holds for v. Its price on the mesh as it is (kPriced); a
+    // key from the criterion's cheap lower bound, replaced by the least-cost key when it
+    // comes up (kBounded); that least-cost key, v's price wherever its least-cost fill
+    // passes the checks, priced in full when it comes up (kLeast); or nothing usable
+    // (kStale: priced, or bounded, before the round uses it).
     enum Fresh : char { kStale = 0, kPriced = 1, kBounded = 2, kLeast = 3 };
     std::vector<char> fresh_;
     HugeVector<uint32_t> version_;
