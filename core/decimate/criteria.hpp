@@ -54,8 +54,7 @@ class Criterion {
     // without pricing it again. False where the criterion has no such triangle (the cost is
     // the star's, or every triangle's).
     virtual bool cheapest_triangle(const SurfaceMesh&, const Star&, std::array<int, 3>&,
-                                   double& cost) {
-        (void)cost;
+                                   double& /*cost*/) {
         return false;
     }
     virtual double tolerance() const { return kUnlimited; }

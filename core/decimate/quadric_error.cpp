@@ -239,15 +239,10 @@ class QuadricError final : public Criterion {
         const Quadric& q = q_[v.idx()];
         const TriMesh& mesh = m.mesh;
         double low = INFINITY;
-        // The halfedges round v directly: the circulator's checks cost more than the prices
-        // (it is called for every loop vertex of every removal).
-        const TriMesh::HalfedgeHandle start = mesh.halfedge_handle(v);
-        if (!start.is_valid()) return NAN;
-        TriMesh::HalfedgeHandle h = start;
-        do {
+        each_outgoing(mesh, v, [&](TriMesh::HalfedgeHandle h) {
             low = std::min(low, q.sum2(mesh.point(mesh.to_vertex_handle(h))));
-            h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
-        } while (h != start);
+            return true;
+        });
         return std::isfinite(low) ? std::sqrt(low / mean_area_) : NAN;
     }
 

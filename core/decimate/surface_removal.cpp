@@ -16,14 +16,12 @@ namespace {
 // it lives in the shared library (with its asserts on) and showed up in the profile.
 TriMesh::HalfedgeHandle halfedge_between(const TriMesh& mesh, TriMesh::VertexHandle a,
                                          TriMesh::VertexHandle b) {
-    const TriMesh::HalfedgeHandle start = mesh.halfedge_handle(a);
-    if (!start.is_valid()) return TriMesh::HalfedgeHandle();
-    TriMesh::HalfedgeHandle h = start;
-    do {
-        if (mesh.to_vertex_handle(h) == b) return h;
-        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h)); // clockwise
-    } while (h != start);
-    return TriMesh::HalfedgeHandle();
+    TriMesh::HalfedgeHandle found;
+    each_outgoing(mesh, a, [&](TriMesh::HalfedgeHandle h) {
+        if (mesh.to_vertex_handle(h) == b) found = h;
+        return !found.is_valid();
+    });
+    return found;
 }
 
 // Side faces (non-manifold input kept beside the mesh) have only frozen, defect vertices,
@@ -202,10 +200,7 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
     fill_around(patch_points_, t, chosen_, shape_scratch_);
     double shape; // not compared: no other fill costs as little
     if (check(m, opt, patches_[0], chosen_, shape, false) != Reason::None) return false;
-    planned_.clear();
-    for (const auto& tri : chosen_)
-        planned_.push_back(
-            {star_.loop[tri[0]].idx(), star_.loop[tri[1]].idx(), star_.loop[tri[2]].idx()});
+    plan_chosen();
     path_ = RemovalPath::LeastCost; // cost_ and the criterion's state are the triangle's
     return true;
 }
@@ -226,6 +221,14 @@ bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandl
             if (opt.features->contains(v.idx(), w.idx())) return false; // split, or a corner
     std::array<int, 3> t;
     return criterion->accepts(m, star_) && criterion->cheapest_triangle(m, star_, t, bound);
+}
+
+// planned_ (global ids) for chosen_ (loop indices).
+void SurfaceRemover::plan_chosen() {
+    planned_.clear();
+    for (const auto& t : chosen_)
+        planned_.push_back(
+            {star_.loop[t[0]].idx(), star_.loop[t[1]].idx(), star_.loop[t[2]].idx()});
 }
 
 // What a plan starts from: no choice, no tessellation, no patches (room for two).
@@ -283,9 +286,8 @@ bool SurfaceRemover::replan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     for (int k = 0; k < kept.count; ++k) {
         const auto& t = kept.tris[k];
         chosen_.push_back({t[0], t[1], t[2]});
-        planned_.push_back(
-            {star_.loop[t[0]].idx(), star_.loop[t[1]].idx(), star_.loop[t[2]].idx()});
     }
+    plan_chosen();
     // The checks that look beyond the star: a removal elsewhere may have made one of the
     // fill's diagonals an edge since, or changed a face across its loop (the rest of
     // check() reads the star alone).

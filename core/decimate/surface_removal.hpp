@@ -146,6 +146,7 @@ class SurfaceRemover {
                 Reason& refused);
     double attribute_error(const SurfaceMesh& m, const RemovalOptions& opt) const;
     void assemble(const Pick& pick);
+    void plan_chosen();
     void fill_record(const SurfaceMesh& m, StepRecord& r) const;
     void begin_plan();
     void rewire_interior(TriMesh& mesh);

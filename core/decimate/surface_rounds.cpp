@@ -40,26 +40,14 @@ constexpr int kLastGreedyRounds = 8;
 // vertices, two parts of 2048 took its 95% run from 14.4% to 16.9%: it stays one part.)
 constexpr long long kGreedyPartVertices = 2048;
 
-// Calls visit(w) for each neighbour w of a until it returns false; false if it did.
-template <class Visit>
-bool each_neighbour(const TriMesh& mesh, TriMesh::VertexHandle a, Visit&& visit) {
-    const TriMesh::HalfedgeHandle start = mesh.halfedge_handle(a);
-    if (!start.is_valid()) return true;
-    TriMesh::HalfedgeHandle h = start;
-    do {
-        if (!visit(mesh.to_vertex_handle(h))) return false;
-        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
-    } while (h != start);
-    return true;
-}
-
 // Whether every vertex within two edges of v is in v's part: neither v nor a neighbour is
 // on the part's frontier (has a neighbour in another part). Edges between parts stay as
 // they are for the whole round (neither end can go), so the frontier is found once.
 bool owns_two_rings(const TriMesh& mesh, TriMesh::VertexHandle v,
                     const std::vector<char>& frontier) {
-    return !frontier[v.idx()] &&
-           each_neighbour(mesh, v, [&](TriMesh::VertexHandle y) { return !frontier[y.idx()]; });
+    return !frontier[v.idx()] && each_outgoing(mesh, v, [&](TriMesh::HalfedgeHandle h) {
+        return !frontier[mesh.to_vertex_handle(h).idx()];
+    });
 }
 
 // A remover for the greedy rounds' prices (see SurfaceRemover::set_pricing_only).

@@ -31,18 +31,29 @@ struct MeshTraits : OpenMesh::DefaultTraits {
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 using Vec3 = OpenMesh::Vec3d;
 
-// Triangles around a vertex (valence - 1 on the boundary; counted, so non-manifold fans
-// come out right too): the outgoing halfedges that have a face, walked directly (OpenMesh's
-// face circulator took most of a 1M-vertex decimator's setup).
-inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
+// Calls visit(h) for each outgoing halfedge h of v, clockwise, until it returns false;
+// false if it did. Walked directly: OpenMesh's circulators, with their checks, took most of
+// a 1M-vertex decimator's setup and showed in every per-removal profile.
+template <class Visit>
+bool each_outgoing(const TriMesh& m, TriMesh::VertexHandle v, Visit&& visit) {
     const TriMesh::HalfedgeHandle start = m.halfedge_handle(v);
-    if (!start.is_valid()) return 0;
-    int n = 0;
+    if (!start.is_valid()) return true;
     TriMesh::HalfedgeHandle h = start;
     do {
-        n += m.face_handle(h).is_valid();
+        if (!visit(h)) return false;
         h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
     } while (h != start);
+    return true;
+}
+
+// Triangles around a vertex (valence - 1 on the boundary; counted, so non-manifold fans
+// come out right too): the outgoing halfedges that have a face.
+inline int incident_faces(const TriMesh& m, TriMesh::VertexHandle v) {
+    int n = 0;
+    each_outgoing(m, v, [&](TriMesh::HalfedgeHandle h) {
+        n += m.face_handle(h).is_valid();
+        return true;
+    });
     return n;
 }
 
