@@ -3,6 +3,7 @@ add_library(decimo_core STATIC
   geometry/curve_keys.cpp
   geometry/delaunay_2d.cpp
   geometry/delaunay_3d.cpp
+  geometry/lowest_triangle.cpp
   geometry/planar_embedding.cpp
   geometry/predicates.cpp
   geometry/simple_polygon.cpp

@@ -11,6 +11,7 @@ add_executable(decimo_tests
   test_predicate_scales.cpp
   test_classify.cpp
   test_star_delaunay.cpp
+  test_lowest_triangle.cpp
   test_polygon_fallback.cpp
   test_planar_decimation.cpp
   test_surface_decimation.cpp

@@ -19,6 +19,7 @@
 // of the area v's planes stand for, in mean faces. This prices a fill in a few dozen
 // operations where `original` measures distances to the input.
 #include "decimate/criteria.hpp"
+#include "geometry/lowest_triangle.hpp"
 #include "mesh/huge_pages.hpp"
 
 #include <algorithm>
@@ -91,9 +92,6 @@ struct LoopIndex {
         return value[k];
     }
 };
-
-// The longest loop cheapest_triangle() prices (stack arrays of d^2).
-constexpr int kMaxCheapestLoop = 16;
 
 class QuadricError final : public Criterion {
   public:
@@ -185,50 +183,26 @@ class QuadricError final : public Criterion {
     }
 
     // The cost of a fill is that of its triangle over v, sum_i l_i Q_v(p_i) with l the
-    // barycentrics of v's projection. With r_i = p_i - v in the star's frame and
-    // C(i, j) = r_i x r_j, the barycentrics of triangle (i, j, k) are C(j, k), C(k, i) and
-    // C(i, j) over their sum: one cross product per pair of loop vertices prices every
-    // triangle of the loop, d^3 / 6 of them, in a few operations each.
+    // barycentrics of v's projection: the least is the lowest triangle over v of the loop
+    // lifted to those errors, in the star's frame with v at the origin.
     bool cheapest_triangle(const SurfaceMesh& m, const Star& s, std::array<int, 3>& out,
                            double& cost) override {
         const int d = static_cast<int>(s.loop.size());
-        if (s.feature || s.boundary || d > kMaxCheapestLoop) return false;
+        if (s.feature || s.boundary || d > kLowestTriangleMaxPoints) return false;
         const Quadric& q = q_[s.v.idx()];
-        double r[kMaxCheapestLoop][2], err[kMaxCheapestLoop], c[kMaxCheapestLoop][kMaxCheapestLoop];
+        double r[kLowestTriangleMaxPoints][2], err[kLowestTriangleMaxPoints];
         for (int i = 0; i < d; ++i) {
             r[i][0] = s.loop2d[i].x - s.v2d.x, r[i][1] = s.loop2d[i].y - s.v2d.y;
             err[i] = q.sum2(m.mesh.point(s.loop[i]));
         }
-        for (int i = 0; i < d; ++i)
-            for (int j = i + 1; j < d; ++j)
-                c[i][j] = r[i][0] * r[j][1] - r[i][1] * r[j][0];
-        // Loop order is counter-clockwise, so i < j < k is; v is in (i, j, k) when all
-        // three of C(i, j), C(j, k), C(k, i) = -C(i, k) are >= 0. Compared as cross
-        // multiplications: the weighted sum over W against the best so far.
-        double best_num = 0, best_w = 0, best_l[3] = {};
-        bool found = false;
-        for (int i = 0; i < d; ++i)
-            for (int j = i + 1; j < d; ++j) {
-                const double cij = c[i][j];
-                if (cij < 0) continue;
-                for (int k = j + 1; k < d; ++k) {
-                    const double cjk = c[j][k], cki = -c[i][k];
-                    if (cjk < 0 || cki < 0) continue;
-                    const double w = cij + cjk + cki;
-                    if (!(w > 0)) continue;
-                    const double num = cjk * err[i] + cki * err[j] + cij * err[k];
-                    if (!found || num * best_w < best_num * w) {
-                        best_num = num, best_w = w, out = {i, j, k}, found = true;
-                        best_l[0] = cjk / w, best_l[1] = cki / w, best_l[2] = cij / w;
-                    }
-                }
-            }
-        if (!found) return false;
+        LowestTriangle t;
+        if (!lowest_triangle_at_origin(r, err, d, t)) return false;
         // cost()'s share and price for a fill holding the triangle: v is inside it.
+        out = t.corner;
         for (int e = 0; e < 3; ++e)
-            share_[e] = {s.loop[out[e]].idx(), best_l[e]};
+            share_[e] = {s.loop[out[e]].idx(), t.weight[e]};
         count_ = 3;
-        cost = std::sqrt(std::max(0.0, best_num / best_w) / mean_area_);
+        cost = std::sqrt(std::max(0.0, t.value) / mean_area_);
         return true;
     }
 
