@@ -383,7 +383,14 @@ TEST(QuadricError, TheLeastCostKeyBoundsThePlanAndIsItWhereThePlanTakesThatFill)
     for (auto v : m.mesh.vertices()) {
         double key = 0;
         if (!bounder.least_cost_bound(m, v, opt, criterion.get(), key)) continue;
-        if (planner.plan(m, v, opt, criterion.get(), nullptr) != Reason::None) continue;
+        // The plan that follows the key on its star and triangle is the plan made afresh.
+        const Reason bounded = bounder.plan_bounded(m, opt, criterion.get());
+        const Reason reason = planner.plan(m, v, opt, criterion.get(), nullptr);
+        ASSERT_EQ(bounded, reason) << "vertex " << v.idx();
+        if (reason != Reason::None) continue;
+        EXPECT_EQ(bounder.cost(), planner.cost()) << "vertex " << v.idx();
+        EXPECT_EQ(bounder.path(), planner.path()) << "vertex " << v.idx();
+        EXPECT_EQ(bounder.planned(), planner.planned()) << "vertex " << v.idx();
         const double cost = planner.cost();
         EXPECT_LE(key, cost * (1 + 1e-9) + 1e-15) << "vertex " << v.idx();
         if (planner.path() == RemovalPath::LeastCost) {

@@ -241,14 +241,18 @@ Criterion* SurfaceDecimator::criterion_for(int v) {
 void SurfaceDecimator::push_priority(int v) {
     ++version_[v];
     evaluated_ = -1;
-    if (!price(v, evaluator_)) return;
+    const bool bounded = v == bounded_;
+    bounded_ = -1;
+    if (!price(v, evaluator_, bounded)) return;
     evaluated_ = v;
     heap_.push({cost_[v], v, version_[v], false});
 }
 
-bool SurfaceDecimator::price(int v, SurfaceRemover& pricer) {
+bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded) {
     corner_[v] = 0;
-    const Reason r = pricer.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
+    const Reason r =
+        bounded ? pricer.plan_bounded(m_, removal_, criterion_for(v))
+                : pricer.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
     if (r == Reason::Feature && soft_corners_) {
         // A run to a target with no tolerance: a corner may go too, priced as if there
         // were no features and then made dearer, so that it goes only where the features'
@@ -309,9 +313,12 @@ bool SurfaceDecimator::next_candidate(int& v) {
                 evaluator_.least_cost_bound(m_, TriMesh::VertexHandle(e.v), removal_,
                                             criterion_for(e.v), least)) {
                 evaluated_ = -1; // the evaluator's plan is gone
+                bounded_ = -1;
                 ++version_[e.v];
-                if (least <= criterion_for(e.v)->tolerance())
+                if (least <= criterion_for(e.v)->tolerance()) {
                     heap_.push({least, e.v, version_[e.v], true, true});
+                    bounded_ = e.v;
+                }
                 continue;
             }
             if (e.stale) {
@@ -420,7 +427,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     } else {
         r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
     }
-    evaluated_ = -1;
+    evaluated_ = bounded_ = -1;
     stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
     if (record) record->step = ++step_count_;
@@ -569,7 +576,7 @@ bool SurfaceDecimator::undo() {
     u.loop.assign(trailer - d, trailer);
     history_.erase(trailer - d, history_.end());
     --history_entries_;
-    evaluated_ = -1; // the mesh changes under any pricing plan
+    evaluated_ = bounded_ = -1; // the mesh changes under any pricing plan
     std::vector<TriMesh::FaceHandle> deleted, restored;
     faces_alive_ += undo_removal(m_, u, &deleted, &restored);
     criterion_for(u.vertex)->unremoved(deleted, restored);
@@ -599,7 +606,7 @@ Reason SurfaceDecimator::remove(int v, StepRecord* record) {
 Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
     if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v))
         return Reason::Frozen;
-    evaluated_ = -1; // remover_ plans now, and its removal changes the mesh
+    evaluated_ = bounded_ = -1; // remover_ plans now, and its removal changes the mesh
     Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
     if (r != Reason::None) return r;
     remover_.apply(m_, criterion_for(v));

@@ -119,8 +119,10 @@ class SurfaceDecimator {
         }
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
-    // Prices v with `pricer` (cost_, corner_); whether v can go now.
-    bool price(int v, SurfaceRemover& pricer);
+    // Prices v with `pricer` (cost_, corner_); whether v can go now. bounded: the pricer's
+    // last call was least_cost_bound() of v, on the mesh as it is (SurfaceRemover::
+    // plan_bounded).
+    bool price(int v, SurfaceRemover& pricer, bool bounded = false);
     void keep(int v, const SurfaceRemover& pricer);
     // --order priority --threads N (surface_rounds.cpp): greedy rounds in parallel parts,
     // then the heap for the rest; the heap is built there, not in the constructor.
@@ -159,6 +161,8 @@ class SurfaceDecimator {
     // The vertex evaluator_ planned last, while that plan still holds (no removal since):
     // when it comes off the heap at once, its plan is applied instead of made again.
     int evaluated_ = -1;
+    // The vertex whose least-cost key evaluator_ found last, while nothing came between.
+    int bounded_ = -1;
     // Priority order: the fill each vertex's last pricing plan chose, valid while its
     // version is the one it was priced at (a neighbour's removal or undo bumps it), so that
     // a vertex that comes off the heap later is applied without planning it again.

@@ -106,25 +106,39 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
     StarStatus st = gather_star(m, v, star_);
     if (st == StarStatus::NonManifold) return finish(Reason::NonManifold);
     if (st == StarStatus::Degenerate) return finish(Reason::ProjectionDegenerate);
+    return finish(plan_star(m, opt, criterion));
+}
+
+Reason SurfaceRemover::plan_bounded(const SurfaceMesh& m, const RemovalOptions& opt,
+                                    Criterion* criterion) {
+    // least_cost_bound() began this plan and gathered the star.
+    recording_ = false;
+    const Reason r = plan_star(m, opt, criterion);
+    if (r != Reason::None) planned_.clear(), path_ = RemovalPath::None;
+    return r;
+}
+
+Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt,
+                                 Criterion* criterion) {
+    const TriMesh::VertexHandle v = star_.v;
     const int d = static_cast<int>(star_.loop.size());
 
     Reason reason = Reason::None;
     if (star_.boundary) {
         // Boundary decimation: distance to the edge through the two boundary neighbours.
-        if (opt.boundary_tolerance < 0) return finish(Reason::Boundary);
+        if (opt.boundary_tolerance < 0) return Reason::Boundary;
         const Vec3& p = m.mesh.point(star_.loop.front());
         const Vec3& q = m.mesh.point(star_.loop.back());
         double d2 = point_triangle_distance2(m.mesh.point(v), p, q, q);
-        if (std::sqrt(d2) > opt.boundary_tolerance) return finish(Reason::Boundary);
+        if (std::sqrt(d2) > opt.boundary_tolerance) return Reason::Boundary;
         // Only convex (or straight) boundary corners: the chord must cut into the star.
         if (orient2d(star_.loop2d.back(), star_.loop2d.front(), star_.v2d) > 0)
-            return finish(Reason::Boundary);
+            return Reason::Boundary;
     } else if (m.kind == MeshKind::Surface && opt.features && opt.features->any() &&
                split_at_feature(m, opt, reason)) {
-        if (reason != Reason::None) return finish(reason);
+        if (reason != Reason::None) return reason;
     }
-    if (!star_.boundary && criterion && !criterion->accepts(m, star_))
-        return finish(Reason::Criterion);
+    if (!star_.boundary && criterion && !criterion->accepts(m, star_)) return Reason::Criterion;
     if (patch_count_ == 0) { // the whole loop
         Patch& p = patches_[0];
         p.idx.resize(d);
@@ -150,8 +164,8 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
     }
     if (cheapest_fill_passes(m, opt, criterion)) {
-        if (criterion && cost_ > criterion->tolerance()) return finish(Reason::Criterion);
-        return finish(Reason::None);
+        if (criterion && cost_ > criterion->tolerance()) return Reason::Criterion;
+        return Reason::None;
     }
     // The candidate fills of each patch, checked as they are made or, deferred, as the
     // choice reaches them.
@@ -168,7 +182,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                                       criterion->prices_fill() && patch_count_ == 1);
     for (size_t k = 0; k < patch_count_; ++k) {
         reason = gather_candidates(m, opt, k);
-        if (reason != Reason::None) return finish(reason);
+        if (reason != Reason::None) return reason;
     }
     reason = choose(m, opt, criterion);
     if (all_refused_) {
@@ -178,7 +192,7 @@ Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
         reason = gather_candidates(m, opt, 0);
         if (reason == Reason::None) reason = choose(m, opt, criterion);
     }
-    return finish(reason);
+    return reason;
 }
 
 // Where the criterion names the triangle no fill can price below (the quadric's), the
@@ -192,8 +206,13 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
     std::array<int, 3> t;
     if (!opt.best_fill || recording_ || !criterion || m.kind != MeshKind::Surface ||
         patch_count_ != 1 || star_.boundary || d > kMaxLeastCostLoop ||
-        !opt.attribute_weights.empty() || !criterion->cheapest_triangle(m, star_, t, cost_))
+        !opt.attribute_weights.empty())
         return false;
+    if (bounded_) { // named by least_cost_bound(), the criterion's state still its
+        t = bounded_triangle_, cost_ = bounded_cost_;
+    } else if (!criterion->cheapest_triangle(m, star_, t, cost_)) {
+        return false;
+    }
     patch_points_.clear();
     for (auto v : star_.loop)
         patch_points_.push_back(m.mesh.point(v));
@@ -219,8 +238,10 @@ bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandl
     if (opt.features && opt.features->any())
         for (auto w : star_.loop)
             if (opt.features->contains(v.idx(), w.idx())) return false; // split, or a corner
-    std::array<int, 3> t;
-    return criterion->accepts(m, star_) && criterion->cheapest_triangle(m, star_, t, bound);
+    bounded_ = criterion->accepts(m, star_) &&
+               criterion->cheapest_triangle(m, star_, bounded_triangle_, bound);
+    bounded_cost_ = bound;
+    return bounded_;
 }
 
 // planned_ (global ids) for chosen_ (loop indices).
@@ -236,6 +257,7 @@ void SurfaceRemover::begin_plan() {
     path_ = RemovalPath::None;
     cost_ = 0;
     replanned_ = false;
+    bounded_ = false;
     classification_.clear();
     local_.clear();
     planned_.clear();

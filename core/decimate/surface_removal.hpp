@@ -58,6 +58,10 @@ class SurfaceRemover {
     // Leaves no plan.
     bool least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
                           Criterion* criterion, double& bound);
+    // Right after least_cost_bound() found v's bound, with the mesh and the criterion as they
+    // were, the plan() of v with those options: the star and its cheapest triangle as the
+    // bound found them, not gathered and named again (they were a third of a plan).
+    Reason plan_bounded(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
 
     // Applies the last successful plan. What undoing it takes is the star's vertex and
     // loop (RemovalUndo), still here until the next plan.
@@ -94,6 +98,8 @@ class SurfaceRemover {
 
     RemovalPath path() const { return path_; }
     double cost() const { return cost_; } // the planned fill's error by the criterion
+    // The planned fill's triangles, in vertex ids.
+    const std::vector<std::array<int, 3>>& planned() const { return planned_; }
     ClassifyFailure classify_failure() const { return classification_.failure; }
     const Star& star() const { return star_; }
     size_t local_triangle_count() const { return replanned_ ? replanned_local_ : local_.size(); }
@@ -105,6 +111,11 @@ class SurfaceRemover {
     using Pick = std::array<size_t, 2>;
     bool pricing_only_ = false;
     bool recording_ = false; // this plan fills a StepRecord: the thesis's path, stacks shown
+    // The star's cheapest triangle and its price, named by least_cost_bound() for
+    // plan_bounded(); only for the plan that follows it.
+    bool bounded_ = false;
+    std::array<int, 3> bounded_triangle_{};
+    double bounded_cost_ = 0;
     bool replanned_ = false; // the last plan was replan()'s
     size_t replanned_local_ = 0;
     bool first_fill_enough_ = false; // of this plan: see set_pricing_only()
@@ -130,6 +141,8 @@ class SurfaceRemover {
         bool checked;   // false while its checks are deferred
         Reason verdict; // of the checks, once run
     };
+    // plan() once the star is gathered.
+    Reason plan_star(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
     bool split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt, Reason& reason);
     void make_half(const SurfaceMesh& m, int from, int to, Patch& p);
     bool cheapest_fill_passes(const SurfaceMesh& m, const RemovalOptions& opt,

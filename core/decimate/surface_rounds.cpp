@@ -398,7 +398,8 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (int v : w.queue)
         heap.push({cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
-    int priced_last = -1; // the vertex whose plan the pricer holds, if nothing came between
+    int priced_last = -1;  // the vertex whose plan the pricer holds, if nothing came between
+    int bounded_last = -1; // the vertex whose least-cost key the pricer holds, likewise
     while (!heap.empty()) {
         const Entry e = heap.top();
         heap.pop();
@@ -410,6 +411,8 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         if (e.stale) {
             ++version_[v];
             priced_last = -1;
+            const bool bounded_now = v == bounded_last;
+            bounded_last = -1;
             // A cheap bound first makes way for the least-cost fill's price (no fill made or
             // checked), which is v's price nearly always: v is priced in full only when that
             // comes up too, and then mostly removed at once with its pricing plan. Of the
@@ -420,10 +423,13 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
                 pricer.least_cost_bound(m_, h, removal_, criterion_for(v), least)) {
                 fresh_[v] = least <= criterion_for(v)->tolerance() ? kLeast : kStale;
                 cost_[v] = least;
-                if (fresh_[v] == kLeast) heap.push({least, v, version_[v], true, true});
+                if (fresh_[v] == kLeast) {
+                    heap.push({least, v, version_[v], true, true});
+                    bounded_last = v;
+                }
                 continue;
             }
-            fresh_[v] = price(v, pricer) ? kPriced : kStale;
+            fresh_[v] = price(v, pricer, bounded_now) ? kPriced : kStale;
             priced_last = fresh_[v] == kPriced ? v : -1;
             if (fresh_[v] == kPriced) heap.push({cost_[v], v, version_[v], false});
             continue;
@@ -438,7 +444,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         // the price's): the fill that pricing chose, priced again and applied.
         const bool priced_now = v == priced_last && pricer.planned_in_full();
         SurfaceRemover& doer = priced_now ? pricer : r;
-        priced_last = -1;
+        priced_last = bounded_last = -1;
         Reason reason = Reason::None;
         if (!priced_now && !(kept_version_[v] == e.version && r.replan(m_, h, opt, crit, kept_[v])))
             reason = r.plan(m_, h, opt, crit, nullptr);
