@@ -103,21 +103,25 @@ class SurfaceDecimator {
     std::vector<char> dirty_, waiting_flag_;
     long long removed_in_pass_ = 0;
     // Priority order: lazy min-heap keyed by criterion value, versioned per vertex.
+    // 16 bytes, the flags packed beside the vertex: the heaps move hundreds of thousands.
     struct Entry {
         double value;
-        int v;
-        uint32_t version;
+        int v : 30; // vertex ids below 2^29, as the mesh's handles are in practice
         // Not v's price on the star as it is (the price before a neighbour changed the
         // star, or a lower bound): price again when popped.
-        bool stale;
+        bool stale : 1;
         // Of a stale entry: the key is the least-cost fill's price (SurfaceRemover::
         // least_cost_bound), priced in full when popped; else a cheaper bound, which gives
         // way to that key first where there is one.
-        bool least = false;
+        bool least : 1;
+        uint32_t version;
+        Entry(double value, int v, uint32_t version, bool stale, bool least = false)
+            : value(value), v(v), stale(stale), least(least), version(version) {}
         bool operator>(const Entry& o) const {
             return value > o.value || (value == o.value && v > o.v);
         }
     };
+    static_assert(sizeof(Entry) == 16);
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
     // Prices v with `pricer` (cost_, corner_); whether v can go now. bounded: the pricer's
     // last call was least_cost_bound() of v, on the mesh as it is (SurfaceRemover::
@@ -129,7 +133,8 @@ class SurfaceDecimator {
     void run_priority_rounds(long long stop_at, const std::function<bool()>& between_rounds);
     void run_priority_rounds_in_arena(long long stop_at,
                                       const std::function<bool()>& between_rounds);
-    void run_priority_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r,
+    // owned: per vertex, whether it may go in this round's part (Cuts::owned).
+    void run_priority_part(PartWork& w, const std::vector<char>& owned, SurfaceRemover& r,
                            SurfaceRemover& pricer, const Entry& limit);
     bool heap_pending_ = false;
     // Greedy rounds: what cost_ holds for v. Its price on the mesh as it is (kPriced); a
