@@ -64,6 +64,11 @@ struct Cuts {
     int shift = 0;
     std::vector<uint16_t> part;
     std::vector<char> frontier;
+    // Per round, of the candidates: not on the boundary and owns_two_rings, found as the
+    // round is priced. It holds for the whole round: no edge to the frontier comes or goes
+    // at a vertex that stays (a removal's new edges join its loop, which owns its rings,
+    // and frontier vertices stay), and boundary vertices are left to the tail.
+    std::vector<char> owned;
 
     explicit Cuts(const SurfaceMesh& m) {
         const TriMesh& tm = m.mesh;
@@ -75,6 +80,7 @@ struct Cuts {
             morton_keys(tm.n_vertices(), point, key);
         shift = planar ? 16 : 14; // 32- and 30-bit keys
         frontier.resize(tm.n_vertices());
+        owned.resize(tm.n_vertices());
     }
     // The frontier from the edges whose ends are in different parts: the edge array is
     // read in order, where walking each vertex's ring jumps about the halfedges (on a
@@ -345,7 +351,8 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
                 size_t kept = 0;
                 for (int v : q) {
                     const TriMesh::VertexHandle h(v);
-                    if (tm.is_boundary(h) || !owns_two_rings(tm, h, cuts.frontier)) continue;
+                    cuts.owned[v] = !tm.is_boundary(h) && owns_two_rings(tm, h, cuts.frontier);
+                    if (!cuts.owned[v]) continue;
                     if (fresh_[v] == kStale) key_or_price(v, pricer);
                     if (fresh_[v] != kStale) q[kept++] = v;
                 }
@@ -372,7 +379,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
         tbb::parallel_for(
             0, count,
             [&](int p) {
-                run_priority_part(work[p], cuts.frontier, removers.local(), pricers.local(), limit);
+                run_priority_part(work[p], cuts.owned, removers.local(), pricers.local(), limit);
             },
             tbb::simple_partitioner());
         merge_parts(work);
@@ -391,10 +398,9 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
 // come up. No quota is needed: a vertex is priced again only when it comes up under the
 // limit, so every removal is of a vertex that was under it as the round began, and the
 // round makes at most `wanted` removals in all.
-void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& frontier,
+void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& owned,
                                          SurfaceRemover& r, SurfaceRemover& pricer,
                                          const Entry& limit) {
-    const TriMesh& tm = m_.mesh;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (int v : w.queue)
         heap.push({cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
@@ -407,7 +413,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& f
         if (e.version != version_[v] || !candidate(v)) continue;
         if (e > limit) break;
         const TriMesh::VertexHandle h(v);
-        if (tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
+        if (!owned[v]) continue;
         if (e.stale) {
             ++version_[v];
             priced_last = -1;
