@@ -411,3 +411,20 @@ TEST(QuadricError, TheLeastCostKeyBoundsThePlanAndIsItWhereThePlanTakesThatFill)
     EXPECT_NEAR(key, planner.cost(), 1e-12 * (1 + key));
     EXPECT_GT(below, 0); // a few stars whose least-cost fill fails its checks
 }
+
+// The mean local tessellation size counts the plans that built one: the least-cost fill
+// needs none, and counted as zero it took the mean of a quadric run far below any loop's.
+TEST(QuadricError, TheMeanLocalTessellationCountsOnlyPlansThatBuiltOne) {
+    SurfaceMesh m = build_surface(wavy_sphere(), "wavy");
+    DecimateOptions o;
+    o.target_ratio = 0.3;
+    o.order = Order::Priority;
+    SurfaceDecimator dec(m, o);
+    dec.run();
+    const DecimateStats& s = dec.stats();
+    ASSERT_GT(s.paths[static_cast<int>(RemovalPath::LeastCost)], s.attempts / 2);
+    EXPECT_GT(s.local_tessellations, 0);
+    EXPECT_LT(s.local_tessellations, s.attempts / 2);
+    // Each tessellation of a loop of d >= 3 holds at least d - 2 >= 1 triangles.
+    EXPECT_GE(s.local_simplices_total, s.local_tessellations);
+}

@@ -31,9 +31,11 @@ struct DecimateStats {
     int max_incident_initial = 0;
     std::vector<long long> incident_histogram; // initial: count of vertices by incident elements
     double seconds = 0;
-    std::vector<double> block_rates;     // removals per second for each block of 500 removals
-    long long local_simplices_total = 0; // summed local tessellation sizes (mean = / attempts)
-    long long loop_vertices_total = 0;   // summed loop / link sizes (mean = / attempts)
+    std::vector<double> block_rates; // removals per second for each block of 500 removals
+    // Summed local tessellation sizes, over the attempts that built one (not the least-cost
+    // fills and other shortcuts that need none): mean = total / local_tessellations.
+    long long local_simplices_total = 0, local_tessellations = 0;
+    long long loop_vertices_total = 0; // summed loop / link sizes (mean = / attempts)
     // Surfaces with a distance criterion: the achieved error, as fractions of the
     // bounding-box diagonal (max over the removals, mean over the removed vertices).
     double max_error = 0, mean_error = 0;

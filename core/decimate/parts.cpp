@@ -35,6 +35,7 @@ void PartRun::add_to(DecimateStats& s) const {
     s.parallel_removed += removed;
     s.attempts += attempts;
     s.local_simplices_total += local_simplices;
+    s.local_tessellations += local_tessellations;
     s.loop_vertices_total += loop_vertices;
     for (int k = 0; k < kReasonCount; ++k)
         s.rejected[k] += rejected[k];

@@ -429,6 +429,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     }
     evaluated_ = bounded_ = -1;
     stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
+    stats_.local_tessellations += remover_.local_triangle_count() > 0;
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
     if (record) record->step = ++step_count_;
     Outcome out;

@@ -200,6 +200,7 @@ Outcome VolumeDecimator::step(StepRecord* record) {
     const VolumeRemovalOptions o = removal_for(v);
     Reason r = remover_.plan(m_, v, o, record);
     stats_.local_simplices_total += static_cast<long long>(remover_.local_tet_count());
+    stats_.local_tessellations += remover_.local_tet_count() > 0;
     stats_.loop_vertices_total += static_cast<long long>(remover_.star().link.size());
     RemovalPath path = remover_.path();
     if (r != Reason::None && fallback_pass_ && remove_by_link_flip(v, o)) {

@@ -87,6 +87,7 @@ void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, P
             o.allow_element_increase = opt_.allow_element_increase;
             const Reason r = s.remover.plan(m_, v, o, nullptr);
             w.local_simplices += static_cast<long long>(s.remover.local_tet_count());
+            w.local_tessellations += s.remover.local_tet_count() > 0;
             w.loop_vertices += static_cast<long long>(s.remover.star().link.size());
             if (r != Reason::None) {
                 ++w.rejected[static_cast<int>(r)];
