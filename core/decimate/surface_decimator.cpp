@@ -41,6 +41,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     if ((opt_.order == Order::Rounds || (opt_.order == Order::Priority && opt_.threads > 0)) &&
         opt_.keep_history)
         throw std::invalid_argument("parallel rounds keep no undo history");
+    if (opt_.order == Order::Priority && tm.n_vertices() >= kMaxPriorityVertices)
+        throw std::invalid_argument("--order priority takes meshes under 2^29 vertices");
     if (m_.kind == MeshKind::Surface) {
         features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
         removal_.features = &features_;

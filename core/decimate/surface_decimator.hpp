@@ -104,9 +104,10 @@ class SurfaceDecimator {
     long long removed_in_pass_ = 0;
     // Priority order: lazy min-heap keyed by criterion value, versioned per vertex.
     // 16 bytes, the flags packed beside the vertex: the heaps move hundreds of thousands.
+    static constexpr size_t kMaxPriorityVertices = size_t(1) << 29;
     struct Entry {
         double value;
-        int v : 30; // vertex ids below 2^29, as the mesh's handles are in practice
+        int v : 30; // vertex ids below kMaxPriorityVertices
         // Not v's price on the star as it is (the price before a neighbour changed the
         // star, or a lower bound): price again when popped.
         bool stale : 1;
