@@ -423,8 +423,8 @@ TEST(QuadricError, TheMeanLocalTessellationCountsOnlyPlansThatBuiltOne) {
     dec.run();
     const DecimateStats& s = dec.stats();
     ASSERT_GT(s.paths[static_cast<int>(RemovalPath::LeastCost)], s.attempts / 2);
-    EXPECT_GT(s.local_tessellations, 0);
-    EXPECT_LT(s.local_tessellations, s.attempts / 2);
+    EXPECT_GT(s.plans.local_tessellations, 0);
+    EXPECT_LT(s.plans.local_tessellations, s.attempts / 2);
     // Each tessellation of a loop of d >= 3 holds at least d - 2 >= 1 triangles.
-    EXPECT_GE(s.local_simplices_total, s.local_tessellations);
+    EXPECT_GE(s.plans.local_simplices, s.plans.local_tessellations);
 }

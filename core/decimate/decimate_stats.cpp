@@ -39,9 +39,8 @@ std::string DecimateStats::to_json() const {
     }
     j["region_vertices"] = region_vertices;
     j["attempts"] = attempts;
-    j["mean_local_simplices"] =
-        local_tessellations ? double(local_simplices_total) / local_tessellations : 0.0;
-    j["mean_loop_size"] = attempts ? double(loop_vertices_total) / attempts : 0.0;
+    j["mean_local_simplices"] = plans.mean_local();
+    j["mean_loop_size"] = attempts ? double(plans.loop_vertices) / attempts : 0.0;
     j["incident_histogram"] = incident_histogram;
     j["block_rates"] = block_rates;
     if (kind == "volume") {

@@ -13,6 +13,26 @@
 
 namespace decimo {
 
+// What the attempts' plans built: local tessellation sizes summed over the attempts that
+// built one (a least-cost fill and the other shortcuts build none), and loop (or link)
+// sizes summed over every attempt.
+struct PlanSizes {
+    long long local_simplices = 0, local_tessellations = 0, loop_vertices = 0;
+    void add(size_t local, size_t loop) {
+        local_simplices += static_cast<long long>(local);
+        local_tessellations += local > 0;
+        loop_vertices += static_cast<long long>(loop);
+    }
+    void add(const PlanSizes& o) {
+        local_simplices += o.local_simplices;
+        local_tessellations += o.local_tessellations;
+        loop_vertices += o.loop_vertices;
+    }
+    double mean_local() const {
+        return local_tessellations ? double(local_simplices) / local_tessellations : 0.0;
+    }
+};
+
 struct DecimateStats {
     std::string kind;
     long long vertices_initial = 0, vertices_final = 0;
@@ -32,10 +52,7 @@ struct DecimateStats {
     std::vector<long long> incident_histogram; // initial: count of vertices by incident elements
     double seconds = 0;
     std::vector<double> block_rates; // removals per second for each block of 500 removals
-    // Summed local tessellation sizes, over the attempts that built one (not the least-cost
-    // fills and other shortcuts that need none): mean = total / local_tessellations.
-    long long local_simplices_total = 0, local_tessellations = 0;
-    long long loop_vertices_total = 0; // summed loop / link sizes (mean = / attempts)
+    PlanSizes plans;
     // Surfaces with a distance criterion: the achieved error, as fractions of the
     // bounding-box diagonal (max over the removals, mean over the removed vertices).
     double max_error = 0, mean_error = 0;

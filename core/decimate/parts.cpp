@@ -34,9 +34,7 @@ void PartRun::add_to(DecimateStats& s) const {
     s.removed_interior += removed;
     s.parallel_removed += removed;
     s.attempts += attempts;
-    s.local_simplices_total += local_simplices;
-    s.local_tessellations += local_tessellations;
-    s.loop_vertices_total += loop_vertices;
+    s.plans.add(plans);
     for (int k = 0; k < kReasonCount; ++k)
         s.rejected[k] += rejected[k];
     for (int k = 0; k < kPathCount; ++k)

@@ -42,8 +42,8 @@ void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> me
 struct PartRun {
     std::vector<int> queue; // the part's candidates, in the run's order
     long long quota = 0;    // removals this part may make: its share of the target
-    long long removed = 0, attempts = 0, local_simplices = 0, local_tessellations = 0,
-              loop_vertices = 0;
+    long long removed = 0, attempts = 0;
+    PlanSizes plans;
     std::array<long long, kReasonCount> rejected{};
     std::array<long long, kPathCount> paths{};
     // The counts into the run's statistics (parts remove interior vertices only).

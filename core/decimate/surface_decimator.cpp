@@ -430,9 +430,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
     }
     evaluated_ = bounded_ = -1;
-    stats_.local_simplices_total += static_cast<long long>(remover_.local_triangle_count());
-    stats_.local_tessellations += remover_.local_triangle_count() > 0;
-    stats_.loop_vertices_total += static_cast<long long>(remover_.star().loop.size());
+    stats_.plans.add(remover_.local_triangle_count(), remover_.star().loop.size());
     if (record) record->step = ++step_count_;
     Outcome out;
     if (r == Reason::None) {

@@ -133,9 +133,7 @@ void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, 
             ++w.attempts;
             Criterion* crit = criterion_for(v);
             const Reason reason = r.plan(m_, h, removal_, crit, nullptr);
-            w.local_simplices += static_cast<long long>(r.local_triangle_count());
-            w.local_tessellations += r.local_triangle_count() > 0;
-            w.loop_vertices += static_cast<long long>(r.star().loop.size());
+            w.plans.add(r.local_triangle_count(), r.star().loop.size());
             if (reason != Reason::None) {
                 ++w.rejected[static_cast<int>(reason)];
                 if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting.push_back(v);
@@ -455,9 +453,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
         Reason reason = Reason::None;
         if (!priced_now && !(kept_version_[v] == e.version && r.replan(m_, h, opt, crit, kept_[v])))
             reason = r.plan(m_, h, opt, crit, nullptr);
-        w.local_simplices += static_cast<long long>(doer.local_triangle_count());
-        w.local_tessellations += doer.local_triangle_count() > 0;
-        w.loop_vertices += static_cast<long long>(doer.star().loop.size());
+        w.plans.add(doer.local_triangle_count(), doer.star().loop.size());
         if (reason != Reason::None) {
             ++w.rejected[static_cast<int>(reason)];
             continue;

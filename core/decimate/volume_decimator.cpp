@@ -199,9 +199,7 @@ Outcome VolumeDecimator::step(StepRecord* record) {
     ++stats_.attempts;
     const VolumeRemovalOptions o = removal_for(v);
     Reason r = remover_.plan(m_, v, o, record);
-    stats_.local_simplices_total += static_cast<long long>(remover_.local_tet_count());
-    stats_.local_tessellations += remover_.local_tet_count() > 0;
-    stats_.loop_vertices_total += static_cast<long long>(remover_.star().link.size());
+    stats_.plans.add(remover_.local_tet_count(), remover_.star().link.size());
     RemovalPath path = remover_.path();
     if (r != Reason::None && fallback_pass_ && remove_by_link_flip(v, o)) {
         r = Reason::None;

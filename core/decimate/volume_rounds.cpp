@@ -86,9 +86,7 @@ void VolumeDecimator::run_part(PartWork& w, const std::vector<char>& frontier, P
             o.fallback = false;
             o.allow_element_increase = opt_.allow_element_increase;
             const Reason r = s.remover.plan(m_, v, o, nullptr);
-            w.local_simplices += static_cast<long long>(s.remover.local_tet_count());
-            w.local_tessellations += s.remover.local_tet_count() > 0;
-            w.loop_vertices += static_cast<long long>(s.remover.star().link.size());
+            w.plans.add(s.remover.local_tet_count(), s.remover.star().link.size());
             if (r != Reason::None) {
                 ++w.rejected[static_cast<int>(r)];
                 if (!waiting_flag_[v]) waiting_flag_[v] = 1, waiting.push_back(v);

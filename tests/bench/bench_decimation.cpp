@@ -44,8 +44,7 @@ void planar_case(int n) {
         std::printf(
             "| disk %7d | %8lld | %7.3f | %9.0f | %9.0f | %9.0f | %9.0f | %5.2f | %6.1f | %6.1f |",
             n, s.removed, s.seconds, s.removals_per_second(), q(0.0), q(0.5), q(1.0),
-            s.local_tessellations ? double(s.local_simplices_total) / s.local_tessellations : 0.0, peak_rss_mb(),
-            peak_rss_mb() * 1024 * 1024 / n);
+            s.plans.mean_local(), peak_rss_mb(), peak_rss_mb() * 1024 * 1024 / n);
 #ifdef DECIMO_HAVE_CGAL
         using K = CGAL::Exact_predicates_inexact_constructions_kernel;
         using DT = CGAL::Delaunay_triangulation_2<K>;

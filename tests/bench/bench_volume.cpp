@@ -48,7 +48,7 @@ void run_case(int n) {
                 n, tets0, build, s.removed,
                 100.0 * s.removed / std::max<long long>(1, s.interior_vertices_initial), s.seconds,
                 s.removals_per_second(), q(0), q(0.5), q(1),
-                s.attempts ? double(s.loop_vertices_total) / s.attempts : 0.0,
+                s.attempts ? double(s.plans.loop_vertices) / s.attempts : 0.0,
                 rss_loaded * 1024 * 1024 / tets0);
 #ifdef DECIMO_HAVE_CGAL
     using K = CGAL::Exact_predicates_inexact_constructions_kernel;
