@@ -1,5 +1,6 @@
 // --order rounds: spatial parts removed in parallel. The result must not depend on the
 // number of threads, and must pass the same checks as a one-at-a-time run.
+#include "decimate/parts.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
 #include "geometry/delaunay_2d.hpp"
@@ -12,6 +13,7 @@
 #include "test_meshes.hpp"
 
 #include <gtest/gtest.h>
+#include <random>
 
 using namespace decimo;
 
@@ -54,6 +56,43 @@ SurfaceRun decimate_surface(SurfaceMesh m, DecimateOptions opt, int threads) {
 }
 
 } // namespace
+
+// A bucket's part is floor(x * count / n), x the members in the buckets before it (plus
+// half a range, modulo n, when shifted): cut_parts steps the part up instead of dividing
+// per bucket, and must give exactly the parts of that formula, for clustered keys (empty
+// buckets, and buckets holding many members), any count and either cut.
+TEST(ParallelRounds, CutPartsAreTheRangesOfEqualMemberCounts) {
+    std::mt19937 rng(5);
+    std::vector<uint32_t> key(30000);
+    for (auto& k : key)
+        k = (rng() % 3 == 0 ? rng() % (1u << 24) : rng()) >> 2; // 30-bit keys, a cluster
+    std::vector<int> members;
+    for (int v = 0; v < static_cast<int>(key.size()); v += 1 + v % 3)
+        members.push_back(v);
+    const int shift = 14;
+    std::vector<long long> below(size_t(1) << 16 | 1, 0);
+    for (int v : members)
+        ++below[(key[v] >> shift) + 1];
+    for (size_t b = 1; b < below.size(); ++b)
+        below[b] += below[b - 1];
+    const long long n = static_cast<long long>(members.size());
+    std::vector<uint16_t> part;
+    for (int count : {2, 3, 7, 12, 64})
+        for (bool shifted : {false, true}) {
+            cut_parts(key, shift, members, count, shifted, part);
+            const long long half = shifted ? n / (2LL * count) : 0;
+            std::vector<long long> size(count, 0);
+            for (size_t v = 0; v < key.size(); ++v) {
+                const size_t b = key[v] >> shift;
+                ASSERT_EQ(part[v], (below[b] + half) % n * count / n)
+                    << "vertex " << v << ", " << count << " parts" << (shifted ? ", shifted" : "");
+            }
+            for (int v : members)
+                ++size[part[v]];
+            for (long long c : size)
+                EXPECT_NEAR(static_cast<double>(c), static_cast<double>(n) / count, 0.05 * n);
+        }
+}
 
 TEST(ParallelRounds, PlanarDiskIsTheSameForAnyThreadCountAndStaysDelaunay) {
     const SurfaceMesh input = planar_disk(40000);

@@ -400,9 +400,15 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
 void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& owned,
                                          SurfaceRemover& r, SurfaceRemover& pricer,
                                          const Entry& limit) {
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-    for (int v : w.queue)
-        heap.push({cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
+    // Only the entries at or under the limit: the part stops at the first one over it, so
+    // the others would never come up (in the late rounds most of the part's candidates).
+    std::vector<Entry> under;
+    for (int v : w.queue) {
+        const Entry e(cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast);
+        if (!(e > limit)) under.push_back(e);
+    }
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(std::greater<Entry>(),
+                                                                             std::move(under));
     int priced_last = -1;  // the vertex whose plan the pricer holds, if nothing came between
     int bounded_last = -1; // the vertex whose least-cost key the pricer holds, likewise
     while (!heap.empty()) {
