@@ -251,26 +251,38 @@ void SurfaceDecimator::push_priority(int v) {
 }
 
 bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded) {
-    corner_[v] = 0;
-    const Reason r =
-        bounded ? pricer.plan_bounded(m_, removal_, criterion_for(v))
-                : pricer.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), nullptr);
+    const TriMesh::VertexHandle h(v);
+    Criterion* crit = criterion_for(v);
+    // A corner's least-cost key was bounded without the features, as it is priced.
+    bool corner = bounded && pricer.bounded_corner();
+    Reason r = bounded ? pricer.plan_bounded(m_, corner ? unfeatured_ : removal_, crit)
+                       : pricer.plan(m_, h, removal_, crit, nullptr);
     if (r == Reason::Feature && soft_corners_) {
         // A run to a target with no tolerance: a corner may go too, priced as if there
         // were no features and then made dearer, so that it goes only where the features'
         // own removals cost more (kCornerPenalty). Hard corners pinned a scan, whose
         // noise the feature angle marks as features, at dear removals along the lines.
-        if (pricer.plan(m_, TriMesh::VertexHandle(v), unfeatured_, criterion_for(v), nullptr) !=
-            Reason::None)
-            return false;
-        corner_[v] = 1;
-        cost_[v] = kCornerPenalty * pricer.cost();
-        keep(v, pricer);
-        return true;
+        r = pricer.plan(m_, h, unfeatured_, crit, nullptr);
+        corner = true;
     }
+    corner_[v] = 0;
     if (r != Reason::None) return false;
-    cost_[v] = pricer.cost();
+    corner_[v] = corner;
+    cost_[v] = (corner ? kCornerPenalty : 1.0) * pricer.cost();
     keep(v, pricer);
+    return true;
+}
+
+// The least-cost key of a stale vertex (SurfaceRemover::least_cost_bound), a corner's made
+// dearer as its price is; false where it has none. `least` is the key; `within` whether the
+// removal it bounds is within the criterion's tolerance.
+bool SurfaceDecimator::least_key(int v, SurfaceRemover& pricer, double& least, bool& within) {
+    Criterion* crit = criterion_for(v);
+    if (!pricer.least_cost_bound(m_, TriMesh::VertexHandle(v), removal_, crit, least,
+                                 soft_corners_))
+        return false;
+    within = least <= crit->tolerance();
+    if (pricer.bounded_corner()) least *= kCornerPenalty;
     return true;
 }
 
@@ -311,13 +323,12 @@ bool SurfaceDecimator::next_candidate(int& v) {
             // As the greedy rounds do (run_priority_part): a cheap bound gives way to the
             // least-cost fill's price, and only that is priced in full.
             double least = 0;
-            if (e.stale && !e.least &&
-                evaluator_.least_cost_bound(m_, TriMesh::VertexHandle(e.v), removal_,
-                                            criterion_for(e.v), least)) {
+            bool within = false;
+            if (e.stale && !e.least && least_key(e.v, evaluator_, least, within)) {
                 evaluated_ = -1; // the evaluator's plan is gone
                 bounded_ = -1;
                 ++version_[e.v];
-                if (least <= criterion_for(e.v)->tolerance()) {
+                if (within) {
                     heap_.push({least, e.v, version_[e.v], true, true});
                     bounded_ = e.v;
                 }

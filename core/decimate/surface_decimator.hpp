@@ -129,6 +129,7 @@ class SurfaceDecimator {
     // plan_bounded).
     bool price(int v, SurfaceRemover& pricer, bool bounded = false);
     void keep(int v, const SurfaceRemover& pricer);
+    bool least_key(int v, SurfaceRemover& pricer, double& least, bool& within);
     // --order priority --threads N (surface_rounds.cpp): greedy rounds in parallel parts,
     // then the heap for the rest; the heap is built there, not in the constructor.
     void run_priority_rounds(long long stop_at, const std::function<bool()>& between_rounds);

@@ -226,8 +226,9 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
 
 bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v,
                                       const RemovalOptions& opt, Criterion* criterion,
-                                      double& bound) {
+                                      double& bound, bool corners) {
     begin_plan();
+    bounded_corner_ = false;
     if (!opt.best_fill || !criterion || m.kind != MeshKind::Surface ||
         !opt.attribute_weights.empty() || m.mesh.status(v).deleted() ||
         (!m.frozen.empty() && m.frozen[v.idx()]))
@@ -235,9 +236,12 @@ bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandl
     if (gather_star(m, v, star_) != StarStatus::Ok || star_.boundary ||
         star_.loop.size() > kMaxLeastCostLoop)
         return false;
-    if (opt.features && opt.features->any())
-        for (auto w : star_.loop)
-            if (opt.features->contains(v.idx(), w.idx())) return false; // split, or a corner
+    if (opt.features && opt.features->any()) {
+        int ends[3];
+        const int count = feature_spokes(opt, ends);
+        if (count > 0 && !(corners && is_corner(count, ends))) return false; // a split, or kept
+        bounded_corner_ = count > 0;
+    }
     bounded_ = criterion->accepts(m, star_) &&
                criterion->cheapest_triangle(m, star_, bounded_triangle_, bound);
     bounded_cost_ = bound;
@@ -351,26 +355,16 @@ bool SurfaceRemover::fits_outside(const SurfaceMesh& m) const {
 bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt,
                                       Reason& reason) {
     const TriMesh& mesh = m.mesh;
-    const int d = static_cast<int>(star_.loop.size());
     const Vec3& pv = mesh.point(star_.v);
-    int ends[3], count = 0;
-    for (int i = 0; i < d; ++i)
-        if (opt.features->contains(star_.v.idx(), star_.loop[i].idx())) {
-            if (count < 3) ends[count] = i;
-            ++count;
-        }
+    int ends[3];
+    const int count = feature_spokes(opt, ends);
     if (count == 0) return false;
     reason = Reason::None;
-    if (count != 2) {
+    if (is_corner(count, ends)) {
         reason = Reason::Feature;
         return true;
     }
     const int a = ends[0], b = ends[1];
-    // Each half needs a triangle: two feature spokes on one face would fold the line onto it.
-    if (b - a < 2 || d - (b - a) < 2) {
-        reason = Reason::Feature;
-        return true;
-    }
     star_.feature = true;
     star_.feature_ends[0] = a;
     star_.feature_ends[1] = b;
@@ -382,6 +376,23 @@ bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions
     if (!(patches_[0].normal.sqrnorm() > 0) || !(patches_[1].normal.sqrnorm() > 0))
         reason = Reason::ProjectionDegenerate;
     return true;
+}
+
+int SurfaceRemover::feature_spokes(const RemovalOptions& opt, int ends[3]) const {
+    const int d = static_cast<int>(star_.loop.size());
+    int count = 0;
+    for (int i = 0; i < d; ++i)
+        if (opt.features->contains(star_.v.idx(), star_.loop[i].idx())) {
+            if (count < 3) ends[count] = i;
+            ++count;
+        }
+    return count;
+}
+
+bool SurfaceRemover::is_corner(int count, const int ends[3]) const {
+    // Each half needs a triangle: two feature spokes on one face would fold the line onto it.
+    const int d = static_cast<int>(star_.loop.size());
+    return count != 2 || ends[1] - ends[0] < 2 || d - (ends[1] - ends[0]) < 2;
 }
 
 // The half of the loop from loop index `from` counter-clockwise to `to`, projected on the

@@ -55,9 +55,12 @@ class SurfaceRemover {
     // no fill made or checked: v's price whenever its least-cost fill passes the checks, and
     // a lower bound of it always. False where there is none (a boundary or feature star, a
     // loop longer than the least-cost fill takes, a criterion without a cheapest triangle).
-    // Leaves no plan.
+    // With `corners`, a corner (a star on one feature edge, or three or more, which the
+    // features keep) is bounded as if there were no features, as the caller prices such a
+    // corner; bounded_corner() says so. Leaves no plan.
     bool least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
-                          Criterion* criterion, double& bound);
+                          Criterion* criterion, double& bound, bool corners = false);
+    bool bounded_corner() const { return bounded_ && bounded_corner_; }
     // Right after least_cost_bound() found v's bound, with the mesh and the criterion as they
     // were, the plan() of v with those options: the star and its cheapest triangle as the
     // bound found them, not gathered and named again (they were a third of a plan).
@@ -114,6 +117,7 @@ class SurfaceRemover {
     // The star's cheapest triangle and its price, named by least_cost_bound() for
     // plan_bounded(); only for the plan that follows it.
     bool bounded_ = false;
+    bool bounded_corner_ = false; // the star is a corner, bounded without the features
     std::array<int, 3> bounded_triangle_{};
     double bounded_cost_ = 0;
     bool replanned_ = false; // the last plan was replan()'s
@@ -144,6 +148,10 @@ class SurfaceRemover {
     // plan() once the star is gathered.
     Reason plan_star(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
     bool split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt, Reason& reason);
+    // The loop indices of the star's feature spokes (up to three, ascending); their count.
+    int feature_spokes(const RemovalOptions& opt, int ends[3]) const;
+    // Whether spokes found by feature_spokes() make the star a corner, which stays.
+    bool is_corner(int count, const int ends[3]) const;
     void make_half(const SurfaceMesh& m, int from, int to, Patch& p);
     bool cheapest_fill_passes(const SurfaceMesh& m, const RemovalOptions& opt,
                               Criterion* criterion);

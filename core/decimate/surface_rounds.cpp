@@ -430,9 +430,9 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
             // vertices priced only to be changed by a neighbour's removal before theirs, most
             // now cost that key alone.
             double least = 0;
-            if (fresh_[v] == kBounded &&
-                pricer.least_cost_bound(m_, h, removal_, criterion_for(v), least)) {
-                fresh_[v] = least <= criterion_for(v)->tolerance() ? kLeast : kStale;
+            bool within = false;
+            if (fresh_[v] == kBounded && least_key(v, pricer, least, within)) {
+                fresh_[v] = within ? kLeast : kStale;
                 cost_[v] = least;
                 if (fresh_[v] == kLeast) {
                     heap.push({least, v, version_[v], true, true});
