@@ -241,13 +241,17 @@ Criterion* SurfaceDecimator::criterion_for(int v) {
 // The key is the cost of the fill v would get now (a true greedy order); a vertex that
 // cannot go now is not queued, and comes back when a neighbour's removal changes its star.
 void SurfaceDecimator::push_priority(int v) {
+    if (reprice(v)) heap_.push({cost_[v], v, version_[v], false});
+}
+
+bool SurfaceDecimator::reprice(int v) {
     ++version_[v];
     evaluated_ = -1;
     const bool bounded = v == bounded_;
     bounded_ = -1;
-    if (!price(v, evaluator_, bounded)) return;
+    if (!price(v, evaluator_, bounded)) return false;
     evaluated_ = v;
-    heap_.push({cost_[v], v, version_[v], false});
+    return true;
 }
 
 bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded) {
@@ -335,8 +339,15 @@ bool SurfaceDecimator::next_candidate(int& v) {
                 continue;
             }
             if (e.stale) {
-                push_priority(e.v);
-                continue;
+                if (!reprice(e.v)) continue;
+                const Entry priced(cost_[e.v], e.v, version_[e.v], false);
+                // Still the cheapest (its price was its key, the common case): it would
+                // come straight back off the heap, so it is taken now.
+                if (!heap_.empty() && !(heap_.top() > priced)) {
+                    heap_.push(priced);
+                    continue;
+                }
+                e = priced;
             }
             v = e.v;
             popped_version_ = e.version;

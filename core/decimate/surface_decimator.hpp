@@ -71,6 +71,8 @@ class SurfaceDecimator {
     bool next_candidate(int& v);
     void requeue_neighbours();
     void push_priority(int v);
+    // Prices v with the evaluator, as a new version of v; whether it can go now.
+    bool reprice(int v);
     Reason remove_now(int v, StepRecord* record);
     void note_changed_faces();
     // --order rounds (surface_rounds.cpp): parallel parts, then the queue for the rest.

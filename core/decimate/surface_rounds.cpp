@@ -412,7 +412,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
     int priced_last = -1;  // the vertex whose plan the pricer holds, if nothing came between
     int bounded_last = -1; // the vertex whose least-cost key the pricer holds, likewise
     while (!heap.empty()) {
-        const Entry e = heap.top();
+        Entry e = heap.top();
         heap.pop();
         const int v = e.v;
         if (e.version != version_[v] || !candidate(v)) continue;
@@ -442,8 +442,15 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
             }
             fresh_[v] = price(v, pricer, bounded_now) ? kPriced : kStale;
             priced_last = fresh_[v] == kPriced ? v : -1;
-            if (fresh_[v] == kPriced) heap.push({cost_[v], v, version_[v], false});
-            continue;
+            if (fresh_[v] != kPriced) continue;
+            const Entry priced(cost_[v], v, version_[v], false);
+            // Still the cheapest (its price was its key, the common case): it would come
+            // straight back off the heap, so it goes on now.
+            if (priced > limit || (!heap.empty() && !(heap.top() > priced))) {
+                heap.push(priced);
+                continue;
+            }
+            e = priced;
         }
         ++w.attempts;
         ++version_[v], fresh_[v] = kStale; // consumed
