@@ -1,10 +1,10 @@
 // Parallel rounds for planar and surface meshes: rounds of spatial parts decimated in
-// parallel (see parts.hpp for why that is safe and deterministic), each round with half the
+// parallel (see parts.hpp for why that is safe and deterministic), each round with fewer
 // parts and its cuts shifted, down to two parts (a few such rounds, while they remove
-// enough). `--order rounds` runs the queue's passes
-// in each part, then the one-at-a-time queue for the vertices the parts' frontiers kept;
+// enough). `--order rounds` runs the queue's passes in each part, each round with half
+// the parts, then the one-at-a-time queue for the vertices the parts' frontiers kept;
 // `--order priority --threads N` (greedy rounds, below) the greedy order up to a price
-// limit per round, then the greedy heap.
+// limit per round, with parts of kGreedyPartVertices candidates, then the greedy heap.
 #include "decimate/parts.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "geometry/curve_keys.hpp"
@@ -29,8 +29,8 @@ namespace {
 
 // Below this many parts a round is the sequential tail.
 constexpr int kMinParts = 2;
-// At most this many two-part rounds after the halving ones: in --order rounds, and in the
-// greedy rounds.
+// At most this many two-part rounds after the ones with more parts: in --order rounds,
+// and in the greedy rounds.
 constexpr int kLastQueueRounds = 4;
 constexpr int kLastGreedyRounds = 8;
 // Greedy rounds cut finer than the queue's: parts of 2048 candidates where a mesh has parts
@@ -39,6 +39,11 @@ constexpr int kLastGreedyRounds = 8;
 // against 0.344, with Hausdorff 0.97-1.01x at 85% and 95%. (On mech-holes-shark, 5246
 // vertices, two parts of 2048 took its 95% run from 14.4% to 16.9%: it stays one part.)
 constexpr long long kGreedyPartVertices = 2048;
+// The last tenth of a greedy run's removals, which set its error, are the sequential
+// tail's: in the exact greedy order. Left to the rounds (2% in the tail), `plane` on
+// fandisk_large to 5 / 10 / 15% had 2.2 / 1.7 / 1.4x the mean error of one vertex at a
+// time; with this tail 1.08 / 1.09 / 0.97x (1.27 / 1.23 / 0.96x with the halving rounds).
+constexpr long long kGreedyTailShare = 10;
 
 // Whether every vertex within two edges of v is in v's part: neither v nor a neighbour is
 // on the part's frontier (has a neighbour in another part). Edges between parts stay as
@@ -334,6 +339,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
     tbb::enumerable_thread_specific<SurfaceRemover> removers;
     tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
     int count = parts, last_rounds = 0;
+    const long long goal = alive_ - stop_at;
     for (int round = 0; alive_ > stop_at; ++round) {
         keep_in_parallel(order, [&](int v) { return candidate(v); });
         cuts.cut(tm, order, count, round % 2 == 1);
@@ -382,14 +388,25 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
             },
             tbb::simple_partitioner());
         merge_parts(work);
-        // Halving down to two parts, then two-part rounds with the cuts moved, while a
-        // round still does an eighth of what it was given.
+        // Parts of kGreedyPartVertices candidates (at least one fewer each round) down to
+        // two parts, then two-part rounds with the cuts moved, while a round still does an
+        // eighth of what it was given, until the tail's share is left. Halving the count
+        // each round instead left 16% of refined_elephant's removals to 15% to the tail
+        // (10% now) and most rounds to two large parts, one thread each however unequal:
+        // 2 threads took 0.159 s against 0.133 s now (best of 7; armadillo 0.111 against
+        // 0.099), with quadric's Hausdorff distance 1.02x and mean error 1.01x over 18 runs
+        // (fandisk_large, refined_elephant, armadillo at 4-6% and 14-16%). Four parts at
+        // the least held vertices at the frontiers: fandisk_large to 5% went from 0.45% to
+        // 0.75% Hausdorff.
         const long long done =
             std::accumulate(work.begin(), work.end(), 0LL,
                             [](long long s, const PartWork& w) { return s + w.removed; });
         if (between_rounds && !between_rounds()) break;
         if (count == kMinParts && (8 * done < wanted || ++last_rounds > kLastGreedyRounds)) break;
-        count = std::max(kMinParts, count / 2);
+        if (kGreedyTailShare * (alive_ - stop_at) < goal) break;
+        const long long by_size = static_cast<long long>(order.size()) / kGreedyPartVertices;
+        count = static_cast<int>(
+            std::max<long long>(kMinParts, std::min<long long>(by_size, count - 1)));
     }
 }
 
