@@ -21,21 +21,28 @@ void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> me
         below[b] += below[b - 1];
     const long long n = std::max<long long>(1, static_cast<long long>(members.size()));
     const long long half = shifted ? n / (2LL * count) : 0;
-    // Bucket b's part is floor(x * count / n) for x = (below[b] + half) mod n. x only grows
-    // (but for one wrap, shifted), so the part steps up at thresholds found once per part
-    // rather than by a division per bucket.
+    // Bucket b's part is floor(x * count / n) for x = (below[b] + half) mod n: it grows
+    // with b up to the bucket where below[b] + half reaches n, and is 0 from there. So each
+    // part is a range of buckets, its end found by a binary search of below (a division
+    // per bucket was most of a round's sequential cut).
     std::vector<uint16_t> of_bucket(kBuckets);
-    auto start_of = [&](long long p) { return (p * n + count - 1) / count; }; // least x of p
-    long long p = 0, next = start_of(1), prev = -1;
-    for (size_t b = 0; b < kBuckets; ++b) {
-        long long x = below[b] + half;
-        if (x >= n) x -= n;
-        if (x < prev) p = 0, next = start_of(1);
-        prev = x;
-        while (x >= next)
-            next = start_of(++p + 1);
-        of_bucket[b] = static_cast<uint16_t>(p);
+    auto first_reaching = [&](long long x) { // the first bucket with below[b] + half >= x
+        const long long need = std::max<long long>(0, x - half);
+        return static_cast<size_t>(std::lower_bound(below.begin(), below.begin() + kBuckets, need,
+                                                    [](uint32_t a, long long y) { return a < y; }) -
+                                   below.begin());
+    };
+    const size_t wrap = first_reaching(n);
+    size_t begin = 0;
+    for (int p = 0; p < count && begin < wrap; ++p) {
+        // The least x of part p + 1 is ceil((p + 1) n / count).
+        const size_t end = p + 1 < count
+                               ? std::min(wrap, first_reaching(((p + 1) * n + count - 1) / count))
+                               : wrap;
+        std::fill(of_bucket.begin() + begin, of_bucket.begin() + end, static_cast<uint16_t>(p));
+        begin = std::max(begin, end);
     }
+    std::fill(of_bucket.begin() + wrap, of_bucket.end(), uint16_t(0));
     part.resize(key.size());
     tbb::parallel_for(size_t(0), key.size(),
                       [&](size_t v) { part[v] = of_bucket[key[v] >> shift]; });
