@@ -187,7 +187,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         kept_.assign(n, SurfaceRemover::KeptChoice{});
         kept_version_.assign(n, 0);
     }
-    evaluator_.set_pricing_only(true);
+    evaluator_->set_pricing_only(true);
     unfeatured_ = removal_;
     unfeatured_.features = nullptr;
     soft_corners_ = removal_.features && has_target && std::isnan(opt_.tolerance);
@@ -249,7 +249,7 @@ bool SurfaceDecimator::reprice(int v) {
     evaluated_ = -1;
     const bool bounded = v == bounded_;
     bounded_ = -1;
-    if (!price(v, evaluator_, bounded)) return false;
+    if (!price(v, *evaluator_, bounded)) return false;
     evaluated_ = v;
     return true;
 }
@@ -328,7 +328,7 @@ bool SurfaceDecimator::next_candidate(int& v) {
             // least-cost fill's price, and only that is priced in full.
             double least = 0;
             bool within = false;
-            if (e.stale && !e.least && least_key(e.v, evaluator_, least, within)) {
+            if (e.stale && !e.least && least_key(e.v, *evaluator_, least, within)) {
                 evaluated_ = -1; // the evaluator's plan is gone
                 bounded_ = -1;
                 ++version_[e.v];
@@ -400,7 +400,7 @@ bool SurfaceDecimator::next_candidate(int& v) {
 }
 
 void SurfaceDecimator::requeue_neighbours() {
-    for (auto h : remover_.star().loop) {
+    for (auto h : remover_->star().loop) {
         int w = h.idx();
         dirty_[w] = 1;
         // With the thesis's fill alone a plan is cheap and costs move both ways, so the
@@ -439,25 +439,25 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     Criterion* crit = criterion_for(v);
     const bool corner = opt_.order == Order::Priority && corner_[v];
     Reason r = Reason::None;
-    if (v == evaluated_ && !record && evaluator_.planned_in_full()) {
+    if (v == evaluated_ && !record && evaluator_->planned_in_full()) {
         // The pricing plan is the removal's: same star, same options, and the criterion's
         // last fill priced was its choice. The two removers trade places.
         std::swap(remover_, evaluator_);
-        remover_.set_pricing_only(false);
-        evaluator_.set_pricing_only(true);
+        remover_->set_pricing_only(false);
+        evaluator_->set_pricing_only(true);
     } else if (!record && !kept_.empty() && kept_version_[v] == popped_version_ &&
-               remover_.replan(m_, h, corner ? unfeatured_ : removal_, crit, kept_[v])) {
+               remover_->replan(m_, h, corner ? unfeatured_ : removal_, crit, kept_[v])) {
         // Priced with a full plan on this same star: its fill, priced again, and applied.
     } else {
-        r = remover_.plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
+        r = remover_->plan(m_, h, corner ? unfeatured_ : removal_, crit, record);
     }
     evaluated_ = bounded_ = -1;
-    stats_.plans.add(remover_.local_triangle_count(), remover_.star().loop.size());
+    stats_.plans.add(remover_->local_triangle_count(), remover_->star().loop.size());
     if (record) record->step = ++step_count_;
     Outcome out;
     if (r == Reason::None) {
-        bool was_boundary = remover_.star().boundary;
-        remover_.apply(m_, crit);
+        bool was_boundary = remover_->star().boundary;
+        remover_->apply(m_, crit);
         note_changed_faces();
         count_faces_changed();
         if (opt_.keep_history) {
@@ -468,7 +468,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
         ++stats_.removed;
         if (!was_boundary) ++stats_.removed_interior;
         ++removed_in_pass_;
-        ++stats_.paths[static_cast<int>(remover_.path())];
+        ++stats_.paths[static_cast<int>(remover_->path())];
         note_error();
         note_feature_line();
         requeue_neighbours();
@@ -502,7 +502,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
 
 Reason SurfaceDecimator::preview(int v, StepRecord& record) {
     if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices())) return Reason::Frozen;
-    return remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), &record);
+    return remover_->plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), &record);
 }
 
 void SurfaceDecimator::run(const std::function<void(long long, long long)>& progress) {
@@ -559,9 +559,9 @@ void SurfaceDecimator::note_changed_faces() {
     if (!opt_.report_changes) return; // batch runs: nobody redraws
     // An interior removal reuses star faces for its new ones; a boundary removal appends
     // faces, and a full refresh is simpler.
-    for (auto f : remover_.star().faces)
+    for (auto f : remover_->star().faces)
         changed_faces_.push_back(f.idx());
-    if (remover_.star().boundary) structural_change_ = true;
+    if (remover_->star().boundary) structural_change_ = true;
 }
 
 void SurfaceDecimator::take_changed_faces(std::vector<int>& out, bool& structural) {
@@ -572,19 +572,19 @@ void SurfaceDecimator::take_changed_faces(std::vector<int>& out, bool& structura
 }
 
 void SurfaceDecimator::record_history() {
-    const Star& s = remover_.star();
+    const Star& s = remover_->star();
     for (auto h : s.loop)
         history_.push_back(h.idx());
     history_.push_back(s.v.idx());
     history_.push_back(static_cast<int>(s.loop.size()));
     // The boundary flag and, above it, the fill's path, so undo can take the path's count back.
-    history_.push_back(int(s.boundary) | static_cast<int>(remover_.path()) << 1);
+    history_.push_back(int(s.boundary) | static_cast<int>(remover_->path()) << 1);
     ++history_entries_;
 }
 
 void SurfaceDecimator::count_faces_changed() {
-    faces_alive_ += static_cast<long long>(remover_.fresh_faces().size()) -
-                    static_cast<long long>(remover_.star().face_count());
+    faces_alive_ += static_cast<long long>(remover_->fresh_faces().size()) -
+                    static_cast<long long>(remover_->star().face_count());
 }
 
 bool SurfaceDecimator::undo() {
@@ -630,16 +630,16 @@ Reason SurfaceDecimator::remove_now(int v, StepRecord* record) {
     if (v < 0 || v >= static_cast<int>(m_.mesh.n_vertices()) || !candidate(v))
         return Reason::Frozen;
     evaluated_ = bounded_ = -1; // remover_ plans now, and its removal changes the mesh
-    Reason r = remover_.plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
+    Reason r = remover_->plan(m_, TriMesh::VertexHandle(v), removal_, criterion_for(v), record);
     if (r != Reason::None) return r;
-    remover_.apply(m_, criterion_for(v));
+    remover_->apply(m_, criterion_for(v));
     note_changed_faces();
     count_faces_changed();
     if (opt_.keep_history) record_history();
     --alive_;
     ++stats_.removed;
-    if (!remover_.star().boundary) ++stats_.removed_interior;
-    ++stats_.paths[static_cast<int>(remover_.path())];
+    if (!remover_->star().boundary) ++stats_.removed_interior;
+    ++stats_.paths[static_cast<int>(remover_->path())];
     note_error();
     note_feature_line();
     requeue_neighbours();
@@ -668,14 +668,14 @@ bool SurfaceDecimator::relax_features() {
 
 // A feature vertex's two feature edges were replaced by one: that edge carries the line.
 void SurfaceDecimator::note_feature_line() {
-    const Star& s = remover_.star();
+    const Star& s = remover_->star();
     if (s.feature) features_.add(s.loop[s.feature_ends[0]].idx(), s.loop[s.feature_ends[1]].idx());
 }
 
 // The criterion's error of the removal just applied, for the run's max and mean.
 void SurfaceDecimator::note_error() {
     if (!measures_error_) return;
-    const double e = diagonal_ > 0 ? remover_.cost() / diagonal_ : 0;
+    const double e = diagonal_ > 0 ? remover_->cost() / diagonal_ : 0;
     stats_.max_error = std::max(stats_.max_error, e);
     error_sum_ += e;
 }

@@ -93,7 +93,9 @@ class SurfaceDecimator {
     RemovalOptions removal_;
     std::vector<std::unique_ptr<Criterion>> criteria_; // [0] global, then one per region
     std::vector<int16_t> region_of_;                   // -1: global; -2: frozen
-    SurfaceRemover remover_;
+    // Held by pointer: the two trade places when a pricing plan becomes the removal's,
+    // which member-wise was a tenth of a small mesh's run.
+    std::unique_ptr<SurfaceRemover> remover_ = std::make_unique<SurfaceRemover>();
     DecimateStats stats_;
     long long alive_ = 0, target_ = 0;
     bool finished_ = false;
@@ -166,7 +168,8 @@ class SurfaceDecimator {
     // the criterion has one, else kStale. Both take a new version.
     void rekey(int v);
     void key_or_price(int v, SurfaceRemover& pricer);
-    SurfaceRemover evaluator_; // plans a vertex to price it, leaving remover_'s plan alone
+    // Plans a vertex to price it, leaving remover_'s plan alone.
+    std::unique_ptr<SurfaceRemover> evaluator_ = std::make_unique<SurfaceRemover>();
     // The vertex evaluator_ planned last, while that plan still holds (no removal since):
     // when it comes off the heap at once, its plan is applied instead of made again.
     int evaluated_ = -1;
