@@ -414,43 +414,61 @@ TEST(QuadricError, TheLeastCostKeyBoundsThePlanAndIsItWhereThePlanTakesThatFill)
 
 // A run to a target lets corners go, priced as if there were no features (and made
 // dearer by the decimator): their least-cost key must then be that same unfeatured price,
-// bounded on the same star, and a feature line's vertex (split, priced in full) has none.
-TEST(QuadricError, ACornersLeastCostKeyIsItsPriceWithoutTheFeatures) {
-    SurfaceMesh m = build_surface(make_bracket(2, 4), "bracket");
-    auto criterion = make_quadric(kUnlimited, m);
-    FeatureEdges features;
-    features.find(m.mesh, 30);
-    RemovalOptions opt, unfeatured;
-    opt.best_fill = unfeatured.best_fill = true;
-    opt.features = &features;
-    SurfaceRemover bounder, planner;
-    int corners = 0, lines = 0;
-    for (auto v : m.mesh.vertices()) {
-        if (m.mesh.is_boundary(v)) continue;
-        const Reason featured = planner.plan(m, v, opt, criterion.get(), nullptr);
-        const bool on_line = featured == Reason::None && planner.star().feature;
-        double key = 0;
-        // Without `corners`, neither a corner nor a line vertex is keyed.
-        if (featured == Reason::Feature || on_line) {
-            EXPECT_FALSE(bounder.least_cost_bound(m, v, opt, criterion.get(), key));
+// bounded on the same star. A feature line's vertex is split in two halves whose fills
+// all cost its segment's price: its key must be that price, and its plan from the key the
+// plan made afresh.
+// (The bracket's lines are straight, priced 0; the wavy sphere's, at a low feature
+// angle, bend.)
+TEST(QuadricError, CornerAndFeatureLineKeysAreTheirPrices) {
+    for (int mesh = 0; mesh < 2; ++mesh) {
+        SurfaceMesh m = build_surface(mesh ? make_wavy_sphere(4) : make_bracket(2, 4), "in");
+        auto criterion = make_quadric(kUnlimited, m);
+        FeatureEdges features;
+        features.find(m.mesh, mesh ? 8 : 30);
+        RemovalOptions opt, unfeatured;
+        opt.best_fill = unfeatured.best_fill = true;
+        opt.features = &features;
+        SurfaceRemover bounder, planner;
+        int corners = 0, lines = 0, priced_line = 0, priced_corner = 0;
+        for (auto v : m.mesh.vertices()) {
+            if (m.mesh.is_boundary(v)) continue;
+            const Reason featured = planner.plan(m, v, opt, criterion.get(), nullptr);
+            const bool on_line = featured == Reason::None && planner.star().feature;
+            const double line_price = planner.cost();
+            double key = 0;
+            if (featured == Reason::Feature) { // a corner: keyed only when corners may go
+                EXPECT_FALSE(bounder.least_cost_bound(m, v, opt, criterion.get(), key));
+            }
+            if (!bounder.least_cost_bound(m, v, opt, criterion.get(), key, true)) continue;
+            if (on_line) {
+                EXPECT_FALSE(bounder.bounded_corner()) << "vertex " << v.idx();
+                EXPECT_EQ(key, line_price) << "vertex " << v.idx();
+                ASSERT_EQ(bounder.plan_bounded(m, opt, criterion.get()), Reason::None);
+                EXPECT_EQ(bounder.planned(), planner.planned()) << "vertex " << v.idx();
+                EXPECT_EQ(bounder.cost(), line_price) << "vertex " << v.idx();
+                ++lines;
+                priced_line += line_price > 0;
+                continue;
+            }
+            EXPECT_EQ(bounder.bounded_corner(), featured == Reason::Feature)
+                << "vertex " << v.idx();
+            if (!bounder.bounded_corner()) continue;
+            const Reason bounded = bounder.plan_bounded(m, unfeatured, criterion.get());
+            ASSERT_EQ(bounded, planner.plan(m, v, unfeatured, criterion.get(), nullptr));
+            if (bounded != Reason::None) continue;
+            EXPECT_EQ(bounder.planned(), planner.planned()) << "vertex " << v.idx();
+            EXPECT_EQ(bounder.cost(), planner.cost()) << "vertex " << v.idx();
+            EXPECT_LE(key, planner.cost() * (1 + 1e-9) + 1e-15) << "vertex " << v.idx();
+            ++corners;
+            priced_corner += planner.cost() > 0;
         }
-        if (!bounder.least_cost_bound(m, v, opt, criterion.get(), key, true)) {
-            lines += on_line;
-            continue;
+        EXPECT_GT(corners, 4);
+        EXPECT_GT(lines, 4);
+        if (mesh) { // on the wavy sphere, where lines bend
+            EXPECT_GT(priced_line, 4);
+            EXPECT_GT(priced_corner, 4);
         }
-        EXPECT_FALSE(on_line) << "vertex " << v.idx();
-        EXPECT_EQ(bounder.bounded_corner(), featured == Reason::Feature) << "vertex " << v.idx();
-        if (!bounder.bounded_corner()) continue;
-        const Reason bounded = bounder.plan_bounded(m, unfeatured, criterion.get());
-        ASSERT_EQ(bounded, planner.plan(m, v, unfeatured, criterion.get(), nullptr));
-        if (bounded != Reason::None) continue;
-        EXPECT_EQ(bounder.planned(), planner.planned()) << "vertex " << v.idx();
-        EXPECT_EQ(bounder.cost(), planner.cost()) << "vertex " << v.idx();
-        EXPECT_LE(key, planner.cost() * (1 + 1e-9) + 1e-15) << "vertex " << v.idx();
-        ++corners;
     }
-    EXPECT_GT(corners, 4);
-    EXPECT_GT(lines, 4);
 }
 
 // The mean local tessellation size counts the plans that built one: the least-cost fill

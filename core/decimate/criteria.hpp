@@ -57,6 +57,11 @@ class Criterion {
                                    double& /*cost*/) {
         return false;
     }
+    // For a star split at a feature line (Star::feature): the cost every fill of its two
+    // halves has, where the criterion prices v's place on the line's new segment alone (the
+    // quadric's). Leaves the criterion's state as cost() of any such fill would. False
+    // where the cost depends on the fill.
+    virtual bool segment_cost(const SurfaceMesh&, const Star&, double& /*cost*/) { return false; }
     virtual double tolerance() const { return kUnlimited; }
     // After a removal was applied: the new faces, in the order of the planned triangles.
     virtual void removed(const SurfaceMesh&, const Star&, std::span<const TriMesh::FaceHandle>) {}

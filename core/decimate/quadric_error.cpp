@@ -206,6 +206,12 @@ class QuadricError final : public Criterion {
         return true;
     }
 
+    bool segment_cost(const SurfaceMesh& m, const Star& s, double& cost) override {
+        if (!s.feature) return false;
+        cost = this->cost(m, s, {}, kUnlimited); // the segment's ends alone
+        return true;
+    }
+
     // Every fill weighs Q_v at corners that are v's neighbours, with weights that sum to
     // one (the corners of the triangle over v, or a segment's two ends), so no fill costs
     // less than the cheapest neighbour: that neighbour's fan, meshoptimizer's collapse cost.

@@ -239,7 +239,17 @@ bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandl
     if (opt.features && opt.features->any()) {
         int ends[3];
         const int count = feature_spokes(opt, ends);
-        if (count > 0 && !(corners && is_corner(count, ends))) return false; // a split, or kept
+        if (count > 0 && !is_corner(count, ends)) {
+            // On a feature line: split in two halves, whose fills all cost the segment's
+            // price where the criterion has one.
+            Reason reason = Reason::None;
+            split_at_feature(m, opt, reason);
+            bounded_ = reason == Reason::None && criterion->accepts(m, star_) &&
+                       criterion->segment_cost(m, star_, bound);
+            bounded_cost_ = bound;
+            return bounded_;
+        }
+        if (count > 0 && !corners) return false; // a corner, kept
         bounded_corner_ = count > 0;
     }
     bounded_ = criterion->accepts(m, star_) &&
