@@ -25,8 +25,8 @@ void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> me
     // with b up to the bucket where below[b] + half reaches n, and is 0 from there. So each
     // part is a range of buckets, its end found by a binary search of below (a division
     // per bucket was most of a round's sequential cut).
-    std::vector<uint16_t> of_bucket(kBuckets);
-    auto first_reaching = [&](long long x) { // the first bucket with below[b] + half >= x
+    std::vector<uint16_t> of_bucket(kBuckets); // from the wrap on, part 0 as made
+    auto first_reaching = [&](long long x) {   // the first bucket with below[b] + half >= x
         const long long need = std::max<long long>(0, x - half);
         return static_cast<size_t>(std::lower_bound(below.begin(), below.begin() + kBuckets, need,
                                                     [](uint32_t a, long long y) { return a < y; }) -
@@ -42,7 +42,6 @@ void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> me
         std::fill(of_bucket.begin() + begin, of_bucket.begin() + end, static_cast<uint16_t>(p));
         begin = std::max(begin, end);
     }
-    std::fill(of_bucket.begin() + wrap, of_bucket.end(), uint16_t(0));
     part.resize(key.size());
     tbb::parallel_for(size_t(0), key.size(),
                       [&](size_t v) { part[v] = of_bucket[key[v] >> shift]; });
