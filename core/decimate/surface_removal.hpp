@@ -53,8 +53,9 @@ class SurfaceRemover {
 
     // The least any fill of v's star can cost by the criterion (Criterion::cheapest_triangle),
     // no fill made or checked: v's price whenever its least-cost fill passes the checks, and
-    // a lower bound of it always. False where there is none (a boundary or feature star, a
-    // loop longer than the least-cost fill takes, a criterion without a cheapest triangle).
+    // a lower bound of it always. On a feature line, the cost all fills of its two halves
+    // share (Criterion::segment_cost). False where there is none (a boundary star, a loop
+    // longer than the least-cost fill takes, a criterion without such a cost, a corner).
     // With `corners`, a corner (a star on one feature edge, or three or more, which the
     // features keep) is bounded as if there were no features, as the caller prices such a
     // corner; bounded_corner() says so. Leaves no plan.
