@@ -269,9 +269,8 @@ bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded) {
         r = pricer.plan(m_, h, unfeatured_, crit, nullptr);
         corner = true;
     }
-    corner_[v] = 0;
+    corner_[v] = corner && r == Reason::None;
     if (r != Reason::None) return false;
-    corner_[v] = corner;
     cost_[v] = (corner ? kCornerPenalty : 1.0) * pricer.cost();
     keep(v, pricer);
     return true;
@@ -341,9 +340,7 @@ bool SurfaceDecimator::next_candidate(int& v) {
             if (e.stale) {
                 if (!reprice(e.v)) continue;
                 const Entry priced(cost_[e.v], e.v, version_[e.v], false);
-                // Still the cheapest (its price was its key, the common case): it would
-                // come straight back off the heap, so it is taken now.
-                if (!heap_.empty() && !(heap_.top() > priced)) {
+                if (!comes_next(heap_, priced)) {
                     heap_.push(priced);
                     continue;
                 }

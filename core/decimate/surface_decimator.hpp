@@ -127,7 +127,13 @@ class SurfaceDecimator {
         }
     };
     static_assert(sizeof(Entry) == 16);
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+    using Heap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+    // Whether e, just priced, would be the next off the heap (its price was its key, the
+    // common case): then it is taken at once rather than pushed and popped.
+    static bool comes_next(const Heap& heap, const Entry& e) {
+        return heap.empty() || heap.top() > e;
+    }
+    Heap heap_;
     // Prices v with `pricer` (cost_, corner_); whether v can go now. bounded: the pricer's
     // last call was least_cost_bound() of v, on the mesh as it is (SurfaceRemover::
     // plan_bounded).

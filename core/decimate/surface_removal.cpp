@@ -236,21 +236,17 @@ bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandl
     if (gather_star(m, v, star_) != StarStatus::Ok || star_.boundary ||
         star_.loop.size() > kMaxLeastCostLoop)
         return false;
-    if (opt.features && opt.features->any()) {
-        int ends[3];
-        const int count = feature_spokes(opt, ends);
-        if (count > 0 && !is_corner(count, ends)) {
-            // On a feature line: split in two halves, whose fills all cost the segment's
-            // price where the criterion has one.
-            Reason reason = Reason::None;
-            split_at_feature(m, opt, reason);
-            bounded_ = reason == Reason::None && criterion->accepts(m, star_) &&
-                       criterion->segment_cost(m, star_, bound);
+    Reason reason = Reason::None;
+    if (opt.features && opt.features->any() && split_at_feature(m, opt, reason)) {
+        if (reason == Reason::None) {
+            // On a feature line, split in two halves whose fills all cost the segment's
+            // price, where the criterion has one.
+            bounded_ = criterion->accepts(m, star_) && criterion->segment_cost(m, star_, bound);
             bounded_cost_ = bound;
             return bounded_;
         }
-        if (count > 0 && !corners) return false; // a corner, kept
-        bounded_corner_ = count > 0;
+        if (reason != Reason::Feature || !corners) return false; // degenerate, or a kept corner
+        bounded_corner_ = true;
     }
     bounded_ = criterion->accepts(m, star_) &&
                criterion->cheapest_triangle(m, star_, bounded_triangle_, bound);
@@ -365,16 +361,26 @@ bool SurfaceRemover::fits_outside(const SurfaceMesh& m) const {
 bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt,
                                       Reason& reason) {
     const TriMesh& mesh = m.mesh;
+    const int d = static_cast<int>(star_.loop.size());
     const Vec3& pv = mesh.point(star_.v);
-    int ends[3];
-    const int count = feature_spokes(opt, ends);
+    int ends[3], count = 0;
+    for (int i = 0; i < d; ++i)
+        if (opt.features->contains(star_.v.idx(), star_.loop[i].idx())) {
+            if (count < 3) ends[count] = i;
+            ++count;
+        }
     if (count == 0) return false;
     reason = Reason::None;
-    if (is_corner(count, ends)) {
+    if (count != 2) {
         reason = Reason::Feature;
         return true;
     }
     const int a = ends[0], b = ends[1];
+    // Each half needs a triangle: two feature spokes on one face would fold the line onto it.
+    if (b - a < 2 || d - (b - a) < 2) {
+        reason = Reason::Feature;
+        return true;
+    }
     star_.feature = true;
     star_.feature_ends[0] = a;
     star_.feature_ends[1] = b;
@@ -386,23 +392,6 @@ bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions
     if (!(patches_[0].normal.sqrnorm() > 0) || !(patches_[1].normal.sqrnorm() > 0))
         reason = Reason::ProjectionDegenerate;
     return true;
-}
-
-int SurfaceRemover::feature_spokes(const RemovalOptions& opt, int ends[3]) const {
-    const int d = static_cast<int>(star_.loop.size());
-    int count = 0;
-    for (int i = 0; i < d; ++i)
-        if (opt.features->contains(star_.v.idx(), star_.loop[i].idx())) {
-            if (count < 3) ends[count] = i;
-            ++count;
-        }
-    return count;
-}
-
-bool SurfaceRemover::is_corner(int count, const int ends[3]) const {
-    // Each half needs a triangle: two feature spokes on one face would fold the line onto it.
-    const int d = static_cast<int>(star_.loop.size());
-    return count != 2 || ends[1] - ends[0] < 2 || d - (ends[1] - ends[0]) < 2;
 }
 
 // The half of the loop from loop index `from` counter-clockwise to `to`, projected on the

@@ -149,10 +149,6 @@ class SurfaceRemover {
     // plan() once the star is gathered.
     Reason plan_star(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
     bool split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt, Reason& reason);
-    // The loop indices of the star's feature spokes (up to three, ascending); their count.
-    int feature_spokes(const RemovalOptions& opt, int ends[3]) const;
-    // Whether spokes found by feature_spokes() make the star a corner, which stays.
-    bool is_corner(int count, const int ends[3]) const;
     void make_half(const SurfaceMesh& m, int from, int to, Patch& p);
     bool cheapest_fill_passes(const SurfaceMesh& m, const RemovalOptions& opt,
                               Criterion* criterion);

@@ -424,8 +424,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
         const Entry e(cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast);
         if (!(e > limit)) under.push_back(e);
     }
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(std::greater<Entry>(),
-                                                                             std::move(under));
+    Heap heap(std::greater<Entry>(), std::move(under));
     int priced_last = -1;  // the vertex whose plan the pricer holds, if nothing came between
     int bounded_last = -1; // the vertex whose least-cost key the pricer holds, likewise
     while (!heap.empty()) {
@@ -461,9 +460,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
             priced_last = fresh_[v] == kPriced ? v : -1;
             if (fresh_[v] != kPriced) continue;
             const Entry priced(cost_[v], v, version_[v], false);
-            // Still the cheapest (its price was its key, the common case): it would come
-            // straight back off the heap, so it goes on now.
-            if (priced > limit || (!heap.empty() && !(heap.top() > priced))) {
+            if (priced > limit || !comes_next(heap, priced)) {
                 heap.push(priced);
                 continue;
             }
