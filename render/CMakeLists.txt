@@ -41,5 +41,10 @@ add_library(decimo_render STATIC
 target_include_directories(decimo_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(decimo_render PRIVATE ${DECIMO_WARNINGS})
 target_compile_definitions(decimo_render PRIVATE DECIMO_FONT_PATH="${DECIMO_FONT_FILE}")
+# OSMesa's headers only: offscreen.cpp opens the library when a snapshot needs it.
+find_library(DECIMO_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+target_include_directories(decimo_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+set_property(SOURCE offscreen.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DECIMO_OSMESA_LIBRARY="${DECIMO_OSMESA_LIBRARY}")
 target_link_libraries(decimo_render PUBLIC decimo_core decimo_glad glm::glm
-                      PRIVATE PkgConfig::OSMESA PkgConfig::STB nlohmann_json::nlohmann_json)
+                      PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
