@@ -11,7 +11,7 @@ add_executable(decimo
   figure_runs.cpp
 )
 target_compile_options(decimo PRIVATE ${DECIMO_WARNINGS})
-target_link_libraries(decimo PRIVATE decimo_core decimo_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(decimo PRIVATE decimo_core decimo_render CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 
 # decimo-view: GLFW + Dear ImGui (Debian's libimgui.a holds the GLFW and OpenGL3 backends).
 find_package(glfw3 3.3 CONFIG REQUIRED)

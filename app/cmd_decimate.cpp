@@ -8,6 +8,7 @@
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
 #include "mesh/mesh_check.hpp"
+#include "workers_starting.hpp"
 
 #include <cstdlib>
 
@@ -63,7 +64,7 @@ std::string summary_tail(const DecimateStats& st, const std::vector<Region>& reg
 }
 
 int run_volume(const DecimateArgs& a, const DecimateOptions& opt) {
-    TetMesh mesh = load_volume(a.in);
+    TetMesh mesh = with_workers_starting([&] { return load_volume(a.in); });
     if (!a.regions.empty()) validate_regions(opt.regions, mesh.points.size(), true, a.regions);
     if (!a.quiet)
         for (const auto& n : mesh.notes)
@@ -222,7 +223,8 @@ int run_decimate(const DecimateArgs& a) {
     check_before_work(a);
     DecimateOptions opt = options_from(a); // the regions file's own errors, still before reading
     if (is_volume_path(a.in)) return run_volume(a, opt);
-    SurfaceMesh mesh = load_surface(a.in, a.scalar_property, a.weld);
+    SurfaceMesh mesh =
+        with_workers_starting([&] { return load_surface(a.in, a.scalar_property, a.weld); });
     if (mesh.kind == MeshKind::Planar) {
         // These shape the fills of a 3D surface; planar input keeps the thesis's Delaunay
         // fill (so a Delaunay mesh stays Delaunay), and has no creases or normals to turn.

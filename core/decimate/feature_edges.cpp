@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace decimo {
 
 void FeatureEdges::find(const TriMesh& mesh, double angle_deg) {
@@ -16,17 +19,27 @@ void FeatureEdges::find(const TriMesh& mesh, double angle_deg) {
         const Vec3& c = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
         return OpenMesh::cross(b - a, c - a);
     };
-    for (auto e : mesh.edges()) {
-        if (mesh.status(e).deleted() || mesh.is_boundary(e)) continue;
-        const auto h = mesh.halfedge_handle(e, 0), g = mesh.halfedge_handle(e, 1);
-        const Vec3 n0 = normal(h), n1 = normal(g);
-        const double l = n0.norm() * n1.norm();
-        if (l > 0 && OpenMesh::dot(n0, n1) < limit * l) {
-            const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
-            nb_[a].push_back(b);
-            nb_[b].push_back(a);
-            any_ = true;
+    // The test in parallel (it was 4 ms of the armadillo's 19 ms setup), the lists filled
+    // in edge order after it, so they hold the same order for any thread count.
+    const int edges = static_cast<int>(mesh.n_edges());
+    std::vector<char> sharp(edges, 0);
+    tbb::parallel_for(tbb::blocked_range<int>(0, edges), [&](const tbb::blocked_range<int>& r) {
+        for (int i = r.begin(); i < r.end(); ++i) {
+            const TriMesh::EdgeHandle e(i);
+            if (mesh.status(e).deleted() || mesh.is_boundary(e)) continue;
+            const Vec3 n0 = normal(mesh.halfedge_handle(e, 0));
+            const Vec3 n1 = normal(mesh.halfedge_handle(e, 1));
+            const double l = n0.norm() * n1.norm();
+            sharp[i] = l > 0 && OpenMesh::dot(n0, n1) < limit * l;
         }
+    });
+    for (int i = 0; i < edges; ++i) {
+        if (!sharp[i]) continue;
+        const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(i), 0);
+        const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+        nb_[a].push_back(b);
+        nb_[b].push_back(a);
+        any_ = true;
     }
 }
 

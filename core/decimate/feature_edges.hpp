@@ -14,7 +14,8 @@ namespace decimo {
 
 class FeatureEdges {
   public:
-    // Every interior edge sharper than angle_deg; none when angle_deg >= 180.
+    // Every interior edge sharper than angle_deg; none when angle_deg >= 180. Runs on the
+    // calling arena's threads; the lists are the same for any number of them.
     void find(const TriMesh& mesh, double angle_deg);
     // Whether any were found: without them a plan skips the feature logic.
     bool any() const { return any_; }

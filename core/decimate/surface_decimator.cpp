@@ -44,7 +44,9 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     if (opt_.order == Order::Priority && tm.n_vertices() >= kMaxPriorityVertices)
         throw std::invalid_argument("--order priority takes meshes under 2^29 vertices");
     if (m_.kind == MeshKind::Surface) {
-        features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
+        with_threads(opt_.threads, [&] {
+            features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
+        });
         removal_.features = &features_;
     }
     removal_.best_fill = opt_.fill == Fill::Best;
