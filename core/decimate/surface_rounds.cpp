@@ -23,6 +23,9 @@ namespace decimo {
 struct SurfaceDecimator::PartWork : PartRun {
     long long faces_delta = 0;
     double error_sum = 0, max_error = 0;
+    // Greedy rounds: the heap entries of the queue's vertices as priced, made on the part's
+    // thread while their data is at hand (the round's limit and the part's heap read them).
+    std::vector<Entry> priced;
 };
 
 namespace {
@@ -352,23 +355,23 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
             0, count,
             [&](int p) {
                 SurfaceRemover& pricer = pricers.local();
-                std::vector<int>& q = work[p].queue;
-                size_t kept = 0;
-                for (int v : q) {
+                for (int v : work[p].queue) {
                     const TriMesh::VertexHandle h(v);
                     cuts.owned[v] = !tm.is_boundary(h) && owns_two_rings(tm, h, cuts.frontier);
                     if (!cuts.owned[v]) continue;
                     if (fresh_[v] == kStale) key_or_price(v, pricer);
-                    if (fresh_[v] != kStale) q[kept++] = v;
+                    if (fresh_[v] != kStale)
+                        work[p].priced.push_back(
+                            {cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
                 }
-                q.resize(kept);
             },
             tbb::simple_partitioner());
         // The limit: the k-th cheapest of all (ties by vertex, as the heap orders them).
+        // Gathered from the parts' entries: reading the prices again here, one vertex after
+        // another across the mesh, was most of a round's sequential time after the cut.
         std::vector<Entry> priced;
         for (const PartWork& w : work)
-            for (int v : w.queue)
-                priced.push_back({cost_[v], v, version_[v], fresh_[v] != kPriced});
+            priced.insert(priced.end(), w.priced.begin(), w.priced.end());
         // A third of what is still wanted: prices move as the mesh coarsens (they rise,
         // and some fall as a loop's fills change), so a limit set now for the whole goal
         // would let the parts take removals the greedy order leaves for later. (The whole
@@ -420,10 +423,8 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
     // Only the entries at or under the limit: the part stops at the first one over it, so
     // the others would never come up (in the late rounds most of the part's candidates).
     std::vector<Entry> under;
-    for (int v : w.queue) {
-        const Entry e(cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast);
+    for (const Entry& e : w.priced)
         if (!(e > limit)) under.push_back(e);
-    }
     Heap heap(std::greater<Entry>(), std::move(under));
     int priced_last = -1;  // the vertex whose plan the pricer holds, if nothing came between
     int bounded_last = -1; // the vertex whose least-cost key the pricer holds, likewise
