@@ -26,6 +26,7 @@ add_executable(decimo_tests
   test_planar_embedding.cpp
   test_surface_distance.cpp
   test_parallel_rounds.cpp
+  test_vertex_heap.cpp
 )
 target_compile_options(decimo_tests PRIVATE ${DECIMO_WARNINGS})
 target_compile_definitions(decimo_tests PRIVATE DECIMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

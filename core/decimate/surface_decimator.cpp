@@ -188,6 +188,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     if (opt_.order == Order::Priority) {
         kept_.assign(n, SurfaceRemover::KeptChoice{});
         kept_version_.assign(n, 0);
+        heap_slot_.assign(n, -1);
     }
     evaluator_->set_pricing_only(true);
     unfeatured_ = removal_;

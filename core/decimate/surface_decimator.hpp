@@ -8,13 +8,13 @@
 #include "decimate/decimate_stats.hpp"
 #include "decimate/step_record.hpp"
 #include "decimate/surface_removal.hpp"
+#include "decimate/vertex_heap.hpp"
 #include "mesh/huge_pages.hpp"
 
 #include <chrono>
 #include <deque>
 #include <functional>
 #include <memory>
-#include <queue>
 #include <vector>
 
 namespace decimo {
@@ -106,8 +106,9 @@ class SurfaceDecimator {
     std::vector<int> waiting_;
     std::vector<char> dirty_, waiting_flag_;
     long long removed_in_pass_ = 0;
-    // Priority order: lazy min-heap keyed by criterion value, versioned per vertex.
-    // 16 bytes, the flags packed beside the vertex: the heaps move hundreds of thousands.
+    // Priority order: a min-heap keyed by criterion value, one entry per vertex, versioned
+    // per vertex (vertex_heap.hpp). 16 bytes, the flags packed beside the vertex: the heaps
+    // move hundreds of thousands.
     static constexpr size_t kMaxPriorityVertices = size_t(1) << 29;
     struct Entry {
         double value;
@@ -127,13 +128,16 @@ class SurfaceDecimator {
         }
     };
     static_assert(sizeof(Entry) == 16);
-    using Heap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+    using Heap = VertexHeap<Entry>;
     // Whether e, just priced, would be the next off the heap (its price was its key, the
     // common case): then it is taken at once rather than pushed and popped.
     static bool comes_next(const Heap& heap, const Entry& e) {
         return heap.empty() || heap.top() > e;
     }
-    Heap heap_;
+    // Per vertex, its entry's index in the heap that holds it: the tail's heap_, or in the
+    // greedy rounds its part's (a vertex is in one part), which come and go before heap_.
+    std::vector<int32_t> heap_slot_;
+    Heap heap_{heap_slot_};
     // Prices v with `pricer` (cost_, corner_); whether v can go now. bounded: the pricer's
     // last call was least_cost_bound() of v, on the mesh as it is (SurfaceRemover::
     // plan_bounded).

@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <atomic>
 #include <numeric>
-#include <queue>
 
 namespace decimo {
 
@@ -425,7 +424,8 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
     std::vector<Entry> under;
     for (const Entry& e : w.priced)
         if (!(e > limit)) under.push_back(e);
-    Heap heap(std::greater<Entry>(), std::move(under));
+    Heap heap(heap_slot_);
+    heap.assign(std::move(under));
     int priced_last = -1;  // the vertex whose plan the pricer holds, if nothing came between
     int bounded_last = -1; // the vertex whose least-cost key the pricer holds, likewise
     while (!heap.empty()) {
