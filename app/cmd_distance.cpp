@@ -6,11 +6,13 @@
 #include "io/path_checks.hpp"
 #include "io/surface_io.hpp"
 #include "io/volume_io.hpp"
+#include "workers_starting.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace decimo::cli {
 
@@ -43,7 +45,10 @@ int run_distance(const DistanceArgs& a) {
         if (same_file(a.colors, a.a) || same_file(a.colors, a.b))
             throw InputError(a.colors, "--colors would overwrite an input");
     }
-    const SurfaceMesh ma = load_surface(a.a), mb = load_surface(a.b);
+    const auto [ma, mb] = with_workers_starting([&] {
+        SurfaceMesh first = load_surface(a.a); // A's errors before B's
+        return std::pair(std::move(first), load_surface(a.b));
+    });
     const TriangleSurface sa = triangle_surface(ma), sb = triangle_surface(mb);
     std::vector<double> per_vertex;
     const DistanceReport r =
