@@ -157,11 +157,16 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
                 star_min_angle_, smallest_angle_deg(pv, m.mesh.point(star_.loop[i]),
                                                     m.mesh.point(star_.loop[next_in_loop(i, d)])));
     }
-    // Angles are compared by their cosines, computed once per plan (surfaces only: planar
-    // fills have no 3D angle to bound).
+    // Angles are compared by their cosines (surfaces only: planar fills have no 3D angle to
+    // bound): the normals' limit's when the options change, the angle floor's per star and
+    // only where there is one (two cosines a plan were 0.4% of a run).
     if (m.kind == MeshKind::Surface) {
-        normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
-        floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
+        if (opt.max_normal_change != normal_cos_degrees_) {
+            normal_cos_degrees_ = opt.max_normal_change;
+            normal_cos_ = std::cos(opt.max_normal_change * M_PI / 180);
+        }
+        if (opt.min_angle > 0)
+            floor_cos_ = std::cos(std::min(opt.min_angle, star_min_angle_) * M_PI / 180);
     }
     if (cheapest_fill_passes(m, opt, criterion)) {
         if (criterion && cost_ > criterion->tolerance()) return Reason::Criterion;

@@ -11,6 +11,7 @@
 #include "mesh/star.hpp"
 
 #include <array>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -207,6 +208,7 @@ class SurfaceRemover {
     double cost_ = 0;
     double star_min_angle_ = 0;
     double normal_cos_ = -1, floor_cos_ = 1; // of this plan's options
+    double normal_cos_degrees_ = NAN;        // the max_normal_change normal_cos_ is of
     static constexpr double kNoFill = -2;    // below every shape: no fill chosen yet
     std::vector<Patch> patches_;             // 1, or 2 at a feature line
     size_t patch_count_ = 0;
