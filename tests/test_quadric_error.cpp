@@ -487,3 +487,67 @@ TEST(QuadricError, TheMeanLocalTessellationCountsOnlyPlansThatBuiltOne) {
     // Each tessellation of a loop of d >= 3 holds at least d - 2 >= 1 triangles.
     EXPECT_GE(s.plans.local_simplices, s.plans.local_tessellations);
 }
+
+// A feature line's two halves all cost the line's new segment, so each half takes its
+// best-shaped fill that passes, checked best first. Against a criterion that gives every
+// fill one price without saying so (each half then weighed with the other's best held,
+// every fill checked), each half's smallest angle is at least as large, and larger on some.
+TEST(QuadricError, EachHalfOfAFeatureLineTakesItsBestShapedFill) {
+    struct SamePriceForEveryFill final : Criterion {
+        std::string name() const override { return "same"; }
+        double value(const SurfaceMesh&, const Star&) const override { return 0; }
+        bool accepts(const SurfaceMesh&, const Star&) const override { return true; }
+        bool prices_fill() const override { return true; }
+        double cost(const SurfaceMesh&, const Star&, NewTriangles, double) override { return 0; }
+    };
+    // The smallest angle of the record's triangles with every corner on the loop from
+    // `from` to `to` (a half, ends included).
+    auto half_angle = [](const StepRecord& r, int from, int to) {
+        const int d = static_cast<int>(r.loop.size());
+        auto in_half = [&](int i) { return (i - from + d) % d <= (to - from + d) % d; };
+        auto point = [&](int i) {
+            const Vec3d& p = r.loop_positions[i];
+            return Vec3(p.x, p.y, p.z);
+        };
+        double smallest = 180;
+        for (size_t t = 0; t + 2 < r.inserted.size(); t += 3) {
+            const int a = r.inserted[t], b = r.inserted[t + 1], c = r.inserted[t + 2];
+            if (in_half(a) && in_half(b) && in_half(c))
+                smallest = std::min(smallest, smallest_angle_deg(point(a), point(b), point(c)));
+        }
+        return smallest;
+    };
+    int lines = 0, better = 0;
+    for (const RawMesh& raw : {make_wavy_sphere(4), make_bracket(6, 10)}) {
+        SurfaceMesh m = build_surface(raw, "mesh");
+        DecimateOptions coarsen; // coarsened first: slivers, where the fills differ
+        coarsen.criterion = "plane";
+        coarsen.target_ratio = 0.3;
+        coarsen.feature_angle = 8;
+        SurfaceDecimator(m, coarsen).run();
+        FeatureEdges features;
+        features.find(m.mesh, 8);
+        RemovalOptions opt;
+        opt.best_fill = true;
+        opt.features = &features;
+        auto quadric = make_quadric(kUnlimited, m);
+        SamePriceForEveryFill same;
+        SurfaceRemover ranked, every;
+        StepRecord a, b;
+        for (auto v : m.mesh.vertices()) {
+            const Reason ra = ranked.plan(m, v, opt, quadric.get(), &a);
+            const Reason rb = every.plan(m, v, opt, &same, &b);
+            ASSERT_EQ(ra, rb) << "vertex " << v.idx();
+            if (ra != Reason::None || a.feature_ends[0] < 0) continue;
+            const int e0 = a.feature_ends[0], e1 = a.feature_ends[1];
+            for (auto [from, to] : {std::pair{e0, e1}, std::pair{e1, e0}}) {
+                const double mine = half_angle(a, from, to), theirs = half_angle(b, from, to);
+                EXPECT_GE(mine, theirs - 1e-9) << "vertex " << v.idx();
+                better += mine > theirs + 1e-9;
+            }
+            ++lines;
+        }
+    }
+    std::printf("%d feature-line plans, %d halves better shaped\n", lines, better);
+    EXPECT_GT(lines, 100);
+}

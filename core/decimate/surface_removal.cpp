@@ -176,13 +176,20 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
     // choice reaches them.
     first_fill_enough_ =
         pricing_only_ && !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
-    // A criterion that prices the star alone gives every fill one cost, so the choice is
-    // the best-shaped fill that passes its checks: fills are ranked by shape and checked
-    // in that order, and the first to pass is the choice (surfaces, where shape chooses).
-    shape_ranked_ = !first_fill_enough_ && m.kind == MeshKind::Surface && patch_count_ == 1 &&
-                    !(criterion && criterion->prices_fill()) && opt.attribute_weights.empty();
-    // One patch only: with two, each patch's fills are weighed with the other's best
-    // held, which needs that one checked first.
+    // A criterion that prices the star alone gives every fill one cost, and so does one
+    // that prices a feature line's halves by the line's new segment alone (the quadric's):
+    // then each patch's choice is its best-shaped fill that passes the checks. Fills are
+    // ranked by shape and checked in that order, and the first to pass is the choice
+    // (surfaces, where shape chooses). On the armadillo, whose scan noise makes many
+    // feature lines, checking every fill of both halves was 5% of a run.
+    double segment = 0;
+    const bool one_cost =
+        opt.attribute_weights.empty() &&
+        (patch_count_ == 1 ? !(criterion && criterion->prices_fill())
+                           : criterion && criterion->segment_cost(m, star_, segment));
+    shape_ranked_ = !first_fill_enough_ && m.kind == MeshKind::Surface && one_cost;
+    // Fills priced by their triangles: one patch only, since with two each patch's fills
+    // are weighed with the other's best held, which needs that one checked first.
     defer_checks_ = shape_ranked_ || (!first_fill_enough_ && criterion &&
                                       criterion->prices_fill() && patch_count_ == 1);
     for (size_t k = 0; k < patch_count_; ++k) {
@@ -191,10 +198,13 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
     }
     reason = choose(m, opt, criterion);
     if (all_refused_) {
-        // Every fill failed its deferred checks: plan again checking each fill as it is
-        // made, so that the constrained fallback is tried exactly as without deferral.
+        // A patch's fills all failed their deferred checks: plan again checking each fill
+        // as it is made, so that the constrained fallback is tried exactly as without
+        // deferral.
         defer_checks_ = false;
-        reason = gather_candidates(m, opt, 0);
+        reason = Reason::None;
+        for (size_t k = 0; k < patch_count_ && reason == Reason::None; ++k)
+            reason = gather_candidates(m, opt, k);
         if (reason == Reason::None) reason = choose(m, opt, criterion);
     }
     return reason;
@@ -589,18 +599,24 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
     best_pick_ = pick_;
     bool state_is_best = false; // the last evaluate() was the best fill's, so it stands
     if (shape_ranked_) {
-        // One patch, one cost: the best-shaped fill that passes (the first of equal
-        // shapes), as the loop below would find it after checking every fill.
-        order_.clear();
-        for (size_t c = 0; c < candidate_count_[0]; ++c)
-            order_.push_back({-candidates_[0][c].shape, c});
-        std::sort(order_.begin(), order_.end());
-        for (const auto& [negative_shape, c] : order_) {
-            pick_[0] = c;
-            if (!passes(m, opt, 0, c, refused)) continue;
-            best_cost = evaluate(kUnlimited), best_shape = -negative_shape, best_pick_ = pick_;
+        // One cost: each patch's best-shaped fill that passes (the first of equal shapes),
+        // with one patch what the loop below would find after checking every fill.
+        bool found = true;
+        for (size_t k = 0; k < patch_count_ && found; ++k) {
+            order_.clear();
+            for (size_t c = 0; c < candidate_count_[k]; ++c)
+                order_.push_back({-candidates_[k][c].shape, c});
+            std::sort(order_.begin(), order_.end());
+            found = false;
+            for (const auto& [negative_shape, c] : order_) {
+                if (!passes(m, opt, k, c, refused)) continue;
+                pick_[k] = c, found = true;
+                break;
+            }
+        }
+        if (found) {
+            best_cost = evaluate(kUnlimited), best_shape = smallest(), best_pick_ = pick_;
             state_is_best = true;
-            break;
         }
     }
     for (size_t k = 0; k < patch_count_ && !shape_ranked_; ++k) {
