@@ -1,5 +1,8 @@
 #include "test_meshes.hpp"
 
+#include "decimate/surface_decimator.hpp"
+#include "io/surface_io.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -193,6 +196,16 @@ std::vector<std::array<int, 3>> canonical_triangles(const std::vector<int>& face
     }
     std::sort(t.begin(), t.end());
     return t;
+}
+
+SurfaceMesh coarsened_by_plane(const RawMesh& raw, double feature_angle) {
+    SurfaceMesh m = build_surface(raw, "mesh");
+    DecimateOptions coarsen;
+    coarsen.criterion = "plane";
+    coarsen.target_ratio = 0.3;
+    coarsen.feature_angle = feature_angle;
+    SurfaceDecimator(m, coarsen).run();
+    return m;
 }
 
 } // namespace decimo::testing

@@ -28,6 +28,11 @@ std::vector<std::array<int, 3>> canonical_triangles(const std::vector<int>& face
 // cost() takes).
 std::vector<std::array<int, 3>> fan_of(const Star& s, int apex);
 
+// raw loaded and decimated with `plane` to 30% of its vertices: the input's small stars are
+// nearly always best filled by the local Delaunay; plane's slivers leave stars that fans and
+// shape fills win. feature_angle as DecimateOptions takes it (NaN: the default).
+SurfaceMesh coarsened_by_plane(const RawMesh& raw, double feature_angle);
+
 // The unit cube's 8 corners plus uniform random points inside (volume tests and benchmark).
 std::vector<Vec3d> make_cube_points(int n, uint64_t seed);
 

@@ -10,6 +10,7 @@
 #include "geometry/vec3d_ops.hpp"
 #include "io/surface_io.hpp"
 #include "mesh/mesh_check.hpp"
+#include "same_price_plans.hpp"
 #include "test_meshes.hpp"
 
 #include <cmath>
@@ -491,15 +492,9 @@ TEST(QuadricError, TheMeanLocalTessellationCountsOnlyPlansThatBuiltOne) {
 // A feature line's two halves all cost the line's new segment, so each half takes its
 // best-shaped fill that passes, checked best first. Against a criterion that gives every
 // fill one price without saying so (each half then weighed with the other's best held,
-// every fill checked), each half's smallest angle is at least as large, and larger on some.
+// every fill checked), each half's smallest angle is at least as large. (Larger only
+// rarely: on fandisk_large the first removal where the two differ is the 13293rd.)
 TEST(QuadricError, EachHalfOfAFeatureLineTakesItsBestShapedFill) {
-    struct SamePriceForEveryFill final : Criterion {
-        std::string name() const override { return "same"; }
-        double value(const SurfaceMesh&, const Star&) const override { return 0; }
-        bool accepts(const SurfaceMesh&, const Star&) const override { return true; }
-        bool prices_fill() const override { return true; }
-        double cost(const SurfaceMesh&, const Star&, NewTriangles, double) override { return 0; }
-    };
     // The smallest angle of the record's triangles with every corner on the loop from
     // `from` to `to` (a half, ends included).
     auto half_angle = [](const StepRecord& r, int from, int to) {
@@ -519,34 +514,19 @@ TEST(QuadricError, EachHalfOfAFeatureLineTakesItsBestShapedFill) {
     };
     int lines = 0, better = 0;
     for (const RawMesh& raw : {make_wavy_sphere(4), make_bracket(6, 10)}) {
-        SurfaceMesh m = build_surface(raw, "mesh");
-        DecimateOptions coarsen; // coarsened first: slivers, where the fills differ
-        coarsen.criterion = "plane";
-        coarsen.target_ratio = 0.3;
-        coarsen.feature_angle = 8;
-        SurfaceDecimator(m, coarsen).run();
-        FeatureEdges features;
-        features.find(m.mesh, 8);
-        RemovalOptions opt;
-        opt.best_fill = true;
-        opt.features = &features;
+        SurfaceMesh m = coarsened_by_plane(raw, 8);
         auto quadric = make_quadric(kUnlimited, m);
-        SamePriceForEveryFill same;
-        SurfaceRemover ranked, every;
-        StepRecord a, b;
-        for (auto v : m.mesh.vertices()) {
-            const Reason ra = ranked.plan(m, v, opt, quadric.get(), &a);
-            const Reason rb = every.plan(m, v, opt, &same, &b);
-            ASSERT_EQ(ra, rb) << "vertex " << v.idx();
-            if (ra != Reason::None || a.feature_ends[0] < 0) continue;
-            const int e0 = a.feature_ends[0], e1 = a.feature_ends[1];
-            for (auto [from, to] : {std::pair{e0, e1}, std::pair{e1, e0}}) {
-                const double mine = half_angle(a, from, to), theirs = half_angle(b, from, to);
-                EXPECT_GE(mine, theirs - 1e-9) << "vertex " << v.idx();
-                better += mine > theirs + 1e-9;
-            }
-            ++lines;
-        }
+        plan_against_same_price(
+            m, 8, *quadric, [&](int v, const StepRecord& a, const StepRecord& b) {
+                if (a.feature_ends[0] < 0) return;
+                const int e0 = a.feature_ends[0], e1 = a.feature_ends[1];
+                for (auto [from, to] : {std::pair{e0, e1}, std::pair{e1, e0}}) {
+                    const double mine = half_angle(a, from, to), theirs = half_angle(b, from, to);
+                    EXPECT_GE(mine, theirs - 1e-9) << "vertex " << v;
+                    better += mine > theirs + 1e-9;
+                }
+                ++lines;
+            });
     }
     std::printf("%d feature-line plans, %d halves better shaped\n", lines, better);
     EXPECT_GT(lines, 100);

@@ -7,6 +7,7 @@
 #include "geometry/triangle_bvh.hpp"
 #include "io/surface_io.hpp"
 #include "mesh/mesh_check.hpp"
+#include "same_price_plans.hpp"
 #include "test_meshes.hpp"
 
 #include <algorithm>
@@ -647,41 +648,17 @@ TEST(SurfaceDecimation, OriginalKeepsItsBoundThroughUndos) {
 // that says it prices the fill but gives every fill the same price, so the plan weighs
 // each fill in turn.
 TEST(SurfaceDecimation, ShapeRankedChoiceIsTheChoiceOfCheckingEveryFill) {
-    struct SamePriceForEveryFill final : Criterion {
-        std::string name() const override { return "same"; }
-        double value(const SurfaceMesh&, const Star&) const override { return 0; }
-        bool accepts(const SurfaceMesh&, const Star&) const override { return true; }
-        bool prices_fill() const override { return true; }
-        double cost(const SurfaceMesh&, const Star&, NewTriangles, double) override { return 0; }
-    };
     int compared = 0, not_delaunay = 0;
     for (const RawMesh& raw : {make_wavy_sphere(4), make_bracket(6, 10)}) {
-        // Coarsened first: the input's small stars are nearly always best filled by the
-        // local Delaunay, where ranking has nothing to do.
-        SurfaceMesh m = build_surface(raw, "mesh");
-        DecimateOptions coarsen;
-        coarsen.criterion = "plane"; // its slivers leave stars that fans and shapes win
-        coarsen.target_ratio = 0.3;
-        SurfaceDecimator(m, coarsen).run();
-        FeatureEdges features;
-        features.find(m.mesh, 30);
-        RemovalOptions opt;
-        opt.best_fill = true;
-        opt.features = &features;
+        SurfaceMesh m = coarsened_by_plane(raw, NAN); // where ranking has work to do
         auto plane = make_plane(kUnlimited);
-        SamePriceForEveryFill same;
-        SurfaceRemover ranked, every;
-        StepRecord a, b;
-        for (auto v : m.mesh.vertices()) {
-            const Reason ra = ranked.plan(m, v, opt, plane.get(), &a);
-            const Reason rb = every.plan(m, v, opt, &same, &b);
-            ASSERT_EQ(ra, rb) << "vertex " << v.idx();
-            if (ra != Reason::None) continue;
-            EXPECT_EQ(a.inserted, b.inserted) << "vertex " << v.idx();
-            EXPECT_EQ(a.path, b.path) << "vertex " << v.idx();
-            ++compared;
-            not_delaunay += a.path != RemovalPath::Delaunay;
-        }
+        plan_against_same_price(m, 30, *plane,
+                                [&](int v, const StepRecord& a, const StepRecord& b) {
+                                    EXPECT_EQ(a.inserted, b.inserted) << "vertex " << v;
+                                    EXPECT_EQ(a.path, b.path) << "vertex " << v;
+                                    ++compared;
+                                    not_delaunay += a.path != RemovalPath::Delaunay;
+                                });
     }
     std::printf("%d plans compared, %d not the local Delaunay\n", compared, not_delaunay);
     EXPECT_GT(compared, 1000);
