@@ -4,6 +4,7 @@
 #include "decimate/timed_batch.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
@@ -43,12 +44,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         throw std::invalid_argument("parallel rounds keep no undo history");
     if (opt_.order == Order::Priority && tm.n_vertices() >= kMaxPriorityVertices)
         throw std::invalid_argument("--order priority takes meshes under 2^29 vertices");
-    if (m_.kind == MeshKind::Surface) {
-        with_threads(opt_.threads, [&] {
-            features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
-        });
-        removal_.features = &features_;
-    }
+    if (m_.kind == MeshKind::Surface) removal_.features = &features_; // found below
     removal_.best_fill = opt_.fill == Fill::Best;
     for (const auto& aw : opt_.attribute_weights) {
         const std::string& name = aw.first;
@@ -90,7 +86,17 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     };
     std::optional<double> gtol;
     if (!std::isnan(opt_.tolerance)) gtol = opt_.tolerance;
-    criteria_.push_back(make(opt_.criterion, gtol));
+    // The features and the criterion's setup (the quadrics, original's BVH) at once: both
+    // read only the mesh, and the quadrics' pass over the faces is sequential (on the
+    // armadillo 3 ms beside the features' 2 ms on two threads).
+    with_threads(opt_.threads, [&] {
+        tbb::parallel_invoke(
+            [&] {
+                if (m_.kind == MeshKind::Surface)
+                    features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
+            },
+            [&] { criteria_.push_back(make(opt_.criterion, gtol)); });
+    });
     measures_error_ = criteria_[0]->name() == "plane" || criteria_[0]->name() == "original";
     stats_.kind = to_string(m_.kind);
 
