@@ -50,14 +50,12 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     }
 
     const Vec3& pv = mesh.point(v);
-    // loop2d is appended to, not resized and overwritten: the resize's zeroing was 1% of a
-    // surface run.
     if (m.kind == MeshKind::Planar) {
         // The mesh's own plane: nothing to fit, the distance to it is zero, and the
         // projection is exact. Only the star's area must be positive.
+        star.loop2d.resize(d);
         for (size_t i = 0; i < d; ++i)
-            star.loop2d.push_back(
-                project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation));
+            star.loop2d[i] = project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation);
         star.v2d = project(star, pv, m.kind, m.planar_orientation);
         double area2 = 0;
         for (int i = 0; i < star.face_count(); ++i) {
@@ -107,6 +105,8 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     if (!(l > 0)) return StarStatus::Degenerate;
     star.axis_x = rx / l;
     star.axis_y = OpenMesh::cross(star.normal, star.axis_x);
+    // Appended, not resized and overwritten: here the resize's zeroing was 1% of a run (on
+    // a planar disk, appending cost 0.6% more than the resize above).
     for (size_t i = 0; i < d; ++i)
         star.loop2d.push_back(
             project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation));
