@@ -178,6 +178,10 @@ class SurfaceDecimator {
     // the criterion has one, else kStale. Both take a new version.
     void rekey(int v);
     void key_or_price(int v, SurfaceRemover& pricer);
+    // Greedy rounds: v's heap entry as fresh_ and cost_ hold it now (not kStale).
+    Entry entry_of(int v) const {
+        return {cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast};
+    }
     // Plans a vertex to price it, leaving remover_'s plan alone.
     std::unique_ptr<SurfaceRemover> evaluator_ = std::make_unique<SurfaceRemover>();
     // The vertex evaluator_ planned last, while that plan still holds (no removal since):

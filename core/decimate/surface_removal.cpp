@@ -182,7 +182,7 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
     // ranked by shape and checked in that order, and the first to pass is the choice
     // (surfaces, where shape chooses). On the armadillo, whose scan noise makes many
     // feature lines, checking every fill of both halves was 5% of a run.
-    double segment = 0;
+    double segment = 0; // asked only whether there is one: choose() prices the fill it picks
     const bool one_cost =
         opt.attribute_weights.empty() &&
         (patch_count_ == 1 ? !(criterion && criterion->prices_fill())

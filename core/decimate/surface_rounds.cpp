@@ -307,9 +307,10 @@ void SurfaceDecimator::run_priority_rounds(long long stop_at,
             }
         });
     });
+    std::vector<Entry> entries;
     for (int v : order)
-        if (fresh_[v] != kStale)
-            heap_.push({cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
+        if (fresh_[v] != kStale) entries.push_back(entry_of(v));
+    heap_.assign(std::move(entries));
     heap_pending_ = false;
 }
 
@@ -359,9 +360,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
                     cuts.owned[v] = !tm.is_boundary(h) && owns_two_rings(tm, h, cuts.frontier);
                     if (!cuts.owned[v]) continue;
                     if (fresh_[v] == kStale) key_or_price(v, pricer);
-                    if (fresh_[v] != kStale)
-                        work[p].priced.push_back(
-                            {cost_[v], v, version_[v], fresh_[v] != kPriced, fresh_[v] == kLeast});
+                    if (fresh_[v] != kStale) work[p].priced.push_back(entry_of(v));
                 }
             },
             tbb::simple_partitioner());
