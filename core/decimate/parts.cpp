@@ -1,5 +1,6 @@
 #include "decimate/parts.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -43,8 +44,10 @@ void cut_parts(std::span<const uint32_t> key, int shift, std::span<const int> me
         begin = std::max(begin, end);
     }
     part.resize(key.size());
-    tbb::parallel_for(size_t(0), key.size(),
-                      [&](size_t v) { part[v] = of_bucket[key[v] >> shift]; });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, key.size()), [&](const auto& r) {
+        for (size_t v = r.begin(); v < r.end(); ++v)
+            part[v] = of_bucket[key[v] >> shift];
+    });
 }
 
 void PartRun::add_to(DecimateStats& s) const {

@@ -47,16 +47,6 @@ constexpr long long kGreedyPartVertices = 2048;
 // time; with this tail 1.08 / 1.09 / 0.97x (1.27 / 1.23 / 0.96x with the halving rounds).
 constexpr long long kGreedyTailShare = 10;
 
-// Whether every vertex within two edges of v is in v's part: neither v nor a neighbour is
-// on the part's frontier (has a neighbour in another part). Edges between parts stay as
-// they are for the whole round (neither end can go), so the frontier is found once.
-bool owns_two_rings(const TriMesh& mesh, TriMesh::VertexHandle v,
-                    const std::vector<char>& frontier) {
-    return !frontier[v.idx()] && each_outgoing(mesh, v, [&](TriMesh::HalfedgeHandle h) {
-        return !frontier[mesh.to_vertex_handle(h).idx()];
-    });
-}
-
 // A remover for the greedy rounds' prices (see SurfaceRemover::set_pricing_only).
 SurfaceRemover pricing_remover() {
     SurfaceRemover r;
@@ -65,17 +55,20 @@ SurfaceRemover pricing_remover() {
 }
 
 // The space-filling-curve keys of the positions at the first round, and per round the
-// parts and their frontiers.
+// parts and which vertices they may remove.
 struct Cuts {
     std::vector<uint32_t> key;
     int shift = 0;
     std::vector<uint16_t> part;
-    std::vector<char> frontier;
-    // Per round, of the candidates: not on the boundary and owns_two_rings, found as the
-    // round is priced. It holds for the whole round: no edge to the frontier comes or goes
-    // at a vertex that stays (a removal's new edges join its loop, which owns its rings,
-    // and frontier vertices stay), and boundary vertices are left to the tail.
+    // Per round, whether a vertex may go in its part: it is not on the boundary (its removal
+    // appends faces to arrays the parts share; those are the tail's) and every vertex within
+    // two edges of it is in its part, i.e. neither it nor a neighbour is on the frontier
+    // (has a neighbour in another part). It holds for the whole round: edges between parts
+    // stay (neither end can go), and a removal's new edges join its loop, whose vertices
+    // have no neighbour on the frontier, so no vertex gains or loses a frontier neighbour.
     std::vector<char> owned;
+    std::vector<char> frontier;
+    std::vector<char> interior; // no vertex becomes a boundary one in the rounds
 
     explicit Cuts(const SurfaceMesh& m) {
         const TriMesh& tm = m.mesh;
@@ -87,11 +80,17 @@ struct Cuts {
             morton_keys(tm.n_vertices(), point, key);
         shift = planar ? 16 : 14; // 32- and 30-bit keys
         frontier.resize(tm.n_vertices());
-        owned.resize(tm.n_vertices());
+        interior.resize(tm.n_vertices());
+        tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(interior.size())),
+                          [&](const tbb::blocked_range<int>& r) {
+                              for (int v = r.begin(); v < r.end(); ++v)
+                                  interior[v] = !tm.is_boundary(TriMesh::VertexHandle(v));
+                          });
     }
-    // The frontier from the edges whose ends are in different parts: the edge array is
-    // read in order, where walking each vertex's ring jumps about the halfedges (on a
-    // 1M-vertex disk, a third of a round's setup).
+    // The frontier from the edges whose ends are in different parts, the edge array read in
+    // order (walking each vertex's ring jumps about the halfedges: on a 1M-vertex disk, a
+    // third of a round's setup); then only the frontier's rings are walked for `owned`, not
+    // every candidate's (on the armadillo, 3.5% of a run's instructions).
     void cut(const TriMesh& tm, std::span<const int> members, int count, bool shifted) {
         cut_parts(key, shift, members, count, shifted, part);
         std::fill(frontier.begin(), frontier.end(), 0);
@@ -109,6 +108,23 @@ struct Cuts {
                     std::atomic_ref<char>(frontier[b]).store(1, std::memory_order_relaxed);
                 }
             });
+        owned = interior;
+        tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(frontier.size())),
+                          [&](const tbb::blocked_range<int>& r) {
+                              for (int v = r.begin(); v < r.end(); ++v) {
+                                  if (!frontier[v]) continue;
+                                  auto hold = [&](int u) {
+                                      std::atomic_ref<char>(owned[u]).store(
+                                          0, std::memory_order_relaxed);
+                                  };
+                                  hold(v);
+                                  const TriMesh::VertexHandle vh(v);
+                                  each_outgoing(tm, vh, [&](TriMesh::HalfedgeHandle h) {
+                                      hold(tm.to_vertex_handle(h).idx());
+                                      return true;
+                                  });
+                              }
+                          });
     }
 };
 
@@ -125,18 +141,16 @@ bool SurfaceDecimator::rounds_allowed() const {
 }
 
 // The part's vertices one at a time, in passes as the queue order makes them, until a pass
-// removes nothing or the part's quota is met. A boundary vertex (its removal appends faces
-// to arrays the parts share) and a vertex near another part are left to later rounds and
-// the tail.
-void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r) {
-    const TriMesh& tm = m_.mesh;
+// removes nothing or the part's quota is met. A vertex it does not own (Cuts::owned) is left
+// to later rounds and the tail.
+void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& owned, SurfaceRemover& r) {
     std::vector<int> cur = std::move(w.queue), waiting, next;
     while (!cur.empty() && w.removed < w.quota) {
         long long removed_in_pass = 0;
         for (int v : cur) {
             if (w.removed >= w.quota) break;
             const TriMesh::VertexHandle h(v);
-            if (!candidate(v) || tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
+            if (!candidate(v) || !owned[v]) continue;
             ++w.attempts;
             Criterion* crit = criterion_for(v);
             const Reason reason = r.plan(m_, h, removal_, crit, nullptr);
@@ -249,7 +263,7 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
             // With a target, each part takes its share of the removals still wanted.
             queue_parts(order, cuts.part, waiting_flag_, dirty_, alive_ - stop_at, work);
             tbb::parallel_for(
-                0, count, [&](int p) { run_part(work[p], cuts.frontier, removers.local()); },
+                0, count, [&](int p) { run_part(work[p], cuts.owned, removers.local()); },
                 tbb::simple_partitioner());
             const long long before = alive_;
             merge_parts(work);
@@ -341,10 +355,18 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
     std::vector<PartWork> work;
     tbb::enumerable_thread_specific<SurfaceRemover> removers;
     tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
+    std::vector<Entry> priced;
     int count = parts, last_rounds = 0;
     const long long goal = alive_ - stop_at;
     for (int round = 0; alive_ > stop_at; ++round) {
-        keep_in_parallel(order, [&](int v) { return candidate(v); });
+        // What the last round's parts kept of their queues, in part order. A vertex stops
+        // being a candidate in the rounds only by its removal: the parts remove interior
+        // vertices alone, so no vertex becomes a boundary one or isolated.
+        if (round > 0) {
+            order.clear();
+            for (const PartWork& w : work)
+                order.insert(order.end(), w.queue.begin(), w.queue.end());
+        }
         cuts.cut(tm, order, count, round % 2 == 1);
         work.assign(count, PartWork{});
         for (int v : order)
@@ -356,8 +378,6 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
             [&](int p) {
                 SurfaceRemover& pricer = pricers.local();
                 for (int v : work[p].queue) {
-                    const TriMesh::VertexHandle h(v);
-                    cuts.owned[v] = !tm.is_boundary(h) && owns_two_rings(tm, h, cuts.frontier);
                     if (!cuts.owned[v]) continue;
                     if (fresh_[v] == kStale) key_or_price(v, pricer);
                     if (fresh_[v] != kStale) work[p].priced.push_back(entry_of(v));
@@ -367,7 +387,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
         // The limit: the k-th cheapest of all (ties by vertex, as the heap orders them).
         // Gathered from the parts' entries: reading the prices again here, one vertex after
         // another across the mesh, was most of a round's sequential time after the cut.
-        std::vector<Entry> priced;
+        priced.clear();
         for (const PartWork& w : work)
             priced.insert(priced.end(), w.priced.begin(), w.priced.end());
         // A third of what is still wanted: prices move as the mesh coarsens (they rise,
@@ -385,7 +405,10 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
         tbb::parallel_for(
             0, count,
             [&](int p) {
-                run_priority_part(work[p], cuts.owned, removers.local(), pricers.local(), limit);
+                PartWork& w = work[p];
+                run_priority_part(w, cuts.owned, removers.local(), pricers.local(), limit);
+                std::erase_if(w.queue,
+                              [&](int v) { return tm.status(TriMesh::VertexHandle(v)).deleted(); });
             },
             tbb::simple_partitioner());
         merge_parts(work);
