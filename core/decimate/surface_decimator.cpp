@@ -27,6 +27,50 @@ double bbox_diagonal(const TriMesh& mesh) {
     return mesh.n_vertices() ? (hi - lo).norm() : 0.0;
 }
 
+// The input's counts for the statistics, in parallel: on a 1M-vertex disk they took a tenth
+// of a run.
+struct InitialCounts {
+    long long alive = 0, boundary = 0, interior = 0, faces = 0;
+    std::vector<long long> incident; // vertices by incident faces
+    void add(const InitialCounts& o) {
+        alive += o.alive, boundary += o.boundary, interior += o.interior, faces += o.faces;
+        if (incident.size() < o.incident.size()) incident.resize(o.incident.size(), 0);
+        for (size_t k = 0; k < o.incident.size(); ++k)
+            incident[k] += o.incident[k];
+    }
+};
+
+InitialCounts count_initial(const TriMesh& tm) {
+    InitialCounts counts = tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, static_cast<int>(tm.n_vertices())), InitialCounts{},
+        [&](const tbb::blocked_range<int>& r, InitialCounts c) {
+            for (int i = r.begin(); i < r.end(); ++i) {
+                const TriMesh::VertexHandle v(i);
+                if (tm.status(v).deleted()) continue;
+                ++c.alive;
+                const auto incident = static_cast<size_t>(incident_faces(tm, v));
+                if (c.incident.size() <= incident) c.incident.resize(incident + 1, 0);
+                ++c.incident[incident];
+                if (tm.is_isolated(v)) continue;
+                ++(tm.is_boundary(v) ? c.boundary : c.interior);
+            }
+            return c;
+        },
+        [](InitialCounts a, const InitialCounts& b) {
+            a.add(b);
+            return a;
+        });
+    counts.faces = tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, static_cast<int>(tm.n_faces())), 0LL,
+        [&](const tbb::blocked_range<int>& r, long long c) {
+            for (int f = r.begin(); f < r.end(); ++f)
+                c += !tm.status(TriMesh::FaceHandle(f)).deleted();
+            return c;
+        },
+        std::plus<>());
+    return counts;
+}
+
 } // namespace
 
 SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& options)
@@ -86,21 +130,37 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     };
     std::optional<double> gtol;
     if (!std::isnan(opt_.tolerance)) gtol = opt_.tolerance;
-    // The features and the criterion's setup (the quadrics, original's BVH) at once: both
-    // read only the mesh, and the quadrics' pass over the faces is sequential (on the
-    // armadillo 3 ms beside the features' 2 ms on two threads).
+    // The features, the criterion's setup (the quadrics, original's BVH), and the counts
+    // and per-vertex state at once: all read only the mesh, and the quadrics' pass over the
+    // faces is sequential (on the armadillo 3 ms beside the features' 2 ms on two threads).
+    // The counts and state came after, 2.2 ms of the armadillo's setup (first touching the
+    // arrays is page faults, about 10 us each on the VMs here).
+    const int n = static_cast<int>(tm.n_vertices());
+    InitialCounts counts;
     with_threads(opt_.threads, [&] {
         tbb::parallel_invoke(
             [&] {
                 if (m_.kind == MeshKind::Surface)
                     features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
             },
-            [&] { criteria_.push_back(make(opt_.criterion, gtol)); });
+            [&] { criteria_.push_back(make(opt_.criterion, gtol)); },
+            [&] {
+                counts = count_initial(tm);
+                dirty_.assign(n, 0);
+                waiting_flag_.assign(n, 0);
+                version_.assign(n, 0);
+                cost_.assign(n, 0.0);
+                corner_.assign(n, 0);
+                if (opt_.order == Order::Priority) {
+                    kept_.assign(n, SurfaceRemover::KeptChoice{});
+                    kept_version_.assign(n, 0);
+                    heap_slot_.assign(n, -1);
+                }
+            });
     });
     measures_error_ = criteria_[0]->name() == "plane" || criteria_[0]->name() == "original";
     stats_.kind = to_string(m_.kind);
 
-    const int n = static_cast<int>(tm.n_vertices());
     region_of_.assign(n, -1);
     std::vector<int> winner(n, -1); // the region that holds each vertex (the later one wins)
     for (size_t r = 0; r < opt_.regions.size(); ++r) {
@@ -128,38 +188,6 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         if (winner[v] >= 0 && !tm.status(TriMesh::VertexHandle(v)).deleted())
             ++stats_.region_vertices[winner[v]];
 
-    // Initial statistics, in parallel: on a 1M-vertex disk they took a tenth of a run.
-    struct Counts {
-        long long alive = 0, boundary = 0, interior = 0;
-        std::vector<long long> incident; // vertices by incident faces
-        void add(const Counts& o) {
-            alive += o.alive, boundary += o.boundary, interior += o.interior;
-            if (incident.size() < o.incident.size()) incident.resize(o.incident.size(), 0);
-            for (size_t k = 0; k < o.incident.size(); ++k)
-                incident[k] += o.incident[k];
-        }
-    };
-    const Counts counts = with_threads(opt_.threads, [&] {
-        return tbb::parallel_reduce(
-            tbb::blocked_range<int>(0, static_cast<int>(tm.n_vertices())), Counts{},
-            [&](const tbb::blocked_range<int>& r, Counts c) {
-                for (int i = r.begin(); i < r.end(); ++i) {
-                    const TriMesh::VertexHandle v(i);
-                    if (tm.status(v).deleted()) continue;
-                    ++c.alive;
-                    const auto incident = static_cast<size_t>(incident_faces(tm, v));
-                    if (c.incident.size() <= incident) c.incident.resize(incident + 1, 0);
-                    ++c.incident[incident];
-                    if (tm.is_isolated(v)) continue;
-                    ++(tm.is_boundary(v) ? c.boundary : c.interior);
-                }
-                return c;
-            },
-            [](Counts a, const Counts& b) {
-                a.add(b);
-                return a;
-            });
-    });
     alive_ = counts.alive;
     stats_.boundary_vertices = counts.boundary;
     stats_.interior_vertices_initial = counts.interior;
@@ -169,16 +197,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     // Side faces (input OpenMesh cannot link) are elements of the output too.
     const auto side = static_cast<long long>(m_.side_faces.size());
     stats_.elements_initial = static_cast<long long>(tm.n_faces()) + side;
-    faces_alive_ = side + with_threads(opt_.threads, [&] {
-                       return tbb::parallel_reduce(
-                           tbb::blocked_range<int>(0, static_cast<int>(tm.n_faces())), 0LL,
-                           [&](const tbb::blocked_range<int>& r, long long c) {
-                               for (int f = r.begin(); f < r.end(); ++f)
-                                   c += !tm.status(TriMesh::FaceHandle(f)).deleted();
-                               return c;
-                           },
-                           std::plus<>());
-                   });
+    faces_alive_ = side + counts.faces;
     if (opt_.target_vertices >= 0)
         target_ = opt_.target_vertices;
     else if (opt_.target_ratio >= 0)
@@ -186,16 +205,6 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     else
         target_ = 0;
 
-    dirty_.assign(n, 0);
-    waiting_flag_.assign(n, 0);
-    version_.assign(n, 0);
-    cost_.assign(n, 0.0);
-    corner_.assign(n, 0);
-    if (opt_.order == Order::Priority) {
-        kept_.assign(n, SurfaceRemover::KeptChoice{});
-        kept_version_.assign(n, 0);
-        heap_slot_.assign(n, -1);
-    }
     evaluator_->set_pricing_only(true);
     unfeatured_ = removal_;
     unfeatured_.features = nullptr;
