@@ -4,7 +4,11 @@
 // instead of a thousand. On the shared VMs measured a fault costs about 10 us: zeroing a
 // 3.5 MB array took 8.5 ms in 4 KB pages and 0.5 ms in huge pages, and the quadric
 // criterion's setup on a 44k-vertex mesh was mostly that. Small arrays, and kernels without
-// huge pages, get ordinary memory.
+// huge pages, get ordinary memory. The line is at 512 KB: a huge page took 0.2-0.35 ms to
+// first touch, 256 KB of small pages 0.6 ms and 624 KB 1.3-1.4 ms; on the armadillo
+// (26k vertices: the feature lists 624 KB, the kept fills 1.02 MB) the setup went from
+// 5.5-8.8 ms to 4.4-8.9 ms (medians 8.4 and 4.8 ms, seven runs each) for 2.5 MB more peak
+// memory.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +23,7 @@ namespace decimo {
 template <class T> struct HugePageAllocator {
     using value_type = T;
     static constexpr size_t kHugePage = size_t(2) << 20;
-    static constexpr size_t kWorthIt = size_t(1) << 20; // below this, ordinary pages
+    static constexpr size_t kWorthIt = size_t(1) << 19; // below this, ordinary pages
 
     HugePageAllocator() = default;
     template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
