@@ -27,10 +27,13 @@ trap 'rm -rf "$TMP"' EXIT
 seconds() { # decimo binary, mesh, ratio, extra options -> the seconds it reports
     bin=$1 mesh=$2 ratio=$3
     shift 3
-    "$bin" decimate "$mesh" "$TMP/out.off" --target-ratio "$ratio" "$@" 2>&1 |
-        sed -n 's/.* in \([0-9.]*\) s.*/\1/p'
+    # From --stats, to the microsecond: the summary line's milliseconds made the small
+    # mesh's ratio jump by a tenth.
+    "$bin" decimate "$mesh" "$TMP/out.off" --target-ratio "$ratio" --stats "$TMP/stats.json" \
+        "$@" >/dev/null 2>&1
+    sed -n 's/.*"seconds": *\([0-9.e-]*\).*/\1/p' "$TMP/stats.json"
 }
-least() { tr ' ' '\n' | grep . | sort -g | head -n 1; }
+least() { tr ' ' '\n' | grep . | sort -g | head -n 1 | awk '{printf "%.4f", $1}'; }
 ratio() { echo "$1 $2" | awk '{printf "%.2fx", $1 / $2}'; }
 
 if [ -n "$OLD" ]; then
