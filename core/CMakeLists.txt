@@ -32,6 +32,7 @@ add_library(decimo_core STATIC
   decimate/loop_fills.cpp
   decimate/polygon_fallback.cpp
   decimate/quadric_error.cpp
+  decimate/part_ownership.cpp
   decimate/parts.cpp
   decimate/regions.cpp
   decimate/surface_decimator.cpp

@@ -1,5 +1,6 @@
 // --order rounds: spatial parts removed in parallel. The result must not depend on the
 // number of threads, and must pass the same checks as a one-at-a-time run.
+#include "decimate/part_ownership.hpp"
 #include "decimate/parts.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "decimate/volume_decimator.hpp"
@@ -92,6 +93,50 @@ TEST(ParallelRounds, CutPartsAreTheRangesOfEqualMemberCounts) {
             for (long long c : size)
                 EXPECT_NEAR(static_cast<double>(c), static_cast<double>(n) / count, 0.05 * n);
         }
+}
+
+// A part may remove a vertex only while its two rings are the part's own and it is not on
+// the boundary: find_owned must give exactly that, here against walking each vertex's two
+// rings, on an open sheet cut into parts by stripes and by a checkerboard (frontiers that
+// meet the boundary, and corners where four parts meet).
+TEST(ParallelRounds, OwnedVerticesAreThoseWhoseTwoRingsAreTheirPartsOwn) {
+    const SurfaceMesh m = build_surface(decimo::testing::make_sheet(40, 30, 0.2), "sheet");
+    const TriMesh& tm = m.mesh;
+    const int n = static_cast<int>(tm.n_vertices());
+    std::vector<char> interior(n);
+    for (int v = 0; v < n; ++v)
+        interior[v] = !tm.is_boundary(TriMesh::VertexHandle(v));
+    auto stripes = [&](const Vec3& p) { return static_cast<uint16_t>(p[0] * 3.999); };
+    auto checkers = [&](const Vec3& p) {
+        return static_cast<uint16_t>(int(p[0] * 5) % 2 + 2 * (int(p[1] * 4) % 2));
+    };
+    for (int split = 0; split < 2; ++split) {
+        std::vector<uint16_t> part(n);
+        for (int v = 0; v < n; ++v) {
+            const Vec3& p = tm.point(TriMesh::VertexHandle(v));
+            part[v] = split == 0 ? stripes(p) : checkers(p);
+        }
+        std::vector<char> frontier, owned;
+        find_owned(tm, part, interior, frontier, owned);
+        int count = 0;
+        for (int v = 0; v < n; ++v) {
+            const TriMesh::VertexHandle h(v);
+            bool own = interior[v] != 0;
+            each_outgoing(tm, h, [&](TriMesh::HalfedgeHandle out) {
+                const auto u = tm.to_vertex_handle(out);
+                own = own && part[u.idx()] == part[v];
+                each_outgoing(tm, u, [&](TriMesh::HalfedgeHandle o2) {
+                    own = own && part[tm.to_vertex_handle(o2).idx()] == part[v];
+                    return true;
+                });
+                return true;
+            });
+            ASSERT_EQ(owned[v] != 0, own) << "vertex " << v << ", split " << split;
+            count += own;
+        }
+        EXPECT_GT(count, n / 5);
+        EXPECT_LT(count, n - n / 10);
+    }
 }
 
 TEST(ParallelRounds, PlanarDiskIsTheSameForAnyThreadCountAndStaysDelaunay) {

@@ -5,6 +5,7 @@
 // the parts, then the one-at-a-time queue for the vertices the parts' frontiers kept;
 // `--order priority --threads N` (greedy rounds, below) the greedy order up to a price
 // limit per round, with parts of kGreedyPartVertices candidates, then the greedy heap.
+#include "decimate/part_ownership.hpp"
 #include "decimate/parts.hpp"
 #include "decimate/surface_decimator.hpp"
 #include "geometry/curve_keys.hpp"
@@ -14,7 +15,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
 #include <numeric>
 
 namespace decimo {
@@ -60,12 +60,8 @@ struct Cuts {
     std::vector<uint32_t> key;
     int shift = 0;
     std::vector<uint16_t> part;
-    // Per round, whether a vertex may go in its part: it is not on the boundary (its removal
-    // appends faces to arrays the parts share; those are the tail's) and every vertex within
-    // two edges of it is in its part, i.e. neither it nor a neighbour is on the frontier
-    // (has a neighbour in another part). It holds for the whole round: edges between parts
-    // stay (neither end can go), and a removal's new edges join its loop, whose vertices
-    // have no neighbour on the frontier, so no vertex gains or loses a frontier neighbour.
+    // Per round, whether a vertex may go in its part (find_owned): boundary vertices are
+    // left to the tail, as their removal appends faces to arrays the parts share.
     std::vector<char> owned;
     std::vector<char> frontier;
     std::vector<char> interior; // no vertex becomes a boundary one in the rounds
@@ -79,7 +75,6 @@ struct Cuts {
         else
             morton_keys(tm.n_vertices(), point, key);
         shift = planar ? 16 : 14; // 32- and 30-bit keys
-        frontier.resize(tm.n_vertices());
         interior.resize(tm.n_vertices());
         tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(interior.size())),
                           [&](const tbb::blocked_range<int>& r) {
@@ -87,44 +82,9 @@ struct Cuts {
                                   interior[v] = !tm.is_boundary(TriMesh::VertexHandle(v));
                           });
     }
-    // The frontier from the edges whose ends are in different parts, the edge array read in
-    // order (walking each vertex's ring jumps about the halfedges: on a 1M-vertex disk, a
-    // third of a round's setup); then only the frontier's rings are walked for `owned`, not
-    // every candidate's (on the armadillo, 3.5% of a run's instructions).
     void cut(const TriMesh& tm, std::span<const int> members, int count, bool shifted) {
         cut_parts(key, shift, members, count, shifted, part);
-        std::fill(frontier.begin(), frontier.end(), 0);
-        tbb::parallel_for(
-            tbb::blocked_range<int>(0, static_cast<int>(tm.n_edges())),
-            [&](const tbb::blocked_range<int>& r) {
-                for (int e = r.begin(); e < r.end(); ++e) {
-                    const TriMesh::EdgeHandle eh(e);
-                    if (tm.status(eh).deleted()) continue;
-                    const auto h = tm.halfedge_handle(eh, 0);
-                    const int a = tm.from_vertex_handle(h).idx();
-                    const int b = tm.to_vertex_handle(h).idx();
-                    if (part[a] == part[b]) continue;
-                    std::atomic_ref<char>(frontier[a]).store(1, std::memory_order_relaxed);
-                    std::atomic_ref<char>(frontier[b]).store(1, std::memory_order_relaxed);
-                }
-            });
-        owned = interior;
-        tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(frontier.size())),
-                          [&](const tbb::blocked_range<int>& r) {
-                              for (int v = r.begin(); v < r.end(); ++v) {
-                                  if (!frontier[v]) continue;
-                                  auto hold = [&](int u) {
-                                      std::atomic_ref<char>(owned[u]).store(
-                                          0, std::memory_order_relaxed);
-                                  };
-                                  hold(v);
-                                  const TriMesh::VertexHandle vh(v);
-                                  each_outgoing(tm, vh, [&](TriMesh::HalfedgeHandle h) {
-                                      hold(tm.to_vertex_handle(h).idx());
-                                      return true;
-                                  });
-                              }
-                          });
+        find_owned(tm, part, interior, frontier, owned);
     }
 };
 
