@@ -15,8 +15,9 @@ namespace decimo {
 // `frontier` is scratch, sized to the vertices. The frontier comes from the edges whose
 // ends are in different parts, the edge array read in order (walking each vertex's ring
 // jumps about the halfedges: on a 1M-vertex disk, a third of a round's setup); then only
-// the frontier's rings are walked, not every candidate's (on the armadillo, 3.5% of a
-// run's instructions). Runs on the calling arena's threads.
+// the frontier's rings are walked, where each candidate walked its two rings every round
+// (with the greedy rounds' order taken from the parts' queues, the armadillo's run to 15%
+// went from 517M instructions to 490M). Runs on the calling arena's threads.
 //
 // It holds for a whole round: edges between parts stay (neither end can go), and a
 // removal's new edges join its loop, whose vertices have no neighbour on the frontier, so

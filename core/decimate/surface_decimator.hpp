@@ -149,7 +149,7 @@ class SurfaceDecimator {
     void run_priority_rounds(long long stop_at, const std::function<bool()>& between_rounds);
     void run_priority_rounds_in_arena(long long stop_at,
                                       const std::function<bool()>& between_rounds);
-    // owned: per vertex, whether it may go in this round's part (Cuts::owned).
+    // owned: per vertex, whether it may go in this round's part (find_owned).
     void run_priority_part(PartWork& w, const std::vector<char>& owned, SurfaceRemover& r,
                            SurfaceRemover& pricer, const Entry& limit);
     bool heap_pending_ = false;

@@ -101,7 +101,7 @@ bool SurfaceDecimator::rounds_allowed() const {
 }
 
 // The part's vertices one at a time, in passes as the queue order makes them, until a pass
-// removes nothing or the part's quota is met. A vertex it does not own (Cuts::owned) is left
+// removes nothing or the part's quota is met. A vertex it does not own (find_owned) is left
 // to later rounds and the tail.
 void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& owned, SurfaceRemover& r) {
     std::vector<int> cur = std::move(w.queue), waiting, next;

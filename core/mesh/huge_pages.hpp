@@ -8,7 +8,8 @@
 // first touch, 256 KB of small pages 0.6 ms and 624 KB 1.3-1.4 ms; on the armadillo
 // (26k vertices: the feature lists 624 KB, the kept fills 1.02 MB) the setup went from
 // 5.5-8.8 ms to 4.4-8.9 ms (medians 8.4 and 4.8 ms, seven runs each) for 2.5 MB more peak
-// memory.
+// memory. Not lower: from 256 KB a third of the 5k-vertex shark's runs took 5 ms to set up
+// instead of 2, the kernel compacting memory to find the huge page (defrag on madvise).
 #pragma once
 
 #include <cstddef>
