@@ -96,9 +96,10 @@ TEST(ParallelRounds, CutPartsAreTheRangesOfEqualMemberCounts) {
 }
 
 // A part may remove a vertex only while its two rings are the part's own and it is not on
-// the boundary: find_owned must give exactly that, here against walking each vertex's two
-// rings, on an open sheet cut into parts by stripes and by a checkerboard (frontiers that
-// meet the boundary, and corners where four parts meet).
+// the boundary: owns_two_rings (the queue rounds ask it) and find_owned (the greedy rounds)
+// must give exactly that, here against walking each vertex's two rings, on an open sheet
+// cut into parts by stripes and by a checkerboard (frontiers that meet the boundary, and
+// corners where four parts meet).
 TEST(ParallelRounds, OwnedVerticesAreThoseWhoseTwoRingsAreTheirPartsOwn) {
     const SurfaceMesh m = build_surface(decimo::testing::make_sheet(40, 30, 0.2), "sheet");
     const TriMesh& tm = m.mesh;
@@ -117,7 +118,8 @@ TEST(ParallelRounds, OwnedVerticesAreThoseWhoseTwoRingsAreTheirPartsOwn) {
             part[v] = split == 0 ? stripes(p) : checkers(p);
         }
         std::vector<char> frontier, owned;
-        find_owned(tm, part, interior, frontier, owned);
+        find_frontier(tm, part, frontier);
+        find_owned(tm, frontier, interior, owned);
         int count = 0;
         for (int v = 0; v < n; ++v) {
             const TriMesh::VertexHandle h(v);
@@ -132,6 +134,8 @@ TEST(ParallelRounds, OwnedVerticesAreThoseWhoseTwoRingsAreTheirPartsOwn) {
                 return true;
             });
             ASSERT_EQ(owned[v] != 0, own) << "vertex " << v << ", split " << split;
+            ASSERT_EQ(interior[v] && owns_two_rings(tm, h, frontier), own)
+                << "vertex " << v << ", split " << split;
             count += own;
         }
         EXPECT_GT(count, n / 5);

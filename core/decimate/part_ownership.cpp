@@ -8,8 +8,8 @@
 
 namespace decimo {
 
-void find_owned(const TriMesh& mesh, std::span<const uint16_t> part, std::span<const char> interior,
-                std::vector<char>& frontier, std::vector<char>& owned) {
+void find_frontier(const TriMesh& mesh, std::span<const uint16_t> part,
+                   std::vector<char>& frontier) {
     frontier.assign(mesh.n_vertices(), 0);
     tbb::parallel_for(
         tbb::blocked_range<int>(0, static_cast<int>(mesh.n_edges())),
@@ -25,6 +25,10 @@ void find_owned(const TriMesh& mesh, std::span<const uint16_t> part, std::span<c
                 std::atomic_ref<char>(frontier[b]).store(1, std::memory_order_relaxed);
             }
         });
+}
+
+void find_owned(const TriMesh& mesh, const std::vector<char>& frontier,
+                std::span<const char> interior, std::vector<char>& owned) {
     owned.assign(interior.begin(), interior.end());
     tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(frontier.size())),
                       [&](const tbb::blocked_range<int>& r) {

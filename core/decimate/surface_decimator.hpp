@@ -83,7 +83,7 @@ class SurfaceDecimator {
     void run_rounds(long long stop_at, const std::function<bool()>& between_rounds);
     void run_rounds_in_arena(long long stop_at, const std::function<bool()>& between_rounds);
     bool rounds_pending_ = false; // --order rounds, until run() or run_for() makes them
-    void run_part(PartWork& w, const std::vector<char>& owned, SurfaceRemover& r);
+    void run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r);
     void note_part_removal(PartWork& w, const SurfaceRemover& r);
     void size_attributes_for_parts();
     void merge_parts(const std::vector<PartWork>& work);

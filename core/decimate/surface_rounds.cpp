@@ -55,18 +55,19 @@ SurfaceRemover pricing_remover() {
 }
 
 // The space-filling-curve keys of the positions at the first round, and per round the
-// parts and which vertices they may remove.
+// parts, their frontiers and, for the greedy rounds, which vertices they may remove.
 struct Cuts {
     std::vector<uint32_t> key;
     int shift = 0;
     std::vector<uint16_t> part;
-    // Per round, whether a vertex may go in its part (find_owned): boundary vertices are
-    // left to the tail, as their removal appends faces to arrays the parts share.
-    std::vector<char> owned;
     std::vector<char> frontier;
-    std::vector<char> interior; // no vertex becomes a boundary one in the rounds
+    // Greedy rounds: per round, whether a vertex may go in its part (find_owned). Boundary
+    // vertices are left to the tail, as their removal appends faces to arrays the parts
+    // share; no vertex becomes a boundary one in the rounds.
+    bool with_owned = false;
+    std::vector<char> owned, interior;
 
-    explicit Cuts(const SurfaceMesh& m) {
+    Cuts(const SurfaceMesh& m, bool with_owned) : with_owned(with_owned) {
         const TriMesh& tm = m.mesh;
         auto point = [&](size_t v) { return tm.point(TriMesh::VertexHandle(static_cast<int>(v))); };
         const bool planar = m.kind == MeshKind::Planar;
@@ -75,6 +76,7 @@ struct Cuts {
         else
             morton_keys(tm.n_vertices(), point, key);
         shift = planar ? 16 : 14; // 32- and 30-bit keys
+        if (!with_owned) return;
         interior.resize(tm.n_vertices());
         tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(interior.size())),
                           [&](const tbb::blocked_range<int>& r) {
@@ -84,7 +86,8 @@ struct Cuts {
     }
     void cut(const TriMesh& tm, std::span<const int> members, int count, bool shifted) {
         cut_parts(key, shift, members, count, shifted, part);
-        find_owned(tm, part, interior, frontier, owned);
+        find_frontier(tm, part, frontier);
+        if (with_owned) find_owned(tm, frontier, interior, owned);
     }
 };
 
@@ -101,16 +104,18 @@ bool SurfaceDecimator::rounds_allowed() const {
 }
 
 // The part's vertices one at a time, in passes as the queue order makes them, until a pass
-// removes nothing or the part's quota is met. A vertex it does not own (find_owned) is left
-// to later rounds and the tail.
-void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& owned, SurfaceRemover& r) {
+// removes nothing or the part's quota is met. A boundary vertex (its removal appends faces
+// to arrays the parts share) and a vertex near another part are left to later rounds and
+// the tail.
+void SurfaceDecimator::run_part(PartWork& w, const std::vector<char>& frontier, SurfaceRemover& r) {
+    const TriMesh& tm = m_.mesh;
     std::vector<int> cur = std::move(w.queue), waiting, next;
     while (!cur.empty() && w.removed < w.quota) {
         long long removed_in_pass = 0;
         for (int v : cur) {
             if (w.removed >= w.quota) break;
             const TriMesh::VertexHandle h(v);
-            if (!candidate(v) || !owned[v]) continue;
+            if (!candidate(v) || tm.is_boundary(h) || !owns_two_rings(tm, h, frontier)) continue;
             ++w.attempts;
             Criterion* crit = criterion_for(v);
             const Reason reason = r.plan(m_, h, removal_, crit, nullptr);
@@ -205,7 +210,7 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
 
     if (parts > 1) {
         size_attributes_for_parts();
-        Cuts cuts(m_); // keys of the current positions' curve: compact patches of the mesh
+        Cuts cuts(m_, false); // keys of the current positions' curve: compact patches of the mesh
         std::vector<PartWork> work;
         tbb::enumerable_thread_specific<SurfaceRemover> removers;
         // Each round's parts are fewer (larger) and cut elsewhere: the vertices a frontier
@@ -223,7 +228,7 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
             // With a target, each part takes its share of the removals still wanted.
             queue_parts(order, cuts.part, waiting_flag_, dirty_, alive_ - stop_at, work);
             tbb::parallel_for(
-                0, count, [&](int p) { run_part(work[p], cuts.owned, removers.local()); },
+                0, count, [&](int p) { run_part(work[p], cuts.frontier, removers.local()); },
                 tbb::simple_partitioner());
             const long long before = alive_;
             merge_parts(work);
@@ -311,7 +316,7 @@ void SurfaceDecimator::run_priority_rounds_in_arena(long long stop_at,
     const int parts = part_count(static_cast<long long>(order.size()), kGreedyPartVertices);
     if (parts <= 1 || alive_ <= stop_at) return;
     size_attributes_for_parts();
-    Cuts cuts(m_);
+    Cuts cuts(m_, true);
     std::vector<PartWork> work;
     tbb::enumerable_thread_specific<SurfaceRemover> removers;
     tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
