@@ -1,5 +1,6 @@
 // lowest_triangle_at_origin against every triple, on point sets round the origin as a
-// removed vertex's loop is, on sets in no order (its fallback), and on ties.
+// removed vertex's loop is, on sets in no order (its fallback), and on ties; and
+// triangle_at_origin, given the triangle found, giving the same answer bit for bit.
 #include "geometry/lowest_triangle.hpp"
 
 #include <gtest/gtest.h>
@@ -70,6 +71,13 @@ void expect_lowest(const double (*r)[2], const double* e, int d, const char* wha
     EXPECT_NEAR(x, 0, 1e-12);
     EXPECT_NEAR(y, 0, 1e-12);
     EXPECT_NEAR(value, t.value, 1e-12 * (1 + value));
+    // The triangle priced again as a plan does when its pricing found it: exactly the same,
+    // or a removal would choose differently from its price.
+    LowestTriangle again;
+    triangle_at_origin(r, e, t.corner, again);
+    EXPECT_EQ(again.corner, t.corner) << what;
+    EXPECT_EQ(again.weight, t.weight) << what << ", d " << d;
+    EXPECT_EQ(again.value, t.value) << what << ", d " << d;
 }
 
 } // namespace

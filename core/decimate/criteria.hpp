@@ -52,9 +52,11 @@ class Criterion {
     // that no fill can price below, and its cost: any fill holding it is a least-cost fill.
     // Leaves the criterion's state as cost() of such a fill would, so that one may be applied
     // without pricing it again. False where the criterion has no such triangle (the cost is
-    // the star's, or every triangle's).
+    // the star's, or every triangle's). `known`: the triangle an earlier call gave for this
+    // same star and state, so that only its cost and state are made again.
     virtual bool cheapest_triangle(const SurfaceMesh&, const Star&, std::array<int, 3>&,
-                                   double& /*cost*/) {
+                                   double& /*cost*/,
+                                   const std::array<int, 3>* /*known*/ = nullptr) {
         return false;
     }
     // For a star split at a feature line (Star::feature): the cost every fill of its two

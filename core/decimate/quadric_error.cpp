@@ -186,17 +186,26 @@ class QuadricError final : public Criterion {
     // barycentrics of v's projection: the least is the lowest triangle over v of the loop
     // lifted to those errors, in the star's frame with v at the origin.
     bool cheapest_triangle(const SurfaceMesh& m, const Star& s, std::array<int, 3>& out,
-                           double& cost) override {
+                           double& cost, const std::array<int, 3>* known) override {
         const int d = static_cast<int>(s.loop.size());
         if (s.feature || s.boundary || d > kLowestTriangleMaxPoints) return false;
         const Quadric& q = q_[s.v.idx()];
         double r[kLowestTriangleMaxPoints][2], err[kLowestTriangleMaxPoints];
-        for (int i = 0; i < d; ++i) {
+        auto corner = [&](int i) { // v at the origin
             r[i][0] = s.loop2d[i].x - s.v2d.x, r[i][1] = s.loop2d[i].y - s.v2d.y;
-            err[i] = q.sum2(m.mesh.point(s.loop[i]));
-        }
+        };
         LowestTriangle t;
-        if (!lowest_triangle_at_origin(r, err, d, t)) return false;
+        if (known) {
+            for (int c : *known)
+                corner(c), err[c] = q.sum2(m.mesh.point(s.loop[c]));
+            triangle_at_origin(r, err, *known, t);
+        } else {
+            for (int i = 0; i < d; ++i)
+                corner(i);
+            for (int i = 0; i < d; ++i)
+                err[i] = q.sum2(m.mesh.point(s.loop[i]));
+            if (!lowest_triangle_at_origin(r, err, d, t)) return false;
+        }
         // cost()'s share and price for a fill holding the triangle: v is inside it.
         out = t.corner;
         for (int e = 0; e < 3; ++e)

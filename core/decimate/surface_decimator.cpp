@@ -154,6 +154,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
                 if (opt_.order == Order::Priority) {
                     kept_.assign(n, SurfaceRemover::KeptChoice{});
                     kept_version_.assign(n, 0);
+                    least_triangle_.assign(n, kNoTriangle);
                     heap_slot_.assign(n, -1);
                 }
             });
@@ -262,24 +263,31 @@ void SurfaceDecimator::push_priority(int v) {
     if (reprice(v)) heap_.push({cost_[v], v, version_[v], false});
 }
 
-bool SurfaceDecimator::reprice(int v) {
+bool SurfaceDecimator::reprice(int v, bool least) {
     ++version_[v];
     evaluated_ = -1;
     const bool bounded = v == bounded_;
     bounded_ = -1;
-    if (!price(v, *evaluator_, bounded)) return false;
+    if (!price(v, *evaluator_, bounded, least)) return false;
     evaluated_ = v;
     return true;
 }
 
-bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded) {
+bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded, bool least) {
     const TriMesh::VertexHandle h(v);
     Criterion* crit = criterion_for(v);
     // A corner's least-cost key was bounded without the features, as it is priced.
     bool corner = bounded && pricer.bounded_corner();
+    const uint16_t known = least && !bounded ? least_triangle_[v] : kNoTriangle;
+    auto expect = [&] {
+        if (known != kNoTriangle)
+            pricer.expect_cheapest({known & 15, known >> 4 & 15, known >> 8 & 15});
+    };
+    expect();
     Reason r = bounded ? pricer.plan_bounded(m_, corner ? unfeatured_ : removal_, crit)
                        : pricer.plan(m_, h, removal_, crit, nullptr);
     if (r == Reason::Feature && soft_corners_) {
+        expect();
         // A run to a target with no tolerance: a corner may go too, priced as if there
         // were no features and then made dearer, so that it goes only where the features'
         // own removals cost more (kCornerPenalty). Hard corners pinned a scan, whose
@@ -302,6 +310,10 @@ bool SurfaceDecimator::least_key(int v, SurfaceRemover& pricer, double& least, b
     if (!pricer.least_cost_bound(m_, TriMesh::VertexHandle(v), removal_, crit, least,
                                  soft_corners_))
         return false;
+    // Loop indices fit four bits: the least-cost fill takes loops of up to 12.
+    static_assert(SurfaceRemover::kMaxLeastCostLoop <= 16);
+    const std::array<int, 3>* t = pricer.bounded_triangle();
+    least_triangle_[v] = t ? uint16_t((*t)[0] | (*t)[1] << 4 | (*t)[2] << 8) : kNoTriangle;
     within = least <= crit->tolerance();
     if (pricer.bounded_corner()) least *= kCornerPenalty;
     return true;
@@ -356,7 +368,7 @@ bool SurfaceDecimator::next_candidate(int& v) {
                 continue;
             }
             if (e.stale) {
-                if (!reprice(e.v)) continue;
+                if (!reprice(e.v, e.least)) continue;
                 const Entry priced(cost_[e.v], e.v, version_[e.v], false);
                 if (!comes_next(heap_, priced)) {
                     heap_.push(priced);

@@ -71,8 +71,9 @@ class SurfaceDecimator {
     bool next_candidate(int& v);
     void requeue_neighbours();
     void push_priority(int v);
-    // Prices v with the evaluator, as a new version of v; whether it can go now.
-    bool reprice(int v);
+    // Prices v with the evaluator, as a new version of v; whether it can go now. least: as
+    // price()'s.
+    bool reprice(int v, bool least = false);
     Reason remove_now(int v, StepRecord* record);
     void note_changed_faces();
     // --order rounds (surface_rounds.cpp): parallel parts, then the queue for the rest.
@@ -140,8 +141,9 @@ class SurfaceDecimator {
     Heap heap_{heap_slot_};
     // Prices v with `pricer` (cost_, corner_); whether v can go now. bounded: the pricer's
     // last call was least_cost_bound() of v, on the mesh as it is (SurfaceRemover::
-    // plan_bounded).
-    bool price(int v, SurfaceRemover& pricer, bool bounded = false);
+    // plan_bounded). least: v's least-cost key came up, nothing changed around v since
+    // least_key() found it (its cheapest triangle is least_triangle_'s).
+    bool price(int v, SurfaceRemover& pricer, bool bounded = false, bool least = false);
     void keep(int v, const SurfaceRemover& pricer);
     bool least_key(int v, SurfaceRemover& pricer, double& least, bool& within);
     // --order priority --threads N (surface_rounds.cpp): greedy rounds in parallel parts,
@@ -194,6 +196,12 @@ class SurfaceDecimator {
     // a vertex that comes off the heap later is applied without planning it again.
     HugeVector<SurfaceRemover::KeptChoice> kept_;
     HugeVector<uint32_t> kept_version_;
+    // Priority order: the cheapest triangle of each vertex's last least-cost key (its loop
+    // indices, four bits each), for the full pricing when that key comes up, which then
+    // skips the triangle's search (on the 5k-vertex shark to 5%, 4% of a run). kNoTriangle
+    // where the key was a feature line's segment.
+    HugeVector<uint16_t> least_triangle_;
+    static constexpr uint16_t kNoTriangle = 0xffff;
     uint32_t popped_version_ = 0; // of the entry next_candidate() took last
     void note_error();
     void note_feature_line();

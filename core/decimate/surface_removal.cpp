@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <utility>
 
 namespace decimo {
 
@@ -84,6 +85,7 @@ bool turns_past(const Vec3& a, const Vec3& b, double cos_limit) {
 Reason SurfaceRemover::plan(const SurfaceMesh& m, TriMesh::VertexHandle v,
                             const RemovalOptions& opt, Criterion* criterion, StepRecord* record) {
     begin_plan();
+    knows_cheapest_ = std::exchange(expecting_, false);
     recording_ = record != nullptr;
     if (record) {
         record->clear();
@@ -225,7 +227,8 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
         return false;
     if (bounded_) { // named by least_cost_bound(), the criterion's state still its
         t = bounded_triangle_, cost_ = bounded_cost_;
-    } else if (!criterion->cheapest_triangle(m, star_, t, cost_)) {
+    } else if (!criterion->cheapest_triangle(m, star_, t, cost_,
+                                             knows_cheapest_ ? &expected_ : nullptr)) {
         return false;
     }
     patch_points_.clear();
@@ -283,6 +286,7 @@ void SurfaceRemover::begin_plan() {
     cost_ = 0;
     replanned_ = false;
     bounded_ = false;
+    knows_cheapest_ = false;
     classification_.clear();
     local_.clear();
     planned_.clear();

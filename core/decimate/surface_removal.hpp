@@ -63,6 +63,15 @@ class SurfaceRemover {
     bool least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
                           Criterion* criterion, double& bound, bool corners = false);
     bool bounded_corner() const { return bounded_ && bounded_corner_; }
+    // The cheapest triangle least_cost_bound() found v's bound with; null where the bound was
+    // a feature line's segment, or there was none.
+    const std::array<int, 3>* bounded_triangle() const {
+        return bounded_ && !star_.feature ? &bounded_triangle_ : nullptr;
+    }
+    // For the next plan() only: its star's cheapest triangle, as bounded_triangle() gave it
+    // for this same star (the caller knows nothing around v changed since), priced again
+    // without the search.
+    void expect_cheapest(const std::array<int, 3>& t) { expected_ = t, expecting_ = true; }
     // Right after least_cost_bound() found v's bound, with the mesh and the criterion as they
     // were, the plan() of v with those options: the star and its cheapest triangle as the
     // bound found them, not gathered and named again (they were a third of a plan).
@@ -122,6 +131,9 @@ class SurfaceRemover {
     bool bounded_corner_ = false; // the star is a corner, bounded without the features
     std::array<int, 3> bounded_triangle_{};
     double bounded_cost_ = 0;
+    std::array<int, 3> expected_{}; // expect_cheapest()'s: set for the next plan,
+    bool expecting_ = false;        // which takes it into knows_cheapest_
+    bool knows_cheapest_ = false;
     bool replanned_ = false; // the last plan was replan()'s
     size_t replanned_local_ = 0;
     bool first_fill_enough_ = false; // of this plan: see set_pricing_only()

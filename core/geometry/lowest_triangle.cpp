@@ -131,4 +131,12 @@ bool lowest_triangle_at_origin(const double (*r)[2], const double* e, int d, Low
     return every_triangle(r, e, d, out);
 }
 
+void triangle_at_origin(const double (*r)[2], const double* e, const std::array<int, 3>& corner,
+                        LowestTriangle& out) {
+    // The search's triangle is counter-clockwise and its corners, sorted, a rotation of it
+    // (the points wind once round the origin in index order), so set_answer() takes the
+    // same products in the same order.
+    set_answer(r, e, corner.data(), out);
+}
+
 } // namespace decimo

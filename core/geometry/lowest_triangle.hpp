@@ -31,4 +31,10 @@ constexpr int kLowestTriangleMaxPoints = 16;
 // unspecified. False when no triangle of positive area holds the origin.
 bool lowest_triangle_at_origin(const double (*r)[2], const double* e, int d, LowestTriangle& out);
 
+// What lowest_triangle_at_origin() gives when it comes out with these corners (as it gave
+// them) on the same points, bit for bit: a triangle it found earlier priced again without
+// the search. Reads r and e at the corners only.
+void triangle_at_origin(const double (*r)[2], const double* e, const std::array<int, 3>& corner,
+                        LowestTriangle& out);
+
 } // namespace decimo
