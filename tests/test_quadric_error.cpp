@@ -174,6 +174,28 @@ TEST(QuadricError, AStarOnlyTheFallbackFillsIsStillRemoved) {
     EXPECT_EQ(removal_path(true), RemovalPath::LeastCost);
 }
 
+// Without the fallback the star above stays, and the plan says why the thesis's fill could
+// not go: why its local Delaunay made no fill (or the checks that fill failed), as a plan
+// that checks each fill as it is made says, not why the last fill tried was refused.
+TEST(QuadricError, AStarNoFillPassesSaysWhyItsDelaunayFillWasRefused) {
+    const std::string path = std::string(DECIMO_SOURCE_DIR) + "/tests/data/fallback-only-star.off";
+    SurfaceMesh m = load_surface(path);
+    auto criterion = make_original(kUnlimited, m);
+    RemovalOptions opt;
+    opt.best_fill = true;
+    opt.fallback = false;
+    SurfaceRemover remover;
+    StepRecord record;
+    // Its loop's Delaunay triangulation leaves a loop face out (the thesis's stacks fail);
+    // the fans and the best-shaped fill were made and refused after it.
+    EXPECT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), &record),
+              Reason::Classification);
+    EXPECT_EQ(record.reason, Reason::Classification);
+    EXPECT_NE(remover.classify_failure(), ClassifyFailure::None);
+    EXPECT_EQ(remover.plan(m, TriMesh::VertexHandle(0), opt, criterion.get(), nullptr),
+              Reason::Classification);
+}
+
 // The viewer's undo: a removal's quadric share is taken back with it. Removals made and
 // undone in reverse leave every price as a criterion made fresh on the mesh prices it; without the
 // take-back, the loop vertices of the undone removals keep v's planes and price dearer.

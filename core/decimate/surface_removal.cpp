@@ -199,17 +199,35 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
         if (reason != Reason::None) return reason;
     }
     reason = choose(m, opt, criterion);
-    if (all_refused_) {
-        // A patch's fills all failed their deferred checks: plan again checking each fill
-        // as it is made, so that the constrained fallback is tried exactly as without
-        // deferral.
-        defer_checks_ = false;
-        reason = Reason::None;
+    if (all_refused_) reason = after_all_refused(m, opt, criterion);
+    return reason;
+}
+
+Reason SurfaceRemover::after_all_refused(const SurfaceMesh& m, const RemovalOptions& opt,
+                                         Criterion* criterion) {
+    defer_checks_ = false;
+    if (patch_count_ != 1) {
+        // With two patches the other's fills may not all have been checked: plan again,
+        // checking each fill as it is made.
+        Reason reason = Reason::None;
         for (size_t k = 0; k < patch_count_ && reason == Reason::None; ++k)
             reason = gather_candidates(m, opt, k);
-        if (reason == Reason::None) reason = choose(m, opt, criterion);
+        return reason == Reason::None ? choose(m, opt, criterion) : reason;
     }
-    return reason;
+    // One patch: choose() checked every fill, so planning again would make each one only to
+    // refuse it (on the shark to 5%, a twentieth of a run in stars along its boundary).
+    // What that plan would say: the local Delaunay fill's verdict or why there was none, or
+    // the fallback's.
+    Reason reason = delaunay_reason_[0];
+    if (reason == Reason::None) reason = candidates_[0][0].verdict; // the Delaunay fill's
+    candidate_count_[0] = 0;
+    const Patch& p = patches_[0];
+    if (!opt.fallback || !triangulate_polygon(p.p2d, ids_, chosen_)) return reason;
+    double shape;
+    reason = check(m, opt, p, chosen_, shape);
+    if (reason != Reason::None) return reason;
+    add_candidate(0, chosen_, RemovalPath::Fallback, shape, true);
+    return choose(m, opt, criterion);
 }
 
 // Where the criterion names the triangle no fill can price below (the quadric's), the
@@ -466,7 +484,6 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
                                          size_t which) {
     const Patch& p = patches_[which];
     const int n = static_cast<int>(p.idx.size());
-    std::vector<Candidate>& out = candidates_[which];
     size_t& count = candidate_count_[which];
     count = 0;
     // valid: the fill is known to pass check() (its shape then is the planar one, -1).
@@ -478,13 +495,7 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
         } else if (!valid && shape_ranked_) {
             shape = shape_of(m, p, tris);
         }
-        if (out.size() <= count) out.resize(count + 1);
-        out[count].tris.assign(tris.begin(), tris.end());
-        out[count].path = path;
-        out[count].shape = shape;
-        out[count].checked = valid || !defer_checks_;
-        out[count].verdict = Reason::None;
-        ++count;
+        add_candidate(which, tris, path, shape, valid || !defer_checks_);
         return Reason::None;
     };
     ids_.resize(n);
@@ -549,6 +560,7 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
             reason = have_dt ? Reason::Classification : Reason::ProjectionDegenerate;
         }
     }
+    delaunay_reason_[which] = reason;
     const bool surface = m.kind == MeshKind::Surface;
     if (first_fill_enough_ && count) return Reason::None;
     if (opt.best_fill && surface && n <= 16) {
@@ -570,6 +582,19 @@ Reason SurfaceRemover::gather_candidates(const SurfaceMesh& m, const RemovalOpti
     }
     // Without a candidate, why the last path tried could not fill the hole.
     return count ? Reason::None : reason;
+}
+
+void SurfaceRemover::add_candidate(size_t which, std::span<const std::array<int, 3>> tris,
+                                   RemovalPath path, double shape, bool checked) {
+    std::vector<Candidate>& out = candidates_[which];
+    size_t& count = candidate_count_[which];
+    if (out.size() <= count) out.resize(count + 1);
+    out[count].tris.assign(tris.begin(), tris.end());
+    out[count].path = path;
+    out[count].shape = shape;
+    out[count].checked = checked;
+    out[count].verdict = Reason::None;
+    ++count;
 }
 
 // Whether candidate c of a patch passes the checks, running them if they were deferred.

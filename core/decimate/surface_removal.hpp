@@ -143,6 +143,8 @@ class SurfaceRemover {
     bool defer_checks_ = false;
     bool shape_ranked_ = false; // of this plan: every fill costs the same (see plan())
     bool all_refused_ = false;  // the last choose() found no fill passing its checks
+    // Per patch, why its local Delaunay made no fill (None where it made one, the first).
+    Reason delaunay_reason_[2] = {Reason::None, Reason::None};
     // A polygon to fill: the whole loop, or one half of a loop split at a feature line.
     struct Patch {
         std::vector<int> idx; // loop indices, counter-clockwise
@@ -166,6 +168,11 @@ class SurfaceRemover {
     bool cheapest_fill_passes(const SurfaceMesh& m, const RemovalOptions& opt,
                               Criterion* criterion);
     Reason gather_candidates(const SurfaceMesh& m, const RemovalOptions& opt, size_t which);
+    void add_candidate(size_t which, std::span<const std::array<int, 3>> tris, RemovalPath path,
+                       double shape, bool checked);
+    // After choose() found every deferred fill refused: the plan's outcome with each fill
+    // checked as it is made, which leaves no fill but the constrained fallback's.
+    Reason after_all_refused(const SurfaceMesh& m, const RemovalOptions& opt, Criterion* criterion);
     // The checks every fill passes. shape: minus the cosine of its smallest angle (surfaces,
     // where want_shape or a --min-angle asks for it; 1 otherwise).
     Reason check(const SurfaceMesh& m, const RemovalOptions& opt, const Patch& p,
