@@ -102,9 +102,42 @@ bool clip_ears(std::span<const Vec2> p, std::vector<std::array<int, 3>>& out) {
     return true;
 }
 
-uint64_t directed(int a, int b) {
-    return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
-}
+// Directed polygon edge (a, b) -> the triangle that has it, for Lawson's flips. A dense
+// table for the polygons a removal meets (a hash map's inserts and erases were most of the
+// flips' time), a hash map beyond.
+class EdgeOwners {
+  public:
+    explicit EdgeOwners(int n) : n_(n) {
+        if (n <= kDense)
+            dense_.assign(size_t(n) * n, -1);
+        else
+            sparse_.reserve(size_t(n) * 6);
+    }
+    void set(int a, int b, int t) {
+        if (n_ <= kDense)
+            dense_[size_t(a) * n_ + b] = t;
+        else
+            sparse_[key(a, b)] = t;
+    }
+    void erase(int a, int b) {
+        if (n_ <= kDense)
+            dense_[size_t(a) * n_ + b] = -1;
+        else
+            sparse_.erase(key(a, b));
+    }
+    int get(int a, int b) const { // -1: none
+        if (n_ <= kDense) return dense_[size_t(a) * n_ + b];
+        auto i = sparse_.find(key(a, b));
+        return i == sparse_.end() ? -1 : i->second;
+    }
+
+  private:
+    static constexpr int kDense = 128;
+    static uint64_t key(int a, int b) { return (uint64_t(uint32_t(a)) << 32) | uint32_t(b); }
+    int n_;
+    std::vector<int> dense_;
+    std::unordered_map<uint64_t, int> sparse_;
+};
 
 // Lawson flips from a queue of suspect edges until every interior edge is locally
 // Delaunay (a constrained Delaunay triangulation: polygon edges are never flipped).
@@ -112,13 +145,12 @@ uint64_t directed(int a, int b) {
 bool flip_to_delaunay(std::span<const Vec2> p, std::span<const int64_t> ids,
                       std::vector<std::array<int, 3>>& tris) {
     const int n = static_cast<int>(p.size());
-    std::unordered_map<uint64_t, int> owner; // directed edge -> triangle
-    owner.reserve(tris.size() * 3 * 2);
+    EdgeOwners owner(n);
     std::vector<std::array<int, 2>> queue;
     for (size_t t = 0; t < tris.size(); ++t)
         for (int k = 0; k < 3; ++k) {
             const int a = tris[t][k], b = tris[t][(k + 1) % 3];
-            owner[directed(a, b)] = static_cast<int>(t);
+            owner.set(a, b, static_cast<int>(t));
             if (a < b) queue.push_back({a, b});
         }
     auto is_polygon_edge = [n](int a, int b) { return b == (a + 1) % n || a == (b + 1) % n; };
@@ -134,9 +166,8 @@ bool flip_to_delaunay(std::span<const Vec2> p, std::span<const int64_t> ids,
         auto [a, b] = queue.back();
         queue.pop_back();
         if (is_polygon_edge(a, b)) continue;
-        auto i = owner.find(directed(a, b)), j = owner.find(directed(b, a));
-        if (i == owner.end() || j == owner.end()) continue; // flipped away meanwhile
-        const int t1 = i->second, t2 = j->second;
+        const int t1 = owner.get(a, b), t2 = owner.get(b, a);
+        if (t1 < 0 || t2 < 0) continue; // flipped away meanwhile
         const int c = third(t1, a, b), d = third(t2, a, b);
         if (incircle_sos(p[a], p[b], p[c], p[d], ids[a], ids[b], ids[c], ids[d]) <= 0 ||
             orient2d(p[c], p[a], p[d]) <= 0 || orient2d(p[d], p[b], p[c]) <= 0)
@@ -145,10 +176,10 @@ bool flip_to_delaunay(std::span<const Vec2> p, std::span<const int64_t> ids,
         // (a, b, c) and (b, a, d) become (c, a, d) and (d, b, c).
         tris[t1] = {c, a, d};
         tris[t2] = {d, b, c};
-        owner.erase(directed(a, b));
-        owner.erase(directed(b, a));
-        owner[directed(a, d)] = t1, owner[directed(d, c)] = t1, owner[directed(c, a)] = t1;
-        owner[directed(d, b)] = t2, owner[directed(b, c)] = t2, owner[directed(c, d)] = t2;
+        owner.erase(a, b);
+        owner.erase(b, a);
+        owner.set(a, d, t1), owner.set(d, c, t1), owner.set(c, a, t1);
+        owner.set(d, b, t2), owner.set(b, c, t2), owner.set(c, d, t2);
         queue.insert(queue.end(), {{a, d}, {d, b}, {b, c}, {c, a}});
     }
     return true;
