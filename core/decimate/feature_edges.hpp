@@ -19,6 +19,8 @@ class FeatureEdges {
     void find(const TriMesh& mesh, double angle_deg);
     // Whether any were found: without them a plan skips the feature logic.
     bool any() const { return any_; }
+    // Whether a is on any: most vertices are not, and their stars need no edge looked up.
+    bool touches(int a) const { return any_ && !nb_[a].empty(); }
     bool contains(int a, int b) const {
         if (!any_) return false;
         for (int x : nb_[a])

@@ -397,6 +397,7 @@ bool SurfaceRemover::fits_outside(const SurfaceMesh& m) const {
 // `reason` set if it cannot go.
 bool SurfaceRemover::split_at_feature(const SurfaceMesh& m, const RemovalOptions& opt,
                                       Reason& reason) {
+    if (!opt.features->touches(star_.v.idx())) return false;
     const TriMesh& mesh = m.mesh;
     const int d = static_cast<int>(star_.loop.size());
     const Vec3& pv = mesh.point(star_.v);
