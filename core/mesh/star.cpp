@@ -77,11 +77,13 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     const double vx = pv[0], vy = pv[1], vz = pv[2];
     double nx = 0, ny = 0, nz = 0, cx = 0, cy = 0, cz = 0, area = 0;
     const int faces = star.face_count(), di = static_cast<int>(d);
+    // Each face's second corner is the next one's first: read once.
+    const Vec3& first = mesh.point(star.loop[0]);
+    double bx = first[0] - vx, by = first[1] - vy, bz = first[2] - vz;
     for (int i = 0; i < faces; ++i) {
-        const Vec3& a = mesh.point(star.loop[i]);
+        const double ax = bx, ay = by, az = bz;
         const Vec3& b = mesh.point(star.loop[next_in_loop(i, di)]);
-        const double ax = a[0] - vx, ay = a[1] - vy, az = a[2] - vz;
-        const double bx = b[0] - vx, by = b[1] - vy, bz = b[2] - vz;
+        bx = b[0] - vx, by = b[1] - vy, bz = b[2] - vz;
         const double crx = ay * bz - az * by, cry = az * bx - ax * bz, crz = ax * by - ay * bx;
         const double ai = 0.5 * std::sqrt(crx * crx + cry * cry + crz * crz);
         nx += crx, ny += cry, nz += crz;
@@ -107,9 +109,16 @@ StarStatus gather_star(const SurfaceMesh& m, TriMesh::VertexHandle v, Star& star
     star.axis_y = OpenMesh::cross(star.normal, star.axis_x);
     // Appended, not resized and overwritten: here the resize's zeroing was 1% of a run (on
     // a planar disk, appending cost 0.6% more than the resize above).
-    for (size_t i = 0; i < d; ++i)
-        star.loop2d.push_back(
-            project(star, mesh.point(star.loop[i]), m.kind, m.planar_orientation));
+    // As project() does, with the frame in locals: the appends could otherwise write over
+    // it as far as the compiler knows, and it would be read again for every point.
+    const double ox = star.centroid[0], oy = star.centroid[1], oz = star.centroid[2];
+    const double xx = star.axis_x[0], xy = star.axis_x[1], xz = star.axis_x[2];
+    const double yx = star.axis_y[0], yy = star.axis_y[1], yz = star.axis_y[2];
+    for (size_t i = 0; i < d; ++i) {
+        const Vec3& p = mesh.point(star.loop[i]);
+        const double dx = p[0] - ox, dy = p[1] - oy, dz = p[2] - oz;
+        star.loop2d.push_back({dx * xx + dy * xy + dz * xz, dx * yx + dy * yy + dz * yz});
+    }
     star.v2d = project(star, pv, m.kind, m.planar_orientation);
     return StarStatus::Ok;
 }
