@@ -28,6 +28,14 @@ namespace decimo {
 constexpr long long kPartVertices = 4096;
 int part_count(long long vertices, long long per_part = kPartVertices);
 
+// Whether work over this many vertices runs on the calling thread alone, no oneTBB call
+// made: a mesh this small is one part, so its rounds would run on one thread anyway, and
+// the setup's parallel work saves less than a first call into oneTBB from this thread
+// costs (0.4-0.5 ms on the VMs here; the 5k-vertex shark's whole setup is 2-3 ms).
+inline bool runs_alone(long long vertices) {
+    return vertices < 2 * kPartVertices;
+}
+
 // part[v] for every vertex from its space-filling-curve key (curve_keys.hpp; a range of
 // keys is a compact patch): `count` ranges of keys holding about as many of `members`
 // (the candidates to balance: the round's, or for tets the first round's, so that shifted
@@ -81,11 +89,16 @@ template <class F> auto with_threads(int threads, F&& f) {
     return arena.execute(f);
 }
 
-// Keeps the elements of `ids` that pass `keep`, in order. `keep` runs in parallel, so it
-// must only read.
+// Keeps the elements of `ids` that pass `keep`, in order. `keep` runs in parallel (but for
+// short lists, runs_alone), so it must only read.
 template <class Keep> void keep_in_parallel(std::vector<int>& ids, Keep&& keep) {
     std::vector<char> pass(ids.size());
-    tbb::parallel_for(size_t(0), ids.size(), [&](size_t i) { pass[i] = keep(ids[i]) ? 1 : 0; });
+    auto test = [&](size_t i) { pass[i] = keep(ids[i]) ? 1 : 0; };
+    if (runs_alone(static_cast<long long>(ids.size())))
+        for (size_t i = 0; i < ids.size(); ++i)
+            test(i);
+    else
+        tbb::parallel_for(size_t(0), ids.size(), test);
     size_t kept = 0;
     for (size_t i = 0; i < ids.size(); ++i)
         if (pass[i]) ids[kept++] = ids[i];

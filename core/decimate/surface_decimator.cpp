@@ -41,33 +41,37 @@ struct InitialCounts {
 };
 
 InitialCounts count_initial(const TriMesh& tm) {
-    InitialCounts counts = tbb::parallel_reduce(
-        tbb::blocked_range<int>(0, static_cast<int>(tm.n_vertices())), InitialCounts{},
-        [&](const tbb::blocked_range<int>& r, InitialCounts c) {
-            for (int i = r.begin(); i < r.end(); ++i) {
-                const TriMesh::VertexHandle v(i);
-                if (tm.status(v).deleted()) continue;
-                ++c.alive;
-                const auto incident = static_cast<size_t>(incident_faces(tm, v));
-                if (c.incident.size() <= incident) c.incident.resize(incident + 1, 0);
-                ++c.incident[incident];
-                if (tm.is_isolated(v)) continue;
-                ++(tm.is_boundary(v) ? c.boundary : c.interior);
-            }
-            return c;
-        },
-        [](InitialCounts a, const InitialCounts& b) {
-            a.add(b);
-            return a;
-        });
-    counts.faces = tbb::parallel_reduce(
-        tbb::blocked_range<int>(0, static_cast<int>(tm.n_faces())), 0LL,
-        [&](const tbb::blocked_range<int>& r, long long c) {
-            for (int f = r.begin(); f < r.end(); ++f)
-                c += !tm.status(TriMesh::FaceHandle(f)).deleted();
-            return c;
-        },
-        std::plus<>());
+    auto count_vertices = [&](const tbb::blocked_range<int>& r, InitialCounts c) {
+        for (int i = r.begin(); i < r.end(); ++i) {
+            const TriMesh::VertexHandle v(i);
+            if (tm.status(v).deleted()) continue;
+            ++c.alive;
+            const auto incident = static_cast<size_t>(incident_faces(tm, v));
+            if (c.incident.size() <= incident) c.incident.resize(incident + 1, 0);
+            ++c.incident[incident];
+            if (tm.is_isolated(v)) continue;
+            ++(tm.is_boundary(v) ? c.boundary : c.interior);
+        }
+        return c;
+    };
+    auto count_faces = [&](const tbb::blocked_range<int>& r, long long c) {
+        for (int f = r.begin(); f < r.end(); ++f)
+            c += !tm.status(TriMesh::FaceHandle(f)).deleted();
+        return c;
+    };
+    const tbb::blocked_range<int> vertices(0, static_cast<int>(tm.n_vertices())),
+        faces(0, static_cast<int>(tm.n_faces()));
+    if (runs_alone(static_cast<long long>(tm.n_vertices()))) {
+        InitialCounts counts = count_vertices(vertices, InitialCounts{});
+        counts.faces = count_faces(faces, 0LL);
+        return counts;
+    }
+    InitialCounts counts = tbb::parallel_reduce(vertices, InitialCounts{}, count_vertices,
+                                                [](InitialCounts a, const InitialCounts& b) {
+                                                    a.add(b);
+                                                    return a;
+                                                });
+    counts.faces = tbb::parallel_reduce(faces, 0LL, count_faces, std::plus<>());
     return counts;
 }
 
@@ -137,28 +141,29 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     // arrays is page faults, about 10 us each on the VMs here).
     const int n = static_cast<int>(tm.n_vertices());
     InitialCounts counts;
-    with_threads(opt_.threads, [&] {
-        tbb::parallel_invoke(
-            [&] {
-                if (m_.kind == MeshKind::Surface)
-                    features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
-            },
-            [&] { criteria_.push_back(make(opt_.criterion, gtol)); },
-            [&] {
-                counts = count_initial(tm);
-                dirty_.assign(n, 0);
-                waiting_flag_.assign(n, 0);
-                version_.assign(n, 0);
-                cost_.assign(n, 0.0);
-                corner_.assign(n, 0);
-                if (opt_.order == Order::Priority) {
-                    kept_.assign(n, SurfaceRemover::KeptChoice{});
-                    kept_version_.assign(n, 0);
-                    least_triangle_.assign(n, kNoTriangle);
-                    heap_slot_.assign(n, -1);
-                }
-            });
-    });
+    auto features = [&] {
+        if (m_.kind == MeshKind::Surface)
+            features_.find(tm, std::isnan(opt_.feature_angle) ? 30.0 : opt_.feature_angle);
+    };
+    auto criterion = [&] { criteria_.push_back(make(opt_.criterion, gtol)); };
+    auto state = [&] {
+        counts = count_initial(tm);
+        dirty_.assign(n, 0);
+        waiting_flag_.assign(n, 0);
+        version_.assign(n, 0);
+        cost_.assign(n, 0.0);
+        corner_.assign(n, 0);
+        if (opt_.order == Order::Priority) {
+            kept_.assign(n, SurfaceRemover::KeptChoice{});
+            kept_version_.assign(n, 0);
+            least_triangle_.assign(n, kNoTriangle);
+            heap_slot_.assign(n, -1);
+        }
+    };
+    if (runs_alone(n))
+        features(), criterion(), state();
+    else
+        with_threads(opt_.threads, [&] { tbb::parallel_invoke(features, criterion, state); });
     measures_error_ = criteria_[0]->name() == "plane" || criteria_[0]->name() == "original";
     stats_.kind = to_string(m_.kind);
 
@@ -212,8 +217,11 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     soft_corners_ = removal_.features && has_target && std::isnan(opt_.tolerance);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
-    with_threads(opt_.threads,
-                 [&] { keep_in_parallel(order, [&](int v) { return candidate(v); }); });
+    auto candidates = [&] { keep_in_parallel(order, [&](int v) { return candidate(v); }); };
+    if (runs_alone(n))
+        candidates();
+    else
+        with_threads(opt_.threads, candidates);
     if (opt_.order == Order::Shuffle) {
         std::mt19937_64 rng(opt_.seed);
         std::shuffle(order.begin(), order.end(), rng);

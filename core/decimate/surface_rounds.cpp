@@ -270,22 +270,32 @@ void SurfaceDecimator::run_rounds_in_arena(long long stop_at,
 void SurfaceDecimator::run_priority_rounds(long long stop_at,
                                            const std::function<bool()>& between_rounds) {
     stats_.threads = opt_.threads > 0 ? opt_.threads : tbb::info::default_concurrency();
-    with_threads(stats_.threads, [&] { run_priority_rounds_in_arena(stop_at, between_rounds); });
+    // A mesh that runs alone is one part: no rounds, the tail at once.
+    const bool alone = runs_alone(static_cast<long long>(m_.mesh.n_vertices()));
+    if (!alone)
+        with_threads(stats_.threads,
+                     [&] { run_priority_rounds_in_arena(stop_at, between_rounds); });
     // The tail's heap: the prices and bound keys still fresh, the rest keyed or priced now
     // (in parallel: nothing changes the mesh meanwhile), in vertex order.
     std::vector<int> order(m_.mesh.n_vertices());
     std::iota(order.begin(), order.end(), 0);
     keep_in_parallel(order, [&](int v) { return candidate(v); });
-    with_threads(stats_.threads, [&] {
-        tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, order.size()), [&](const auto& range) {
-            SurfaceRemover& pricer = pricers.local();
-            for (size_t i = range.begin(); i < range.end(); ++i) {
-                const int v = order[i];
-                if (fresh_[v] == kStale) key_or_price(v, pricer);
-            }
+    auto key_range = [&](const tbb::blocked_range<size_t>& range, SurfaceRemover& pricer) {
+        for (size_t i = range.begin(); i < range.end(); ++i) {
+            const int v = order[i];
+            if (fresh_[v] == kStale) key_or_price(v, pricer);
+        }
+    };
+    const tbb::blocked_range<size_t> all(0, order.size());
+    if (alone) {
+        SurfaceRemover pricer = pricing_remover();
+        key_range(all, pricer);
+    } else {
+        with_threads(stats_.threads, [&] {
+            tbb::enumerable_thread_specific<SurfaceRemover> pricers(pricing_remover);
+            tbb::parallel_for(all, [&](const auto& range) { key_range(range, pricers.local()); });
         });
-    });
+    }
     std::vector<Entry> entries;
     for (int v : order)
         if (fresh_[v] != kStale) entries.push_back(entry_of(v));
