@@ -31,7 +31,7 @@ int part_count(long long vertices, long long per_part = kPartVertices);
 // Whether work over this many vertices runs on the calling thread alone, no oneTBB call
 // made: a mesh this small is one part, so its rounds would run on one thread anyway, and
 // the setup's parallel work saves less than a first call into oneTBB from this thread
-// costs (0.4-0.5 ms on the VMs here; the 5k-vertex shark's whole setup is 2-3 ms).
+// costs (0.4-1 ms on the VMs here; the 5k-vertex shark's whole setup is 2-3 ms).
 inline bool runs_alone(long long vertices) {
     return vertices < 2 * kPartVertices;
 }

@@ -138,7 +138,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
     // and per-vertex state at once: all read only the mesh, and the quadrics' pass over the
     // faces is sequential (on the armadillo 3 ms beside the features' 2 ms on two threads).
     // The counts and state came after, 2.2 ms of the armadillo's setup (first touching the
-    // arrays is page faults, about 10 us each on the VMs here).
+    // arrays is page faults, about 10 us each on the VMs here). A mesh that runs alone
+    // (parts.hpp) makes them one after the other.
     const int n = static_cast<int>(tm.n_vertices());
     InitialCounts counts;
     auto features = [&] {
