@@ -198,7 +198,7 @@ class SurfaceDecimator {
     HugeVector<uint32_t> kept_version_;
     // Priority order: the cheapest triangle of each vertex's last least-cost key (its loop
     // indices, four bits each), for the full pricing when that key comes up, which then
-    // skips the triangle's search (on the 5k-vertex shark to 5%, 4% of a run). kNoTriangle
+    // skips the triangle's search (on the 5k-vertex shark to 5%, 3% of a run). kNoTriangle
     // where the key was a feature line's segment.
     HugeVector<uint16_t> least_triangle_;
     static constexpr uint16_t kNoTriangle = 0xffff;

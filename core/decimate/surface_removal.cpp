@@ -215,7 +215,7 @@ Reason SurfaceRemover::after_all_refused(const SurfaceMesh& m, const RemovalOpti
         return reason == Reason::None ? choose(m, opt, criterion) : reason;
     }
     // One patch: choose() checked every fill, so planning again would make each one only to
-    // refuse it (on the shark to 5%, a twentieth of a run in stars along its boundary).
+    // refuse it (4.5% of the shark's run to 5%, in stars along its boundary).
     // What that plan would say: the local Delaunay fill's verdict or why there was none, or
     // the fallback's.
     Reason reason = delaunay_reason_[0];

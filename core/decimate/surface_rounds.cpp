@@ -454,7 +454,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
                 }
                 continue;
             }
-            fresh_[v] = price(v, pricer, bounded_now, fresh_[v] == kLeast) ? kPriced : kStale;
+            fresh_[v] = price(v, pricer, bounded_now, e.least) ? kPriced : kStale;
             priced_last = fresh_[v] == kPriced ? v : -1;
             if (fresh_[v] != kPriced) continue;
             const Entry priced(cost_[v], v, version_[v], false);
