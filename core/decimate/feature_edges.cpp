@@ -25,20 +25,17 @@ void FeatureEdges::find(const TriMesh& mesh, double angle_deg) {
     // in edge order after it, so they hold the same order for any thread count.
     const int edges = static_cast<int>(mesh.n_edges());
     std::vector<char> sharp(edges, 0);
-    auto test = [&](const tbb::blocked_range<int>& r) {
-        for (int i = r.begin(); i < r.end(); ++i) {
-            const TriMesh::EdgeHandle e(i);
-            if (mesh.status(e).deleted() || mesh.is_boundary(e)) continue;
-            const Vec3 n0 = normal(mesh.halfedge_handle(e, 0));
-            const Vec3 n1 = normal(mesh.halfedge_handle(e, 1));
-            const double l = n0.norm() * n1.norm();
-            sharp[i] = l > 0 && OpenMesh::dot(n0, n1) < limit * l;
-        }
-    };
-    if (runs_alone(static_cast<long long>(mesh.n_vertices())))
-        test(tbb::blocked_range<int>(0, edges));
-    else
-        tbb::parallel_for(tbb::blocked_range<int>(0, edges), test);
+    for_ranges(runs_alone(static_cast<long long>(mesh.n_vertices())),
+               tbb::blocked_range<int>(0, edges), [&](const tbb::blocked_range<int>& r) {
+                   for (int i = r.begin(); i < r.end(); ++i) {
+                       const TriMesh::EdgeHandle e(i);
+                       if (mesh.status(e).deleted() || mesh.is_boundary(e)) continue;
+                       const Vec3 n0 = normal(mesh.halfedge_handle(e, 0));
+                       const Vec3 n1 = normal(mesh.halfedge_handle(e, 1));
+                       const double l = n0.norm() * n1.norm();
+                       sharp[i] = l > 0 && OpenMesh::dot(n0, n1) < limit * l;
+                   }
+               });
     for (int i = 0; i < edges; ++i) {
         if (!sharp[i]) continue;
         const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(i), 0);

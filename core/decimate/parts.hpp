@@ -89,16 +89,25 @@ template <class F> auto with_threads(int threads, F&& f) {
     return arena.execute(f);
 }
 
+// f(range) over `all`: split over oneTBB's threads, or whole on this thread for work that
+// runs alone.
+template <class Index, class F>
+void for_ranges(bool alone, const tbb::blocked_range<Index>& all, F&& f) {
+    if (alone)
+        f(all);
+    else
+        tbb::parallel_for(all, f);
+}
+
 // Keeps the elements of `ids` that pass `keep`, in order. `keep` runs in parallel (but for
 // short lists, runs_alone), so it must only read.
 template <class Keep> void keep_in_parallel(std::vector<int>& ids, Keep&& keep) {
     std::vector<char> pass(ids.size());
-    auto test = [&](size_t i) { pass[i] = keep(ids[i]) ? 1 : 0; };
-    if (runs_alone(static_cast<long long>(ids.size())))
-        for (size_t i = 0; i < ids.size(); ++i)
-            test(i);
-    else
-        tbb::parallel_for(size_t(0), ids.size(), test);
+    for_ranges(runs_alone(static_cast<long long>(ids.size())),
+               tbb::blocked_range<size_t>(0, ids.size()), [&](const auto& r) {
+                   for (size_t i = r.begin(); i < r.end(); ++i)
+                       pass[i] = keep(ids[i]) ? 1 : 0;
+               });
     size_t kept = 0;
     for (size_t i = 0; i < ids.size(); ++i)
         if (pass[i]) ids[kept++] = ids[i];

@@ -9,7 +9,9 @@
 // (26k vertices: the feature lists 624 KB, the kept fills 1.02 MB) the setup went from
 // 5.5-8.8 ms to 4.4-8.9 ms (medians 8.4 and 4.8 ms, seven runs each) for 2.5 MB more peak
 // memory. Not lower: from 256 KB a third of the 5k-vertex shark's runs took 5 ms to set up
-// instead of 2, the kernel compacting memory to find the huge page (defrag on madvise).
+// instead of 2. Free 2 MB blocks were there; a huge page came cheap (0.5 ms for the
+// shark's quadrics) only once an earlier process had touched that memory, so a single run
+// often pays the full 5 ms.
 #pragma once
 
 #include <cstddef>
