@@ -151,11 +151,16 @@ void check_before_work(const DecimateArgs& a) {
     const bool greedy_rounds = a.order == "priority" && a.threads > 0;
     if (a.order == "rounds" || greedy_rounds)
         for (const std::string& c : criterion_list(a.criterion))
-            if (c == "original" || (c == "scalar" && is_volume_path(a.in)))
+            if (c == "original" || (c == "scalar" && is_volume_path(a.in)) ||
+                (c == "guided" &&
+                 (!std::isnan(a.tolerance) || (a.target_vertices < 0 && a.target_ratio < 0))))
                 throw InputError(a.in, "--order " + a.order + (greedy_rounds ? " --threads" : "") +
                                            " does not work with --criterion " + c +
                                            ": it carries the removed points from removal to "
-                                           "removal for the whole mesh");
+                                           "removal for the whole mesh" +
+                                           (c == "guided" ? " (it does, to a target without "
+                                                            "--tolerance, until it measures)"
+                                                          : ""));
     if (a.threads > 0 && a.order != "rounds" && a.order != "priority")
         throw InputError(a.in, "--threads needs --order rounds or priority (the " +
                                    (a.order.empty() ? std::string("default") : a.order) +
@@ -171,7 +176,8 @@ void check_before_work(const DecimateArgs& a) {
         };
         bool quality = false, scalar = false;
         for (const std::string& c : criterion_list(a.criterion)) {
-            if (c == "plane" || c == "original" || c == "quadric") refuse("--criterion " + c);
+            if (c == "plane" || c == "original" || c == "guided" || c == "quadric")
+                refuse("--criterion " + c);
             quality |= c == "quality", scalar |= c == "scalar";
         }
         if (!quality && !std::isnan(a.min_dihedral))
@@ -249,10 +255,11 @@ int run_decimate(const DecimateArgs& a) {
         // In greedy rounds on every core: the same mesh for any thread count, and on four
         // CGAL meshes at 85% and 95% within 0.92-1.02x of the one-at-a-time order's
         // Hausdorff distance, 1.3-1.6x faster on two cores. `original` carries its points
-        // for the whole mesh, so it keeps the one-at-a-time order.
+        // for the whole mesh, so it keeps the one-at-a-time order; `guided` does only from
+        // where it starts measuring, unless a region gives it a tolerance.
         bool original = a.criterion == "original";
         for (const Region& g : opt.regions)
-            original |= g.criterion == "original";
+            original |= g.criterion == "original" || (g.criterion == "guided" && g.tolerance);
         if (!original)
             opt.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     }
@@ -313,17 +320,18 @@ std::function<int()> add_decimate(CLI::App& app) {
         ->required();
     c->add_option(
          "--criterion", a->criterion,
-         "pathological | plane | original | quadric | scalar; tets: pathological | quality | "
-         "scalar, or a comma list (all must hold). Default: pathological for planar and tets, "
-         "plane for surfaces, quadric for a surface run to a target without --tolerance")
+         "pathological | plane | original | guided | quadric | scalar; tets: pathological | "
+         "quality | scalar, or a comma list (all must hold). Default: pathological for planar "
+         "and tets, plane for surfaces, quadric for a surface run to a target without "
+         "--tolerance")
         ->check(
             [](const std::string& list) -> std::string {
                 const auto names = criterion_list(list);
                 for (const std::string& n : names)
                     if (!is_criterion_name(n))
                         return "'" + n +
-                               "' is not a criterion (pathological, plane, original, quadric, "
-                               "scalar, quality)";
+                               "' is not a criterion (pathological, plane, original, guided, "
+                               "quadric, scalar, quality)";
                 return names.empty() ? "empty criterion list" : "";
             },
             "CRITERIA");

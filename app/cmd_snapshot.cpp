@@ -251,7 +251,7 @@ std::function<int()> add_snapshot(CLI::App& app) {
         ->check(CLI::Range(1, 2));
     c->add_option("--camera", a->camera, "Camera JSON (eye, target, up, fov | ortho, half_height)");
     c->add_option("--criterion", a->criterion, "Criterion for --steps")
-        ->check(CLI::IsMember({"pathological", "plane", "original", "quadric"}));
+        ->check(CLI::IsMember({"pathological", "plane", "original", "guided", "quadric"}));
     c->add_option("--tolerance", a->tolerance, "Tolerance for --steps");
     c->add_option("--feature-angle", a->feature_angle, "Feature angle for --steps (see decimate)")
         ->check(CLI::Range(0.0, 180.0));

@@ -29,6 +29,7 @@ add_library(decimo_core STATIC
   decimate/decimate_stats.cpp
   decimate/names.cpp
   decimate/feature_edges.cpp
+  decimate/guided_distance.cpp
   decimate/loop_fills.cpp
   decimate/polygon_fallback.cpp
   decimate/quadric_error.cpp

@@ -16,6 +16,7 @@ add_executable(decimo_tests
   test_planar_decimation.cpp
   test_surface_decimation.cpp
   test_quadric_error.cpp
+  test_guided_distance.cpp
   test_huge_pages.cpp
   test_io.cpp
   test_input_defects.cpp

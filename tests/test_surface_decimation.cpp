@@ -181,7 +181,7 @@ TEST(SurfaceDecimation, BracketKeepsHolesAndSharpEdges) {
 TEST(SurfaceDecimation, OriginalCriterionBoundsDistanceToInput) {
     RawMesh raw = make_sheet(50, 50, 0.3);
     const double tol = 0.004, diag = diagonal(raw);
-    for (const char* crit : {"original", "plane"}) {
+    for (const char* crit : {"original", "guided", "plane"}) {
         SurfaceMesh m = build_surface(raw, "sheet");
         DecimateOptions o;
         o.criterion = crit;
@@ -189,7 +189,7 @@ TEST(SurfaceDecimation, OriginalCriterionBoundsDistanceToInput) {
         SurfaceDecimator dec(m, o);
         dec.run();
         double d = max_distance_to(raw, m);
-        if (std::string(crit) == "original") {
+        if (std::string(crit) != "plane") {
             EXPECT_LE(d, tol * diag * (1 + 1e-9)) << "original drifted to " << d / diag;
             EXPECT_GT(dec.stats().removed, 500);
         } else {

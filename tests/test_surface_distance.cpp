@@ -43,7 +43,13 @@ TEST(SurfaceDistance, BvhNearestEqualsAScanOfEveryTriangle) {
     std::uniform_real_distribution<double> u(-1.6, 1.6);
     for (int i = 0; i < 2000; ++i) {
         const Vec3d p{u(rng), u(rng), u(rng)};
-        ASSERT_EQ(bvh.nearest2(p, INFINITY), brute2(s, p)) << i;
+        int hint = -1;
+        ASSERT_EQ(bvh.nearest2(p, INFINITY, -1, &hint), brute2(s, p)) << i;
+        // The triangle found, by its place in the list the BVH was given.
+        const auto& t = s.triangles[bvh.input_index(hint)];
+        ASSERT_EQ(point_triangle_distance2(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]),
+                  brute2(s, p))
+            << i;
     }
 }
 

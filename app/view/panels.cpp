@@ -12,7 +12,7 @@ namespace decimo::view {
 
 namespace {
 
-const char* kCriteria[] = {"pathological", "plane", "original", "quadric"};
+const char* kCriteria[] = {"pathological", "plane", "original", "guided", "quadric"};
 const char* kVolumeCriteria[] = {"pathological", "quality", "scalar", "quality,scalar"};
 // The last two are parallel: --order rounds, and --order priority --threads N.
 const char* kOrders[] = {"queue", "shuffle", "priority", "rounds", "priority rounds"};
@@ -120,16 +120,18 @@ void decimation_section(Viewer& v, PanelState& p) {
     if (v.options.criterion.empty())
         p.criterion = v.mesh() && v.mesh()->kind == MeshKind::Surface ? 1 : 0;
     else // set elsewhere too (a script, the settings): the combo shows what runs
-        for (int i = 0; i < 4; ++i)
+        for (int i = 0; i < IM_ARRAYSIZE(kCriteria); ++i)
             if (v.options.criterion == kCriteria[i]) p.criterion = i;
     const bool volume = v.is_volume();
-    bool changed = volume ? ImGui::Combo("criterion", &p.volume_criterion, kVolumeCriteria, 4)
-                          : ImGui::Combo("criterion", &p.criterion, kCriteria, 4);
+    bool changed =
+        volume ? ImGui::Combo("criterion", &p.volume_criterion, kVolumeCriteria, 4)
+               : ImGui::Combo("criterion", &p.criterion, kCriteria, IM_ARRAYSIZE(kCriteria));
     tip(volume ? "quality: no new tet's smallest dihedral angle below min(DEG, the star's); "
                  "scalar: the first point field interpolated within the tolerance (a fraction "
                  "of its range)"
                : "pathological: every interior vertex may go; plane: distance to the average "
                  "plane; original: distance to the original surface, both within the tolerance; "
+                 "guided: original's distance, on the fill the quadrics pick (faster); "
                  "quadric: error quadrics (vtkQuadricDecimation's, meshoptimizer's measure), "
                  "fast and close to the input");
     if (volume) {

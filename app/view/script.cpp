@@ -127,8 +127,8 @@ std::string run_script_line(const ScriptLine& line, ScriptContext& c) {
         } else if (cmd == "region") {
             if (w.size() < 2) return "region freeze|plane TOL|original TOL|quadric TOL";
             bool ok = w[1] == "freeze" ? v.add_region("", 0, true)
-                      : (w[1] == "plane" || w[1] == "original" || w[1] == "quadric" ||
-                         w[1] == "pathological")
+                      : (w[1] == "plane" || w[1] == "original" || w[1] == "guided" ||
+                         w[1] == "quadric" || w[1] == "pathological")
                           ? v.add_region(w[1], w[1] == "pathological" ? 0 : number(w, 2), false)
                           : false;
             if (!ok) return "region: " + v.status;

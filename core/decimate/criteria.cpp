@@ -1,5 +1,6 @@
 #include "decimate/criteria.hpp"
 
+#include "geometry/curve_keys.hpp"
 #include "geometry/surface_distance.hpp"
 #include "geometry/triangle_bvh.hpp"
 #include "geometry/vec3d_ops.hpp"
@@ -9,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 
 namespace decimo {
 
@@ -48,11 +50,13 @@ Vec3d to3d(const Vec3& p) {
 
 class OriginalDistance final : public Criterion {
   public:
-    OriginalDistance(double tol, const SurfaceMesh& m) : tol_(tol), carried_(m.mesh.n_faces()) {
+    // later: measuring starts with start_measuring(), which sizes the per-face state.
+    OriginalDistance(double tol, const SurfaceMesh& m, bool later)
+        : tol_(tol), carried_(later ? 0 : m.mesh.n_faces()) {
         std::vector<Vec3d> pts;
         std::vector<std::array<int, 3>> tris;
-        for (auto v : m.mesh.vertices())
-            pts.push_back(to3d(m.mesh.point(v)));
+        for (size_t v = 0; v < m.mesh.n_vertices(); ++v) // vertices() skips deleted ones
+            pts.push_back(to3d(m.mesh.point(TriMesh::VertexHandle(static_cast<int>(v)))));
         for (auto f : m.mesh.faces()) {
             if (m.mesh.status(f).deleted()) continue;
             std::array<int, 3> t;
@@ -67,7 +71,7 @@ class OriginalDistance final : public Criterion {
         const double floor = 1e-6 * bounding_box_diagonal(pts);
         floor2_ = floor * floor;
         tie2_ = 1e-12 * floor2_;
-        side2_.resize(std::bit_ceil(std::clamp<size_t>(4 * tris.size(), 1024, size_t(1) << 21)));
+        if (!later) size_side2(tris.size());
         original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
     std::string name() const override { return "original"; }
@@ -85,7 +89,6 @@ class OriginalDistance final : public Criterion {
             const auto& c = carried_[f.idx()];
             points_.insert(points_.end(), c.begin(), c.end());
         }
-        owner_.resize(points_.size());
         corners_.clear();
         boxes_.clear();
         for (const auto& t : tris) {
@@ -99,26 +102,18 @@ class OriginalDistance final : public Criterion {
                  Vec3d{std::max({c[0].x, c[1].x, c[2].x}), std::max({c[0].y, c[1].y, c[2].y}),
                        std::max({c[0].z, c[1].z, c[2].z})}});
         }
+        // Only the largest distance matters here: a point whose nearest triangle so far
+        // (first the previous point's: points of one old face lie close together) is within
+        // it changes nothing. removed() finds each point's own triangle, for the fill
+        // applied alone (a fifth of the points' share of a plan on the armadillo).
         double worst2 = 0;
         int guess = 0;
         for (size_t i = 0; i < points_.size(); ++i) {
             const Vec3d p = to3d(m.mesh.point(TriMesh::VertexHandle(points_[i])));
-            // Each point goes to its nearest triangle, the first of equal distances. The
-            // previous point's triangle (points of one old face lie close together) gives
-            // a bound first, so that most triangles are dropped on their boxes alone; the
-            // margin keeps a rounding tie from being dropped.
             const auto& g = corners_[guess];
-            double best = point_triangle_distance2(p, g[0], g[1], g[2]);
-            int owner = guess;
-            for (int t = 0; t < static_cast<int>(corners_.size()); ++t) {
-                if (t == guess) continue;
-                const double low = box_distance2(p, boxes_[t][0], boxes_[t][1]);
-                if (low > best * (1 + 1e-9) + tie2_) continue;
-                const auto& c = corners_[t];
-                const double d2 = point_triangle_distance2(p, c[0], c[1], c[2]);
-                if (d2 < best || (d2 == best && t < owner)) best = d2, owner = t;
-            }
-            owner_[i] = guess = owner;
+            if (point_triangle_distance2(p, g[0], g[1], g[2]) <= worst2) continue;
+            double best;
+            guess = nearest_triangle(p, guess, best, worst2);
             worst2 = std::max(worst2, best);
         }
         if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
@@ -132,7 +127,7 @@ class OriginalDistance final : public Criterion {
         return std::sqrt(worst2);
     }
 
-    void removed(const SurfaceMesh&, const Star& s,
+    void removed(const SurfaceMesh& m, const Star& s,
                  std::span<const TriMesh::FaceHandle> fresh) override {
         if (keep_undo_) {
             undo_.emplace_back();
@@ -145,9 +140,69 @@ class OriginalDistance final : public Criterion {
         }
         for (auto f : fresh)
             if (static_cast<size_t>(f.idx()) >= carried_.size()) carried_.resize(f.idx() + 1);
-        for (size_t i = 0; i < points_.size(); ++i)
-            carried_[fresh[owner_[i]].idx()].push_back(points_[i]);
+        int owner = 0;
+        for (int i : points_) {
+            double best;
+            owner = nearest_triangle(to3d(m.mesh.point(TriMesh::VertexHandle(i))), owner, best, -1);
+            carried_[fresh[owner].idx()].push_back(i);
+        }
     }
+
+    // Each removed vertex to its nearest face of m now, as removals would have handed it on.
+    bool start_measuring(const SurfaceMesh& m) override {
+        std::vector<Vec3d> pts;
+        std::vector<std::array<int, 3>> tris;
+        std::vector<int> face_of;
+        const int n = static_cast<int>(m.mesh.n_vertices());
+        for (int v = 0; v < n; ++v) // deleted ones too: vertices() skips them
+            pts.push_back(to3d(m.mesh.point(TriMesh::VertexHandle(v))));
+        for (auto f : m.mesh.faces()) {
+            std::array<int, 3> t;
+            int k = 0;
+            for (auto v : m.mesh.fv_range(f))
+                t[k++] = v.idx();
+            tris.push_back(t);
+            face_of.push_back(f.idx());
+        }
+        if (tris.empty()) return false;
+        size_side2(tris.size());
+        const TriangleBvh now(pts, std::move(tris));
+        for (auto& c : carried_)
+            c.clear();
+        carried_.resize(m.mesh.n_faces());
+        // Along a Morton curve, so that each query's hint (the last one's face) is near.
+        std::vector<Vec3d> removed;
+        std::vector<int> ids;
+        for (int v = 0; v < n; ++v)
+            if (m.mesh.status(TriMesh::VertexHandle(v)).deleted())
+                removed.push_back(pts[v]), ids.push_back(v);
+        std::vector<uint32_t> key;
+        morton_keys(removed, key);
+        std::vector<int> order(ids.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+        // In parallel, in fixed blocks (each its own hints), so that the faces ties go to
+        // are the same for any thread count.
+        std::vector<int> face(order.size());
+        std::vector<double> d2(order.size());
+        tbb::parallel_for(
+            tbb::blocked_range<size_t>(0, order.size(), 512),
+            [&](const tbb::blocked_range<size_t>& r) {
+                int hint = -1;
+                for (size_t k = r.begin(); k < r.end(); ++k) {
+                    d2[k] = now.nearest2(pts[ids[order[k]]], kUnlimited, -1, &hint);
+                    face[k] = face_of[now.input_index(hint)];
+                }
+            },
+            tbb::simple_partitioner());
+        carried_error2_ = 0;
+        for (size_t k = 0; k < order.size(); ++k) {
+            carried_error2_ = std::max(carried_error2_, d2[k]);
+            carried_[face[k]].push_back(ids[order[k]]);
+        }
+        return true;
+    }
+    double carried_error() const override { return std::sqrt(carried_error2_); }
 
     // Undo puts the star's faces back under new indices; they take back what the old ones
     // carried, and the removal's faces (gone now) carry nothing.
@@ -167,6 +222,24 @@ class OriginalDistance final : public Criterion {
     }
 
   private:
+    // Of the last cost() call's triangles, the one nearest p, the first of equal distances
+    // (`best` its squared distance), starting from `guess`: most triangles are dropped on
+    // their boxes alone; the margin keeps a rounding tie from being dropped. Stops at the
+    // first triangle within `enough2`.
+    int nearest_triangle(const Vec3d& p, int guess, double& best, double enough2) const {
+        const auto& g = corners_[guess];
+        best = point_triangle_distance2(p, g[0], g[1], g[2]);
+        int owner = guess;
+        for (int t = 0; t < static_cast<int>(corners_.size()) && best > enough2; ++t) {
+            if (t == guess) continue;
+            const double low = box_distance2(p, boxes_[t][0], boxes_[t][1]);
+            if (low > best * (1 + 1e-9) + tie2_) continue;
+            const auto& c = corners_[t];
+            const double d2 = point_triangle_distance2(p, c[0], c[1], c[2]);
+            if (d2 < best || (d2 == best && t < owner)) best = d2, owner = t;
+        }
+        return owner;
+    }
     bool keep_undo_ = false;
     std::vector<std::vector<std::vector<int>>> undo_; // per removal: its star faces' points
     // The largest squared distance from the samples of new triangle t (corners c) to the
@@ -207,6 +280,11 @@ class OriginalDistance final : public Criterion {
         double d2 = 0;
         double exact_above = 0; // d2 is exact if above this, else an upper bound
     };
+    // A few times the faces that may be priced: 10 MB for the armadillo's input, which took
+    // 25 ms to touch (guided sizes it for the faces left when it starts measuring).
+    void size_side2(size_t faces) {
+        side2_.assign(std::bit_ceil(std::clamp<size_t>(4 * faces, 1024, size_t(1) << 21)), {});
+    }
     size_t side2_slot(const std::array<int, 3>& t) const {
         return (triangle_hash(t) >> 20) & (side2_.size() - 1);
     }
@@ -214,11 +292,12 @@ class OriginalDistance final : public Criterion {
     double tol_;
     TriangleBvh original_;
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
-    std::vector<int> points_, owner_;       // of the last cost() call
+    std::vector<int> points_;               // of the last cost() call
     std::vector<std::array<Vec3d, 3>> corners_;
     std::vector<std::array<Vec3d, 2>> boxes_; // of corners_: lower, upper
     int hint_ = -1;                           // the original triangle the last side-2 query found
     double floor2_ = 0;
+    double carried_error2_ = 0;
     double tie2_ = 0; // below rounding at the diagonal's scale
 };
 
@@ -246,8 +325,8 @@ std::unique_ptr<Criterion> make_pathological() {
 std::unique_ptr<Criterion> make_plane(double t) {
     return std::make_unique<PlaneDistance>(t);
 }
-std::unique_ptr<Criterion> make_original(double t, const SurfaceMesh& m) {
-    return std::make_unique<OriginalDistance>(t, m);
+std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m, bool later) {
+    return std::make_unique<OriginalDistance>(tolerance, m, later);
 }
 std::unique_ptr<Criterion> make_scalar(double t, std::vector<double> f) {
     return std::make_unique<ScalarField>(t, std::move(f));

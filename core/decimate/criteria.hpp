@@ -59,6 +59,23 @@ class Criterion {
                                    const std::array<int, 3>* /*known*/ = nullptr) {
         return false;
     }
+    // A cheaper criterion that picks the fill this one prices, or none (the guided
+    // criterion's quadrics): a plan takes the guide's cheapest triangle's fill where it
+    // passes the checks, or else the candidate the guide prices least that passes, and
+    // prices only that fill with cost(). Its keys bound nothing of this one's prices.
+    virtual Criterion* guide() { return nullptr; }
+    // Whether cost() can give instead a cheap lower bound of a fill's price, and turning
+    // that on and off: the greedy order keys a stale vertex by it, and prices in full only
+    // a vertex whose key comes to the top (the guided criterion: its carried points' side
+    // alone, without the samples against the input).
+    virtual bool has_partial_price() const { return false; }
+    virtual void price_partially(bool) {}
+    // For a criterion that can take over a run another measure began (the guided
+    // criterion: the quadrics first, then the distances): starts measuring on m as it is
+    // now, every vertex removed so far carried by its nearest face. False where it cannot.
+    virtual bool start_measuring(const SurfaceMesh&) { return false; }
+    // Of the removed points start_measuring() gave to faces: the largest distance.
+    virtual double carried_error() const { return 0; }
     // For a star split at a feature line (Star::feature): the cost every fill of its two
     // halves has, where the criterion prices v's place on the line's new segment alone (the
     // quadric's). Leaves the criterion's state as cost() of any such fill would. False
@@ -88,10 +105,15 @@ std::unique_ptr<Criterion> make_plane(double tolerance);
 // original points it now stands for; they move to the new faces), and every new triangle
 // stays within tolerance of the original surface (checked at 7 points per triangle: edge
 // midpoints, centroid and three inner points, against a BVH of the input).
-std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m);
+// later: only once start_measuring() is called (the guided criterion's first phase).
+std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m,
+                                         bool later = false);
 // Garland-Heckbert error quadrics carried by vertex removal: the weighted RMS distance from
 // the fill's point over v to the planes v stands for (quadric_error.cpp); tolerance absolute.
 std::unique_ptr<Criterion> make_quadric(double tolerance, const SurfaceMesh& m);
+// original's two-sided bound, priced on the fill the quadrics pick (guided_distance.cpp).
+// measuring false: the quadrics alone until start_measuring().
+std::unique_ptr<Criterion> make_guided(double tolerance, const SurfaceMesh& m, bool measuring);
 // A per-vertex scalar from the input; vertices with field <= threshold may go, lowest first.
 std::unique_ptr<Criterion> make_scalar(double threshold, std::vector<double> field);
 

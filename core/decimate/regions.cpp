@@ -13,7 +13,8 @@
 namespace decimo {
 
 bool is_criterion_name(const std::string& name) {
-    for (const char* known : {"pathological", "plane", "original", "quadric", "quality", "scalar"})
+    for (const char* known :
+         {"pathological", "plane", "original", "guided", "quadric", "quality", "scalar"})
         if (name == known) return true;
     return false;
 }

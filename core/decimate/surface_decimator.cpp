@@ -124,6 +124,13 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         if (n == "plane") return make_plane(t);
         if (n == "original") return make_original(t, m_);
         if (n == "quadric") return make_quadric(t, m_);
+        if (n == "guided") {
+            // A run to a target without a tolerance: the quadrics first (see run()).
+            // (Not with undo history: the viewer's undo would cross the switch.)
+            const bool later = has_target && !tol && !opt_.keep_history;
+            if (later) two_phase_ = true;
+            return make_guided(t, m_, !later);
+        }
         if (n == "scalar") {
             if (m_.scalar.empty())
                 throw std::invalid_argument("criterion 'scalar' needs a per-vertex field");
@@ -165,7 +172,8 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         features(), criterion(), state();
     else
         with_threads(opt_.threads, [&] { tbb::parallel_invoke(features, criterion, state); });
-    measures_error_ = criteria_[0]->name() == "plane" || criteria_[0]->name() == "original";
+    measures_error_ = criteria_[0]->name() == "plane" || criteria_[0]->name() == "original" ||
+                      (criteria_[0]->name() == "guided" && !two_phase_);
     stats_.kind = to_string(m_.kind);
 
     region_of_.assign(n, -1);
@@ -185,8 +193,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         opt_.order == Order::Rounds || (opt_.order == Order::Priority && opt_.threads > 0);
     if (parallel && !rounds_allowed())
         throw std::invalid_argument(
-            "parallel rounds do not work with the criterion 'original': it carries the removed "
-            "points from removal to removal for the whole mesh (use one thread)");
+            "parallel rounds do not work with the criterion '" + carrying_criterion() +
+            "': it carries the removed points from removal to removal for the whole mesh (use "
+            "one thread; 'guided' runs its first part in rounds when run to a target without "
+            "a tolerance)");
     if (opt_.keep_history)
         for (auto& c : criteria_)
             c->keep_undo();
@@ -211,6 +221,10 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         target_ = std::llround(opt_.target_ratio * alive_);
     else
         target_ = 0;
+    // The guided criterion to a target: the quadrics take the first removals, the distances
+    // the last ones, which set the error: from the target plus half of it, or plus a
+    // twentieth of the input where that is more (see guided_distance.cpp).
+    if (two_phase_) measure_at_ = std::min(alive_, target_ + std::max(target_ / 2, alive_ / 20));
 
     evaluator_->set_pricing_only(true);
     unfeatured_ = removal_;
@@ -316,6 +330,16 @@ bool SurfaceDecimator::price(int v, SurfaceRemover& pricer, bool bounded, bool l
 // removal it bounds is within the criterion's tolerance.
 bool SurfaceDecimator::least_key(int v, SurfaceRemover& pricer, double& least, bool& within) {
     Criterion* crit = criterion_for(v);
+    if (crit->has_partial_price()) {
+        crit->price_partially(true);
+        const bool ok = price(v, pricer, false, false);
+        crit->price_partially(false);
+        least_triangle_[v] = kNoTriangle;
+        if (!ok) return false;
+        least = cost_[v];
+        within = least <= crit->tolerance() * (corner_[v] ? kCornerPenalty : 1.0);
+        return true;
+    }
     if (!pricer.least_cost_bound(m_, TriMesh::VertexHandle(v), removal_, crit, least,
                                  soft_corners_))
         return false;
@@ -378,7 +402,8 @@ bool SurfaceDecimator::next_candidate(int& v) {
                 cost_[e.v] = least;
                 if (within) {
                     heap_.push({least, e.v, version_[e.v], true, true});
-                    bounded_ = e.v;
+                    // A partial price planned in full: no bounded plan to take up.
+                    if (!criterion_for(e.v)->has_partial_price()) bounded_ = e.v;
                 }
                 continue;
             }
@@ -464,6 +489,7 @@ Outcome SurfaceDecimator::step(StepRecord* record) {
     // A caller that steps without run() (the viewer's Step) takes one vertex: the greedy
     // heap is built, with no round.
     if (heap_pending_) run_priority_rounds(alive_, {});
+    if (alive_ <= measure_at_) start_measuring();
     // run() times the whole loop; single steps (the GUI) time themselves.
     const bool timed = !in_run_;
     auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
@@ -552,7 +578,7 @@ void SurfaceDecimator::run(const std::function<void(long long, long long)>& prog
     long long tick = 0;
     in_run_ = true;
     if (rounds_pending()) {
-        run_parallel(target_, {});
+        run_parallel(std::max(target_, measure_at_), {});
         if (progress) progress(stats_.removed, goal);
     }
     const auto t0 = batch_start_ = std::chrono::steady_clock::now();
@@ -585,7 +611,7 @@ void SurfaceDecimator::run_parallel(long long stop_at,
 bool SurfaceDecimator::run_for(double seconds, long long stop_at_vertices,
                                const std::function<bool()>& between_rounds) {
     if (rounds_pending()) {
-        run_parallel(std::max(target_, stop_at_vertices), between_rounds);
+        run_parallel(std::max({target_, measure_at_, stop_at_vertices}), between_rounds);
         return finished_ || alive_ <= stop_at_vertices;
     }
     in_run_ = true; // one timing for the batch instead of one per step
@@ -720,6 +746,33 @@ void SurfaceDecimator::note_error() {
     const double e = diagonal_ > 0 ? remover_->cost() / diagonal_ : 0;
     stats_.max_error = std::max(stats_.max_error, e);
     error_sum_ += e;
+    ++measured_;
+}
+
+void SurfaceDecimator::start_measuring() {
+    two_phase_ = false;
+    measure_at_ = -1;
+    bool started = false;
+    with_threads(opt_.threads, [&] {
+        for (auto& c : criteria_)
+            started |= c->start_measuring(m_);
+    });
+    if (!started) return;
+    measures_error_ = criteria_[0]->name() == "guided";
+    stats_.max_error = diagonal_ > 0 ? criteria_[0]->carried_error() / diagonal_ : 0;
+    evaluated_ = bounded_ = -1;
+    if (opt_.order != Order::Priority) return;
+    // Every vertex's price is stale: each is priced (partially) when it first comes up.
+    // (Keyed first by its distance to its star's average plane instead, fandisk_large to
+    // 15% came out at 0.106% Hausdorff against 0.055%, no faster.)
+    std::vector<Entry> entries;
+    for (int v = 0; v < static_cast<int>(m_.mesh.n_vertices()); ++v) {
+        if (!candidate(v)) continue;
+        ++version_[v];
+        least_triangle_[v] = kNoTriangle;
+        entries.push_back({0.0, v, version_[v], true});
+    }
+    heap_.assign(std::move(entries));
 }
 
 const DecimateStats& SurfaceDecimator::stats() {
@@ -727,7 +780,7 @@ const DecimateStats& SurfaceDecimator::stats() {
     stats_.elements_final = faces_alive_;
     stats_.seconds = busy_seconds_;
     stats_.has_error = measures_error_;
-    stats_.mean_error = stats_.removed ? error_sum_ / static_cast<double>(stats_.removed) : 0;
+    stats_.mean_error = measured_ ? error_sum_ / static_cast<double>(measured_) : 0;
     return stats_;
 }
 

@@ -79,6 +79,8 @@ class SurfaceDecimator {
     // --order rounds (surface_rounds.cpp): parallel parts, then the queue for the rest.
     struct PartWork;
     bool rounds_allowed() const;
+    // The first criterion that carries removed points for the whole mesh now, or "".
+    std::string carrying_criterion() const;
     // The rounds stop at `stop_at` vertices, or when between_rounds returns false.
     void run_parallel(long long stop_at, const std::function<bool()>& between_rounds);
     void run_rounds(long long stop_at, const std::function<bool()>& between_rounds);
@@ -209,6 +211,12 @@ class SurfaceDecimator {
     FeatureEdges features_;
     double diagonal_ = 0, error_sum_ = 0;
     bool measures_error_ = false;
+    long long measured_ = 0; // removals whose error was measured
+    // The guided criterion to a target without a tolerance: its quadrics alone until
+    // measure_at_ vertices are left, then its distances (start_measuring()).
+    bool two_phase_ = false;
+    long long measure_at_ = -1;
+    void start_measuring();
 
     // Undo history as one flat sequence of ints, so recording costs a few appends and no
     // allocation per removal: each removal appends its loop, then {vertex, d, boundary},

@@ -189,7 +189,11 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
         opt.attribute_weights.empty() &&
         (patch_count_ == 1 ? !(criterion && criterion->prices_fill())
                            : criterion && criterion->segment_cost(m, star_, segment));
-    shape_ranked_ = !first_fill_enough_ && m.kind == MeshKind::Surface && one_cost;
+    // A guided criterion ranks one patch's fills by its guide's prices, as the shapes rank
+    // them where every fill costs the same: only the first to pass is priced.
+    guide_ranked_ = criterion && criterion->guide() && patch_count_ == 1;
+    shape_ranked_ =
+        !first_fill_enough_ && m.kind == MeshKind::Surface && (one_cost || guide_ranked_);
     // Fills priced by their triangles: one patch only, since with two each patch's fills
     // are weighed with the other's best held, which needs that one checked first.
     defer_checks_ = shape_ranked_ || (!first_fill_enough_ && criterion &&
@@ -243,10 +247,12 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
         patch_count_ != 1 || star_.boundary || d > kMaxLeastCostLoop ||
         !opt.attribute_weights.empty())
         return false;
+    Criterion* guide = criterion->guide();
     if (bounded_) { // named by least_cost_bound(), the criterion's state still its
         t = bounded_triangle_, cost_ = bounded_cost_;
-    } else if (!criterion->cheapest_triangle(m, star_, t, cost_,
-                                             knows_cheapest_ ? &expected_ : nullptr)) {
+    } else if (!(guide ? guide : criterion)
+                    ->cheapest_triangle(m, star_, t, cost_,
+                                        knows_cheapest_ ? &expected_ : nullptr)) {
         return false;
     }
     patch_points_.clear();
@@ -257,6 +263,7 @@ bool SurfaceRemover::cheapest_fill_passes(const SurfaceMesh& m, const RemovalOpt
     if (check(m, opt, patches_[0], chosen_, shape, false) != Reason::None) return false;
     plan_chosen();
     path_ = RemovalPath::LeastCost; // cost_ and the criterion's state are the triangle's
+    if (guide) cost_ = criterion->cost(m, star_, planned_, kUnlimited);
     return true;
 }
 
@@ -265,7 +272,7 @@ bool SurfaceRemover::least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandl
                                       double& bound, bool corners) {
     begin_plan();
     bounded_corner_ = false;
-    if (!opt.best_fill || !criterion || m.kind != MeshKind::Surface ||
+    if (!opt.best_fill || !criterion || criterion->guide() || m.kind != MeshKind::Surface ||
         !opt.attribute_weights.empty() || m.mesh.status(v).deleted() ||
         (!m.frozen.empty() && m.frozen[v.idx()]))
         return false;
@@ -636,7 +643,22 @@ Reason SurfaceRemover::choose(const SurfaceMesh& m, const RemovalOptions& opt,
             order_.clear();
             for (size_t c = 0; c < candidate_count_[k]; ++c)
                 order_.push_back({-candidates_[k][c].shape, c});
-            std::sort(order_.begin(), order_.end());
+            if (guide_ranked_) {
+                // The guide's price first, then the shape, then the candidate's order.
+                guide_order_.clear();
+                for (size_t c = 0; c < candidate_count_[k]; ++c) {
+                    pick_[k] = c;
+                    assemble(pick_);
+                    guide_order_.push_back(
+                        {criterion->guide()->cost(m, star_, planned_, kUnlimited),
+                         -candidates_[k][c].shape, c});
+                }
+                std::sort(guide_order_.begin(), guide_order_.end());
+                for (size_t i = 0; i < guide_order_.size(); ++i)
+                    order_[i] = {std::get<1>(guide_order_[i]), std::get<2>(guide_order_[i])};
+            } else {
+                std::sort(order_.begin(), order_.end());
+            }
             found = false;
             for (const auto& [negative_shape, c] : order_) {
                 if (!passes(m, opt, k, c, refused)) continue;

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <span>
+#include <tuple>
 #include <vector>
 
 namespace decimo {
@@ -142,7 +143,9 @@ class SurfaceRemover {
     // angles) costs more than the price, and most fills lose on price alone.
     bool defer_checks_ = false;
     bool shape_ranked_ = false; // of this plan: every fill costs the same (see plan())
-    bool all_refused_ = false;  // the last choose() found no fill passing its checks
+    bool guide_ranked_ = false; // of this plan: the criterion's guide ranks the fills
+    std::vector<std::tuple<double, double, size_t>> guide_order_; // guide price, -shape, fill
+    bool all_refused_ = false; // the last choose() found no fill passing its checks
     // Per patch, why its local Delaunay made no fill (None where it made one, the first).
     Reason delaunay_reason_[2] = {Reason::None, Reason::None};
     // A polygon to fill: the whole loop, or one half of a loop split at a feature line.

@@ -97,10 +97,13 @@ bool SurfaceDecimator::rounds_allowed() const {
     // A criterion that carries points from removal to removal has one state for the whole
     // mesh; so does the undo history. (The quadric criterion's state is per vertex, written
     // only at the loop vertices of a removal: parts never share one.)
-    if (opt_.keep_history) return false;
+    return !opt_.keep_history && carrying_criterion().empty();
+}
+
+std::string SurfaceDecimator::carrying_criterion() const {
     for (const auto& c : criteria_)
-        if (c->name() == "original") return false;
-    return true;
+        if (c->name() == "original" || (c->name() == "guided" && !two_phase_)) return c->name();
+    return "";
 }
 
 // The part's vertices one at a time, in passes as the queue order makes them, until a pass

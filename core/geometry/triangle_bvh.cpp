@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace decimo {
 
@@ -47,7 +48,22 @@ TriangleBvh::TriangleBvh(std::vector<Vec3d> points, std::vector<std::array<int, 
     : points_(std::move(points)), triangles_(std::move(triangles)) {
     if (triangles_.empty()) return;
     nodes_.reserve(2 * triangles_.size() / kLeafSize + 2);
+    // Built over indices, then the triangles put in the leaves' order, remembering where
+    // each came from.
+    input_.resize(triangles_.size());
+    std::iota(input_.begin(), input_.end(), 0);
+    corner_sums_.resize(triangles_.size());
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+        const Vec3d &a = points_[triangles_[t][0]], &b = points_[triangles_[t][1]],
+                    &c = points_[triangles_[t][2]];
+        corner_sums_[t] = {a.x + b.x + c.x, a.y + b.y + c.y, a.z + b.z + c.z};
+    }
     build(0, static_cast<int>(triangles_.size()));
+    corner_sums_ = {};
+    std::vector<std::array<int, 3>> sorted(triangles_.size());
+    for (size_t i = 0; i < sorted.size(); ++i)
+        sorted[i] = triangles_[input_[i]];
+    triangles_ = std::move(sorted);
 }
 
 int TriangleBvh::build(int first, int count) {
@@ -55,7 +71,7 @@ int TriangleBvh::build(int first, int count) {
     nodes_.push_back({});
     Vec3d lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
     for (int t = first; t < first + count; ++t)
-        for (int v : triangles_[t]) {
+        for (int v : triangles_[input_[t]]) {
             const Vec3d& p = points_[v];
             lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
             hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
@@ -70,16 +86,11 @@ int TriangleBvh::build(int first, int count) {
     // Median split of the centroids along the box's longest axis.
     const Vec3d ext = sub(hi, lo);
     const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
-    auto key = [&](const std::array<int, 3>& t) {
-        double s = 0;
-        for (int v : t)
-            s += axis == 0 ? points_[v].x : axis == 1 ? points_[v].y : points_[v].z;
-        return s;
-    };
+    const double Vec3d::*along = axis == 0 ? &Vec3d::x : axis == 1 ? &Vec3d::y : &Vec3d::z;
     const int half = count / 2;
-    std::nth_element(triangles_.begin() + first, triangles_.begin() + first + half,
-                     triangles_.begin() + first + count,
-                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    std::nth_element(input_.begin() + first, input_.begin() + first + half,
+                     input_.begin() + first + count,
+                     [&](int a, int b) { return corner_sums_[a].*along < corner_sums_[b].*along; });
     const int left = build(first, half);
     const int right = build(first + half, count - half);
     nodes_[id].count = 0;

@@ -25,6 +25,9 @@ class TriangleBvh {
     // first (often it answers at once) and updated.
     double nearest2(const Vec3d& p, double bound2, double enough2 = -1, int* hint = nullptr) const;
 
+    // Where triangle t (in the order hints use) was in the constructor's list.
+    int input_index(int t) const { return input_[t]; }
+
   private:
     struct Node {
         Vec3d lo, hi;
@@ -35,6 +38,8 @@ class TriangleBvh {
     std::vector<Vec3d> points_;
     std::vector<std::array<int, 3>> triangles_;
     std::vector<Node> nodes_;
+    std::vector<int> input_;
+    std::vector<Vec3d> corner_sums_; // while building: each triangle's, to split by
 };
 
 // Squared distance from p to triangle abc (closest point on the closed triangle).

@@ -1,0 +1,89 @@
+// The guided criterion: `original`'s two-sided bound on the distance to the input, priced
+// on the one fill the error quadrics pick.
+//
+// `original` prices every candidate fill of every star it plans (the fans, the local
+// Delaunay fill, the best-shaped one) against the points the star carries and a BVH of the
+// input: a dozen distance computations a plan. The quadrics find their least-cost fill in
+// closed form (quadric_error.cpp), and that fill is usually among the nearest to the input
+// too. So this criterion takes it and measures only it: the removal order, the tolerance
+// and the reported errors are `original`'s true two-sided distances, at about the price
+// of one of its fills a plan. Where the quadrics name no triangle (a feature line's two
+// halves, a boundary chord, a loop too long) the candidates are weighed as `original`
+// weighs them, save that a feature line's halves take their best-shaped fills, as the
+// quadrics' one price for them has it.
+//
+// It may also begin as the quadrics alone (measuring = false): a run to a target removes
+// its first, cheap vertices by their quadrics, in greedy rounds on every core, and measures
+// distances only for the last ones, which set the error (start_measuring).
+#include "decimate/criteria.hpp"
+
+namespace decimo {
+
+namespace {
+
+class GuidedDistance final : public Criterion {
+  public:
+    GuidedDistance(double tol, const SurfaceMesh& m, bool measuring)
+        : distance_(make_original(tol, m, !measuring)), quadric_(make_quadric(kUnlimited, m)),
+          measuring_(measuring) {}
+    std::string name() const override { return "guided"; }
+    bool prices_fill() const override { return true; }
+    bool exact_at_any_bound() const override { return !measuring_; }
+    Criterion* guide() override { return measuring_ ? quadric_.get() : nullptr; }
+    bool has_partial_price() const override { return measuring_; }
+    void price_partially(bool on) override { partial_ = on; }
+    double value(const SurfaceMesh& m, const Star& s) const override {
+        return distance_->value(m, s);
+    }
+    bool accepts(const SurfaceMesh& m, const Star& s) const override {
+        return !measuring_ || distance_->accepts(m, s);
+    }
+    double tolerance() const override { return measuring_ ? distance_->tolerance() : kUnlimited; }
+    double lower_bound(const SurfaceMesh& m, TriMesh::VertexHandle v) const override {
+        return measuring_ ? Criterion::lower_bound(m, v) : quadric_->lower_bound(m, v);
+    }
+
+    // Both criteria keep the state of their last call for the fill that is applied.
+    double cost(const SurfaceMesh& m, const Star& s, NewTriangles tris, double bound) override {
+        const double q = quadric_->cost(m, s, tris, kUnlimited);
+        if (!measuring_) return q;
+        return distance_->cost(m, s, tris, partial_ ? 0.0 : bound);
+    }
+    // Before measuring, the quadrics' own; after, plans ask the guide.
+    bool cheapest_triangle(const SurfaceMesh& m, const Star& s, std::array<int, 3>& out,
+                           double& cost, const std::array<int, 3>* known) override {
+        return quadric_->cheapest_triangle(m, s, out, cost, known);
+    }
+    bool segment_cost(const SurfaceMesh& m, const Star& s, double& cost) override {
+        return quadric_->segment_cost(m, s, cost);
+    }
+    bool start_measuring(const SurfaceMesh& m) override {
+        measuring_ = distance_->start_measuring(m);
+        return measuring_;
+    }
+    double carried_error() const override { return distance_->carried_error(); }
+    void removed(const SurfaceMesh& m, const Star& s,
+                 std::span<const TriMesh::FaceHandle> fresh) override {
+        quadric_->removed(m, s, fresh);
+        if (measuring_) distance_->removed(m, s, fresh);
+    }
+    void keep_undo() override { quadric_->keep_undo(), distance_->keep_undo(); }
+    void unremoved(std::span<const TriMesh::FaceHandle> deleted,
+                   std::span<const TriMesh::FaceHandle> restored) override {
+        quadric_->unremoved(deleted, restored);
+        if (measuring_) distance_->unremoved(deleted, restored);
+    }
+
+  private:
+    std::unique_ptr<Criterion> distance_, quadric_;
+    bool measuring_ = true;
+    bool partial_ = false;
+};
+
+} // namespace
+
+std::unique_ptr<Criterion> make_guided(double tolerance, const SurfaceMesh& m, bool measuring) {
+    return std::make_unique<GuidedDistance>(tolerance, m, measuring);
+}
+
+} // namespace decimo
