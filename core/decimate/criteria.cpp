@@ -51,8 +51,8 @@ Vec3d to3d(const Vec3& p) {
 class OriginalDistance final : public Criterion {
   public:
     // later: measuring starts with start_measuring(), which sizes the per-face state.
-    OriginalDistance(double tol, const SurfaceMesh& m, bool later)
-        : tol_(tol), carried_(later ? 0 : m.mesh.n_faces()) {
+    OriginalDistance(double tol, const SurfaceMesh& m, bool later, int samples)
+        : tol_(tol), samples_(samples), carried_(later ? 0 : m.mesh.n_faces()) {
         std::vector<Vec3d> pts;
         std::vector<std::array<int, 3>> tris;
         for (size_t v = 0; v < m.mesh.n_vertices(); ++v) // vertices() skips deleted ones
@@ -262,7 +262,8 @@ class OriginalDistance final : public Criterion {
                                                   {1 / 6.0, 2 / 3.0, 1 / 6.0},
                                                   {1 / 6.0, 1 / 6.0, 2 / 3.0}};
         double worst2 = 0;
-        for (const auto& w : kSamples) {
+        for (int i = 0; i < samples_; ++i) {
+            const auto& w = kSamples[i];
             const Vec3d p{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
                           w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y,
                           w[0] * c[0].z + w[1] * c[1].z + w[2] * c[2].z};
@@ -290,6 +291,7 @@ class OriginalDistance final : public Criterion {
     }
     std::vector<Side2Entry> side2_;
     double tol_;
+    int samples_; // of kSamples, the first
     TriangleBvh original_;
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
     std::vector<int> points_;               // of the last cost() call
@@ -325,8 +327,9 @@ std::unique_ptr<Criterion> make_pathological() {
 std::unique_ptr<Criterion> make_plane(double t) {
     return std::make_unique<PlaneDistance>(t);
 }
-std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m, bool later) {
-    return std::make_unique<OriginalDistance>(tolerance, m, later);
+std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m, bool later,
+                                         int samples) {
+    return std::make_unique<OriginalDistance>(tolerance, m, later, std::clamp(samples, 1, 7));
 }
 std::unique_ptr<Criterion> make_scalar(double t, std::vector<double> f) {
     return std::make_unique<ScalarField>(t, std::move(f));

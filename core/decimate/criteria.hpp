@@ -106,8 +106,10 @@ std::unique_ptr<Criterion> make_plane(double tolerance);
 // stays within tolerance of the original surface (checked at 7 points per triangle: edge
 // midpoints, centroid and three inner points, against a BVH of the input).
 // later: only once start_measuring() is called (the guided criterion's first phase).
-std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m,
-                                         bool later = false);
+// samples: of the 7 points per new triangle, the first (4: the edge midpoints and the
+// centroid).
+std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m, bool later = false,
+                                         int samples = 7);
 // Garland-Heckbert error quadrics carried by vertex removal: the weighted RMS distance from
 // the fill's point over v to the planes v stands for (quadric_error.cpp); tolerance absolute.
 std::unique_ptr<Criterion> make_quadric(double tolerance, const SurfaceMesh& m);

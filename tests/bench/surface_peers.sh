@@ -4,7 +4,9 @@
 # without features, best fill without features, best fill with features: the default)
 # and with `quadric` (with and without features) and `plane` (the thesis's), each of those
 # two also on 2 threads (greedy rounds: quadric's is the default run to a target, on all
-# cores, the same mesh for any count), and, when Debian's
+# cores, the same mesh for any count), `guided` on 2 threads (its quadric part in greedy
+# rounds; tests/bench/surface_vs_vtk.sh times it against vtkDecimatePro side by side),
+# and, when Debian's
 # python3-vtk9 is installed, vtkDecimatePro (PreserveTopology on) and vtkQuadricDecimation;
 # when the build has meshopt_peer (libmeshoptimizer-dev installed), meshopt_simplify with
 # the border locked.
@@ -51,7 +53,7 @@ for mesh in "$@"; do
         "${m%% *}" "${m#* }" "$kept" "$t"
     }
     O="--criterion original"
-    variants="thesis:$O --fill delaunay --feature-angle 180|best:$O --fill best --feature-angle 180|best+features:$O --fill best|quadric one at a time:--criterion quadric|quadric-no-features:--criterion quadric --feature-angle 180|plane:--criterion plane|quadric 2 threads (the default to a target):--criterion quadric --threads 2|plane 2 threads:--criterion plane --threads 2"
+    variants="thesis:$O --fill delaunay --feature-angle 180|best:$O --fill best --feature-angle 180|best+features:$O --fill best|quadric one at a time:--criterion quadric|quadric-no-features:--criterion quadric --feature-angle 180|plane:--criterion plane|quadric 2 threads (the default to a target):--criterion quadric --threads 2|plane 2 threads:--criterion plane --threads 2|guided 2 threads:--criterion guided --threads 2"
     # The peers move an open surface's boundary too; at 95% the boundary alone can hold
     # more than the vertex count (mech-holes-shark: 304 of 5246), so Decimo also runs with
     # boundary decimation (within 0.2% of the diagonal of the boundary's chords).
