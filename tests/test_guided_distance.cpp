@@ -17,15 +17,6 @@ using decimo::testing::make_wavy_sphere;
 
 namespace {
 
-TriangleSurface triangles_of(const SurfaceMesh& m) {
-    TriangleSurface s;
-    std::vector<int> f;
-    compact_surface(m, s.points, f);
-    for (size_t i = 0; i + 2 < f.size(); i += 3)
-        s.triangles.push_back({f[i], f[i + 1], f[i + 2]});
-    return s;
-}
-
 struct Result {
     TriangleSurface out;
     DecimateStats stats;
@@ -41,7 +32,7 @@ Result decimate(const SurfaceMesh& input, const char* criterion, double ratio, i
     SurfaceDecimator dec(m, o);
     dec.run();
     EXPECT_TRUE(check_surface(m).valid) << criterion;
-    return {triangles_of(m), dec.stats()};
+    return {triangle_surface(m), dec.stats()};
 }
 
 // The largest distance from a point of `from` to the surface `to` (BVH, exact).
@@ -62,7 +53,7 @@ double farthest_vertex(const TriangleSurface& from, const TriangleSurface& to) {
 TEST(GuidedDistance, ToATargetItsErrorBoundsEveryRemovedVertexAndBeatsTheQuadrics) {
     for (const RawMesh& raw : {make_wavy_sphere(5), make_torus(80, 40)}) {
         const SurfaceMesh input = build_surface(raw, "input");
-        const TriangleSurface in = triangles_of(input);
+        const TriangleSurface in = triangle_surface(input);
         const double diag = bounding_box_diagonal(in.points);
         const Result guided = decimate(input, "guided", 0.1, 0);
         const Result quadric = decimate(input, "quadric", 0.1, 0);
