@@ -19,7 +19,12 @@ cmake --build build-sanitize -j "$(nproc)"
 
 SUPP="$(pwd)/tests/sanitizer/lsan.supp"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
+# intercept_tls_get_addr=0: clang 14's leak checker on glibc 2.36 tracks dynamic TLS
+# blocks wrongly and, depending on the process's memory layout, its tracer reads a bogus
+# range and dies ("Tracer caught signal 11", after "DTLS ... at 0x...19be"): seen with
+# golden.surface_compare only when the binary was called by its absolute path. Leaks are
+# still found without it (a test program's 77-byte leak was reported).
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:intercept_tls_get_addr=0
 export LSAN_OPTIONS="suppressions=$SUPP"
 export DECIMO_PREDICATE_CASES=20000 # GMP under ASan: 100k cases per scale would take minutes
 cd build-sanitize
