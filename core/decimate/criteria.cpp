@@ -50,9 +50,9 @@ Vec3d to3d(const Vec3& p) {
 
 class OriginalDistance final : public Criterion {
   public:
-    // later: measuring starts with start_measuring(), which sizes the per-face state.
-    OriginalDistance(double tol, const SurfaceMesh& m, bool later, int samples)
-        : tol_(tol), samples_(samples), carried_(later ? 0 : m.mesh.n_faces()) {
+    OriginalDistance(double tol, const SurfaceMesh& m, const OriginalOptions& o)
+        : tol_(tol), samples_(std::clamp(o.samples, 1, 7)),
+          carried_(o.later ? 0 : m.mesh.n_faces()), near_only_(!o.nearest_owners) {
         std::vector<Vec3d> pts;
         std::vector<std::array<int, 3>> tris;
         for (size_t v = 0; v < m.mesh.n_vertices(); ++v) // vertices() skips deleted ones
@@ -71,7 +71,7 @@ class OriginalDistance final : public Criterion {
         const double floor = 1e-6 * bounding_box_diagonal(pts);
         floor2_ = floor * floor;
         tie2_ = 1e-12 * floor2_;
-        if (!later) size_side2(tris.size());
+        if (!o.later) size_side2(tris.size()); // else start_measuring() sizes it
         original_ = TriangleBvh(std::move(pts), std::move(tris));
     }
     std::string name() const override { return "original"; }
@@ -105,15 +105,18 @@ class OriginalDistance final : public Criterion {
         // Only the largest distance matters here: a point whose nearest triangle so far
         // (first the previous point's: points of one old face lie close together) is within
         // it changes nothing. removed() finds each point's own triangle, for the fill
-        // applied alone (a fifth of the points' share of a plan on the armadillo).
+        // applied alone (a fifth of the points' share of a plan on the armadillo), or takes
+        // near_'s (guided).
         double worst2 = 0;
         int guess = 0;
+        near_.resize(points_.size());
         for (size_t i = 0; i < points_.size(); ++i) {
             const Vec3d p = to3d(m.mesh.point(TriMesh::VertexHandle(points_[i])));
             const auto& g = corners_[guess];
+            near_[i] = guess;
             if (point_triangle_distance2(p, g[0], g[1], g[2]) <= worst2) continue;
             double best;
-            guess = nearest_triangle(p, guess, best, worst2);
+            near_[i] = guess = nearest_triangle(p, guess, best, worst2);
             worst2 = std::max(worst2, best);
         }
         if (std::sqrt(worst2) >= bound) return std::sqrt(worst2);
@@ -141,9 +144,12 @@ class OriginalDistance final : public Criterion {
         for (auto f : fresh)
             if (static_cast<size_t>(f.idx()) >= carried_.size()) carried_.resize(f.idx() + 1);
         int owner = 0;
-        for (int i : points_) {
+        for (size_t k = 0; k < points_.size(); ++k) {
+            const int i = points_[k];
             double best;
-            owner = nearest_triangle(to3d(m.mesh.point(TriMesh::VertexHandle(i))), owner, best, -1);
+            owner = near_only_ ? near_[k]
+                               : nearest_triangle(to3d(m.mesh.point(TriMesh::VertexHandle(i))),
+                                                  owner, best, -1);
             carried_[fresh[owner].idx()].push_back(i);
         }
     }
@@ -295,6 +301,8 @@ class OriginalDistance final : public Criterion {
     TriangleBvh original_;
     std::vector<std::vector<int>> carried_; // per face index: removed original vertices
     std::vector<int> points_;               // of the last cost() call
+    std::vector<int> near_;  // per point of points_: a triangle within cost()'s price of it
+    bool near_only_ = false; // removed() hands each point to near_'s triangle
     std::vector<std::array<Vec3d, 3>> corners_;
     std::vector<std::array<Vec3d, 2>> boxes_; // of corners_: lower, upper
     int hint_ = -1;                           // the original triangle the last side-2 query found
@@ -327,9 +335,9 @@ std::unique_ptr<Criterion> make_pathological() {
 std::unique_ptr<Criterion> make_plane(double t) {
     return std::make_unique<PlaneDistance>(t);
 }
-std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m, bool later,
-                                         int samples) {
-    return std::make_unique<OriginalDistance>(tolerance, m, later, std::clamp(samples, 1, 7));
+std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m,
+                                         const OriginalOptions& options) {
+    return std::make_unique<OriginalDistance>(tolerance, m, options);
 }
 std::unique_ptr<Criterion> make_scalar(double t, std::vector<double> f) {
     return std::make_unique<ScalarField>(t, std::move(f));

@@ -105,11 +105,15 @@ std::unique_ptr<Criterion> make_plane(double tolerance);
 // original points it now stands for; they move to the new faces), and every new triangle
 // stays within tolerance of the original surface (checked at 7 points per triangle: edge
 // midpoints, centroid and three inner points, against a BVH of the input).
-// later: only once start_measuring() is called (the guided criterion's first phase).
-// samples: of the 7 points per new triangle, the first (4: the edge midpoints and the
-// centroid).
-std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m, bool later = false,
-                                         int samples = 7);
+struct OriginalOptions {
+    bool later = false; // measure only once start_measuring() is called (guided's first phase)
+    int samples = 7;    // of the 7 points per new triangle, the first (4: edge midpoints, centroid)
+    // Whether a removal hands each carried point to its nearest new triangle, or to one the
+    // pricing found within the price (no search of its own: the guided criterion's).
+    bool nearest_owners = true;
+};
+std::unique_ptr<Criterion> make_original(double tolerance, const SurfaceMesh& m,
+                                         const OriginalOptions& options = {});
 // Garland-Heckbert error quadrics carried by vertex removal: the weighted RMS distance from
 // the fill's point over v to the planes v stands for (quadric_error.cpp); tolerance absolute.
 std::unique_ptr<Criterion> make_quadric(double tolerance, const SurfaceMesh& m);

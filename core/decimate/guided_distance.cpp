@@ -18,6 +18,12 @@
 // sampled at its edge midpoints and centroid, not at 7 points: on CGAL's fandisk and
 // armadillo to 15%, 11% and 7% fewer instructions, and on four CGAL meshes at 85% and 95%
 // no Hausdorff distance over vtkQuadricDecimation's either way.
+//
+// A removal hands each carried point to the new triangle its pricing found within the
+// price, not to the nearest found again (which `original` does, for the same files as
+// before): the bound holds either way, and it was a sixth of the shark's run to 5% (15%
+// fewer instructions there, 2% on fandisk and the armadillo to 15%; fandisk at 95% came
+// out at 0.3989% Hausdorff against 0.3786%).
 #include "decimate/criteria.hpp"
 
 namespace decimo {
@@ -27,7 +33,7 @@ namespace {
 class GuidedDistance final : public Criterion {
   public:
     GuidedDistance(double tol, const SurfaceMesh& m, bool measuring)
-        : distance_(make_original(tol, m, !measuring, measuring ? 7 : 4)),
+        : distance_(make_original(tol, m, {!measuring, measuring ? 7 : 4, false})),
           quadric_(make_quadric(kUnlimited, m)), measuring_(measuring) {}
     std::string name() const override { return "guided"; }
     bool prices_fill() const override { return true; }
