@@ -125,7 +125,7 @@ SurfaceDecimator::SurfaceDecimator(SurfaceMesh& mesh, const DecimateOptions& opt
         if (n == "original") return make_original(t, m_);
         if (n == "quadric") return make_quadric(t, m_);
         if (n == "guided") {
-            // A run to a target without a tolerance: the quadrics first (see run()).
+            // A run to a target without a tolerance: the quadrics first (measure_at_).
             // (Not with undo history: the viewer's undo would cross the switch.)
             const bool later = has_target && !tol && !opt_.keep_history;
             if (later) two_phase_ = true;
@@ -673,6 +673,7 @@ bool SurfaceDecimator::undo() {
     criterion_for(u.vertex)->unremoved(deleted, restored);
     ++alive_;
     --stats_.removed;
+    if (measures_error_ && measured_ > 0) --measured_; // as the removals count it
     if (!u.boundary) --stats_.removed_interior;
     --stats_.paths[path];
     finished_ = false;
@@ -758,8 +759,11 @@ void SurfaceDecimator::start_measuring() {
             started |= c->start_measuring(m_);
     });
     if (!started) return;
-    measures_error_ = criteria_[0]->name() == "guided";
-    stats_.max_error = diagonal_ > 0 ? criteria_[0]->carried_error() / diagonal_ : 0;
+    if (criteria_[0]->name() == "guided" && diagonal_ > 0) {
+        // From here on: the removed vertices' distance to the surface, then each removal's.
+        measures_error_ = true;
+        stats_.max_error = std::max(stats_.max_error, criteria_[0]->carried_error() / diagonal_);
+    }
     evaluated_ = bounded_ = -1;
     if (opt_.order != Order::Priority) return;
     // Every vertex's price is stale: each is priced (partially) when it first comes up.

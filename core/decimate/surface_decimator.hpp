@@ -211,7 +211,7 @@ class SurfaceDecimator {
     FeatureEdges features_;
     double diagonal_ = 0, error_sum_ = 0;
     bool measures_error_ = false;
-    long long measured_ = 0; // removals whose error was measured
+    long long measured_ = 0; // removals whose error was measured (mean_error's count)
     // The guided criterion to a target without a tolerance: its quadrics alone until
     // measure_at_ vertices are left, then its distances (start_measuring()).
     bool two_phase_ = false;

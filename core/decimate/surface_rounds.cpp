@@ -190,6 +190,7 @@ void SurfaceDecimator::merge_parts(const std::vector<PartWork>& work) {
         faces_alive_ += w.faces_delta;
         stats_.max_error = std::max(stats_.max_error, w.max_error);
         error_sum_ += w.error_sum;
+        if (measures_error_) measured_ += w.removed;
     }
     // The parts' removals changed faces all over the mesh: a full refresh.
     if (opt_.report_changes) structural_change_ = true;
