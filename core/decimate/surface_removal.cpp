@@ -191,7 +191,8 @@ Reason SurfaceRemover::plan_star(const SurfaceMesh& m, const RemovalOptions& opt
                            : criterion && criterion->segment_cost(m, star_, segment));
     // A guided criterion ranks one patch's fills by its guide's prices, as the shapes rank
     // them where every fill costs the same: only the first to pass is priced.
-    guide_ranked_ = criterion && criterion->guide() && patch_count_ == 1;
+    guide_ranked_ = criterion && criterion->guide() && patch_count_ == 1 &&
+                    opt.attribute_weights.empty(); // else attributes price every fill
     shape_ranked_ =
         !first_fill_enough_ && m.kind == MeshKind::Surface && (one_cost || guide_ranked_);
     // Fills priced by their triangles: one patch only, since with two each patch's fills
