@@ -48,6 +48,23 @@ Vec3d to3d(const Vec3& p) {
     return {p[0], p[1], p[2]};
 }
 
+// Every vertex's position by index, the removed ones too (vertices() skips them), and the
+// live faces as triangles, with each one's face index when `face_of` is given.
+void points_and_triangles(const SurfaceMesh& m, std::vector<Vec3d>& pts,
+                          std::vector<std::array<int, 3>>& tris,
+                          std::vector<int>* face_of = nullptr) {
+    for (size_t v = 0; v < m.mesh.n_vertices(); ++v)
+        pts.push_back(to3d(m.mesh.point(TriMesh::VertexHandle(static_cast<int>(v)))));
+    for (auto f : m.mesh.faces()) {
+        std::array<int, 3> t;
+        int k = 0;
+        for (auto v : m.mesh.fv_range(f))
+            t[k++] = v.idx();
+        tris.push_back(t);
+        if (face_of) face_of->push_back(f.idx());
+    }
+}
+
 class OriginalDistance final : public Criterion {
   public:
     OriginalDistance(double tol, const SurfaceMesh& m, const OriginalOptions& o)
@@ -55,16 +72,7 @@ class OriginalDistance final : public Criterion {
           carried_(o.later ? 0 : m.mesh.n_faces()), near_only_(!o.nearest_owners) {
         std::vector<Vec3d> pts;
         std::vector<std::array<int, 3>> tris;
-        for (size_t v = 0; v < m.mesh.n_vertices(); ++v) // vertices() skips deleted ones
-            pts.push_back(to3d(m.mesh.point(TriMesh::VertexHandle(static_cast<int>(v)))));
-        for (auto f : m.mesh.faces()) {
-            if (m.mesh.status(f).deleted()) continue;
-            std::array<int, 3> t;
-            int k = 0;
-            for (auto v : m.mesh.fv_range(f))
-                t[k++] = v.idx();
-            tris.push_back(t);
-        }
+        points_and_triangles(m, pts, tris);
         tris.insert(tris.end(), m.side_faces.begin(), m.side_faces.end());
         // Distances below a millionth of the diagonal are noise to this bound; a side-2
         // query may stop at any original triangle that near.
@@ -159,17 +167,8 @@ class OriginalDistance final : public Criterion {
         std::vector<Vec3d> pts;
         std::vector<std::array<int, 3>> tris;
         std::vector<int> face_of;
-        const int n = static_cast<int>(m.mesh.n_vertices());
-        for (int v = 0; v < n; ++v) // deleted ones too: vertices() skips them
-            pts.push_back(to3d(m.mesh.point(TriMesh::VertexHandle(v))));
-        for (auto f : m.mesh.faces()) {
-            std::array<int, 3> t;
-            int k = 0;
-            for (auto v : m.mesh.fv_range(f))
-                t[k++] = v.idx();
-            tris.push_back(t);
-            face_of.push_back(f.idx());
-        }
+        points_and_triangles(m, pts, tris, &face_of);
+        const int n = static_cast<int>(pts.size());
         if (tris.empty()) return false;
         size_side2(tris.size());
         const TriangleBvh now(pts, std::move(tris));

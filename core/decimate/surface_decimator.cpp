@@ -402,8 +402,7 @@ bool SurfaceDecimator::next_candidate(int& v) {
                 cost_[e.v] = least;
                 if (within) {
                     heap_.push({least, e.v, version_[e.v], true, true});
-                    // A partial price planned in full: no bounded plan to take up.
-                    if (!criterion_for(e.v)->has_partial_price()) bounded_ = e.v;
+                    if (evaluator_->holds_bound()) bounded_ = e.v;
                 }
                 continue;
             }

@@ -64,6 +64,9 @@ class SurfaceRemover {
     bool least_cost_bound(const SurfaceMesh& m, TriMesh::VertexHandle v, const RemovalOptions& opt,
                           Criterion* criterion, double& bound, bool corners = false);
     bool bounded_corner() const { return bounded_ && bounded_corner_; }
+    // Whether the last call was a least_cost_bound() that found a bound, which
+    // plan_bounded() may take up (a plan since leaves none).
+    bool holds_bound() const { return bounded_; }
     // The cheapest triangle least_cost_bound() found v's bound with; null where the bound was
     // a feature line's segment, or there was none.
     const std::array<int, 3>* bounded_triangle() const {

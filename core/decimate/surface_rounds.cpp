@@ -454,7 +454,7 @@ void SurfaceDecimator::run_priority_part(PartWork& w, const std::vector<char>& o
                 cost_[v] = least;
                 if (fresh_[v] == kLeast) {
                     heap.push({least, v, version_[v], true, true});
-                    bounded_last = v;
+                    if (pricer.holds_bound()) bounded_last = v;
                 }
                 continue;
             }

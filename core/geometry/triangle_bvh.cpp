@@ -52,21 +52,20 @@ TriangleBvh::TriangleBvh(std::vector<Vec3d> points, std::vector<std::array<int, 
     // each came from.
     input_.resize(triangles_.size());
     std::iota(input_.begin(), input_.end(), 0);
-    corner_sums_.resize(triangles_.size());
+    std::vector<Vec3d> corner_sums(triangles_.size()); // each triangle's, to split by
     for (size_t t = 0; t < triangles_.size(); ++t) {
         const Vec3d &a = points_[triangles_[t][0]], &b = points_[triangles_[t][1]],
                     &c = points_[triangles_[t][2]];
-        corner_sums_[t] = {a.x + b.x + c.x, a.y + b.y + c.y, a.z + b.z + c.z};
+        corner_sums[t] = {a.x + b.x + c.x, a.y + b.y + c.y, a.z + b.z + c.z};
     }
-    build(0, static_cast<int>(triangles_.size()));
-    corner_sums_ = {};
+    build(0, static_cast<int>(triangles_.size()), corner_sums);
     std::vector<std::array<int, 3>> sorted(triangles_.size());
     for (size_t i = 0; i < sorted.size(); ++i)
         sorted[i] = triangles_[input_[i]];
     triangles_ = std::move(sorted);
 }
 
-int TriangleBvh::build(int first, int count) {
+int TriangleBvh::build(int first, int count, const std::vector<Vec3d>& corner_sums) {
     const int id = static_cast<int>(nodes_.size());
     nodes_.push_back({});
     Vec3d lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
@@ -90,9 +89,9 @@ int TriangleBvh::build(int first, int count) {
     const int half = count / 2;
     std::nth_element(input_.begin() + first, input_.begin() + first + half,
                      input_.begin() + first + count,
-                     [&](int a, int b) { return corner_sums_[a].*along < corner_sums_[b].*along; });
-    const int left = build(first, half);
-    const int right = build(first + half, count - half);
+                     [&](int a, int b) { return corner_sums[a].*along < corner_sums[b].*along; });
+    const int left = build(first, half, corner_sums);
+    const int right = build(first + half, count - half, corner_sums);
     nodes_[id].count = 0;
     nodes_[id].left = left;
     nodes_[id].right = right;

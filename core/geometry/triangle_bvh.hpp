@@ -34,12 +34,11 @@ class TriangleBvh {
         int first, count; // leaf: triangles [first, first + count); inner: count = 0
         int left, right;
     };
-    int build(int first, int count);
+    int build(int first, int count, const std::vector<Vec3d>& corner_sums);
     std::vector<Vec3d> points_;
     std::vector<std::array<int, 3>> triangles_;
     std::vector<Node> nodes_;
     std::vector<int> input_;
-    std::vector<Vec3d> corner_sums_; // while building: each triangle's, to split by
 };
 
 // Squared distance from p to triangle abc (closest point on the closed triangle).
